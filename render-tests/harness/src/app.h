@@ -1,0 +1,52 @@
+/* The whole program state lives in one App so that a single cleanup path can
+ * tear down whatever was created, from any error point, before exiting. */
+#ifndef WEAVER_APP_H
+#define WEAVER_APP_H
+
+#include "inputs.h"
+#include "vk_context.h"
+#include "offscreen.h"
+
+enum {
+    EXIT_OK = 0,
+    EXIT_INPUT = 1,
+    EXIT_USAGE = 2,
+    EXIT_VULKAN = 3,
+    EXIT_MISSING = 4,
+    EXIT_VALIDATION = 5,
+};
+
+typedef enum { DEVICE_LAVAPIPE, DEVICE_ANY, DEVICE_INDEX } DeviceChoice;
+
+typedef struct {
+    const char *vert_path, *frag_path, *mesh_path, *out_path;
+    const char *vs_uniforms_path, *fs_uniforms_path;
+    const char *shadow_vert_path, *shadow_uniforms_path;
+    uint32_t shadow_size;
+    int shadow_binding; /* -1: no shadow pass */
+    TextureArg textures[MAX_TEXTURES];
+    uint32_t texture_count;
+    uint32_t width, height, frames;
+    float clear[4];
+    const char *timings_path;
+    DeviceChoice device;
+    uint32_t device_index;
+    int validation;
+    int window;
+} Options;
+
+typedef struct App {
+    Options opt;
+    Inputs in;
+    VkCtx vk;
+    Offscreen off;
+} App;
+
+/* Prints "weaver-render: error: <msg>", releases everything and exits. */
+_Noreturn void app_fail(App *app, int code, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* Releases every resource that was created so far; safe to call at any point. */
+void app_destroy(App *app);
+
+#endif

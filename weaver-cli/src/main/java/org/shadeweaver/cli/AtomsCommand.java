@@ -1,0 +1,42 @@
+package org.shadeweaver.cli;
+
+import java.util.concurrent.Callable;
+import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.Port;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.ParentCommand;
+
+/** {@code weaver atoms}: every loaded atom with its interface and where it is defined. */
+@Command(name = "atoms", mixinStandardHelpOptions = true,
+    description = "List every loaded atom: name, params, returns, globals, file:line.")
+final class AtomsCommand implements Callable<Integer> {
+  @ParentCommand WeaverCommand parent;
+  @Mixin Options options;
+
+  @Override
+  public Integer call() {
+    AtomLibrary.Loaded loaded = options.load();
+    Options.print(loaded.diagnostics(), parent.err);
+    if (loaded.hasErrors()) {
+      Options.summary(loaded.diagnostics(), parent.err);
+      return Main.BAD_INPUT;
+    }
+    for (Atom a : loaded.library().atoms()) {
+      parent.out.println(a.name() + (a.isCoercion() ? "  (coercion, cost " + a.cost() + ")" : "")
+          + "  " + a.position());
+      for (Port p : a.params()) {
+        parent.out.println("  param    " + p.name() + ":" + p.type()
+            + (p.defaultGlobal() == null ? "" : " = " + p.defaultGlobal()));
+      }
+      for (Port r : a.returns()) parent.out.println("  return   " + r.name() + ":" + r.type());
+      for (Global g : a.globals()) {
+        parent.out.println("  " + String.format("%-8s", g.kind().directive()) + " " + g.name() + ":" + g.type());
+      }
+    }
+    parent.out.flush();
+    return Main.OK;
+  }
+}

@@ -1,0 +1,48 @@
+package org.shadeweaver.cli;
+
+import java.io.PrintStream;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import picocli.CommandLine;
+
+/**
+ * The {@code weaver} command. Parses arguments, calls the library, prints, and returns an exit
+ * code; no weaving logic lives here.
+ *
+ * <p>Exit codes: 0 success, 1 bad input, 2 bad usage, 3 internal error (including glslang
+ * rejecting woven output: the weaver promises legal code), 4 a required external tool is missing.
+ */
+public final class Main {
+  public static final int OK = 0;
+  public static final int BAD_INPUT = 1;
+  public static final int USAGE = 2;
+  public static final int INTERNAL = 3;
+  public static final int TOOL_MISSING = 4;
+
+  private Main() {}
+
+  public static void main(String[] args) {
+    PrintStream out = new PrintStream(System.out, true, StandardCharsets.UTF_8);
+    PrintStream err = new PrintStream(System.err, true, StandardCharsets.UTF_8);
+    System.exit(run(args, out, err));
+  }
+
+  /** Runs the command in-process (the CLI transcript tests call this). */
+  public static int run(String[] args, PrintStream out, PrintStream err) {
+    CommandLine cli = new CommandLine(new WeaverCommand(out, err));
+    cli.setOut(new PrintWriter(out, true));
+    cli.setErr(new PrintWriter(err, true));
+    cli.setParameterExceptionHandler((e, a) -> {
+      err.println("weaver: " + e.getMessage());
+      e.getCommandLine().usage(err);
+      return USAGE;
+    });
+    cli.setExecutionExceptionHandler((e, commandLine, parseResult) -> {
+      err.println("internal error: " + e);
+      for (StackTraceElement frame : e.getStackTrace()) err.println("    at " + frame);
+      err.println("This is a bug in the weaver; please report it with the input that caused it.");
+      return INTERNAL;
+    });
+    return cli.execute(args);
+  }
+}

@@ -1,0 +1,119 @@
+package org.shadeweaver.cli;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.Callable;
+import org.shadeweaver.WeaveRequest;
+import org.shadeweaver.WeaveResult;
+import org.shadeweaver.Weaver;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.emit.Profile;
+import org.shadeweaver.search.SearchOrder;
+import org.shadeweaver.validate.GlslangValidator;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.ITypeConverter;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.ParentCommand;
+import picocli.CommandLine.TypeConversionException;
+
+/** {@code weaver weave TREE}: writes the woven shader. */
+@Command(name = "weave", mixinStandardHelpOptions = true,
+    description = "Weave TREE into a fragment shader and print it (or write it with -o).")
+final class WeaveCommand implements Callable<Integer> {
+  @ParentCommand WeaverCommand parent;
+  @Mixin Options options;
+
+  @Parameters(paramLabel = "TREE", description = "The tree file.")
+  Path tree;
+
+  @Option(names = "--profile", paramLabel = "P", converter = ProfileConverter.class,
+      description = "Target: glsl110 (the paper's dialect, default), glsl330 or vulkan.")
+  Profile profile = Profile.GLSL110;
+
+  @Option(names = {"-o", "--output"}, paramLabel = "FILE", description = "Write the shader here.")
+  Path output;
+
+  @Option(names = "--validate", description = "Check the shader with glslangValidator.")
+  boolean validate;
+
+  @Option(names = "--coercion-order", paramLabel = "ORDER", converter = OrderConverter.class,
+      description = "paper (fewest steps, then lowest cost; default) or cheapest (lowest cost, then fewest steps).")
+  SearchOrder order = SearchOrder.PAPER;
+
+  @Option(names = "--interface", paramLabel = "FILE.json",
+      description = "Write the shader's interface (uniforms, samplers, varyings) as JSON.")
+  Path interfaceFile;
+
+  @Override
+  public Integer call() {
+    AtomLibrary.Loaded loaded = options.load();
+    if (loaded.hasErrors()) {
+      Options.print(loaded.diagnostics(), parent.err);
+      Options.summary(loaded.diagnostics(), parent.err);
+      return Main.BAD_INPUT;
+    }
+    WeaveResult result = new Weaver(loaded.library())
+        .weave(WeaveRequest.of(tree).withProfile(profile).withOrder(order));
+    List<org.shadeweaver.source.Diagnostic> all = new ArrayList<>(loaded.diagnostics());
+    all.addAll(result.diagnostics());
+    Options.print(all, parent.err);
+    if (!result.succeeded()) {
+      Options.summary(all, parent.err);
+      return Main.BAD_INPUT;
+    }
+    if (validate) {
+      GlslangValidator.Result check = new GlslangValidator().validate(result.glsl(), profile);
+      if (check.status() == GlslangValidator.Status.TOOL_MISSING) {
+        parent.err.println("weaver: error: " + check.output());
+        return Main.TOOL_MISSING;
+      }
+      if (!check.accepted()) {
+        parent.err.println("internal error: glslangValidator rejected the woven shader for profile "
+            + profile.name() + "; this is a weaver bug, please report it with the tree:");
+        parent.err.println(check.output());
+        return Main.INTERNAL;
+      }
+    }
+    try {
+      if (output == null) {
+        parent.out.print(result.glsl());
+        parent.out.flush();
+      } else {
+        Files.writeString(output, result.glsl(), StandardCharsets.UTF_8);
+      }
+      if (interfaceFile != null) {
+        Files.writeString(interfaceFile, result.shaderInterface().toJson(), StandardCharsets.UTF_8);
+      }
+    } catch (IOException e) {
+      parent.err.println("weaver: error: cannot write: " + e.getMessage());
+      return Main.BAD_INPUT;
+    }
+    return Main.OK;
+  }
+
+  static final class ProfileConverter implements ITypeConverter<Profile> {
+    @Override
+    public Profile convert(String value) {
+      Profile p = Profile.named(value);
+      if (p == null) {
+        throw new TypeConversionException("unknown profile '" + value + "' (glsl110, glsl330, vulkan)");
+      }
+      return p;
+    }
+  }
+
+  static final class OrderConverter implements ITypeConverter<SearchOrder> {
+    @Override
+    public SearchOrder convert(String value) {
+      SearchOrder o = SearchOrder.named(value);
+      if (o == null) throw new TypeConversionException("unknown coercion order '" + value + "' (paper, cheapest)");
+      return o;
+    }
+  }
+}

@@ -1,0 +1,45 @@
+package org.shadeweaver;
+
+import java.nio.file.Path;
+import org.shadeweaver.emit.Profile;
+import org.shadeweaver.search.SearchOrder;
+import org.shadeweaver.source.SourceFile;
+import org.shadeweaver.tree.ShadeTree;
+
+/**
+ * What to weave: a tree (its file's text, or one built in code), the target profile, and the
+ * coercion order.
+ */
+public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile, Profile profile,
+    SearchOrder order) {
+  public WeaveRequest {
+    if ((treeSource == null) == (tree == null) && treeFile == null) {
+      throw new IllegalArgumentException("give a tree file, its text, or a tree");
+    }
+    profile = profile == null ? Profile.GLSL110 : profile;
+    order = order == null ? SearchOrder.PAPER : order;
+  }
+
+  /** Weave the tree file at {@code path}. */
+  public static WeaveRequest of(Path path) {
+    return new WeaveRequest(null, null, path, null, null);
+  }
+
+  /** Weave tree-file text; {@code path} is only used in diagnostics. */
+  public static WeaveRequest of(String path, String text) {
+    return new WeaveRequest(new SourceFile(path, text), null, null, null, null);
+  }
+
+  /** Weave a tree built in code. */
+  public static WeaveRequest of(ShadeTree tree) {
+    return new WeaveRequest(null, tree, null, null, null);
+  }
+
+  public WeaveRequest withProfile(Profile p) {
+    return new WeaveRequest(treeSource, tree, treeFile, p, order);
+  }
+
+  public WeaveRequest withOrder(SearchOrder o) {
+    return new WeaveRequest(treeSource, tree, treeFile, profile, o);
+  }
+}

@@ -1,0 +1,121 @@
+package org.shadeweaver;
+
+import java.util.ArrayList;
+import java.util.EnumMap;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Port;
+import org.shadeweaver.atoms.Stage;
+import org.shadeweaver.emit.GlslWriter;
+import org.shadeweaver.emit.Profile;
+import org.shadeweaver.search.CoercionSearch;
+import org.shadeweaver.search.CostModel;
+import org.shadeweaver.search.SearchOrder;
+import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.source.Position;
+import org.shadeweaver.source.SourceFile;
+import org.shadeweaver.tree.Feature;
+import org.shadeweaver.tree.ShadeTree;
+import org.shadeweaver.tree.TreeChecker;
+import org.shadeweaver.tree.TreeNode;
+import org.shadeweaver.tree.TreeParser;
+import org.shadeweaver.tree.Endpoint;
+import org.shadeweaver.weave.InputMatcher;
+import org.shadeweaver.weave.NameAllocator;
+import org.shadeweaver.weave.ProgramAssembler;
+import org.shadeweaver.weave.ProgramNode;
+import org.shadeweaver.weave.Renamer;
+import org.shadeweaver.weave.TopologicalSorter;
+import org.shadeweaver.weave.WovenProgram;
+
+/**
+ * Weaves abstract shade trees into shaders (McGuire et al., "Abstract Shade Trees", I3D 2006).
+ * Holds an atom library and weaves any number of trees against it; safe to share between threads.
+ *
+ * <pre>{@code
+ * AtomLibrary.Loaded atoms = AtomLibrary.standard();
+ * WeaveResult r = new Weaver(atoms.library()).weave(WeaveRequest.of(Path.of("glass.tree")));
+ * if (r.succeeded()) System.out.print(r.glsl());
+ * }</pre>
+ */
+public final class Weaver {
+  private final AtomLibrary library;
+  private final Atom terminal;
+  private final Map<SearchOrder, CoercionSearch> searches = new EnumMap<>(SearchOrder.class);
+
+  public Weaver(AtomLibrary library) {
+    this.library = library;
+    this.terminal = new Atom("terminal", Stage.FRAGMENT,
+        List.of(new Port("fragColor", library.types().parse("VEC4_RGB"), null, "the pixel color",
+            Position.synthetic("terminal"))),
+        List.of(), List.of(), List.of(), List.of(), -1, java.util.Set.of(), false, false, List.of(),
+        "", Position.synthetic("terminal"));
+    for (SearchOrder order : SearchOrder.values()) {
+      searches.put(order, new CoercionSearch(library.coercions(), order, CostModel.declared()));
+    }
+  }
+
+  public AtomLibrary library() {
+    return library;
+  }
+
+  /**
+   * The pipeline: parse the tree, check it, sort it, rename, match inputs, assemble, write GLSL.
+   * Each phase reports into one list of diagnostics, and weaving stops after a phase with errors.
+   */
+  public WeaveResult weave(WeaveRequest request) {
+    Diagnostics diagnostics = new Diagnostics();
+    ShadeTree tree = request.tree();
+    if (tree == null) {
+      SourceFile source = request.treeSource() != null ? request.treeSource()
+          : SourceFile.read(request.treeFile(), diagnostics);
+      if (source == null) return failed(diagnostics);
+      tree = new TreeParser(diagnostics).parse(source);
+    }
+    String outputId = TreeChecker.checkStructure(tree, diagnostics);
+    TreeChecker.checkAtoms(tree, library, diagnostics);
+    if (diagnostics.hasErrors() || outputId == null) return failed(diagnostics);
+
+    List<TreeNode> sorted = TopologicalSorter.sort(tree, outputId, diagnostics);
+    if (diagnostics.hasErrors()) return failed(diagnostics);
+
+    List<ProgramNode> nodes = instantiate(tree, sorted);
+    NameAllocator names = new NameAllocator(request.profile().reservedWords());
+    Renamer.rename(nodes.subList(0, nodes.size() - 1), library, names);
+
+    InputMatcher matcher = new InputMatcher(library, searches.get(request.order()), names, diagnostics);
+    InputMatcher.Matched matched = matcher.match(tree, nodes, nodes.size() + 1);
+    if (diagnostics.hasErrors()) return failed(diagnostics);
+
+    WovenProgram program = ProgramAssembler.assemble(tree.name(), tree.path(),
+        nodes.subList(0, nodes.size()), matched, library);
+    GlslWriter.Emitted emitted = new GlslWriter(request.profile(), library.types()).write(program);
+    return new WeaveResult(emitted.glsl(), emitted.shaderInterface(), program, diagnostics.list());
+  }
+
+  /** One program node per sorted tree node (ids by topological position, from 1), then the terminal. */
+  private List<ProgramNode> instantiate(ShadeTree tree, List<TreeNode> sorted) {
+    Map<String, List<String>> features = new HashMap<>();
+    for (Feature f : tree.features()) {
+      for (Endpoint e : f.nodes()) {
+        List<String> list = features.computeIfAbsent(e.node(), k -> new ArrayList<>());
+        if (!list.contains(f.name())) list.add(f.name());
+      }
+    }
+    List<ProgramNode> nodes = new ArrayList<>(sorted.size() + 1);
+    for (int i = 0; i < sorted.size(); i++) {
+      TreeNode t = sorted.get(i);
+      nodes.add(ProgramNode.forAtom(i + 1, library.atom(t.atom()), t,
+          features.getOrDefault(t.id(), List.of())));
+    }
+    nodes.add(ProgramNode.terminal(sorted.size() + 1, terminal));
+    return nodes;
+  }
+
+  private static WeaveResult failed(Diagnostics diagnostics) {
+    return new WeaveResult(null, null, null, diagnostics.list());
+  }
+}

@@ -1,0 +1,57 @@
+package org.shadeweaver.atoms;
+
+import java.util.List;
+import java.util.Set;
+import org.shadeweaver.source.Position;
+
+/**
+ * A GLSL snippet with a typed interface. A coercion atom ({@code cost >= 0}) is a typing rule run
+ * backwards: one param, one return, a cost, and the axes it {@code @resets}.
+ *
+ * @param body the text between the declaration lines, byte for byte
+ * @param cost the coercion cost, or -1 for an ordinary atom
+ */
+public record Atom(
+    String name,
+    Stage stage,
+    List<Port> params,
+    List<Port> returns,
+    List<Global> globals,
+    List<String> routines,
+    List<String> structs,
+    int cost,
+    Set<String> resets,
+    boolean multiAspect,
+    boolean unscoped,
+    List<String> docs,
+    String body,
+    Position position) {
+  public Atom {
+    params = List.copyOf(params);
+    returns = List.copyOf(returns);
+    globals = List.copyOf(globals);
+    routines = List.copyOf(routines);
+    structs = List.copyOf(structs);
+    resets = Set.copyOf(resets);
+    docs = List.copyOf(docs);
+  }
+
+  public boolean isCoercion() {
+    return cost >= 0;
+  }
+
+  public Port param(String name) {
+    for (Port p : params) if (p.name().equals(name)) return p;
+    return null;
+  }
+
+  public Port output(String name) {
+    for (Port p : returns) if (p.name().equals(name)) return p;
+    return null;
+  }
+
+  public Global global(String name) {
+    for (Global g : globals) if (g.name().equals(name)) return g;
+    return null;
+  }
+}

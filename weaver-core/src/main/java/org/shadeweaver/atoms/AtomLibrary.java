@@ -1,0 +1,226 @@
+package org.shadeweaver.atoms;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.stream.Stream;
+import org.shadeweaver.source.Diagnostic;
+import org.shadeweaver.source.DiagnosticCode;
+import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.source.Position;
+import org.shadeweaver.source.SourceFile;
+import org.shadeweaver.types.TypeRegistry;
+
+/**
+ * Every atom, routine, struct and global that the loaded atom files declare, checked together: a
+ * name means one thing everywhere. The standard library comes from the classpath (the
+ * weaver-atoms jar); a user's folders add to it, and may extend the type registry with a {@code
+ * types.registry} file of their own.
+ */
+public final class AtomLibrary {
+  /** Classpath folder of the standard library. */
+  public static final String STANDARD_ROOT = "weaver/std/";
+  /** File extensions read as atom files in a folder. */
+  public static final List<String> EXTENSIONS = List.of(".atom", ".glsl");
+
+  private final TypeRegistry types;
+  private final Map<String, Atom> atoms = new LinkedHashMap<>();
+  private final Map<String, Routine> routines = new LinkedHashMap<>();
+  private final Map<String, Global> globals = new LinkedHashMap<>();
+  private final List<Atom> coercions = new ArrayList<>();
+
+  private AtomLibrary(TypeRegistry types) {
+    this.types = types;
+  }
+
+  /** A library and what loading it reported. */
+  public record Loaded(AtomLibrary library, List<Diagnostic> diagnostics) {
+    public Loaded {
+      diagnostics = List.copyOf(diagnostics);
+    }
+
+    public boolean hasErrors() {
+      return diagnostics.stream().anyMatch(Diagnostic::isError);
+    }
+  }
+
+  /** The standard library alone. */
+  public static Loaded standard() {
+    return load(List.of());
+  }
+
+  /** The standard library plus the atom files found (recursively) in each folder. */
+  public static Loaded load(List<Path> folders) {
+    return load(folders, true);
+  }
+
+  /** Atom files from folders, with or without the standard library's atoms (its types always). */
+  public static Loaded load(List<Path> folders, boolean withStandardAtoms) {
+    Diagnostics diagnostics = new Diagnostics();
+    TypeRegistry types = new TypeRegistry();
+    types.read(new SourceFile("classpath:weaver/types.registry", resource("weaver/types.registry")),
+        diagnostics);
+    List<SourceFile> files = new ArrayList<>();
+    if (withStandardAtoms) {
+      for (String name : resource(STANDARD_ROOT + "index.txt").split("\n")) {
+        String trimmed = name.trim();
+        if (trimmed.isEmpty() || trimmed.startsWith("#")) continue;
+        files.add(new SourceFile("classpath:" + STANDARD_ROOT + trimmed,
+            resource(STANDARD_ROOT + trimmed)));
+      }
+    }
+    for (Path folder : folders) collect(folder, types, files, diagnostics);
+    AtomLibrary library = new AtomLibrary(types);
+    AtomParser parser = new AtomParser(types, diagnostics);
+    for (SourceFile file : files) {
+      AtomParser.Parsed parsed = parser.parse(file);
+      for (Routine r : parsed.routines()) library.addRoutine(r, diagnostics);
+      for (Atom a : parsed.atoms()) library.addAtom(a, diagnostics);
+    }
+    library.checkReferences(diagnostics);
+    library.coercions.sort(Comparator.comparingInt(Atom::cost).thenComparing(Atom::name));
+    return new Loaded(library, diagnostics.list());
+  }
+
+  private static void collect(Path folder, TypeRegistry types, List<SourceFile> files,
+      Diagnostics diagnostics) {
+    if (!Files.isDirectory(folder)) {
+      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(folder.toString(), 0, 0),
+          "not a folder of atom files");
+      return;
+    }
+    List<Path> paths;
+    try (Stream<Path> walk = Files.walk(folder)) {
+      paths = walk.filter(Files::isRegularFile).sorted().toList();
+    } catch (IOException e) {
+      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(folder.toString(), 0, 0),
+          "cannot list folder: " + e.getMessage());
+      return;
+    }
+    for (Path p : paths) {
+      String name = p.getFileName().toString();
+      if (name.equals("types.registry")) {
+        SourceFile file = SourceFile.read(p, diagnostics);
+        if (file != null) types.read(file, diagnostics);
+      }
+    }
+    for (Path p : paths) {
+      String name = p.getFileName().toString();
+      if (EXTENSIONS.stream().anyMatch(name::endsWith)) {
+        SourceFile file = SourceFile.read(p, diagnostics);
+        if (file != null) files.add(file);
+      }
+    }
+  }
+
+  static String resource(String name) {
+    try (InputStream in = AtomLibrary.class.getClassLoader().getResourceAsStream(name)) {
+      if (in == null) {
+        throw new IllegalStateException("classpath resource '" + name
+            + "' is missing: is the weaver-atoms jar on the classpath?");
+      }
+      return new String(in.readAllBytes(), StandardCharsets.UTF_8);
+    } catch (IOException e) {
+      throw new UncheckedIOException(e);
+    }
+  }
+
+  private void addRoutine(Routine routine, Diagnostics diagnostics) {
+    Routine before = routines.putIfAbsent(routine.name(), routine);
+    if (before != null) {
+      diagnostics.error(DiagnosticCode.ATOM_DUPLICATE, routine.position(), (routine.isStruct()
+          ? "struct '" : "routine '") + routine.name() + "' is already defined at " + before.position());
+    }
+  }
+
+  private void addAtom(Atom atom, Diagnostics diagnostics) {
+    Atom before = atoms.putIfAbsent(atom.name(), atom);
+    if (before != null) {
+      diagnostics.error(DiagnosticCode.ATOM_DUPLICATE, atom.position(), "atom '" + atom.name()
+          + "' is already defined at " + before.position());
+      return;
+    }
+    for (Global g : atom.globals()) {
+      Global known = globals.putIfAbsent(g.name(), g);
+      if (known != null && (!known.type().equals(g.type()) || known.kind() != g.kind())) {
+        diagnostics.error(DiagnosticCode.ATOM_GLOBAL_CONFLICT, g.position(), "global '" + g.name()
+            + "' is declared here as " + g.kind().directive() + " " + g.type() + " but at "
+            + known.position() + " as " + known.kind().directive() + " " + known.type()
+            + "; a global means one thing everywhere");
+      }
+    }
+    if (atom.isCoercion()) coercions.add(atom);
+  }
+
+  private void checkReferences(Diagnostics diagnostics) {
+    for (Atom atom : atoms.values()) {
+      checkUses(atom.name(), atom.routines(), atom.structs(), atom.position(), diagnostics);
+      for (Port p : atom.params()) {
+        if (p.defaultGlobal() != null && atom.global(p.defaultGlobal()) == null
+            && !globals.containsKey(p.defaultGlobal())) {
+          diagnostics.error(DiagnosticCode.ATOM_UNKNOWN_DEFAULT, p.position(), "default '"
+              + p.defaultGlobal() + "' of param '" + p.name() + "' is no declared global");
+        }
+      }
+    }
+    for (Routine r : routines.values()) {
+      checkUses(r.name(), r.routines(), r.structs(), r.position(), diagnostics);
+    }
+  }
+
+  private void checkUses(String user, List<String> usedRoutines, List<String> usedStructs,
+      Position at, Diagnostics diagnostics) {
+    for (String r : usedRoutines) {
+      Routine found = routines.get(r);
+      if (found == null || found.isStruct()) {
+        diagnostics.error(DiagnosticCode.ATOM_UNKNOWN_ROUTINE, at, "'" + user + "' uses routine '"
+            + r + "', which no STARTROUTINE defines");
+      }
+    }
+    for (String s : usedStructs) {
+      Routine found = routines.get(s);
+      if (found == null || !found.isStruct()) {
+        diagnostics.error(DiagnosticCode.ATOM_UNKNOWN_STRUCT, at, "'" + user + "' uses struct '"
+            + s + "', which no STARTSTRUCT defines");
+      }
+    }
+  }
+
+  public TypeRegistry types() {
+    return types;
+  }
+
+  public Atom atom(String name) {
+    return atoms.get(name);
+  }
+
+  /** Every atom, in load order. */
+  public List<Atom> atoms() {
+    return List.copyOf(atoms.values());
+  }
+
+  /** The coercion atoms, by increasing cost then name: the order the search tries them. */
+  public List<Atom> coercions() {
+    return List.copyOf(coercions);
+  }
+
+  public Global global(String name) {
+    return globals.get(name);
+  }
+
+  public Routine routine(String name) {
+    return routines.get(name);
+  }
+
+  public List<Routine> routines() {
+    return List.copyOf(routines.values());
+  }
+}

@@ -1,0 +1,309 @@
+package org.shadeweaver.atoms;
+
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.shadeweaver.source.DiagnosticCode;
+import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.source.Position;
+import org.shadeweaver.source.SourceFile;
+import org.shadeweaver.types.SemanticType;
+import org.shadeweaver.types.TypeRegistry;
+
+/**
+ * Reads one atom file: blocks opened by {@code !!! START Name} (or {@code //!!! START Name}) and
+ * closed by {@code !!! END Name}, their declaration lines, and their bodies kept byte for byte.
+ * On a malformed block it reports, then resynchronizes at the next header, so one run shows every
+ * problem in the file.
+ */
+public final class AtomParser {
+  private static final Pattern PORT = Pattern.compile(
+      "([A-Za-z_][A-Za-z0-9_]*)\\s*:\\s*([A-Za-z0-9_$]+)\\s*(?:=\\s*([A-Za-z_][A-Za-z0-9_]*))?\\s*(.*)");
+  private static final Pattern NAME = Pattern.compile("[A-Za-z_][A-Za-z0-9_]*");
+
+  private final TypeRegistry types;
+  private final Diagnostics diagnostics;
+
+  public AtomParser(TypeRegistry types, Diagnostics diagnostics) {
+    this.types = types;
+    this.diagnostics = diagnostics;
+  }
+
+  /** What one file declares. */
+  public record Parsed(List<Atom> atoms, List<Routine> routines) {
+    public Parsed {
+      atoms = List.copyOf(atoms);
+      routines = List.copyOf(routines);
+    }
+  }
+
+  public Parsed parse(SourceFile file) {
+    diagnostics.register(file);
+    List<Atom> atoms = new ArrayList<>();
+    List<Routine> routines = new ArrayList<>();
+    Block open = null;
+    List<String> lines = file.lines();
+    boolean anyDirective = false;
+    for (int n = 1; n <= lines.size(); n++) {
+      String line = lines.get(n - 1);
+      int start = directiveStart(line);
+      if (start < 0) {
+        if (open != null) open.body.add(line);
+        continue;
+      }
+      anyDirective = true;
+      String directive = line.substring(start).trim();
+      int column = start + 1 + (line.substring(start).length() - line.substring(start).stripLeading().length());
+      Position at = file.at(n, column);
+      String word = directive.split("\\s+", 2)[0];
+      String rest = directive.substring(word.length()).trim();
+      switch (word) {
+        case "START", "STARTROUTINE", "STARTSTRUCT" -> {
+          if (open != null) {
+            diagnostics.error(DiagnosticCode.ATOM_UNTERMINATED, open.position,
+                "'" + open.name + "' has no " + open.endWord() + " before the next " + word);
+          }
+          if (rest.isEmpty()) {
+            diagnostics.error(DiagnosticCode.ATOM_BAD_DECLARATION, at, word + " needs a name");
+            open = null;
+          } else {
+            open = new Block(word, rest, at);
+          }
+        }
+        case "END", "ENDROUTINE", "ENDSTRUCT" -> {
+          if (open == null) {
+            diagnostics.error(DiagnosticCode.ATOM_MISMATCHED_END, at,
+                word + " '" + rest + "' without a matching START");
+            continue;
+          }
+          if (!word.equals(open.endWord()) || !rest.equals(open.name)) {
+            diagnostics.error(DiagnosticCode.ATOM_MISMATCHED_END, at, "'" + word + " " + rest
+                + "' closes '" + open.startWord + " " + open.name + "' opened at " + open.position);
+          }
+          if (open.startWord.equals("START")) {
+            Atom atom = open.toAtom();
+            if (atom != null) atoms.add(atom);
+          } else {
+            routines.add(open.toRoutine());
+          }
+          open = null;
+        }
+        default -> {
+          if (open == null) {
+            diagnostics.error(DiagnosticCode.ATOM_OUTSIDE_BLOCK, at,
+                "declaration '" + word + "' outside any START ... END block");
+          } else {
+            open.declare(word, rest, line, at);
+          }
+        }
+      }
+    }
+    if (open != null) {
+      diagnostics.error(DiagnosticCode.ATOM_UNTERMINATED, open.position,
+          "'" + open.name + "' is never closed: expected '!!! " + open.endWord() + " " + open.name + "'");
+    }
+    if (!anyDirective) {
+      diagnostics.error(DiagnosticCode.FILE_EMPTY, file.at(1, 1),
+          file.text().isBlank() ? "empty atom file" : "no '!!! START' block in atom file");
+    }
+    return new Parsed(atoms, routines);
+  }
+
+  /** The index just after {@code !!!} or {@code //!!!} when the line is a declaration, else -1. */
+  static int directiveStart(String line) {
+    int i = 0;
+    while (i < line.length() && (line.charAt(i) == ' ' || line.charAt(i) == '\t')) i++;
+    if (line.startsWith("!!!", i)) return i + 3;
+    if (line.startsWith("//!!!", i)) return i + 5;
+    return -1;
+  }
+
+  /** A block being read: its header and what its declaration lines said so far. */
+  private final class Block {
+    final String startWord;
+    final String name;
+    final Position position;
+    final List<String> body = new ArrayList<>();
+    final List<Port> params = new ArrayList<>();
+    final List<Port> returns = new ArrayList<>();
+    final List<Global> globals = new ArrayList<>();
+    final List<String> routines = new ArrayList<>();
+    final List<String> structs = new ArrayList<>();
+    final List<String> docs = new ArrayList<>();
+    final Set<String> resets = new HashSet<>();
+    Position costPosition;
+    Stage stage = Stage.FRAGMENT;
+    int cost = -1;
+    boolean multiAspect;
+    boolean unscoped;
+    boolean broken;
+
+    Block(String startWord, String name, Position position) {
+      this.startWord = startWord;
+      this.name = name;
+      this.position = position;
+    }
+
+    String endWord() {
+      return "END" + startWord.substring(5);
+    }
+
+    void declare(String word, String rest, String line, Position at) {
+      boolean isAtom = startWord.equals("START");
+      switch (word) {
+        case "@param", "@return" -> {
+          if (!isAtom) {
+            refuse(word, at);
+            return;
+          }
+          Port port = port(word, rest, line, at);
+          if (port == null) return;
+          List<Port> into = word.equals("@param") ? params : returns;
+          for (Port p : params) duplicate(p, port);
+          for (Port p : returns) duplicate(p, port);
+          into.add(port);
+        }
+        case "@uniform", "@varying", "@attribute" -> {
+          if (!isAtom) {
+            refuse(word, at);
+            return;
+          }
+          Port port = port(word, rest, line, at);
+          if (port == null) return;
+          if (port.defaultGlobal() != null) {
+            error(DiagnosticCode.ATOM_BAD_DECLARATION, at, "a global has no default");
+            return;
+          }
+          GlobalKind kind = GlobalKind.valueOf(word.substring(1).toUpperCase(java.util.Locale.ROOT));
+          globals.add(new Global(port.name(), kind, port.type(), port.doc(), port.position()));
+        }
+        case "@routine", "@struct" -> {
+          for (String n : rest.split("[\\s,]+")) {
+            if (!NAME.matcher(n).matches()) {
+              error(DiagnosticCode.ATOM_BAD_DECLARATION, at, word + " needs a name, not '" + n + "'");
+              return;
+            }
+            (word.equals("@routine") ? routines : structs).add(n);
+          }
+        }
+        case "@stage" -> {
+          if (rest.equals("fragment")) {
+            stage = Stage.FRAGMENT;
+          } else if (rest.equals("vertex")) {
+            stage = Stage.VERTEX;
+          } else {
+            error(DiagnosticCode.ATOM_BAD_DECLARATION, at, "@stage is 'fragment' or 'vertex', not '" + rest + "'");
+          }
+        }
+        case "@coercion" -> {
+          Matcher m = Pattern.compile("cost\\s*=\\s*(\\d{1,6})").matcher(rest);
+          if (!m.matches()) {
+            error(DiagnosticCode.ATOM_BAD_COERCION, at, "@coercion reads 'cost=N' with N a whole number");
+            return;
+          }
+          cost = Integer.parseInt(m.group(1));
+          costPosition = at;
+        }
+        case "@resets" -> {
+          for (String axis : rest.split("[\\s,]+")) if (!axis.isEmpty()) resets.add(axis);
+        }
+        case "@multi-aspect" -> multiAspect = true;
+        case "@unscoped" -> unscoped = true;
+        case "@doc" -> docs.add(rest);
+        default -> error(DiagnosticCode.ATOM_UNKNOWN_DIRECTIVE, at, "unknown declaration '" + word
+            + "' (known: @param @return @uniform @varying @attribute @stage @routine @struct"
+            + " @coercion @resets @multi-aspect @unscoped @doc)");
+      }
+    }
+
+    private void refuse(String word, Position at) {
+      error(DiagnosticCode.ATOM_BAD_DECLARATION, at, word + " belongs in an atom, not in " + startWord);
+    }
+
+    private void duplicate(Port existing, Port added) {
+      if (existing.name().equals(added.name())) {
+        error(DiagnosticCode.ATOM_DUPLICATE_PORT, added.position(), "'" + name + "' already has a port '"
+            + added.name() + "' at " + existing.position());
+      }
+    }
+
+    private Port port(String word, String rest, String line, Position at) {
+      Matcher m = PORT.matcher(rest);
+      if (!m.matches()) {
+        error(DiagnosticCode.ATOM_BAD_DECLARATION, at, word + " reads 'name:TYPE"
+            + (word.equals("@param") ? " [= global]" : "") + " [doc]', not '" + rest + "'");
+        return null;
+      }
+      if (m.group(3) != null && !word.equals("@param")) {
+        error(DiagnosticCode.ATOM_BAD_DECLARATION, at, "only a @param has a default global");
+        return null;
+      }
+      int nameColumn = columnOf(line, m.group(1), at.column());
+      int typeColumn = columnOf(line, m.group(2), nameColumn);
+      Position typeAt = new Position(at.path(), at.line(), typeColumn);
+      SemanticType type = types.parse(m.group(2), typeAt, diagnostics);
+      if (type == null) {
+        broken = true;
+        return null;
+      }
+      return new Port(m.group(1), type, m.group(3), m.group(4).trim(),
+          new Position(at.path(), at.line(), nameColumn));
+    }
+
+    private void error(DiagnosticCode code, Position at, String message) {
+      diagnostics.error(code, at, message);
+      broken = true;
+    }
+
+    Atom toAtom() {
+      if (cost >= 0) checkCoercion();
+      if (cost < 0) {
+        for (Port r : returns) {
+          if (r.type().isOpaque()) {
+            error(DiagnosticCode.ATOM_OPAQUE_RETURN, r.position(), "return '" + r.name() + "' has the"
+                + " opaque type " + r.type() + ", which GLSL cannot assign");
+          } else if (r.type().storage() == null) {
+            error(DiagnosticCode.ATOM_NO_STORAGE, r.position(), "return '" + r.name() + "' of type "
+                + r.type() + " has no GLSL storage type; give it a dimension");
+          }
+        }
+      }
+      if (broken) return null;
+      return new Atom(name, stage, params, returns, globals, routines, structs, cost, resets,
+          multiAspect, unscoped, docs, String.join("\n", body), position);
+    }
+
+    private void checkCoercion() {
+      if (params.size() != 1 || returns.size() != 1) {
+        error(DiagnosticCode.ATOM_BAD_COERCION, costPosition, "a coercion has exactly one @param and"
+            + " one @return ('" + name + "' has " + params.size() + " and " + returns.size() + ")");
+        return;
+      }
+      SemanticType ret = returns.get(0).type();
+      for (String axis : resets) {
+        if (ret.axes().stream().noneMatch(a -> a.name().equals(axis))) {
+          error(DiagnosticCode.ATOM_BAD_COERCION, costPosition, "@resets names '" + axis
+              + "', which is no axis of " + ret);
+        }
+      }
+      SemanticType param = params.get(0).type();
+      if (ret.kind().isAny() != param.kind().isAny() && ret.kind().isAny()) {
+        error(DiagnosticCode.ATOM_BAD_COERCION, returns.get(0).position(), "the return of coercion '"
+            + name + "' has no dimension, but its param has one to carry");
+      }
+    }
+
+    Routine toRoutine() {
+      return new Routine(name, startWord.equals("STARTSTRUCT"), String.join("\n", body), routines,
+          structs, position);
+    }
+  }
+
+  private static int columnOf(String line, String token, int from) {
+    int i = line.indexOf(token, Math.max(0, from - 1));
+    return i < 0 ? from : i + 1;
+  }
+}

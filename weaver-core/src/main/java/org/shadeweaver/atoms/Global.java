@@ -1,0 +1,15 @@
+package org.shadeweaver.atoms;
+
+import org.shadeweaver.source.Position;
+import org.shadeweaver.types.SemanticType;
+
+/** An immutable global an atom reads: a uniform, a varying or a mesh attribute. */
+public record Global(String name, GlobalKind kind, SemanticType type, String doc,
+    Position position) {
+  public Global {
+    if (name == null || kind == null || type == null || position == null) {
+      throw new IllegalArgumentException();
+    }
+    doc = doc == null ? "" : doc;
+  }
+}

@@ -1,0 +1,13 @@
+package org.shadeweaver.atoms;
+
+import org.shadeweaver.source.Position;
+import org.shadeweaver.types.SemanticType;
+
+/** A param or return of an atom: {@code @param name:TYPE [= global] [doc]}. */
+public record Port(String name, SemanticType type, String defaultGlobal, String doc,
+    Position position) {
+  public Port {
+    if (name == null || type == null || position == null) throw new IllegalArgumentException();
+    doc = doc == null ? "" : doc;
+  }
+}

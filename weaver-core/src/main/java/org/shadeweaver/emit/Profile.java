@@ -1,0 +1,131 @@
+package org.shadeweaver.emit;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+/**
+ * A target language: everything the core leaves open (the version line, how globals and the stage
+ * output are declared, the built-ins atoms use that the target renamed, reserved words, how
+ * glslang validates it). Atoms are written once, in the AST paper's dialect (GLSL 1.10).
+ */
+public final class Profile {
+  /** How the profile declares globals. */
+  enum Dialect {
+    GLSL110,
+    GLSL330,
+    VULKAN
+  }
+
+  /** The paper's dialect: {@code varying}, {@code gl_FragColor}, {@code texture2D}. */
+  public static final Profile GLSL110 = new Profile("glsl110", Dialect.GLSL110, "#version 110",
+      Map.of(), List.of("-S", "frag"));
+  /** The core profile: {@code in}, a declared output, {@code texture}. */
+  public static final Profile GLSL330 = new Profile("glsl330", Dialect.GLSL330, "#version 330 core",
+      renamedBuiltins(), List.of("-S", "frag"));
+  /**
+   * GLSL 450 for SPIR-V: plain uniforms in one std140 block, samplers and varyings with explicit
+   * bindings and locations.
+   */
+  public static final Profile VULKAN = new Profile("vulkan", Dialect.VULKAN, "#version 450",
+      renamedBuiltins(), List.of("-V", "-S", "frag"));
+
+  /** Descriptor set of every resource, and the bindings of the two stages' uniform blocks. */
+  public static final int DESCRIPTOR_SET = 0;
+  public static final int VERTEX_BLOCK_BINDING = 0;
+  public static final int FRAGMENT_BLOCK_BINDING = 1;
+  /** Samplers are bound from here up, in first-use order. */
+  public static final int FIRST_SAMPLER_BINDING = 2;
+  /** The fragment stage's output variable in the profiles that declare one. */
+  public static final String OUTPUT_NAME = "fragColor";
+
+  private static final Set<String> RESERVED = loadReserved();
+
+  private final String name;
+  private final Dialect dialect;
+  private final String versionLine;
+  private final Map<String, String> builtinMacros;
+  private final List<String> validatorArguments;
+
+  private Profile(String name, Dialect dialect, String versionLine,
+      Map<String, String> builtinMacros, List<String> validatorArguments) {
+    this.name = name;
+    this.dialect = dialect;
+    this.versionLine = versionLine;
+    this.builtinMacros = builtinMacros;
+    this.validatorArguments = validatorArguments;
+  }
+
+  private static Map<String, String> renamedBuiltins() {
+    return Map.of("texture2D", "texture", "textureCube", "texture");
+  }
+
+  public static List<Profile> all() {
+    return List.of(GLSL110, GLSL330, VULKAN);
+  }
+
+  /** The profile of that name, or null. */
+  public static Profile named(String name) {
+    for (Profile p : all()) if (p.name.equals(name)) return p;
+    return null;
+  }
+
+  public String name() {
+    return name;
+  }
+
+  Dialect dialect() {
+    return dialect;
+  }
+
+  public String versionLine() {
+    return versionLine;
+  }
+
+  /** Built-ins the atoms' dialect uses that this target spells differently, as macros. */
+  public Map<String, String> builtinMacros() {
+    return builtinMacros;
+  }
+
+  /** True when plain uniforms live in a std140 block and resources have bindings (Vulkan). */
+  public boolean usesBlocks() {
+    return dialect == Dialect.VULKAN;
+  }
+
+  /** glslangValidator's arguments before the file name. */
+  public List<String> validatorArguments() {
+    return validatorArguments;
+  }
+
+  /** Names generated code must never take: keywords, built-ins, and this profile's output. */
+  public Set<String> reservedWords() {
+    Set<String> out = new HashSet<>(RESERVED);
+    out.add(OUTPUT_NAME);
+    out.add("FragmentUniforms");
+    return out;
+  }
+
+  private static Set<String> loadReserved() {
+    try (InputStream in = Profile.class.getResourceAsStream("glsl-reserved.txt")) {
+      if (in == null) throw new IllegalStateException("glsl-reserved.txt is missing from the jar");
+      Set<String> words = new HashSet<>();
+      for (String line : new String(in.readAllBytes(), StandardCharsets.UTF_8).split("\n")) {
+        if (line.startsWith("#")) continue;
+        for (String w : line.trim().split("\\s+")) if (!w.isEmpty()) words.add(w);
+      }
+      return Set.copyOf(words);
+    } catch (IOException e) {
+      throw new UncheckedIOException(e);
+    }
+  }
+
+  @Override
+  public String toString() {
+    return name;
+  }
+}

@@ -1,0 +1,78 @@
+package org.shadeweaver.emit;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * What a woven shader reads and writes: its uniforms, samplers, varyings and output, with their
+ * semantic types, the nodes that asked for them and, for Vulkan, their bindings, locations and
+ * std140 offsets. Enough for an application or the renderer to feed the shader.
+ *
+ * @param uniformBlockSize the std140 size of the fragment uniform block in bytes (Vulkan), else 0
+ */
+public record ShaderInterface(String profile, String stage, List<ShaderVariable> variables,
+    int uniformBlockSize) {
+  public ShaderInterface {
+    variables = List.copyOf(variables);
+  }
+
+  public List<ShaderVariable> withRole(ShaderVariable.Role role) {
+    List<ShaderVariable> out = new ArrayList<>();
+    for (ShaderVariable v : variables) if (v.role() == role) out.add(v);
+    return out;
+  }
+
+  public ShaderVariable variable(String name) {
+    for (ShaderVariable v : variables) if (v.name().equals(name)) return v;
+    return null;
+  }
+
+  /** The interface as JSON, keys in a fixed order, for tools and the renderer. */
+  public String toJson() {
+    StringBuilder out = new StringBuilder("{\n");
+    out.append("  \"profile\": ").append(quote(profile)).append(",\n");
+    out.append("  \"stage\": ").append(quote(stage)).append(",\n");
+    out.append("  \"uniformBlockSize\": ").append(uniformBlockSize).append(",\n");
+    out.append("  \"variables\": [");
+    for (int i = 0; i < variables.size(); i++) {
+      ShaderVariable v = variables.get(i);
+      out.append(i == 0 ? "\n" : ",\n").append("    {");
+      out.append("\"name\": ").append(quote(v.name()));
+      out.append(", \"role\": ").append(quote(v.role().label()));
+      out.append(", \"semanticType\": ").append(quote(v.semanticType()));
+      out.append(", \"glslType\": ").append(quote(v.glslType()));
+      out.append(", \"binding\": ").append(v.binding());
+      out.append(", \"location\": ").append(v.location());
+      out.append(", \"offset\": ").append(v.offset());
+      out.append(", \"introduced\": ").append(v.introduced());
+      out.append(", \"requestedBy\": [");
+      for (int j = 0; j < v.requestedBy().size(); j++) {
+        out.append(j == 0 ? "" : ", ").append(quote(v.requestedBy().get(j)));
+      }
+      out.append("]}");
+    }
+    out.append(variables.isEmpty() ? "]\n" : "\n  ]\n").append("}\n");
+    return out.toString();
+  }
+
+  static String quote(String s) {
+    StringBuilder out = new StringBuilder("\"");
+    for (int i = 0; i < s.length(); i++) {
+      char c = s.charAt(i);
+      switch (c) {
+        case '"' -> out.append("\\\"");
+        case '\\' -> out.append("\\\\");
+        case '\n' -> out.append("\\n");
+        case '\t' -> out.append("\\t");
+        default -> {
+          if (c < 0x20) {
+            out.append(String.format("\\u%04x", (int) c));
+          } else {
+            out.append(c);
+          }
+        }
+      }
+    }
+    return out.append('"').toString();
+  }
+}

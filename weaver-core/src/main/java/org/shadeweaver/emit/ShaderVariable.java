@@ -1,0 +1,40 @@
+package org.shadeweaver.emit;
+
+import java.util.List;
+
+/**
+ * One global of a woven shader, as a tool or renderer binds it.
+ *
+ * @param role uniform, sampler, varying or output
+ * @param semanticType canonical semantic type, such as {@code VEC3_W_VEC}
+ * @param glslType storage type, such as {@code vec3}
+ * @param requestedBy the nodes that read it, as {@code node 'refl' (Reflect)}
+ * @param binding descriptor binding (Vulkan samplers and the uniform block), else -1
+ * @param location input or output location (Vulkan and GLSL 3.30 outputs), else -1
+ * @param offset std140 byte offset inside the uniform block (Vulkan uniforms), else -1
+ * @param introduced true when the weaver made it up because nothing fed an input
+ */
+public record ShaderVariable(String name, Role role, String semanticType, String glslType,
+    List<String> requestedBy, int binding, int location, int offset, boolean introduced) {
+  public ShaderVariable {
+    requestedBy = List.copyOf(requestedBy);
+  }
+
+  /** What kind of global it is. */
+  public enum Role {
+    UNIFORM("uniform"),
+    SAMPLER("sampler"),
+    VARYING("varying"),
+    OUTPUT("output");
+
+    private final String label;
+
+    Role(String label) {
+      this.label = label;
+    }
+
+    public String label() {
+      return label;
+    }
+  }
+}

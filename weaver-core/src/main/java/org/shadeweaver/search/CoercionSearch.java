@@ -1,0 +1,135 @@
+package org.shadeweaver.search;
+
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.PriorityQueue;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.types.Axis;
+import org.shadeweaver.types.SemanticType;
+
+/**
+ * Finds the best sequence of coercions from a value's type to a type an input accepts (AST paper,
+ * section 5.3). The paper explores its coercion tree breadth-first, cheapest child first; this
+ * runs a best-first search over types ordered by ({@link SearchOrder}, then the coercions' library
+ * order), which returns the same path without expanding a type twice. Results are memoized, so a
+ * large tree pays for each distinct (from, to) pair once.
+ */
+public final class CoercionSearch {
+  /** The AST paper's cut-off: enough for a tangent-space vector to a unit screen-space one. */
+  public static final int MAX_DEPTH = 7;
+
+  private final List<Atom> coercions;
+  private final int[] costs;
+  private final SearchOrder order;
+  private final int maxDepth;
+  private final Map<List<SemanticType>, Optional<CoercionPath>> memo = new ConcurrentHashMap<>();
+
+  public CoercionSearch(List<Atom> coercions, SearchOrder order, CostModel model) {
+    this(coercions, order, model, MAX_DEPTH);
+  }
+
+  public CoercionSearch(List<Atom> coercions, SearchOrder order, CostModel model, int maxDepth) {
+    this.coercions = List.copyOf(coercions);
+    this.order = order;
+    this.maxDepth = maxDepth;
+    this.costs = new int[coercions.size()];
+    for (int i = 0; i < costs.length; i++) costs[i] = model.cost(coercions.get(i));
+  }
+
+  public SearchOrder order() {
+    return order;
+  }
+
+  /** The best path from {@code from} to a type covered by {@code target}, if one is short enough. */
+  public Optional<CoercionPath> find(SemanticType from, SemanticType target) {
+    return memo.computeIfAbsent(List.of(from, target), k -> search(from, target));
+  }
+
+  /** Ranks two paths: this search's order, then the earlier coercions step by step. */
+  public int compare(CoercionPath a, CoercionPath b) {
+    int byOrder = order.compare(a.length(), a.cost(), b.length(), b.cost());
+    if (byOrder != 0) return byOrder;
+    for (int i = 0; i < a.length(); i++) {
+      int c = Integer.compare(rank(a.steps().get(i).coercion()), rank(b.steps().get(i).coercion()));
+      if (c != 0) return c;
+    }
+    return 0;
+  }
+
+  private int rank(Atom coercion) {
+    int i = coercions.indexOf(coercion);
+    return i < 0 ? Integer.MAX_VALUE : i;
+  }
+
+  /** A partial path in the search frontier; {@code ranks} is its coercions by library index. */
+  private record Partial(SemanticType type, Partial previous, int coercion, int steps, int cost) {}
+
+  private int comparePartials(Partial a, Partial b) {
+    int byOrder = order.compare(a.steps, a.cost, b.steps, b.cost);
+    if (byOrder != 0) return byOrder;
+    return compareRanks(a, b);
+  }
+
+  /** Lexicographic comparison of two equally long paths' coercion indices. */
+  private static int compareRanks(Partial a, Partial b) {
+    if (a == b || a.previous == null || b.previous == null) return 0;
+    int before = compareRanks(a.previous, b.previous);
+    return before != 0 ? before : Integer.compare(a.coercion, b.coercion);
+  }
+
+  private Optional<CoercionPath> search(SemanticType from, SemanticType target) {
+    SemanticType start = from.withoutVariables();
+    PriorityQueue<Partial> frontier = new PriorityQueue<>(this::comparePartials);
+    Set<SemanticType> done = new HashSet<>();
+    frontier.add(new Partial(start, null, -1, 0, 0));
+    while (!frontier.isEmpty()) {
+      Partial p = frontier.poll();
+      if (!done.add(p.type)) continue;
+      if (p.type.isCoveredBy(target)) return Optional.of(toPath(from, p));
+      if (p.steps >= maxDepth) continue;
+      for (int i = 0; i < coercions.size(); i++) {
+        SemanticType next = apply(coercions.get(i), p.type);
+        if (next != null && !done.contains(next)) {
+          frontier.add(new Partial(next, p, i, p.steps + 1, p.cost + costs[i]));
+        }
+      }
+    }
+    return Optional.empty();
+  }
+
+  private CoercionPath toPath(SemanticType from, Partial end) {
+    List<CoercionPath.Step> steps = new ArrayList<>();
+    for (Partial p = end; p.previous != null; p = p.previous) {
+      steps.add(0, new CoercionPath.Step(coercions.get(p.coercion), p.type, costs[p.coercion]));
+    }
+    return new CoercionPath(from, steps, end.cost);
+  }
+
+  /**
+   * The type a coercion makes from a value of type {@code value}, or null when the value does not
+   * fit its param. An axis that is a wildcard in both the param and the return is carried from the
+   * value (as is the kind, when both are their family's wildcard kind); {@code @resets} axes become
+   * wildcards.
+   */
+  public static SemanticType apply(Atom coercion, SemanticType value) {
+    SemanticType param = coercion.params().get(0).type();
+    if (!value.isCoveredBy(param)) return null;
+    SemanticType result = coercion.returns().get(0).type();
+    if (param.kind().isAny() && result.kind().isAny()) result = result.withKind(value.kind());
+    if (param.axes().equals(result.axes())) {
+      List<Axis> axes = result.axes();
+      for (int i = 0; i < axes.size(); i++) {
+        if (param.slots().get(i) == null && result.slots().get(i) == null) {
+          result = result.with(axes.get(i).name(), value.slots().get(i));
+        }
+      }
+    }
+    for (String axis : coercion.resets()) result = result.with(axis, null);
+    return result;
+  }
+}

@@ -1,0 +1,66 @@
+package org.shadeweaver.source;
+
+/**
+ * Every diagnostic the weaver reports, with a stable code grouped by phase: F files, Y types,
+ * A atoms, T trees, W weaving, V validation. Codes never change meaning; new ones are appended.
+ */
+public enum DiagnosticCode {
+  FILE_UNREADABLE("F001"),
+  FILE_NOT_TEXT("F002"),
+  FILE_EMPTY("F003"),
+
+  TYPE_UNKNOWN_KIND("Y001"),
+  TYPE_UNKNOWN_CODE("Y002"),
+  TYPE_AXIS_TWICE("Y003"),
+  TYPE_ALIAS("Y004"),
+  TYPE_REGISTRY_SYNTAX("Y005"),
+  TYPE_BAD_VARIABLE("Y006"),
+
+  ATOM_UNTERMINATED("A001"),
+  ATOM_MISMATCHED_END("A002"),
+  ATOM_UNKNOWN_DIRECTIVE("A003"),
+  ATOM_BAD_DECLARATION("A004"),
+  ATOM_DUPLICATE("A005"),
+  ATOM_DUPLICATE_PORT("A006"),
+  ATOM_GLOBAL_CONFLICT("A007"),
+  ATOM_BAD_COERCION("A008"),
+  ATOM_UNKNOWN_ROUTINE("A009"),
+  ATOM_UNKNOWN_STRUCT("A010"),
+  ATOM_UNKNOWN_DEFAULT("A011"),
+  ATOM_OUTSIDE_BLOCK("A012"),
+  ATOM_NO_STORAGE("A013"),
+  ATOM_OPAQUE_RETURN("A014"),
+  ATOM_NESTED_BLOCK("A015"),
+
+  TREE_SYNTAX("T001"),
+  TREE_UNTERMINATED_STRING("T002"),
+  TREE_DUPLICATE_NODE("T003"),
+  TREE_UNKNOWN_NODE("T004"),
+  TREE_UNKNOWN_ATOM("T005"),
+  TREE_UNKNOWN_PORT("T006"),
+  TREE_CYCLE("T007"),
+  TREE_NO_OUTPUT("T008"),
+  TREE_EMPTY("T009"),
+  TREE_UNREACHABLE("T010"),
+  TREE_DUPLICATE_STATEMENT("T011"),
+  TREE_COERCION_NODE("T012"),
+
+  WEAVE_PIN_UNSATISFIED("W001"),
+  WEAVE_NO_COLOR("W002"),
+  WEAVE_NEW_UNIFORM("W003"),
+  WEAVE_UNKNOWN_PROFILE("W004"),
+  WEAVE_UNLINKABLE("W005"),
+
+  VALIDATION_REJECTED("V001"),
+  VALIDATION_TOOL_MISSING("V002");
+
+  private final String code;
+
+  DiagnosticCode(String code) {
+    this.code = code;
+  }
+
+  public String code() {
+    return code;
+  }
+}

@@ -1,0 +1,107 @@
+package org.shadeweaver.source;
+
+import java.io.IOException;
+import java.nio.charset.CharacterCodingException;
+import java.nio.charset.CodingErrorAction;
+import java.nio.charset.StandardCharsets;
+import java.nio.ByteBuffer;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+/** The text of one input file, with its lines, so diagnostics can quote the offending line. */
+public final class SourceFile {
+  private final String path;
+  private final String text;
+  private final List<String> lines;
+
+  public SourceFile(String path, String text) {
+    this.path = path;
+    this.text = text;
+    this.lines = splitLines(text);
+  }
+
+  /**
+   * Reads a file as UTF-8. Returns null and reports a diagnostic when it cannot be read or is not
+   * text (a NUL byte or malformed UTF-8), so garbage never reaches a parser.
+   */
+  public static SourceFile read(Path file, Diagnostics diagnostics) {
+    String shown = file.toString();
+    byte[] bytes;
+    try {
+      bytes = Files.readAllBytes(file);
+    } catch (IOException e) {
+      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(shown, 0, 0),
+          "cannot read file: " + describe(e));
+      return null;
+    }
+    return fromBytes(shown, bytes, diagnostics);
+  }
+
+  /** Decodes bytes as UTF-8 text, reporting binary content as an error. */
+  public static SourceFile fromBytes(String path, byte[] bytes, Diagnostics diagnostics) {
+    for (int i = 0; i < bytes.length; i++) {
+      if (bytes[i] == 0) {
+        diagnostics.error(DiagnosticCode.FILE_NOT_TEXT, new Position(path, 1, 1),
+            "not a text file (NUL byte at offset " + i + ")");
+        return null;
+      }
+    }
+    try {
+      String text = StandardCharsets.UTF_8.newDecoder()
+          .onMalformedInput(CodingErrorAction.REPORT)
+          .onUnmappableCharacter(CodingErrorAction.REPORT)
+          .decode(ByteBuffer.wrap(bytes)).toString();
+      if (text.startsWith("\uFEFF")) text = text.substring(1);
+      return new SourceFile(path, text);
+    } catch (CharacterCodingException e) {
+      diagnostics.error(DiagnosticCode.FILE_NOT_TEXT, new Position(path, 1, 1),
+          "not a UTF-8 text file");
+      return null;
+    }
+  }
+
+  private static String describe(IOException e) {
+    if (e instanceof java.nio.file.NoSuchFileException) return "no such file";
+    if (e instanceof java.nio.file.AccessDeniedException) return "permission denied";
+    String message = e.getMessage();
+    return message == null ? e.getClass().getSimpleName() : message;
+  }
+
+  private static List<String> splitLines(String text) {
+    List<String> result = new ArrayList<>();
+    int start = 0;
+    for (int i = 0; i < text.length(); i++) {
+      char c = text.charAt(i);
+      if (c == '\n') {
+        int end = i > start && text.charAt(i - 1) == '\r' ? i - 1 : i;
+        result.add(text.substring(start, end));
+        start = i + 1;
+      }
+    }
+    if (start < text.length()) result.add(text.substring(start));
+    return List.copyOf(result);
+  }
+
+  public String path() {
+    return path;
+  }
+
+  public String text() {
+    return text;
+  }
+
+  public List<String> lines() {
+    return lines;
+  }
+
+  /** The 1-based line, or "" when out of range. */
+  public String line(int number) {
+    return number >= 1 && number <= lines.size() ? lines.get(number - 1) : "";
+  }
+
+  public Position at(int line, int column) {
+    return new Position(path, line, column);
+  }
+}

@@ -1,0 +1,67 @@
+package org.shadeweaver.types;
+
+import java.util.List;
+import java.util.Map;
+
+/**
+ * The first part of a semantic type name: {@code VEC3}, {@code FLOAT}, {@code MAT4}, {@code
+ * TEX2D}. Kinds of one family share their axes; the family's {@code any} kind ({@code VEC_}) covers
+ * every kind of the family. Interned by the registry, so identity equality is enough.
+ */
+public final class Kind {
+  private final String name;
+  private final String family;
+  private final boolean any;
+  private final boolean opaque;
+  private final String storage;
+  private final Map<String, String> storageByCode;
+
+  Kind(String name, String family, boolean any, boolean opaque, String storage,
+      Map<String, String> storageByCode) {
+    this.name = name;
+    this.family = family;
+    this.any = any;
+    this.opaque = opaque;
+    this.storage = storage;
+    this.storageByCode = Map.copyOf(storageByCode);
+  }
+
+  public String name() {
+    return name;
+  }
+
+  public String family() {
+    return family;
+  }
+
+  /** True for a wildcard kind such as {@code VEC_}, which covers every kind of its family. */
+  public boolean isAny() {
+    return any;
+  }
+
+  /** True for samplers: GLSL cannot hold them in local variables, so links substitute names. */
+  public boolean isOpaque() {
+    return opaque;
+  }
+
+  /**
+   * The GLSL storage type for a type of this kind with the given codes, or null when it has none
+   * (a wildcard kind). A code with its own storage ({@code I} gives {@code ivec3}) wins.
+   */
+  public String storage(List<String> codes) {
+    for (String code : codes) {
+      if (code != null && storageByCode.containsKey(code)) return storageByCode.get(code);
+    }
+    return storage;
+  }
+
+  /** The spelling in type names: {@code VEC_} for the wildcard vector kind. */
+  public String spelling() {
+    return name;
+  }
+
+  @Override
+  public String toString() {
+    return name;
+  }
+}

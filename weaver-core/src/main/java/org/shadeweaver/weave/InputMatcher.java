@@ -1,0 +1,279 @@
+package org.shadeweaver.weave;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.GlobalKind;
+import org.shadeweaver.atoms.Port;
+import org.shadeweaver.search.CoercionPath;
+import org.shadeweaver.search.CoercionSearch;
+import org.shadeweaver.source.DiagnosticCode;
+import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.tree.Arrow;
+import org.shadeweaver.tree.ShadeTree;
+import org.shadeweaver.types.SemanticType;
+
+/**
+ * Matches inputs to outputs (AST paper, section 5.3), from the terminal up in reverse topological
+ * order. For each input the candidates are the outputs of the node's parents and the coercion
+ * products already made from them; the best candidate has the best coercion path (in the search's
+ * order), then is a parent this node has not linked yet, then the earliest parent, output and
+ * product. Without a candidate the param's default global is linked (coerced if needed), else a
+ * new uniform is introduced, so matching always succeeds. Inserted coercions become nodes whose
+ * products stay available to later inputs.
+ */
+public final class InputMatcher {
+  private final AtomLibrary library;
+  private final CoercionSearch search;
+  private final NameAllocator names;
+  private final Diagnostics diagnostics;
+  private final Map<String, List<Arrow>> incoming = new HashMap<>();
+  private final Map<String, ProgramNode> byTreeId = new HashMap<>();
+  private final Map<String, Value> globals = new LinkedHashMap<>();
+  private final List<ProgramNode> coercions = new ArrayList<>();
+  private int nextId;
+
+  public InputMatcher(AtomLibrary library, CoercionSearch search, NameAllocator names,
+      Diagnostics diagnostics) {
+    this.library = library;
+    this.search = search;
+    this.names = names;
+    this.diagnostics = diagnostics;
+  }
+
+  /** What matching made: the coercion nodes (creation order) and the global values it linked. */
+  public record Matched(List<ProgramNode> coercions, Map<String, Value> globals) {}
+
+  /**
+   * Links every input of {@code nodes} (tree nodes in topological order, the terminal last) and
+   * returns the coercion nodes it inserted. {@code firstCoercionId} numbers them.
+   */
+  public Matched match(ShadeTree tree, List<ProgramNode> nodes, int firstCoercionId) {
+    nextId = firstCoercionId;
+    for (ProgramNode n : nodes) {
+      if (n.treeNode() != null) byTreeId.put(n.treeNode().id(), n);
+    }
+    for (Arrow a : tree.arrows()) incoming.computeIfAbsent(a.to().node(), k -> new ArrayList<>()).add(a);
+    ProgramNode terminal = nodes.get(nodes.size() - 1);
+    for (int i = nodes.size() - 1; i >= 0; i--) {
+      ProgramNode n = nodes.get(i);
+      Set<ProgramNode> linkedParents = new LinkedHashSet<>();
+      for (Port param : n.atom().params()) {
+        if (n == terminal) {
+          matchTerminal(n, param, nodes.get(nodes.size() - 2));
+        } else {
+          matchInput(n, param, linkedParents);
+        }
+      }
+    }
+    return new Matched(coercions, globals);
+  }
+
+  /** A candidate value with its path, ranked as the class comment says. */
+  private record Choice(Value value, CoercionPath path, Map<String, String> bindings,
+      ProgramNode parent, boolean parentUsed, int parentIndex, int outputIndex, int productIndex) {}
+
+  private int compare(Choice a, Choice b) {
+    int byOrder = search.order().compare(a.path.length(), a.path.cost(), b.path.length(), b.path.cost());
+    if (byOrder != 0) return byOrder;
+    if (a.parentUsed != b.parentUsed) return a.parentUsed ? 1 : -1;
+    if (a.parentIndex != b.parentIndex) return Integer.compare(a.parentIndex, b.parentIndex);
+    if (a.outputIndex != b.outputIndex) return Integer.compare(a.outputIndex, b.outputIndex);
+    if (a.productIndex != b.productIndex) return Integer.compare(a.productIndex, b.productIndex);
+    return search.compare(a.path, b.path);
+  }
+
+  private void matchInput(ProgramNode node, Port param, Set<ProgramNode> linkedParents) {
+    SemanticType target = node.typeOf(param);
+    List<Arrow> arrows = incoming.getOrDefault(node.treeNode().id(), List.of());
+    List<Arrow> pinned = new ArrayList<>();
+    for (Arrow a : arrows) if (param.name().equals(a.to().port())) pinned.add(a);
+    List<Arrow> usable = new ArrayList<>();
+    if (pinned.isEmpty()) {
+      for (Arrow a : arrows) if (a.to().port() == null) usable.add(a);
+    } else {
+      usable = pinned;
+    }
+    Choice best = null;
+    Map<ProgramNode, Set<String>> parents = parentsOf(usable);
+    int parentIndex = 0;
+    for (Map.Entry<ProgramNode, Set<String>> e : parents.entrySet()) {
+      ProgramNode parent = e.getKey();
+      boolean used = linkedParents.contains(parent);
+      for (int o = 0; o < parent.outputs().size(); o++) {
+        if (e.getValue() != null && !e.getValue().contains(parent.atom().returns().get(o).name())) continue;
+        best = better(best, candidates(parent.outputs().get(o), target, parent, used, parentIndex, o));
+      }
+      parentIndex++;
+    }
+    if (best != null) {
+      link(node, param, best, Link.Source.PARENT);
+      linkedParents.add(best.parent);
+      return;
+    }
+    if (!pinned.isEmpty()) {
+      Arrow a = pinned.get(0);
+      diagnostics.error(DiagnosticCode.WEAVE_PIN_UNSATISFIED, a.to().position(), "no output of '"
+          + a.from() + "' can be coerced to param '" + param.name() + "' (" + target + ") of "
+          + node.label() + " in " + CoercionSearch.MAX_DEPTH + " steps");
+      return;
+    }
+    if (param.defaultGlobal() != null) {
+      Global g = node.atom().global(param.defaultGlobal());
+      if (g == null) g = library.global(param.defaultGlobal());
+      Value gv = globalValue(g, false);
+      Choice viaDefault = candidates(gv, target, null, false, 0, 0);
+      if (viaDefault != null) {
+        link(node, param, viaDefault, Link.Source.DEFAULT_GLOBAL);
+        return;
+      }
+    }
+    introduceUniform(node, param, target);
+  }
+
+  private Map<ProgramNode, Set<String>> parentsOf(List<Arrow> arrows) {
+    Map<ProgramNode, Set<String>> parents = new LinkedHashMap<>();
+    for (Arrow a : arrows) {
+      ProgramNode p = byTreeId.get(a.from().node());
+      if (p == null) continue;
+      if (a.from().port() == null) {
+        parents.put(p, null);
+      } else if (!parents.containsKey(p) || parents.get(p) != null) {
+        parents.computeIfAbsent(p, k -> new LinkedHashSet<>()).add(a.from().port());
+      }
+    }
+    return parents;
+  }
+
+  /** The best of a value and the products derived from it, or null when none can reach. */
+  private Choice candidates(Value value, SemanticType target, ProgramNode parent, boolean used,
+      int parentIndex, int outputIndex) {
+    Choice best = better(null, consider(value, target, parent, used, parentIndex, outputIndex, 0));
+    List<Value> products = value.products();
+    for (int k = 0; k < products.size(); k++) {
+      best = better(best, consider(products.get(k), target, parent, used, parentIndex, outputIndex, k + 1));
+    }
+    return best;
+  }
+
+  private Choice consider(Value value, SemanticType target, ProgramNode parent, boolean used,
+      int parentIndex, int outputIndex, int productIndex) {
+    if (value.type().hasVariables()) {
+      Map<String, String> bindings = value.type().bindingsToBeCoveredBy(target);
+      if (bindings != null) {
+        return new Choice(value, new CoercionPath(value.type(), List.of(), 0), bindings, parent,
+            used, parentIndex, outputIndex, productIndex);
+      }
+    }
+    Optional<CoercionPath> path = search.find(value.type(), target);
+    return path.map(p -> new Choice(value, p, Map.of(), parent, used, parentIndex, outputIndex,
+        productIndex)).orElse(null);
+  }
+
+  private Choice better(Choice a, Choice b) {
+    if (a == null) return b;
+    if (b == null) return a;
+    return compare(b, a) < 0 ? b : a;
+  }
+
+  private void link(ProgramNode node, Port param, Choice choice, Link.Source source) {
+    Value v = choice.value;
+    if (!choice.bindings.isEmpty() && v.producer() != null) {
+      choice.bindings.forEach(v.producer()::bind);
+    }
+    for (CoercionPath.Step step : choice.path.steps()) {
+      Value existing = v.productOf(step.coercion());
+      v = existing != null ? existing : insertCoercion(v, step);
+    }
+    if (param.type().isOpaque()) node.setLocalName(param.name(), v.name());
+    node.addLink(new Link(param, v, source));
+    bindFrom(node, param, v.type());
+  }
+
+  /** Binds the node's type variables in {@code param} to the codes of the value it now reads. */
+  private static void bindFrom(ProgramNode node, Port param, SemanticType linked) {
+    SemanticType declared = param.type();
+    if (!declared.hasVariables() || linked.axes().size() != declared.axes().size()) return;
+    for (int i = 0; i < declared.slots().size(); i++) {
+      String slot = declared.slots().get(i);
+      String code = linked.slots().get(i);
+      if (slot != null && slot.startsWith("$") && code != null && !code.startsWith("$")) {
+        node.bind(slot, code);
+      }
+    }
+  }
+
+  private Value insertCoercion(Value from, CoercionPath.Step step) {
+    Atom atom = step.coercion();
+    ProgramNode c = new ProgramNode(nextId++, ProgramNode.Role.COERCION, atom, null, List.of());
+    Renamer.nameNode(c, names, Map.of());
+    Port in = atom.params().get(0);
+    Port out = atom.returns().get(0);
+    c.setStep(step);
+    c.setType(in, from.type());
+    c.setType(out, step.result());
+    c.addLink(new Link(in, from, Link.Source.PARENT));
+    Value product = from.derive(atom, c, out.name(), step.result());
+    c.addOutput(product);
+    coercions.add(c);
+    return product;
+  }
+
+  private Value globalValue(Global g, boolean introduced) {
+    return globals.computeIfAbsent(g.name(), k -> Value.ofGlobal(g, introduced));
+  }
+
+  private void introduceUniform(ProgramNode node, Port param, SemanticType target) {
+    SemanticType type = target.withoutVariables();
+    if (type.storage() == null) {
+      diagnostics.error(DiagnosticCode.WEAVE_UNLINKABLE, param.position(), "nothing feeds param '"
+          + param.name() + "' of " + node.label() + ", and its type " + type + " has no GLSL"
+          + " storage type for a new uniform; add an arrow from a node that makes one");
+      return;
+    }
+    Value existing = globals.get(param.name());
+    if (existing != null && existing.isIntroduced() && existing.type().equals(type)) {
+      link(node, param, new Choice(existing, new CoercionPath(type, List.of(), 0), Map.of(), null,
+          false, 0, 0, 0), Link.Source.NEW_UNIFORM);
+      return;
+    }
+    String name = param.name();
+    if (node.localName(name).equals(name)) {
+      // The param kept its own name; the uniform takes it, and the local gets the node id.
+      node.setLocalName(name, names.newName(name, String.valueOf(node.id()), false,
+          Renamer.bodyLocals(node.atom())));
+    } else if (!names.isFree(name)) {
+      name = names.newName(name, String.valueOf(node.id()), false, Set.of());
+    }
+    names.claim(name);
+    Global uniform = new Global(name, GlobalKind.UNIFORM, type,
+        "introduced for param '" + param.name() + "' of " + node.label(), param.position());
+    Value value = globalValue(uniform, true);
+    diagnostics.warning(DiagnosticCode.WEAVE_NEW_UNIFORM, param.position(), "no parent output"
+        + (param.defaultGlobal() == null ? "" : " or default global") + " fits param '"
+        + param.name() + "' (" + type + ") of " + node.label() + "; introduced uniform '" + name + "'");
+    link(node, param, new Choice(value, new CoercionPath(type, List.of(), 0), Map.of(), null, false,
+        0, 0, 0), Link.Source.NEW_UNIFORM);
+  }
+
+  private void matchTerminal(ProgramNode terminal, Port param, ProgramNode output) {
+    Choice best = null;
+    for (int o = 0; o < output.outputs().size(); o++) {
+      best = better(best, candidates(output.outputs().get(o), param.type(), output, false, 0, o));
+    }
+    if (best == null) {
+      diagnostics.error(DiagnosticCode.WEAVE_NO_COLOR, output.treeNode().position(), "the output "
+          + output.label() + " makes nothing that converts to a pixel color (" + param.type() + ")");
+      return;
+    }
+    link(terminal, param, best, Link.Source.PARENT);
+  }
+}

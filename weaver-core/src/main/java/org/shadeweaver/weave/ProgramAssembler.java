@@ -1,0 +1,68 @@
+package org.shadeweaver.weave;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.Routine;
+
+/**
+ * Puts the matched nodes in emission order, rewrites each body with its node's names, and
+ * gathers the globals, routines and structs the program reads, so that only those are emitted.
+ * Coercions of a global come first in main, coercions of a node's return right after that node.
+ */
+public final class ProgramAssembler {
+  private ProgramAssembler() {}
+
+  public static WovenProgram assemble(String shaderName, String treePath, List<ProgramNode> sorted,
+      InputMatcher.Matched matched, AtomLibrary library) {
+    List<ProgramNode> order = new ArrayList<>();
+    for (Value g : matched.globals().values()) addProducts(g, order);
+    for (ProgramNode n : sorted) {
+      order.add(n);
+      for (Value v : n.outputs()) addProducts(v, order);
+    }
+    Map<String, Value> used = new LinkedHashMap<>();
+    Set<Routine> routines = new LinkedHashSet<>();
+    for (ProgramNode n : order) {
+      n.setBody(Identifiers.rename(n.atom().body(), n.localNames()));
+      for (Link l : n.links()) {
+        Value root = l.value().root();
+        if (root.global() != null) used.putIfAbsent(root.global().name(), root);
+      }
+      for (String id : Identifiers.in(n.body())) {
+        if (used.containsKey(id)) continue;
+        Global g = n.atom().global(id);
+        if (g == null) g = library.global(id);
+        if (g == null || n.localNames().containsValue(id) && !isOpaqueLink(n, id)) continue;
+        Value known = matched.globals().get(id);
+        used.put(id, known != null ? known : Value.ofGlobal(g, false));
+      }
+      for (String s : n.atom().structs()) addRoutine(library.routine(s), library, routines);
+      for (String r : n.atom().routines()) addRoutine(library.routine(r), library, routines);
+    }
+    return new WovenProgram(shaderName, treePath, order, new ArrayList<>(used.values()),
+        new ArrayList<>(routines));
+  }
+
+  private static boolean isOpaqueLink(ProgramNode n, String id) {
+    for (Link l : n.links()) if (l.param().type().isOpaque() && l.value().name().equals(id)) return true;
+    return false;
+  }
+
+  private static void addProducts(Value root, List<ProgramNode> order) {
+    for (Value p : root.products()) order.add(p.producer());
+  }
+
+  /** Adds a routine after everything it uses. */
+  private static void addRoutine(Routine r, AtomLibrary library, Set<Routine> out) {
+    if (r == null || out.contains(r)) return;
+    for (String s : r.structs()) addRoutine(library.routine(s), library, out);
+    for (String d : r.routines()) addRoutine(library.routine(d), library, out);
+    out.add(r);
+  }
+}

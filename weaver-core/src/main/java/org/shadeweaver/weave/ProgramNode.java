@@ -1,0 +1,168 @@
+package org.shadeweaver.weave;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.atoms.Port;
+import org.shadeweaver.atoms.Stage;
+import org.shadeweaver.search.CoercionPath;
+import org.shadeweaver.tree.TreeNode;
+import org.shadeweaver.types.SemanticType;
+
+/**
+ * One node of the woven program: a use of an atom from the tree, a coercion the weaver inserted,
+ * or the terminal that writes the stage output. It owns its body's local names (after
+ * alpha-renaming), the links of its inputs, the values of its returns, and the variable bindings
+ * of its types.
+ */
+public final class ProgramNode {
+  /** What put the node into the program. */
+  public enum Role {
+    ATOM,
+    COERCION,
+    TERMINAL
+  }
+
+  private final int id;
+  private final Role role;
+  private final Atom atom;
+  private final TreeNode treeNode;
+  private final List<String> features;
+  private final Map<String, String> localNames = new LinkedHashMap<>();
+  private final Map<String, String> bindings = new HashMap<>();
+  private final Map<String, SemanticType> instanceTypes = new HashMap<>();
+  private final List<Link> links = new ArrayList<>();
+  private final List<Value> outputs = new ArrayList<>();
+  private CoercionPath.Step step;
+  private String body;
+
+  ProgramNode(int id, Role role, Atom atom, TreeNode treeNode, List<String> features) {
+    this.id = id;
+    this.role = role;
+    this.atom = atom;
+    this.treeNode = treeNode;
+    this.features = List.copyOf(features);
+  }
+
+  /** A node for one use of an atom in the tree; its returns become values. */
+  public static ProgramNode forAtom(int id, Atom atom, TreeNode treeNode, List<String> features) {
+    ProgramNode n = new ProgramNode(id, Role.ATOM, atom, treeNode, features);
+    for (Port r : atom.returns()) n.addOutput(Value.ofReturn(n, r.name(), r.type()));
+    return n;
+  }
+
+  /** The node that writes the stage output from its one input. */
+  public static ProgramNode terminal(int id, Atom atom) {
+    return new ProgramNode(id, Role.TERMINAL, atom, null, List.of());
+  }
+
+  public int id() {
+    return id;
+  }
+
+  public Role role() {
+    return role;
+  }
+
+  public Atom atom() {
+    return atom;
+  }
+
+  /** The tree node this came from; null for coercions and the terminal. */
+  public TreeNode treeNode() {
+    return treeNode;
+  }
+
+  public Stage stage() {
+    return atom.stage();
+  }
+
+  /** The features (from the tree) this node belongs to, in feature order. */
+  public List<String> features() {
+    return features;
+  }
+
+  /** The identifier that stands for {@code port} in the emitted body. */
+  public String localName(String port) {
+    String name = localNames.get(port);
+    if (name == null) throw new IllegalStateException("no local name for '" + port + "' in node " + id);
+    return name;
+  }
+
+  void setLocalName(String port, String name) {
+    localNames.put(port, name);
+  }
+
+  /** Port name to identifier, for rewriting the body. */
+  public Map<String, String> localNames() {
+    return localNames;
+  }
+
+  /** The type of a port in this node: declared, with its variables bound, or as coerced. */
+  public SemanticType typeOf(Port port) {
+    SemanticType t = instanceTypes.get(port.name());
+    return t != null ? t : port.type().bind(bindings);
+  }
+
+  void setType(Port port, SemanticType type) {
+    instanceTypes.put(port.name(), type);
+  }
+
+  void bind(String variable, String code) {
+    bindings.putIfAbsent(variable, code);
+    for (int i = 0; i < outputs.size(); i++) {
+      outputs.get(i).setType(typeOf(atom.returns().get(i)));
+    }
+  }
+
+  Map<String, String> bindings() {
+    return bindings;
+  }
+
+  void addLink(Link link) {
+    links.add(link);
+  }
+
+  public List<Link> links() {
+    return links;
+  }
+
+  void addOutput(Value value) {
+    outputs.add(value);
+  }
+
+  /** The values of the returns, in declaration order. */
+  public List<Value> outputs() {
+    return outputs;
+  }
+
+  /** For a coercion node: the step of the path it implements (its result type and cost). */
+  public CoercionPath.Step step() {
+    return step;
+  }
+
+  void setStep(CoercionPath.Step step) {
+    this.step = step;
+  }
+
+  /** The atom's body with this node's local names, byte for byte otherwise. */
+  public String body() {
+    return body;
+  }
+
+  void setBody(String body) {
+    this.body = body;
+  }
+
+  /** A short label for comments and the interface: {@code node 'refl' (Reflect)}. */
+  public String label() {
+    return switch (role) {
+      case ATOM -> "node '" + treeNode.id() + "' (" + atom.name() + ")";
+      case COERCION -> "coercion " + atom.name() + " #" + id;
+      case TERMINAL -> "terminal";
+    };
+  }
+}

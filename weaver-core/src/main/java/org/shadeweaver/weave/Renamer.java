@@ -1,0 +1,62 @@
+package org.shadeweaver.weave;
+
+import java.util.HashMap;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.Port;
+import org.shadeweaver.atoms.Routine;
+
+/**
+ * Alpha-renaming (AST paper, section 5.1): every param and return whose name is used by more than
+ * one node, or clashes with a global, a routine or a reserved word, gets its node's id appended,
+ * in every node that uses it; the others keep their names. Globals are never renamed. Bodies are
+ * rewritten later, on identifier tokens only, from the names chosen here.
+ */
+public final class Renamer {
+  private Renamer() {}
+
+  /** Claims globals and routines, then names the ports of {@code nodes} (tree nodes, in order). */
+  public static void rename(List<ProgramNode> nodes, AtomLibrary library, NameAllocator names) {
+    for (Atom a : library.atoms()) for (Global g : a.globals()) names.claim(g.name());
+    for (Routine r : library.routines()) names.claim(r.name());
+    Map<String, Integer> users = new HashMap<>();
+    for (ProgramNode n : nodes) {
+      for (String port : portNames(n.atom())) users.merge(port, 1, Integer::sum);
+    }
+    // An unscoped body's locals live in main's scope, so no port may take their names.
+    for (ProgramNode n : nodes) {
+      if (n.atom().unscoped()) for (String id : bodyLocals(n.atom())) names.claim(id);
+    }
+    for (ProgramNode n : nodes) nameNode(n, names, users);
+  }
+
+  /** Names the ports of one node; a name used only here, and free, is kept. */
+  static void nameNode(ProgramNode n, NameAllocator names, Map<String, Integer> users) {
+    Set<String> avoid = bodyLocals(n.atom());
+    String tag = String.valueOf(n.id());
+    for (String port : portNames(n.atom())) {
+      boolean keep = users.getOrDefault(port, 1) == 1;
+      n.setLocalName(port, names.newName(port, tag, keep, avoid));
+    }
+  }
+
+  /** Param and return names of an atom, params first, in declaration order. */
+  static Set<String> portNames(Atom atom) {
+    Set<String> out = new java.util.LinkedHashSet<>();
+    for (Port p : atom.params()) out.add(p.name());
+    for (Port p : atom.returns()) out.add(p.name());
+    return out;
+  }
+
+  /** Identifiers in the body that are not the atom's ports: its locals, globals and calls. */
+  static Set<String> bodyLocals(Atom atom) {
+    Set<String> ids = new HashSet<>(Identifiers.in(atom.body()));
+    ids.removeAll(portNames(atom));
+    return ids;
+  }
+}

@@ -1,0 +1,113 @@
+package org.shadeweaver.weave;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.atoms.Global;
+import org.shadeweaver.types.SemanticType;
+
+/**
+ * Something an input can link to: a node's return, a global (declared by an atom or introduced
+ * for an unlinked input), or a coercion product derived from one of those. Products are kept with
+ * their root so that later inputs reuse them instead of coercing again.
+ */
+public final class Value {
+  private final ProgramNode producer;
+  private final String port;
+  private final Global global;
+  private final boolean introduced;
+  private final Value source;
+  private final Value root;
+  private final List<Value> products = new ArrayList<>();
+  private final Map<Atom, Value> byCoercion = new HashMap<>();
+  private SemanticType type;
+
+  private Value(ProgramNode producer, String port, Global global, boolean introduced, Value source,
+      SemanticType type) {
+    this.producer = producer;
+    this.port = port;
+    this.global = global;
+    this.introduced = introduced;
+    this.source = source;
+    this.root = source == null ? this : source.root;
+    this.type = type;
+  }
+
+  static Value ofReturn(ProgramNode producer, String port, SemanticType type) {
+    return new Value(producer, port, null, false, null, type);
+  }
+
+  static Value ofGlobal(Global global, boolean introduced) {
+    return new Value(null, null, global, introduced, null, global.type());
+  }
+
+  /** Records the product of coercing this value with the coercion node {@code producer}. */
+  Value derive(Atom coercion, ProgramNode producer, String port, SemanticType type) {
+    Value product = new Value(producer, port, null, false, this, type);
+    byCoercion.put(coercion, product);
+    root.products.add(product);
+    return product;
+  }
+
+  /** The existing product of coercing this value with {@code coercion}, or null. */
+  Value productOf(Atom coercion) {
+    return byCoercion.get(coercion);
+  }
+
+  /** The GLSL identifier that holds this value. */
+  public String name() {
+    return global != null ? global.name() : producer.localName(port);
+  }
+
+  public SemanticType type() {
+    return type;
+  }
+
+  void setType(SemanticType type) {
+    this.type = type;
+  }
+
+  /** The node that computes this value; null for a global. */
+  public ProgramNode producer() {
+    return producer;
+  }
+
+  public Global global() {
+    return global;
+  }
+
+  /** True for a uniform the weaver introduced because no output or default fitted an input. */
+  public boolean isIntroduced() {
+    return introduced;
+  }
+
+  /** The value this product was coerced from; null for a return or a global. */
+  public Value source() {
+    return source;
+  }
+
+  /** The return or global this value derives from (itself when it is one). */
+  public Value root() {
+    return root;
+  }
+
+  /** Every product derived from this root, in creation order. */
+  List<Value> products() {
+    return products;
+  }
+
+  public Frequency frequency() {
+    if (global == null) return Frequency.PIXEL;
+    return switch (global.kind()) {
+      case UNIFORM -> Frequency.MODEL;
+      case VARYING, ATTRIBUTE -> Frequency.VERTEX;
+    };
+  }
+
+  @Override
+  public String toString() {
+    return name() + ":" + type;
+  }
+}
