@@ -65,9 +65,33 @@ public final class AtomLibrary {
   /** Atom files from folders, with or without the standard library's atoms (its types always). */
   public static Loaded load(List<Path> folders, boolean withStandardAtoms) {
     Diagnostics diagnostics = new Diagnostics();
+    TypeRegistry types = standardTypes(diagnostics);
+    List<SourceFile> files = new ArrayList<>();
+    for (Path folder : folders) collect(folder, types, files, diagnostics);
+    return build(types, files, withStandardAtoms, diagnostics);
+  }
+
+  /**
+   * The standard library (when asked) plus atom files given as text, for tools that hold files in
+   * memory (an editor, a test). {@code registries} extend the type registry first.
+   */
+  public static Loaded fromSources(List<SourceFile> registries, List<SourceFile> files,
+      boolean withStandardAtoms) {
+    Diagnostics diagnostics = new Diagnostics();
+    TypeRegistry types = standardTypes(diagnostics);
+    for (SourceFile r : registries) types.read(r, diagnostics);
+    return build(types, files, withStandardAtoms, diagnostics);
+  }
+
+  private static TypeRegistry standardTypes(Diagnostics diagnostics) {
     TypeRegistry types = new TypeRegistry();
     types.read(new SourceFile("classpath:weaver/types.registry", resource("weaver/types.registry")),
         diagnostics);
+    return types;
+  }
+
+  private static Loaded build(TypeRegistry types, List<SourceFile> extra, boolean withStandardAtoms,
+      Diagnostics diagnostics) {
     List<SourceFile> files = new ArrayList<>();
     if (withStandardAtoms) {
       for (String name : resource(STANDARD_ROOT + "index.txt").split("\n")) {
@@ -77,7 +101,7 @@ public final class AtomLibrary {
             resource(STANDARD_ROOT + trimmed)));
       }
     }
-    for (Path folder : folders) collect(folder, types, files, diagnostics);
+    files.addAll(extra);
     AtomLibrary library = new AtomLibrary(types);
     AtomParser parser = new AtomParser(types, diagnostics);
     for (SourceFile file : files) {

@@ -28,6 +28,7 @@ public final class ProgramAssembler {
     }
     Map<String, Value> used = new LinkedHashMap<>();
     Set<Routine> routines = new LinkedHashSet<>();
+    Set<Routine> visiting = new java.util.HashSet<>();
     for (ProgramNode n : order) {
       n.setBody(Identifiers.rename(n.atom().body(), n.localNames()));
       for (Link l : n.links()) {
@@ -42,8 +43,8 @@ public final class ProgramAssembler {
         Value known = matched.globals().get(id);
         used.put(id, known != null ? known : Value.ofGlobal(g, false));
       }
-      for (String s : n.atom().structs()) addRoutine(library.routine(s), library, routines);
-      for (String r : n.atom().routines()) addRoutine(library.routine(r), library, routines);
+      for (String s : n.atom().structs()) addRoutine(library.routine(s), library, routines, visiting);
+      for (String r : n.atom().routines()) addRoutine(library.routine(r), library, routines, visiting);
     }
     return new WovenProgram(shaderName, treePath, order, new ArrayList<>(used.values()),
         new ArrayList<>(routines));
@@ -58,11 +59,12 @@ public final class ProgramAssembler {
     for (Value p : root.products()) order.add(p.producer());
   }
 
-  /** Adds a routine after everything it uses. */
-  private static void addRoutine(Routine r, AtomLibrary library, Set<Routine> out) {
-    if (r == null || out.contains(r)) return;
-    for (String s : r.structs()) addRoutine(library.routine(s), library, out);
-    for (String d : r.routines()) addRoutine(library.routine(d), library, out);
+  /** Adds a routine after everything it uses; a use cycle is cut where it closes. */
+  private static void addRoutine(Routine r, AtomLibrary library, Set<Routine> out,
+      Set<Routine> visiting) {
+    if (r == null || out.contains(r) || !visiting.add(r)) return;
+    for (String s : r.structs()) addRoutine(library.routine(s), library, out, visiting);
+    for (String d : r.routines()) addRoutine(library.routine(d), library, out, visiting);
     out.add(r);
   }
 }

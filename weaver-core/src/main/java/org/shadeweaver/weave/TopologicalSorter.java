@@ -104,6 +104,8 @@ public final class TopologicalSorter {
     }
     List<Integer> cycle = new ArrayList<>(path.subList(seen.get(n), path.size()));
     java.util.Collections.reverse(cycle);
+    // Start the message at the node declared first, so it reads in the file's order.
+    java.util.Collections.rotate(cycle, -cycle.indexOf(java.util.Collections.min(cycle)));
     StringBuilder text = new StringBuilder();
     for (int c : cycle) text.append("'").append(nodes.get(c).id()).append("' -> ");
     text.append("'").append(nodes.get(cycle.get(0)).id()).append("'");
