@@ -27,6 +27,7 @@ typedef struct {
     TextureArg textures[MAX_TEXTURES];
     uint32_t texture_count;
     uint32_t width, height, frames;
+    int frames_given;
     float clear[4];
     const char *timings_path;
     DeviceChoice device;
@@ -40,6 +41,7 @@ typedef struct App {
     Inputs in;
     VkCtx vk;
     Offscreen off;
+    struct Preview *preview; /* --window only; opaque so GLFW stays in preview.c */
 } App;
 
 /* Prints "weaver-render: error: <msg>", releases everything and exits. */

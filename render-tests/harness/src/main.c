@@ -43,7 +43,13 @@ _Noreturn void app_fail(App *app, int code, const char *fmt, ...)
 void app_destroy(App *app)
 {
     offscreen_destroy(app);
+#ifdef WEAVER_HAVE_PREVIEW
+    preview_destroy_swapchain(app); /* needs the device */
+#endif
     vk_context_destroy(&app->vk);
+#ifdef WEAVER_HAVE_PREVIEW
+    preview_destroy_window(app); /* after the surface is gone */
+#endif
     inputs_free(&app->in);
 }
 
@@ -173,7 +179,7 @@ static void parse_args(App *app, int argc, char **argv)
         else if (!strcmp(arg, "--shadow-binding")) o->shadow_binding = (int)parse_u32(app, arg, v, 0, 1023);
         else if (!strcmp(arg, "--width")) o->width = parse_u32(app, arg, v, 1, 16384);
         else if (!strcmp(arg, "--height")) o->height = parse_u32(app, arg, v, 1, 16384);
-        else if (!strcmp(arg, "--frames")) o->frames = parse_u32(app, arg, v, 1, 1000000);
+        else if (!strcmp(arg, "--frames")) { o->frames = parse_u32(app, arg, v, 1, 1000000); o->frames_given = 1; }
         else if (!strcmp(arg, "--clear")) parse_clear(app, v);
         else if (!strcmp(arg, "--timings")) o->timings_path = v;
         else if (!strcmp(arg, "--device")) {
@@ -216,20 +222,18 @@ int main(int argc, char **argv)
 
     offscreen_create(&app);
 #ifdef WEAVER_HAVE_PREVIEW
-    if (app.opt.window) {
-        preview_run(&app);
-    } else
+    if (app.opt.window)
+        preview_run(&app); /* renders until the window closes; the last frame is written below */
+    else
 #endif
-    {
         offscreen_run_frames(&app);
-        float *pixels = readback_color(&app);
-        size_t count = (size_t)app.opt.width * app.opt.height * 4;
-        printf("nonfinite: %zu\n", count_nonfinite(pixels, count));
-        write_image(&app, app.opt.out_path, pixels, app.opt.width, app.opt.height);
-        free(pixels);
-        if (app.opt.timings_path)
-            write_timings(&app, app.opt.timings_path, app.off.cpu_ms, app.off.gpu_ms, app.off.frames_done);
-    }
+    float *pixels = readback_color(&app);
+    size_t count = (size_t)app.opt.width * app.opt.height * 4;
+    printf("nonfinite: %zu\n", count_nonfinite(pixels, count));
+    write_image(&app, app.opt.out_path, pixels, app.opt.width, app.opt.height);
+    free(pixels);
+    if (app.opt.timings_path && !app.opt.window)
+        write_timings(&app, app.opt.timings_path, app.off.cpu_ms, app.off.gpu_ms, app.off.frames_done);
 
     app_destroy(&app);
     if (app.vk.validation_messages) {

@@ -91,8 +91,10 @@ static void create_instance(App *app)
 {
     VkCtx *vk = &app->vk;
     const char *layers[1];
-    const char *extensions[1];
+    const char *extensions[17];
     uint32_t layer_count = 0, extension_count = 0;
+    for (uint32_t i = 0; i < vk->instance_extension_count && i < 16; i++)
+        extensions[extension_count++] = vk->instance_extensions[i];
     if (app->opt.validation) {
         if (!has_layer(VALIDATION_LAYER))
             app_fail(app, EXIT_MISSING, "--validation: layer %s is not installed "
@@ -238,7 +240,20 @@ void vk_context_create(App *app)
 {
     VkCtx *vk = &app->vk;
     create_instance(app);
+    if (vk->create_surface)
+        vk->create_surface(app);
     pick_device(app);
+    if (vk->surface) {
+        VkBool32 present = VK_FALSE;
+        VK_CHECK(app, vkGetPhysicalDeviceSurfaceSupportKHR(vk->physical, vk->queue_family, vk->surface, &present));
+        if (!present)
+            app_fail(app, EXIT_MISSING, "--window: %s cannot present to this window from its graphics queue",
+                     vk->props.deviceName);
+    }
+    const char *device_extensions[] = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
+    if (vk->want_swapchain && !has_device_extension(vk->physical, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+        app_fail(app, EXIT_MISSING, "--window: device %s has no %s", vk->props.deviceName,
+                 VK_KHR_SWAPCHAIN_EXTENSION_NAME);
 
     float priority = 1.0f;
     VkDeviceQueueCreateInfo queue_info = {
@@ -251,6 +266,8 @@ void vk_context_create(App *app)
         .sType = VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO,
         .queueCreateInfoCount = 1,
         .pQueueCreateInfos = &queue_info,
+        .enabledExtensionCount = vk->want_swapchain ? 1 : 0,
+        .ppEnabledExtensionNames = device_extensions,
     };
     VK_CHECK(app, vkCreateDevice(vk->physical, &device_info, NULL, &vk->device));
     vkGetDeviceQueue(vk->device, vk->queue_family, 0, &vk->queue);
@@ -271,6 +288,8 @@ void vk_context_destroy(VkCtx *vk)
             vkDestroyCommandPool(vk->device, vk->command_pool, NULL);
         vkDestroyDevice(vk->device, NULL);
     }
+    if (vk->surface)
+        vkDestroySurfaceKHR(vk->instance, vk->surface, NULL);
     if (vk->messenger) {
         PFN_vkDestroyDebugUtilsMessengerEXT destroy =
             (PFN_vkDestroyDebugUtilsMessengerEXT)vkGetInstanceProcAddr(vk->instance,

@@ -18,6 +18,12 @@ typedef struct {
     VkDevice device;
     VkQueue queue;
     VkCommandPool command_pool;
+    /* Set by the --window preview before vk_context_create; unused headless. */
+    const char *instance_extensions[16];
+    uint32_t instance_extension_count;
+    int want_swapchain;
+    void (*create_surface)(struct App *app); /* called between instance and device */
+    VkSurfaceKHR surface;
     unsigned validation_messages; /* survives vk_context_destroy: read at exit */
 } VkCtx;
 

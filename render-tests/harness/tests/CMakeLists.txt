@@ -34,5 +34,6 @@ foreach(case ${CASES})
   # Forces Mesa's lavapipe whatever else is installed (both loader spellings).
   set_tests_properties(${case} PROPERTIES
     ENVIRONMENT "VK_DRIVER_FILES=${LVP_ICD};VK_ICD_FILENAMES=${LVP_ICD}"
-    TIMEOUT 120)
+    TIMEOUT 120
+    SKIP_RETURN_CODE 77)
 endforeach()

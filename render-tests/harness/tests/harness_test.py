@@ -29,6 +29,13 @@ class Failure(Exception):
     pass
 
 
+class Skip(Exception):
+    pass
+
+
+SKIP_RC = 77  # CTest's SKIP_RETURN_CODE
+
+
 def check(cond, msg):
     if not cond:
         raise Failure(msg)
@@ -481,6 +488,27 @@ def fuzz_inputs_no_crash(ctx):
     print("outcomes (input, exit code): count", sorted(outcomes.items()))
 
 
+@case
+def window_preview(ctx):
+    """--window under a virtual X server: N frames, then the same image as
+    headless. Skipped without GLFW support or xvfb-run."""
+    version = subprocess.run([ctx.binary, "--version"], stdout=subprocess.PIPE).stdout.decode()
+    xvfb = shutil.which("xvfb-run")
+    if "preview: glfw" not in version or not xvfb:
+        raise Skip("needs a GLFW build and xvfb-run (%s)" % version.strip())
+    v, i = quad(0.5)
+    mesh = ctx.write("mesh.bin", mesh_bytes(v, i))
+    base = ["--vert", ctx.shader("quad.vert"), "--frag", ctx.shader("const.frag"), "--mesh", mesh,
+            "--width", "32", "--height", "32", "--validation"]
+    p = subprocess.run([xvfb, "-a", ctx.binary] + base + ["--out", ctx.path("w.img"), "--window", "--frames", "3"],
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=100)
+    err = p.stderr.decode(errors="replace")
+    check(p.returncode == 0, "window run exit %d: %s" % (p.returncode, err))
+    ctx.run(base[:-1] + ["--out", ctx.path("h.img")])
+    with open(ctx.path("w.img"), "rb") as a, open(ctx.path("h.img"), "rb") as b:
+        check(a.read() == b.read(), "window and headless images differ")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--list", action="store_true")
@@ -492,7 +520,7 @@ def main():
     if a.list:
         print("\n".join(CASES))
         return 0
-    failed = 0
+    failed = skipped = 0
     for name in a.cases or list(CASES):
         work = os.path.join(a.work, name)
         shutil.rmtree(work, ignore_errors=True)
@@ -500,10 +528,13 @@ def main():
         try:
             CASES[name](Ctx(os.path.abspath(a.bin), a.spv, work))
             print("PASS", name)
+        except Skip as e:
+            print("SKIP %s: %s" % (name, e))
+            skipped += 1
         except (Failure, subprocess.TimeoutExpired) as e:
             print("FAIL %s: %s" % (name, e))
             failed += 1
-    return 1 if failed else 0
+    return 1 if failed else SKIP_RC if skipped else 0
 
 
 if __name__ == "__main__":
