@@ -39,7 +39,7 @@ public final class TreeChecker {
     }
     for (Feature f : tree.features()) for (Endpoint e : f.nodes()) known(e, byId, diagnostics);
     if (tree.nodes().isEmpty()) {
-      if (!tree.path().equals("<builder>") || diagnostics.list().isEmpty()) {
+      if (!diagnostics.hasErrors()) {
         diagnostics.error(DiagnosticCode.TREE_EMPTY, org.shadeweaver.source.Position.synthetic(tree.path()),
             "the tree declares no nodes");
       }

@@ -1,0 +1,101 @@
+package org.shadeweaver;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import net.jqwik.api.Example;
+import net.jqwik.api.ForAll;
+import net.jqwik.api.Property;
+import net.jqwik.api.constraints.IntRange;
+import net.jqwik.api.constraints.LongRange;
+import org.shadeweaver.emit.Profile;
+import org.shadeweaver.search.CoercionPath;
+import org.shadeweaver.search.SearchOrder;
+import org.shadeweaver.validate.GlslangValidator;
+import org.shadeweaver.weave.Link;
+import org.shadeweaver.weave.ProgramNode;
+
+/** Properties of weaving random well-formed trees over the standard library. */
+class WeaverProperties {
+  private static final Weaver WEAVER = new Weaver(Fixtures.standard());
+  private static final Set<String> RESERVED = Profile.GLSL110.reservedWords();
+
+  private static WeaveResult weave(long seed, int size, Profile profile, SearchOrder order) {
+    String tree = RandomTrees.generate(Fixtures.standard(), seed, size, 6);
+    return WEAVER.weave(WeaveRequest.of("random.tree", tree).withProfile(profile).withOrder(order));
+  }
+
+  @Property(tries = 300)
+  void weavingNeverFailsAndIsDeterministic(@ForAll @LongRange(min = 0, max = 1_000_000) long seed,
+      @ForAll @IntRange(min = 1, max = 40) int size) {
+    WeaveResult first = weave(seed, size, Profile.GLSL330, SearchOrder.PAPER);
+    assertTrue(first.succeeded(), () -> Fixtures.messages(first.diagnostics()));
+    WeaveResult second = weave(seed, size, Profile.GLSL330, SearchOrder.PAPER);
+    assertEquals(first.glsl(), second.glsl());
+  }
+
+  @Property(tries = 200)
+  void theSortRespectsEveryEdgeAndNamesAreUniqueAndNeverReserved(
+      @ForAll @LongRange(min = 0, max = 1_000_000) long seed, @ForAll @IntRange(min = 1, max = 40) int size) {
+    WeaveResult r = weave(seed, size, Profile.GLSL110, SearchOrder.PAPER);
+    List<ProgramNode> nodes = r.program().nodes();
+    Set<String> locals = new HashSet<>();
+    for (int i = 0; i < nodes.size(); i++) {
+      ProgramNode n = nodes.get(i);
+      for (Link l : n.links()) {
+        if (n.role() == ProgramNode.Role.TERMINAL) continue;
+        ProgramNode producer = l.value().producer();
+        if (producer != null) assertTrue(nodes.indexOf(producer) < i, "a value is made before it is read");
+        if (l.param().type().isOpaque()) continue;
+        String name = n.localName(l.param().name());
+        assertTrue(locals.add(name), "unique: " + name);
+        assertTrue(!RESERVED.contains(name) && !name.startsWith("gl_") && !name.contains("__"), name);
+      }
+      for (var ret : n.atom().returns()) {
+        String name = n.localName(ret.name());
+        assertTrue(locals.add(name), "unique: " + name);
+        assertTrue(!RESERVED.contains(name), name);
+      }
+    }
+  }
+
+  @Property(tries = 200)
+  void insertedCoercionsChainTheirTypes(@ForAll @LongRange(min = 0, max = 1_000_000) long seed,
+      @ForAll @IntRange(min = 1, max = 40) int size, @ForAll SearchOrder order) {
+    WeaveResult r = weave(seed, size, Profile.GLSL110, order);
+    for (ProgramNode n : r.program().nodes()) {
+      for (Link l : n.links()) {
+        assertTrue(l.value().type().withoutVariables().isCoveredBy(n.typeOf(l.param()).withoutVariables())
+            || n.typeOf(l.param()).hasVariables(), () -> l + " into " + n.label());
+      }
+      if (n.role() == ProgramNode.Role.COERCION) {
+        CoercionPath.Step step = n.step();
+        assertEquals(step.result(), n.outputs().get(0).type());
+      }
+    }
+  }
+
+  /** At least 200 glslang validations per build, spread over the three profiles. */
+  @Property(tries = 210)
+  void glslangAcceptsWhatIsWoven(@ForAll @LongRange(min = 0, max = 1_000_000) long seed,
+      @ForAll @IntRange(min = 1, max = 25) int size, @ForAll("profiles") Profile profile) {
+    WeaveResult r = weave(seed, size, profile, SearchOrder.PAPER);
+    GlslangValidator.Result check = new GlslangValidator().validate(r.glsl(), profile);
+    assertEquals(GlslangValidator.Status.ACCEPTED, check.status(), () -> check.output() + "\n" + r.glsl());
+  }
+
+  @net.jqwik.api.Provide
+  net.jqwik.api.Arbitrary<Profile> profiles() {
+    return net.jqwik.api.Arbitraries.of(Profile.all());
+  }
+
+  @Example
+  void aHundredNodeTreeWeavesAndValidates() {
+    WeaveResult r = weave(42, 100, Profile.VULKAN, SearchOrder.PAPER);
+    assertTrue(r.succeeded());
+    assertTrue(new GlslangValidator().validate(r.glsl(), Profile.VULKAN).accepted());
+  }
+}
