@@ -76,7 +76,7 @@ final class WeaveCommand implements Callable<Integer> {
       if (!check.accepted()) {
         parent.err.println("internal error: glslangValidator rejected the woven shader for profile "
             + profile.name() + "; this is a weaver bug, please report it with the tree:");
-        parent.err.println(check.output());
+        parent.err.println(check.output().isEmpty() ? "(glslangValidator printed nothing)" : check.output());
         return Main.INTERNAL;
       }
     }

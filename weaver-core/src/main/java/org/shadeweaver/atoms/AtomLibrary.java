@@ -117,7 +117,7 @@ public final class AtomLibrary {
   private static void collect(Path folder, TypeRegistry types, List<SourceFile> files,
       Diagnostics diagnostics) {
     if (!Files.isDirectory(folder)) {
-      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(folder.toString(), 0, 0),
+      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(folder.toString(), 1, 1),
           "not a folder of atom files");
       return;
     }
@@ -125,7 +125,7 @@ public final class AtomLibrary {
     try (Stream<Path> walk = Files.walk(folder)) {
       paths = walk.filter(Files::isRegularFile).sorted().toList();
     } catch (IOException e) {
-      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(folder.toString(), 0, 0),
+      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(folder.toString(), 1, 1),
           "cannot list folder: " + e.getMessage());
       return;
     }

@@ -32,7 +32,7 @@ public final class SourceFile {
     try {
       bytes = Files.readAllBytes(file);
     } catch (IOException e) {
-      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(shown, 0, 0),
+      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(shown, 1, 1),
           "cannot read file: " + describe(e));
       return null;
     }

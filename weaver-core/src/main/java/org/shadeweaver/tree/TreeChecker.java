@@ -40,7 +40,7 @@ public final class TreeChecker {
     for (Feature f : tree.features()) for (Endpoint e : f.nodes()) known(e, byId, diagnostics);
     if (tree.nodes().isEmpty()) {
       if (!diagnostics.hasErrors()) {
-        diagnostics.error(DiagnosticCode.TREE_EMPTY, org.shadeweaver.source.Position.synthetic(tree.path()),
+        diagnostics.error(DiagnosticCode.TREE_EMPTY, new org.shadeweaver.source.Position(tree.path(), 1, 1),
             "the tree declares no nodes");
       }
       return null;

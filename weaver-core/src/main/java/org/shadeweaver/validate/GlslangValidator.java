@@ -33,8 +33,13 @@ public final class GlslangValidator {
 
   private final String executable;
 
+  /**
+   * The validator on the PATH, or the one named by the system property {@code weaver.glslang} or
+   * the environment variable {@code GLSLANG_VALIDATOR}.
+   */
   public GlslangValidator() {
-    this(System.getenv().getOrDefault("GLSLANG_VALIDATOR", "glslangValidator"));
+    this(System.getProperty("weaver.glslang",
+        System.getenv().getOrDefault("GLSLANG_VALIDATOR", "glslangValidator")));
   }
 
   public GlslangValidator(String executable) {

@@ -234,7 +234,7 @@ public final class InputMatcher {
   private void introduceUniform(ProgramNode node, Port param, SemanticType target) {
     SemanticType type = target.withoutVariables();
     if (type.storage() == null) {
-      diagnostics.error(DiagnosticCode.WEAVE_UNLINKABLE, param.position(), "nothing feeds param '"
+      diagnostics.error(DiagnosticCode.WEAVE_UNLINKABLE, node.treeNode().position(), "nothing feeds param '"
           + param.name() + "' of " + node.label() + ", and its type " + type + " has no GLSL"
           + " storage type for a new uniform; add an arrow from a node that makes one");
       return;
@@ -257,7 +257,7 @@ public final class InputMatcher {
     Global uniform = new Global(name, GlobalKind.UNIFORM, type,
         "introduced for param '" + param.name() + "' of " + node.label(), param.position());
     Value value = globalValue(uniform, true);
-    diagnostics.warning(DiagnosticCode.WEAVE_NEW_UNIFORM, param.position(), "no parent output"
+    diagnostics.warning(DiagnosticCode.WEAVE_NEW_UNIFORM, node.treeNode().position(), "no parent output"
         + (param.defaultGlobal() == null ? "" : " or default global") + " fits param '"
         + param.name() + "' (" + type + ") of " + node.label() + "; introduced uniform '" + name + "'");
     link(node, param, new Choice(value, new CoercionPath(type, List.of(), 0), Map.of(), null, false,
