@@ -110,8 +110,9 @@ vUnit_19 = normalize(v_19);
     }
 
     // ParallaxHeight, node 'parallax' [Parallax mapping]
-    // Parallax mapping (Kaneko et al. 2001): shifts the texture coordinate along the view
-    // direction by the height read from the height map (AST paper, appendix lines 72-77).
+    // Parallax mapping with offset limiting (Welsh 2004; Kaneko et al. 2001 divide by the
+    // view's z): shifts the texture coordinate along the tangent-space view direction by the
+    // height read from the height map (AST paper, appendix lines 72-77).
     texCoord = texCoo;
     view_t = vUnit_19;
     {

@@ -52,7 +52,7 @@ public final class Weaver {
         List.of(new Port("fragColor", library.types().parse("VEC4_RGB"), null, "the pixel color",
             Position.synthetic("terminal"))),
         List.of(), List.of(), List.of(), List.of(), -1, java.util.Set.of(), false, false, List.of(),
-        "", Position.synthetic("terminal"));
+        "", Position.synthetic("terminal"), null);
     for (SearchOrder order : SearchOrder.values()) {
       searches.put(order, new CoercionSearch(library.coercions(), order, CostModel.declared()));
     }

@@ -10,6 +10,8 @@ import org.shadeweaver.source.Position;
  *
  * @param body the text between the declaration lines, byte for byte
  * @param cost the coercion cost, or -1 for an ordinary atom
+ * @param identifiers every variable-position identifier of the body, computed from it (pass
+ *     null): weaving asks for them per node, and bodies are shared by many nodes
  */
 public record Atom(
     String name,
@@ -25,7 +27,8 @@ public record Atom(
     boolean unscoped,
     List<String> docs,
     String body,
-    Position position) {
+    Position position,
+    Set<String> identifiers) {
   public Atom {
     params = List.copyOf(params);
     returns = List.copyOf(returns);
@@ -34,6 +37,15 @@ public record Atom(
     structs = List.copyOf(structs);
     resets = Set.copyOf(resets);
     docs = List.copyOf(docs);
+    identifiers = java.util.Collections.unmodifiableSet(Identifiers.in(body));
+  }
+
+  /** The identifiers of the body that are not its ports: locals, globals, calls. */
+  public Set<String> bodyLocals() {
+    Set<String> out = new java.util.HashSet<>(identifiers);
+    for (Port p : params) out.remove(p.name());
+    for (Port p : returns) out.remove(p.name());
+    return out;
   }
 
   public boolean isCoercion() {

@@ -273,7 +273,7 @@ public final class AtomParser {
       }
       if (broken) return null;
       return new Atom(name, stage, params, returns, globals, routines, structs, cost, resets,
-          multiAspect, unscoped, docs, String.join("\n", body), position);
+          multiAspect, unscoped, docs, String.join("\n", body), position, null);
     }
 
     private void checkCoercion() {

@@ -62,7 +62,9 @@ public final class Profile {
   }
 
   private static Map<String, String> renamedBuiltins() {
-    return Map.of("texture2D", "texture", "textureCube", "texture");
+    return Map.of("texture2D", "texture", "textureCube", "texture", "texture2DProj", "textureProj",
+        "texture2DLod", "textureLod", "textureCubeLod", "textureLod",
+        "texture2DProjLod", "textureProjLod");
   }
 
   public static List<Profile> all() {

@@ -15,12 +15,18 @@ public final class SemanticType {
   private final List<Axis> axes;
   private final List<String> slots;
   private final int hash;
+  private final boolean hasVariables;
+  private final String spelling;
 
   SemanticType(Kind kind, List<Axis> axes, List<String> slots) {
     this.kind = kind;
     this.axes = axes;
     this.slots = Collections.unmodifiableList(new ArrayList<>(slots));
     this.hash = System.identityHashCode(kind) * 31 + this.slots.hashCode();
+    boolean variables = false;
+    for (String s : slots) variables |= isVariable(s);
+    this.hasVariables = variables;
+    this.spelling = spell();
   }
 
   public Kind kind() {
@@ -52,8 +58,7 @@ public final class SemanticType {
   }
 
   public boolean hasVariables() {
-    for (String s : slots) if (isVariable(s)) return true;
-    return false;
+    return hasVariables;
   }
 
   static boolean isVariable(String slot) {
@@ -141,6 +146,10 @@ public final class SemanticType {
   /** Canonical spelling: the kind, then the codes in axis order, wildcards dropped. */
   @Override
   public String toString() {
+    return spelling;
+  }
+
+  private String spell() {
     StringBuilder out = new StringBuilder(kind.spelling());
     boolean any = false;
     for (String s : slots) {

@@ -249,7 +249,7 @@ public final class InputMatcher {
     if (node.localName(name).equals(name)) {
       // The param kept its own name; the uniform takes it, and the local gets the node id.
       node.setLocalName(name, names.newName(name, String.valueOf(node.id()), false,
-          Renamer.bodyLocals(node.atom())));
+          node.atom().identifiers()));
     } else if (!names.isFree(name)) {
       name = names.newName(name, String.valueOf(node.id()), false, Set.of());
     }

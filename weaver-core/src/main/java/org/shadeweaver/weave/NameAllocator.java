@@ -32,11 +32,11 @@ public final class NameAllocator {
 
   /**
    * A new name from {@code suggestion}: itself if free and {@code keepIfFree}, else the suggestion
-   * with the tag appended, then a counter. Names in {@code avoid} (the identifiers of the body the
-   * name will live in) are never produced.
+   * with the tag appended, then a counter. A suffixed name is never one of {@code avoid} (the
+   * identifiers of the body the name will live in, where it would clash with a local).
    */
   public String newName(String suggestion, String tag, boolean keepIfFree, Set<String> avoid) {
-    if (keepIfFree && isFree(suggestion) && !avoid.contains(suggestion)) {
+    if (keepIfFree && isFree(suggestion)) {
       taken.add(suggestion);
       return suggestion;
     }

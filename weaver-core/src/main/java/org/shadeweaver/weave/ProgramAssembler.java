@@ -8,6 +8,7 @@ import java.util.Map;
 import java.util.Set;
 import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.Identifiers;
 import org.shadeweaver.atoms.Routine;
 
 /**
@@ -35,11 +36,12 @@ public final class ProgramAssembler {
         Value root = l.value().root();
         if (root.global() != null) used.putIfAbsent(root.global().name(), root);
       }
-      for (String id : Identifiers.in(n.body())) {
-        if (used.containsKey(id)) continue;
+      for (String id : n.atom().identifiers()) {
+        // Ports are locals (or, for samplers, already linked above); the rest may be globals.
+        if (used.containsKey(id) || n.localNames().containsKey(id)) continue;
         Global g = n.atom().global(id);
         if (g == null) g = library.global(id);
-        if (g == null || n.localNames().containsValue(id) && !isOpaqueLink(n, id)) continue;
+        if (g == null) continue;
         Value known = matched.globals().get(id);
         used.put(id, known != null ? known : Value.ofGlobal(g, false));
       }
@@ -48,11 +50,6 @@ public final class ProgramAssembler {
     }
     return new WovenProgram(shaderName, treePath, order, new ArrayList<>(used.values()),
         new ArrayList<>(routines));
-  }
-
-  private static boolean isOpaqueLink(ProgramNode n, String id) {
-    for (Link l : n.links()) if (l.param().type().isOpaque() && l.value().name().equals(id)) return true;
-    return false;
   }
 
   private static void addProducts(Value root, List<ProgramNode> order) {

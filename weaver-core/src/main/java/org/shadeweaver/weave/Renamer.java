@@ -1,7 +1,6 @@
 package org.shadeweaver.weave;
 
 import java.util.HashMap;
-import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -30,14 +29,14 @@ public final class Renamer {
     }
     // An unscoped body's locals live in main's scope, so no port may take their names.
     for (ProgramNode n : nodes) {
-      if (n.atom().unscoped()) for (String id : bodyLocals(n.atom())) names.claim(id);
+      if (n.atom().unscoped()) for (String id : n.atom().bodyLocals()) names.claim(id);
     }
     for (ProgramNode n : nodes) nameNode(n, names, users);
   }
 
   /** Names the ports of one node; a name used only here, and free, is kept. */
   static void nameNode(ProgramNode n, NameAllocator names, Map<String, Integer> users) {
-    Set<String> avoid = bodyLocals(n.atom());
+    Set<String> avoid = n.atom().identifiers();
     String tag = String.valueOf(n.id());
     for (String port : portNames(n.atom())) {
       boolean keep = users.getOrDefault(port, 1) == 1;
@@ -51,12 +50,5 @@ public final class Renamer {
     for (Port p : atom.params()) out.add(p.name());
     for (Port p : atom.returns()) out.add(p.name());
     return out;
-  }
-
-  /** Identifiers in the body that are not the atom's ports: its locals, globals and calls. */
-  static Set<String> bodyLocals(Atom atom) {
-    Set<String> ids = new HashSet<>(Identifiers.in(atom.body()));
-    ids.removeAll(portNames(atom));
-    return ids;
   }
 }

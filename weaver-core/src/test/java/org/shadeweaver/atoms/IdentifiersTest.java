@@ -1,4 +1,4 @@
-package org.shadeweaver.weave;
+package org.shadeweaver.atoms;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 

@@ -1,4 +1,4 @@
-package org.shadeweaver.weave;
+package org.shadeweaver.atoms;
 
 import java.util.LinkedHashSet;
 import java.util.Map;
