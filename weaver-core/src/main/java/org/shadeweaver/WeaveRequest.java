@@ -7,11 +7,11 @@ import org.shadeweaver.source.SourceFile;
 import org.shadeweaver.tree.ShadeTree;
 
 /**
- * What to weave: a tree (its file's text, or one built in code), the target profile, and the
- * coercion order.
+ * What to weave: a tree (its file's text, or one built in code), the target profile, the
+ * coercion order, and whether to weave the vertex stage that feeds the fragment stage too.
  */
 public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile, Profile profile,
-    SearchOrder order) {
+    SearchOrder order, boolean vertexStage) {
   public WeaveRequest {
     if ((treeSource == null) == (tree == null) && treeFile == null) {
       throw new IllegalArgumentException("give a tree file, its text, or a tree");
@@ -22,24 +22,29 @@ public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile,
 
   /** Weave the tree file at {@code path}. */
   public static WeaveRequest of(Path path) {
-    return new WeaveRequest(null, null, path, null, null);
+    return new WeaveRequest(null, null, path, null, null, false);
   }
 
   /** Weave tree-file text; {@code path} is only used in diagnostics. */
   public static WeaveRequest of(String path, String text) {
-    return new WeaveRequest(new SourceFile(path, text), null, null, null, null);
+    return new WeaveRequest(new SourceFile(path, text), null, null, null, null, false);
   }
 
   /** Weave a tree built in code. */
   public static WeaveRequest of(ShadeTree tree) {
-    return new WeaveRequest(null, tree, null, null, null);
+    return new WeaveRequest(null, tree, null, null, null, false);
   }
 
   public WeaveRequest withProfile(Profile p) {
-    return new WeaveRequest(treeSource, tree, treeFile, p, order);
+    return new WeaveRequest(treeSource, tree, treeFile, p, order, vertexStage);
   }
 
   public WeaveRequest withOrder(SearchOrder o) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, o);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, o, vertexStage);
+  }
+
+  /** Also weave the vertex stage (for rendering). */
+  public WeaveRequest withVertexStage(boolean v) {
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, v);
   }
 }

@@ -9,11 +9,15 @@ import org.shadeweaver.weave.WovenProgram;
  * The outcome of weaving: the GLSL text and the shader's interface when it succeeded, and every
  * diagnostic (errors and warnings) either way.
  *
- * @param glsl the shader, or null when an error stopped weaving
- * @param program the woven program the text was written from, or null
+ * @param glsl the fragment shader, or null when an error stopped weaving
+ * @param program the woven fragment program the text was written from, or null
+ * @param vertex the vertex stage, when the request asked for it, else null
  */
 public record WeaveResult(String glsl, ShaderInterface shaderInterface, WovenProgram program,
-    List<Diagnostic> diagnostics) {
+    Stage vertex, List<Diagnostic> diagnostics) {
+  /** A woven vertex stage: its GLSL, interface and program. */
+  public record Stage(String glsl, ShaderInterface shaderInterface, WovenProgram program) {}
+
   public WeaveResult {
     diagnostics = List.copyOf(diagnostics);
   }

@@ -29,6 +29,8 @@ import org.shadeweaver.weave.ProgramAssembler;
 import org.shadeweaver.weave.ProgramNode;
 import org.shadeweaver.weave.Renamer;
 import org.shadeweaver.weave.TopologicalSorter;
+import org.shadeweaver.weave.VertexStage;
+import org.shadeweaver.emit.ShaderVariable;
 import org.shadeweaver.weave.WovenProgram;
 
 /**
@@ -44,6 +46,7 @@ import org.shadeweaver.weave.WovenProgram;
 public final class Weaver {
   private final AtomLibrary library;
   private final Atom terminal;
+  private final Atom vertexTerminal;
   private final Map<SearchOrder, CoercionSearch> searches = new EnumMap<>(SearchOrder.class);
 
   public Weaver(AtomLibrary library) {
@@ -51,6 +54,11 @@ public final class Weaver {
     this.terminal = new Atom("terminal", Stage.FRAGMENT,
         List.of(new Port("fragColor", library.types().parse("VEC4_RGB"), null, "the pixel color",
             Position.synthetic("terminal"))),
+        List.of(), List.of(), List.of(), List.of(), -1, java.util.Set.of(), false, false, List.of(),
+        "", Position.synthetic("terminal"), null);
+    this.vertexTerminal = new Atom("position", Stage.VERTEX,
+        List.of(new Port("position", library.types().parse("VEC4_C_PNT"), null,
+            "the clip-space position", Position.synthetic("terminal"))),
         List.of(), List.of(), List.of(), List.of(), -1, java.util.Set.of(), false, false, List.of(),
         "", Position.synthetic("terminal"), null);
     for (SearchOrder order : SearchOrder.values()) {
@@ -63,8 +71,9 @@ public final class Weaver {
   }
 
   /**
-   * The pipeline: parse the tree, check it, sort it, rename, match inputs, assemble, write GLSL.
-   * Each phase reports into one list of diagnostics, and weaving stops after a phase with errors.
+   * The pipeline: parse the tree, check it, sort it, rename, match inputs, assemble, write GLSL;
+   * then, when asked, weave and write the vertex stage that feeds it. Each phase reports into one
+   * list of diagnostics, and weaving stops after a phase with errors.
    */
   public WeaveResult weave(WeaveRequest request) {
     Diagnostics diagnostics = new Diagnostics();
@@ -86,14 +95,31 @@ public final class Weaver {
     NameAllocator names = new NameAllocator(request.profile().reservedWords());
     Renamer.rename(nodes.subList(0, nodes.size() - 1), library, names);
 
-    InputMatcher matcher = new InputMatcher(library, searches.get(request.order()), names, diagnostics);
+    CoercionSearch search = searches.get(request.order());
+    InputMatcher matcher = new InputMatcher(library, search, names, Stage.FRAGMENT, diagnostics);
     InputMatcher.Matched matched = matcher.match(tree, nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return failed(diagnostics);
 
-    WovenProgram program = ProgramAssembler.assemble(tree.name(), tree.path(),
-        nodes.subList(0, nodes.size()), matched, library);
-    GlslWriter.Emitted emitted = new GlslWriter(request.profile(), library.types()).write(program);
-    return new WeaveResult(emitted.glsl(), emitted.shaderInterface(), program, diagnostics.list());
+    WovenProgram program = ProgramAssembler.assemble(tree.name(), tree.path(), Stage.FRAGMENT, nodes,
+        matched, library);
+    GlslWriter writer = new GlslWriter(request.profile(), library.types());
+    GlslWriter.Emitted emitted = writer.write(program);
+    if (!request.vertexStage()) {
+      return new WeaveResult(emitted.glsl(), emitted.shaderInterface(), program, null,
+          diagnostics.list());
+    }
+
+    WovenProgram vertex = VertexStage.weave(program, library, search,
+        new NameAllocator(request.profile().reservedWords()), vertexTerminal, diagnostics);
+    if (vertex == null) return failed(diagnostics);
+    Map<String, Integer> locations = new HashMap<>();
+    for (ShaderVariable v : emitted.shaderInterface().withRole(ShaderVariable.Role.VARYING)) {
+      locations.put(v.name(), v.location());
+    }
+    GlslWriter.Emitted vertexEmitted = writer.write(vertex, locations);
+    return new WeaveResult(emitted.glsl(), emitted.shaderInterface(), program,
+        new WeaveResult.Stage(vertexEmitted.glsl(), vertexEmitted.shaderInterface(), vertex),
+        diagnostics.list());
   }
 
   /** One program node per sorted tree node (ids by topological position, from 1), then the terminal. */
@@ -116,6 +142,6 @@ public final class Weaver {
   }
 
   private static WeaveResult failed(Diagnostics diagnostics) {
-    return new WeaveResult(null, null, null, diagnostics.list());
+    return new WeaveResult(null, null, null, null, diagnostics.list());
   }
 }

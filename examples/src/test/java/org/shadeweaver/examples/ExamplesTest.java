@@ -20,6 +20,7 @@ import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.WeaveResult;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.emit.Profile;
 import org.shadeweaver.validate.GlslangValidator;
 
@@ -45,13 +46,19 @@ class ExamplesTest {
         tests.add(DynamicTest.dynamicTest(Goldens.shown(tree) + " " + profile.name(), () -> {
           // Woven from the path a user types at the repository root, which the header quotes.
           String text = Files.readString(tree, StandardCharsets.UTF_8);
-          WeaveResult r = WEAVER.weave(WeaveRequest.of(Goldens.shown(tree), text).withProfile(profile));
+          WeaveResult r = WEAVER.weave(WeaveRequest.of(Goldens.shown(tree), text).withProfile(profile)
+              .withVertexStage(true));
           assertTrue(r.succeeded(), () -> r.diagnostics().toString());
           assertEquals(List.of(), r.errors());
           GlslangValidator.Result check = GLSLANG.validate(r.glsl(), profile);
           assertEquals(GlslangValidator.Status.ACCEPTED, check.status(), check.output());
+          GlslangValidator.Result vertex = GLSLANG.validate(r.vertex().glsl(), profile, Stage.VERTEX);
+          assertEquals(GlslangValidator.Status.ACCEPTED, vertex.status(), vertex.output());
           String failure = Goldens.check(Goldens.golden(tree, profile.name()), r.glsl());
-          if (failure != null) fail(failure);
+          String vertexFailure = Goldens.check(Goldens.golden(tree, profile.name(), "vert"), r.vertex().glsl());
+          if (failure != null || vertexFailure != null) {
+            fail((failure == null ? "" : failure + "\n") + (vertexFailure == null ? "" : vertexFailure));
+          }
         }));
       }
     }
@@ -66,7 +73,8 @@ class ExamplesTest {
         tests.add(DynamicTest.dynamicTest(Goldens.shown(golden), () -> {
           String file = golden.getFileName().toString();
           String[] parts = file.split("\\.");
-          assertEquals(3, parts.length, "golden files are NAME.PROFILE.frag: " + file);
+          assertEquals(3, parts.length, "golden files are NAME.PROFILE.frag or .vert: " + file);
+          assertTrue(parts[2].equals("frag") || parts[2].equals("vert"), file);
           assertTrue(Files.exists(golden.getParent().getParent().resolve(parts[0] + ".tree")), "no tree for " + file);
           assertTrue(Profile.named(parts[1]) != null, "unknown profile in " + file);
         }));

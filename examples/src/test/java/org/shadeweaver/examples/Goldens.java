@@ -9,8 +9,8 @@ import java.util.List;
 import java.util.stream.Stream;
 
 /**
- * Golden files: an example folder {@code NAME/} with {@code NAME.tree} has one woven shader per
- * profile in {@code NAME/golden/NAME.PROFILE.frag}. Run with {@code -Dweaver.update=true} to
+ * Golden files: an example folder {@code NAME/} with {@code NAME.tree} has its woven fragment
+ * and vertex shaders per profile in {@code NAME/golden/NAME.PROFILE.frag} and {@code .vert}. Run with {@code -Dweaver.update=true} to
  * rewrite them; the run still fails and lists what it rewrote, so a rewrite is never silent.
  */
 final class Goldens {
@@ -32,8 +32,13 @@ final class Goldens {
   }
 
   static Path golden(Path tree, String profile) {
+    return golden(tree, profile, "frag");
+  }
+
+  /** The golden of one stage: {@code frag} or {@code vert}. */
+  static Path golden(Path tree, String profile, String stage) {
     String name = tree.getFileName().toString().replaceFirst("\\.tree$", "");
-    return tree.getParent().resolve("golden").resolve(name + "." + profile + ".frag");
+    return tree.getParent().resolve("golden").resolve(name + "." + profile + "." + stage);
   }
 
   /** Path relative to the repository root, as users type it. */

@@ -11,6 +11,7 @@ import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.WeaveResult;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.emit.Profile;
 import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.validate.GlslangValidator;
@@ -50,6 +51,14 @@ final class WeaveCommand implements Callable<Integer> {
       description = "Write the shader's interface (uniforms, samplers, varyings) as JSON.")
   Path interfaceFile;
 
+  @Option(names = "--vertex", paramLabel = "FILE",
+      description = "Also weave the vertex stage that feeds the shader, and write it here.")
+  Path vertexFile;
+
+  @Option(names = "--vertex-interface", paramLabel = "FILE.json",
+      description = "With --vertex: write the vertex stage's interface as JSON.")
+  Path vertexInterfaceFile;
+
   @Override
   public Integer call() {
     AtomLibrary.Loaded loaded = options.load();
@@ -59,7 +68,8 @@ final class WeaveCommand implements Callable<Integer> {
       return Main.BAD_INPUT;
     }
     WeaveResult result = new Weaver(loaded.library())
-        .weave(WeaveRequest.of(tree).withProfile(profile).withOrder(order));
+        .weave(WeaveRequest.of(tree).withProfile(profile).withOrder(order)
+            .withVertexStage(vertexFile != null));
     List<org.shadeweaver.source.Diagnostic> all = new ArrayList<>(loaded.diagnostics());
     all.addAll(result.diagnostics());
     Options.print(all, parent.err);
@@ -68,17 +78,9 @@ final class WeaveCommand implements Callable<Integer> {
       return Main.BAD_INPUT;
     }
     if (validate) {
-      GlslangValidator.Result check = new GlslangValidator().validate(result.glsl(), profile);
-      if (check.status() == GlslangValidator.Status.TOOL_MISSING) {
-        parent.err.println("weaver: error: " + check.output());
-        return Main.TOOL_MISSING;
-      }
-      if (!check.accepted()) {
-        parent.err.println("internal error: glslangValidator rejected the woven shader for profile "
-            + profile.name() + "; this is a weaver bug, please report it with the tree:");
-        parent.err.println(check.output().isEmpty() ? "(glslangValidator printed nothing)" : check.output());
-        return Main.INTERNAL;
-      }
+      int code = validate(result.glsl(), Stage.FRAGMENT);
+      if (code == Main.OK && result.vertex() != null) code = validate(result.vertex().glsl(), Stage.VERTEX);
+      if (code != Main.OK) return code;
     }
     try {
       if (output == null) {
@@ -90,9 +92,31 @@ final class WeaveCommand implements Callable<Integer> {
       if (interfaceFile != null) {
         Files.writeString(interfaceFile, result.shaderInterface().toJson(), StandardCharsets.UTF_8);
       }
+      if (vertexFile != null) {
+        Files.writeString(vertexFile, result.vertex().glsl(), StandardCharsets.UTF_8);
+      }
+      if (vertexInterfaceFile != null && result.vertex() != null) {
+        Files.writeString(vertexInterfaceFile, result.vertex().shaderInterface().toJson(),
+            StandardCharsets.UTF_8);
+      }
     } catch (IOException e) {
       parent.err.println("weaver: error: cannot write: " + e.getMessage());
       return Main.BAD_INPUT;
+    }
+    return Main.OK;
+  }
+
+  private int validate(String glsl, Stage stage) {
+    GlslangValidator.Result check = new GlslangValidator().validate(glsl, profile, stage);
+    if (check.status() == GlslangValidator.Status.TOOL_MISSING) {
+      parent.err.println("weaver: error: " + check.output());
+      return Main.TOOL_MISSING;
+    }
+    if (!check.accepted()) {
+      parent.err.println("internal error: glslangValidator rejected the woven " + stage.name().toLowerCase(java.util.Locale.ROOT)
+          + " shader for profile " + profile.name() + "; this is a weaver bug, please report it with the tree:");
+      parent.err.println(check.output().isEmpty() ? "(glslangValidator printed nothing)" : check.output());
+      return Main.INTERNAL;
     }
     return Main.OK;
   }

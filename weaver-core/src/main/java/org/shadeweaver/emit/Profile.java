@@ -41,6 +41,12 @@ public final class Profile {
   public static final int FRAGMENT_BLOCK_BINDING = 1;
   /** Samplers are bound from here up, in first-use order. */
   public static final int FIRST_SAMPLER_BINDING = 2;
+  /**
+   * The harness's fixed vertex layout: each mesh attribute global and its location (position,
+   * normal, tangent with handedness in w, texture coordinate).
+   */
+  public static final Map<String, Integer> MESH_ATTRIBUTES =
+      Map.of("aPosition", 0, "aNormal", 1, "aTangent", 2, "aTexCoord", 3);
   /** The fragment stage's output variable in the profiles that declare one. */
   public static final String OUTPUT_NAME = "fragColor";
 
@@ -99,9 +105,15 @@ public final class Profile {
     return dialect == Dialect.VULKAN;
   }
 
-  /** glslangValidator's arguments before the file name. */
+  /** glslangValidator's arguments before the file name, for a fragment stage. */
   public List<String> validatorArguments() {
     return validatorArguments;
+  }
+
+  /** glslangValidator's arguments before the file name, for the given stage. */
+  public List<String> validatorArguments(org.shadeweaver.atoms.Stage stage) {
+    if (stage == org.shadeweaver.atoms.Stage.FRAGMENT) return validatorArguments;
+    return validatorArguments.stream().map(a -> a.equals("frag") ? "vert" : a).toList();
   }
 
   /** Names generated code must never take: keywords, built-ins, and this profile's output. */
@@ -109,6 +121,7 @@ public final class Profile {
     Set<String> out = new HashSet<>(RESERVED);
     out.add(OUTPUT_NAME);
     out.add("FragmentUniforms");
+    out.add("VertexUniforms");
     return out;
   }
 

@@ -5,7 +5,7 @@ import java.util.List;
 /**
  * One global of a woven shader, as a tool or renderer binds it.
  *
- * @param role uniform, sampler, varying or output
+ * @param role uniform, sampler, varying, attribute (mesh input of a vertex stage) or output
  * @param semanticType canonical semantic type, such as {@code VEC3_W_VEC}
  * @param glslType storage type, such as {@code vec3}
  * @param requestedBy the nodes that read it, as {@code node 'refl' (Reflect)}
@@ -25,6 +25,7 @@ public record ShaderVariable(String name, Role role, String semanticType, String
     UNIFORM("uniform"),
     SAMPLER("sampler"),
     VARYING("varying"),
+    ATTRIBUTE("attribute"),
     OUTPUT("output");
 
     private final String label;

@@ -19,6 +19,7 @@ import org.shadeweaver.source.SourceFile;
  * axis NAME CODE... : FAMILY...          codes of one property axis, for the listed families
  * axis NAME pairs(AXIS) : FAMILY...      codes X2Y for every pair of AXIS's codes (O2W, T2O, ...)
  * kind NAME FAMILY [any] [opaque] [storage=T] [storage.CODE=T]... [alias=A,B]
+ * interpolation-drops AXIS...           axes a varying loses on its way to the fragment stage
  * </pre>
  */
 public final class TypeRegistry {
@@ -28,6 +29,7 @@ public final class TypeRegistry {
   /** Per family: code to axis index, so a code names its axis wherever it stands. */
   private final Map<String, Map<String, Integer>> codeIndex = new HashMap<>();
   private final Map<String, SemanticType> parsed = new java.util.concurrent.ConcurrentHashMap<>();
+  private final List<String> droppedByInterpolation = new ArrayList<>();
 
   /** Reads registry text, reporting malformed lines; returns this registry, extended. */
   public TypeRegistry read(SourceFile file, Diagnostics diagnostics) {
@@ -41,6 +43,8 @@ public final class TypeRegistry {
         readAxis(line.substring(5).trim(), at, diagnostics);
       } else if (line.startsWith("kind ")) {
         readKind(line.substring(5).trim(), at, diagnostics);
+      } else if (line.startsWith("interpolation-drops ")) {
+        droppedByInterpolation.addAll(List.of(line.substring(20).trim().split("\\s+")));
       } else {
         diagnostics.error(DiagnosticCode.TYPE_REGISTRY_SYNTAX, at,
             "expected 'axis' or 'kind', found '" + line.split("\\s+")[0] + "'");
@@ -152,6 +156,17 @@ public final class TypeRegistry {
     axesByFamily.computeIfAbsent(family, f -> new ArrayList<>());
     kinds.put(name, new Kind(name, family, any, opaque, storage, byCode));
     for (String a : alias) aliases.put(a, name);
+  }
+
+  /**
+   * The type a varying of type {@code type} has when it reaches the fragment stage: interpolation
+   * does not keep unit length (space-free paper, section 2.2), so the registry's
+   * {@code interpolation-drops} axes become wildcards.
+   */
+  public SemanticType afterInterpolation(SemanticType type) {
+    SemanticType out = type;
+    for (String axis : droppedByInterpolation) out = out.with(axis, null);
+    return out;
   }
 
   /** A cheap test that an identifier might be a type name: its first part names a kind. */

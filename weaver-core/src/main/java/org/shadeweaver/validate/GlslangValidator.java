@@ -48,7 +48,12 @@ public final class GlslangValidator {
 
   /** Validates fragment-stage {@code glsl} for {@code profile}. */
   public Result validate(String glsl, Profile profile) {
-    return validate(glsl, profile.validatorArguments(), profile.usesBlocks());
+    return validate(glsl, profile, org.shadeweaver.atoms.Stage.FRAGMENT);
+  }
+
+  /** Validates {@code glsl} of the given stage for {@code profile}. */
+  public Result validate(String glsl, Profile profile, org.shadeweaver.atoms.Stage stage) {
+    return validate(glsl, profile.validatorArguments(stage), profile.usesBlocks());
   }
 
   /**

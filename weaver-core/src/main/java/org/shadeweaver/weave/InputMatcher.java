@@ -13,6 +13,7 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Port;
+import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.search.CoercionPath;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.source.DiagnosticCode;
@@ -35,6 +36,7 @@ public final class InputMatcher {
   private final CoercionSearch search;
   private final NameAllocator names;
   private final Diagnostics diagnostics;
+  private final Stage stage;
   private final Map<String, List<Arrow>> incoming = new HashMap<>();
   private final Map<String, ProgramNode> byTreeId = new HashMap<>();
   private final Map<String, Value> globals = new LinkedHashMap<>();
@@ -42,8 +44,9 @@ public final class InputMatcher {
   private int nextId;
 
   public InputMatcher(AtomLibrary library, CoercionSearch search, NameAllocator names,
-      Diagnostics diagnostics) {
+      Stage stage, Diagnostics diagnostics) {
     this.library = library;
+    this.stage = stage;
     this.search = search;
     this.names = names;
     this.diagnostics = diagnostics;
@@ -228,7 +231,7 @@ public final class InputMatcher {
   }
 
   private Value globalValue(Global g, boolean introduced) {
-    return globals.computeIfAbsent(g.name(), k -> Value.ofGlobal(g, introduced));
+    return globals.computeIfAbsent(g.name(), k -> Value.ofGlobal(g, introduced, stage, library.types()));
   }
 
   private void introduceUniform(ProgramNode node, Port param, SemanticType target) {

@@ -10,6 +10,7 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.Identifiers;
 import org.shadeweaver.atoms.Routine;
+import org.shadeweaver.atoms.Stage;
 
 /**
  * Puts the matched nodes in emission order, rewrites each body with its node's names, and
@@ -19,8 +20,8 @@ import org.shadeweaver.atoms.Routine;
 public final class ProgramAssembler {
   private ProgramAssembler() {}
 
-  public static WovenProgram assemble(String shaderName, String treePath, List<ProgramNode> sorted,
-      InputMatcher.Matched matched, AtomLibrary library) {
+  public static WovenProgram assemble(String shaderName, String treePath, Stage stage,
+      List<ProgramNode> sorted, InputMatcher.Matched matched, AtomLibrary library) {
     List<ProgramNode> order = new ArrayList<>();
     for (Value g : matched.globals().values()) addProducts(g, order);
     for (ProgramNode n : sorted) {
@@ -43,12 +44,19 @@ public final class ProgramAssembler {
         if (g == null) g = library.global(id);
         if (g == null) continue;
         Value known = matched.globals().get(id);
-        used.put(id, known != null ? known : Value.ofGlobal(g, false));
+        used.put(id, known != null ? known : Value.ofGlobal(g, false, stage, library.types()));
       }
       for (String s : n.atom().structs()) addRoutine(library.routine(s), library, routines, visiting);
       for (String r : n.atom().routines()) addRoutine(library.routine(r), library, routines, visiting);
     }
-    return new WovenProgram(shaderName, treePath, order, new ArrayList<>(used.values()),
+    // A vertex stage writes its varyings: they are outputs, declared apart from what it reads.
+    List<Value> read = new ArrayList<>();
+    List<Value> written = new ArrayList<>();
+    for (ProgramNode n : order) {
+      for (Value v : n.outputs()) if (n.writesGlobal(v)) written.add(v);
+    }
+    for (Value v : used.values()) read.add(v);
+    return new WovenProgram(shaderName, treePath, stage, order, read, written,
         new ArrayList<>(routines));
   }
 

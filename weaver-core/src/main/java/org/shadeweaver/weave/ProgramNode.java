@@ -38,6 +38,7 @@ public final class ProgramNode {
   private final List<Value> outputs = new ArrayList<>();
   private CoercionPath.Step step;
   private String body;
+  private final java.util.Set<String> writtenGlobals = new java.util.HashSet<>();
 
   ProgramNode(int id, Role role, Atom atom, TreeNode treeNode, List<String> features) {
     this.id = id;
@@ -94,6 +95,22 @@ public final class ProgramNode {
 
   void setLocalName(String port, String name) {
     localNames.put(port, name);
+  }
+
+  /** Makes a return write the global of that name directly (a vertex stage's varying). */
+  void writeGlobal(String port, String global) {
+    localNames.put(port, global);
+    writtenGlobals.add(port);
+  }
+
+  /** True when {@code value} is a return written straight into a global. */
+  public boolean writesGlobal(Value value) {
+    return value.producer() == this && writtenGlobals.contains(portOf(value));
+  }
+
+  private String portOf(Value value) {
+    int i = outputs.indexOf(value);
+    return i < 0 ? null : atom.returns().get(i).name();
   }
 
   /** Port name to identifier, for rewriting the body. */

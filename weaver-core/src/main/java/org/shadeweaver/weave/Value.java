@@ -6,6 +6,9 @@ import java.util.List;
 import java.util.Map;
 import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.GlobalKind;
+import org.shadeweaver.atoms.Stage;
+import org.shadeweaver.types.TypeRegistry;
 import org.shadeweaver.types.SemanticType;
 
 /**
@@ -39,8 +42,14 @@ public final class Value {
     return new Value(producer, port, null, false, null, type);
   }
 
-  static Value ofGlobal(Global global, boolean introduced) {
-    return new Value(null, null, global, introduced, null, global.type());
+  /**
+   * A global as the given stage reads it: a varying read by the fragment stage has passed
+   * interpolation, which drops unit length, so its type loses the registry's dropped axes.
+   */
+  static Value ofGlobal(Global global, boolean introduced, Stage stage, TypeRegistry types) {
+    SemanticType type = stage == Stage.FRAGMENT && global.kind() == GlobalKind.VARYING
+        ? types.afterInterpolation(global.type()) : global.type();
+    return new Value(null, null, global, introduced, null, type);
   }
 
   /** Records the product of coercing this value with the coercion node {@code producer}. */
