@@ -6,8 +6,8 @@ layout(std140, set = 0, binding = 1) uniform FragmentUniforms {
     float bumpBias;
     float bumpScale;
     mat4 matNorO2W;
-    vec3 lightPos_w;
     vec3 ambientColor;
+    vec3 lightPos_w;
     vec3 lightColor;
     float shininess;
     vec3 specularColor;

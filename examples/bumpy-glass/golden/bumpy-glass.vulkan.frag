@@ -116,7 +116,7 @@ vUnit = normalize(v);
 vUnit_19 = normalize(v_19);
     }
 
-    // ParallaxHeight, node 'parallax' [Parallax mapping]
+    // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
     // Parallax mapping with offset limiting (Welsh 2004; Kaneko et al. 2001 divide by the
     // view's z): shifts the texture coordinate along the tangent-space view direction by the
     // height read from the height map (AST paper, appendix lines 72-77).
@@ -127,7 +127,7 @@ float bump = (texture2D(heightTex, texCoord).a + bumpBias) * bumpScale;
 offsetCoo = bump * view_t.xy + texCoord;
     }
 
-    // NormalMap, node 'normals' [Parallax mapping]
+    // NormalMap, node 'parallax.normals' [Parallax mapping]
     // Reads a tangent-space normal from a normal map (AST paper, appendix lines 80-85).
     bumpCoords = offsetCoo;
     {
@@ -165,7 +165,7 @@ nor3Tmp_17 = nor4Tmp_17.xyz;
 nUnit = normalize(n);
     }
 
-    // Reflect, node 'refl' [Reflection]
+    // Reflect, node 'reflection.refl' [Reflection]
     // Mirrors the incoming direction about the normal (AST paper, appendix lines 104-108).
     vIncoming_3 = vUnit;
     vNormal_w_3 = nUnit;
@@ -173,14 +173,14 @@ nUnit = normalize(n);
 cooRefl_w = reflect(vIncoming_3, vNormal_w_3);
     }
 
-    // CubeMap, node 'envRefl' [Reflection]
+    // CubeMap, node 'reflection.env' [Reflection]
     // Looks up the environment in a direction (AST paper, Listing 1).
     cubetexCoo_4 = cooRefl_w;
     {
 colorFromEvt_4 = textureCube(evtCubeMap, cubetexCoo_4);
     }
 
-    // Fresnel, node 'fresnel' [Reflection, Refraction]
+    // Fresnel, node 'reflection.fresnel' [Reflection, Refraction]
     // Empirical Fresnel ratio, bias + scale * (1 + I.N)^power, clamped to [0, 1]
     // (AST paper, appendix lines 121-129). The base is clamped at 0 so pow never sees a
     // negative number.
@@ -190,7 +190,7 @@ colorFromEvt_4 = textureCube(evtCubeMap, cubetexCoo_4);
 fresnelRatio = clamp(fresBias + fresScale * pow(max(1.0 + dot(vIncoming_5, vNormal_w_5), 0.0), fresPower), 0.0, 1.0);
     }
 
-    // Modulate, node 'modRefl' [Reflection]
+    // Modulate, node 'reflection.modulate' [Reflection]
     // Scales a color by a factor.
     vTmp4_6 = colorFromEvt_4;
     factor_6 = fresnelRatio;
@@ -198,7 +198,7 @@ fresnelRatio = clamp(fresBias + fresScale * pow(max(1.0 + dot(vIncoming_5, vNorm
 modOutput_6 = vTmp4_6 * factor_6;
     }
 
-    // Refract, node 'refr' [Refraction]
+    // Refract, node 'refraction.refr' [Refraction]
     // Bends the incoming direction through the surface (AST paper, appendix lines 143-148).
     vIncoming_7 = vUnit;
     vNormal_w_7 = nUnit;
@@ -206,21 +206,21 @@ modOutput_6 = vTmp4_6 * factor_6;
 cooRefr_w = refractOrReflect(vIncoming_7, vNormal_w_7, etaRatio);
     }
 
-    // CubeMap, node 'envRefr' [Refraction]
+    // CubeMap, node 'refraction.env' [Refraction]
     // Looks up the environment in a direction (AST paper, Listing 1).
     cubetexCoo_8 = cooRefr_w;
     {
 colorFromEvt_8 = textureCube(evtCubeMap, cubetexCoo_8);
     }
 
-    // 1-x, node 'invert' [Refraction]
+    // 1-x, node 'refraction.invert' [Refraction]
     // One minus a scalar.
     x = fresnelRatio;
     {
 oneMinus = 1.0 - x;
     }
 
-    // Modulate, node 'modRefr' [Refraction]
+    // Modulate, node 'refraction.modulate' [Refraction]
     // Scales a color by a factor.
     vTmp4_10 = colorFromEvt_8;
     factor_10 = oneMinus;

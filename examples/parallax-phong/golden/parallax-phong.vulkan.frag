@@ -6,8 +6,8 @@
 
 #define FLOAT float
 #define MAT4_O2W_NOR mat4
-#define VEC3_W_PNT vec3
 #define VEC3_RGB vec3
+#define VEC3_W_PNT vec3
 #define TEX2D sampler2D
 #define VEC3_W_VEC vec3
 #define VEC3_T_VEC vec3
@@ -27,8 +27,8 @@ layout(std140, set = 0, binding = 1) uniform FragmentUniforms {
     FLOAT bumpBias;  // height bias
     FLOAT bumpScale;  // height scale
     MAT4_O2W_NOR matNorO2W;
-    VEC3_W_PNT lightPos_w;  // point light position, world space
     VEC3_RGB ambientColor;  // ambient light intensity
+    VEC3_W_PNT lightPos_w;  // point light position, world space
     VEC3_RGB lightColor;  // light intensity
     FLOAT shininess;  // specular exponent
     VEC3_RGB specularColor;  // specular reflectance
@@ -72,13 +72,13 @@ void main(void) {
     VEC4_RGB texColor;
     VEC4_RGB rgba_19;
     VEC3_RGB rgb_19;
+    VEC3_RGB albedo_4;
+    VEC3_RGB ambient;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
-    VEC3_W_VEC toLight_4;
+    VEC3_W_VEC toLight_5;
     VEC3_W_VEC v;
     VEC3_U_W_VEC vUnit;
-    VEC3_RGB albedo_5;
-    VEC3_RGB ambient;
     VEC3_U_W_NOR normal_6;
     VEC3_U_W_VEC toLight_6;
     VEC3_RGB albedo_6;
@@ -108,7 +108,7 @@ vUnit_18 = normalize(v_18);
 vUnit_20 = normalize(v_20);
     }
 
-    // ParallaxHeight, node 'parallax' [Parallax mapping]
+    // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
     // Parallax mapping with offset limiting (Welsh 2004; Kaneko et al. 2001 divide by the
     // view's z): shifts the texture coordinate along the tangent-space view direction by the
     // height read from the height map (AST paper, appendix lines 72-77).
@@ -119,7 +119,7 @@ float bump = (texture2D(heightTex, texCoord).a + bumpBias) * bumpScale;
 offsetCoo = bump * view_t.xy + texCoord;
     }
 
-    // NormalMap, node 'normals' [Parallax mapping]
+    // NormalMap, node 'parallax.normals' [Parallax mapping]
     // Reads a tangent-space normal from a normal map (AST paper, appendix lines 80-85).
     bumpCoords = offsetCoo;
     {
@@ -157,7 +157,7 @@ nor3Tmp_15 = nor4Tmp_15.xyz;
 nUnit = normalize(n);
     }
 
-    // TextureMap, node 'texture' [Parallax mapping, Texture mapping]
+    // TextureMap, node 'texture.texture' [Texture mapping]
     // Texture mapping: the color of a 2D texture at a texture coordinate (the texture
     // mapping of the AST paper's Figure 5). The coordinate defaults to the interpolated
     // texCoo; a parallax node above it supplies a shifted one.
@@ -172,7 +172,17 @@ texColor = texture2D(diffuseTex, colorCoo);
 rgb_19 = rgba_19.rgb;
     }
 
-    // LightVector, node 'light' [Phong illumination]
+    // Ambient, node 'texture.ambient' [Texture mapping]
+    // Constant ambient light reflected by the albedo, ambientColor * albedo: the term that
+    // keeps unlit and shadowed parts visible in the Phong illumination of the AST paper's
+    // Figures 5 and 7. The albedo defaults to diffuseColor; a texture node above it supplies a
+    // texture color instead.
+    albedo_4 = rgb_19;
+    {
+ambient = ambientColor * albedo_4;
+    }
+
+    // LightVector, node 'phong.light' [Phong illumination]
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
@@ -180,26 +190,16 @@ rgb_19 = rgba_19.rgb;
     lightPos = lightPos_w;
     surfacePos = vPosition_w;
     {
-toLight_4 = lightPos - surfacePos;
+toLight_5 = lightPos - surfacePos;
     }
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
-    v = toLight_4;
+    v = toLight_5;
     {
 vUnit = normalize(v);
     }
 
-    // Ambient, node 'ambient' [Texture mapping, Phong illumination]
-    // Constant ambient light reflected by the albedo, ambientColor * albedo: the term that
-    // keeps unlit and shadowed parts visible in the Phong illumination of the AST paper's
-    // Figures 5 and 7. The albedo defaults to diffuseColor; a texture node above it supplies a
-    // texture color instead.
-    albedo_5 = rgb_19;
-    {
-ambient = ambientColor * albedo_5;
-    }
-
-    // Lambert, node 'diffuse' [Texture mapping, Phong illumination]
+    // Lambert, node 'phong.diffuse' [Phong illumination]
     // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
     // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
     // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
@@ -211,7 +211,7 @@ ambient = ambientColor * albedo_5;
 diffuse = albedo_6 * lightColor * max(dot(normal_6, toLight_6), 0.0);
     }
 
-    // PhongSpecular, node 'specular' [Phong illumination]
+    // PhongSpecular, node 'phong.specular' [Phong illumination]
     // Phong specular highlight of a point light: specularColor * lightColor *
     // max(R.V, 0)^shininess with R the light direction mirrored about the normal and V the
     // direction to the eye (the Phong illumination of the AST paper's Figures 5 and 7). Zero
@@ -226,7 +226,7 @@ float highlight = pow(max(dot(mirrored, -incoming), 0.0), max(shininess, 1.0e-4)
 specular = dot(normal_7, toLight_7) > 0.0 ? specularColor * lightColor * highlight : vec3(0.0);
     }
 
-    // AddRgb, node 'direct' [Phong illumination]
+    // AddRgb, node 'phong.direct' [Phong illumination]
     // Adds two opaque colors (light contributions: ambient, diffuse, specular), so the
     // alpha is not summed as "+" on VEC4_RGB would.
     rgbA_8 = diffuse;

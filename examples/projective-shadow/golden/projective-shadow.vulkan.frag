@@ -115,7 +115,7 @@ nUnit = normalize(n);
 vUnit_18 = normalize(v_18);
     }
 
-    // LightVector, node 'light' [Phong illumination]
+    // LightVector, node 'phong.light' [Phong illumination]
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
@@ -132,7 +132,7 @@ toLight_1 = lightPos - surfacePos;
 vUnit = normalize(v);
     }
 
-    // Lambert, node 'diffuse' [Phong illumination]
+    // Lambert, node 'phong.diffuse' [Phong illumination]
     // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
     // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
     // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
@@ -144,7 +144,7 @@ vUnit = normalize(v);
 diffuse = albedo_2 * lightColor * max(dot(normal_2, toLight_2), 0.0);
     }
 
-    // PhongSpecular, node 'specular' [Phong illumination]
+    // PhongSpecular, node 'phong.specular' [Phong illumination]
     // Phong specular highlight of a point light: specularColor * lightColor *
     // max(R.V, 0)^shininess with R the light direction mirrored about the normal and V the
     // direction to the eye (the Phong illumination of the AST paper's Figures 5 and 7). Zero
@@ -159,7 +159,7 @@ float highlight = pow(max(dot(mirrored, -incoming), 0.0), max(shininess, 1.0e-4)
 specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * lightColor * highlight : vec3(0.0);
     }
 
-    // AddRgb, node 'direct' [Phong illumination]
+    // AddRgb, node 'phong.direct' [Phong illumination]
     // Adds two opaque colors (light contributions: ambient, diffuse, specular), so the
     // alpha is not summed as "+" on VEC4_RGB would.
     rgbA_4 = diffuse;
@@ -168,7 +168,7 @@ specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * lightColor * highlig
 rgbSum_4 = rgbA_4 + rgbB_4;
     }
 
-    // ProjectiveLight, node 'projector' [Projective light]
+    // ProjectiveLight, node 'projective.projector' [Projective light]
     // Projective light (Segal et al. 1992): the color a slide projector throws on the
     // surface, looked up in projectorTex at the fragment's homogeneous light-space texture
     // coordinate (the projective light of the AST paper's Figure 7). Black behind the light
@@ -186,16 +186,16 @@ bool onSlide = lightW > 0.0
 projected = onSlide ? slide : vec3(0.0);
     }
 
-    // MultiplyRgb, node 'filtered' [Phong illumination, Projective light]
+    // MultiplyRgb, node 'projective.filtered' [Projective light, Phong illumination]
     // Multiplies two colors component by component (a light filtered by a color, as the
     // projected texture filters the Phong light in the AST paper's Figure 7).
-    rgbX = rgbSum_4;
-    rgbY = projected;
+    rgbX = projected;
+    rgbY = rgbSum_4;
     {
 rgbProduct = rgbX * rgbY;
     }
 
-    // ShadowMap, node 'shadow' [Shadow map]
+    // ShadowMap, node 'shadow.shadow' [Shadow map]
     // Shadow mapping (Williams 1978): 1 where the fragment is lit, 0 where the shadow map
     // holds a nearer occluder, comparing the fragment's light-space depth less shadowBias with
     // the depth stored in the red channel of shadowMap (the shadow map of the AST paper's
@@ -211,7 +211,7 @@ bool onMap = lightW > 0.0
 visibility = onMap ? step(lightCoo.z - shadowBias, occluderDepth) : 1.0;
     }
 
-    // ScaleRgb, node 'shadowed' [Phong illumination, Shadow map]
+    // ScaleRgb, node 'shadow.shadowed' [Shadow map, Phong illumination]
     // Scales an opaque color by a factor (a light by its shadow visibility, as in the AST
     // paper's Figure 7); Modulate does this for VEC4_RGB, alpha included.
     rgb = rgbProduct;

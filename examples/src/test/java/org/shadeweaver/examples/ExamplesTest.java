@@ -45,9 +45,7 @@ class ExamplesTest {
       for (Profile profile : Profile.all()) {
         tests.add(DynamicTest.dynamicTest(Goldens.shown(tree) + " " + profile.name(), () -> {
           // Woven from the path a user types at the repository root, which the header quotes.
-          String text = Files.readString(tree, StandardCharsets.UTF_8);
-          WeaveResult r = WEAVER.weave(WeaveRequest.of(Goldens.shown(tree), text).withProfile(profile)
-              .withVertexStage(true));
+          WeaveResult r = WEAVER.weave(WeaveRequest.of(tree).withProfile(profile).withVertexStage(true));
           assertTrue(r.succeeded(), () -> r.diagnostics().toString());
           assertEquals(List.of(), r.errors());
           GlslangValidator.Result check = GLSLANG.validate(r.glsl(), profile);
@@ -69,7 +67,7 @@ class ExamplesTest {
   Stream<DynamicTest> everyGoldenHasItsTree() throws IOException {
     List<DynamicTest> tests = new ArrayList<>();
     try (Stream<Path> all = Files.walk(Goldens.EXAMPLES)) {
-      for (Path golden : all.filter(p -> p.getParent().getFileName().toString().equals("golden")).toList()) {
+      for (Path golden : all.filter(p -> p.getParent() != null && p.getParent().getFileName().toString().equals("golden")).toList()) {
         tests.add(DynamicTest.dynamicTest(Goldens.shown(golden), () -> {
           String file = golden.getFileName().toString();
           String[] parts = file.split("\\.");

@@ -14,7 +14,8 @@ import java.util.stream.Stream;
  * rewrite them; the run still fails and lists what it rewrote, so a rewrite is never silent.
  */
 final class Goldens {
-  static final Path EXAMPLES = Path.of(".").toAbsolutePath().normalize();
+  /** Tests run from the repository root (see the pom), so this is {@code examples}. */
+  static final Path EXAMPLES = Path.of("examples");
   static final boolean UPDATE = Boolean.getBoolean("weaver.update");
 
   private Goldens() {}
@@ -43,7 +44,7 @@ final class Goldens {
 
   /** Path relative to the repository root, as users type it. */
   static String shown(Path p) {
-    return "examples/" + EXAMPLES.relativize(p.toAbsolutePath().normalize()).toString().replace('\\', '/');
+    return p.normalize().toString().replace('\\', '/');
   }
 
   /** Compares, or rewrites under the switch; returns a failure message or null. */

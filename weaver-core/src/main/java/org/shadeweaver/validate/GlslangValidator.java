@@ -57,6 +57,16 @@ public final class GlslangValidator {
   }
 
   /**
+   * Compiles Vulkan GLSL of the given stage and returns glslang's reflection of what it reads, or
+   * null when it does not compile (the result's output says why).
+   */
+  public Reflection reflect(String glsl, org.shadeweaver.atoms.Stage stage) {
+    String s = stage == org.shadeweaver.atoms.Stage.VERTEX ? "vert" : "frag";
+    Result r = validate(glsl, java.util.List.of("-V", "-l", "-q", "-S", s), true);
+    return r.accepted() ? Reflection.parse(r.output()) : null;
+  }
+
+  /**
    * Validates {@code glsl} with explicit arguments before the file name (such as {@code -S vert});
    * with {@code spirv}, also returns the SPIR-V glslang made.
    */

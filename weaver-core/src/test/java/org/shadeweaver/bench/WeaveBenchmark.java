@@ -45,7 +45,7 @@ public class WeaveBenchmark {
     AtomLibrary library = AtomLibrary.standard().library();
     weaver = new Weaver(library);
     bumpyGlass = Files.readString(Path.of(System.getProperty("weaver.root", "."),
-        "examples/bumpy-glass/bumpy-glass.tree"));
+        "examples/bumpy-glass/bumpy-glass-single.tree"));
     synthetic = RandomTrees.generate(library, 7, nodes, 6);
   }
 

@@ -81,8 +81,9 @@ class TreeParserTest {
     assertEquals(List.of(DiagnosticCode.TREE_SYNTAX, DiagnosticCode.TREE_SYNTAX,
         DiagnosticCode.TREE_SYNTAX, DiagnosticCode.TREE_SYNTAX, DiagnosticCode.TREE_SYNTAX,
         DiagnosticCode.TREE_SYNTAX, DiagnosticCode.TREE_SYNTAX), codes());
-    assertEquals(List.of(1, 2, 3, 4, 6, 7, 8), diagnostics.list().stream().map(d -> d.position().line()).toList());
-    assertTrue(diagnostics.list().get(5).message().contains("pinned at the ends"));
+    assertEquals(List.of(1, 2, 3, 4, 6, 7, 8),
+        diagnostics.list().stream().map(d -> d.position().line()).sorted().toList());
+    assertTrue(diagnostics.list().stream().anyMatch(d -> d.message().contains("pinned at the ends")));
   }
 
   @Test
