@@ -16,6 +16,10 @@ final class AtomsCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
 
+  @picocli.CommandLine.Option(names = "--markdown",
+      description = "Print the catalogue as Markdown (docs/atoms.md is the standard library's).")
+  boolean markdown;
+
   @Override
   public Integer call() {
     AtomLibrary.Loaded loaded = options.load();
@@ -23,6 +27,11 @@ final class AtomsCommand implements Callable<Integer> {
     if (loaded.hasErrors()) {
       Options.summary(loaded.diagnostics(), parent.err);
       return Main.BAD_INPUT;
+    }
+    if (markdown) {
+      parent.out.print(org.shadeweaver.atoms.AtomCatalogue.markdown(loaded.library()));
+      parent.out.flush();
+      return Main.OK;
     }
     for (Atom a : loaded.library().atoms()) {
       parent.out.println(a.name() + (a.isCoercion() ? "  (coercion, cost " + a.cost() + ")" : "")
