@@ -9,7 +9,8 @@ import picocli.CommandLine.Spec;
 /** The top-level command: it only dispatches to a subcommand. */
 @Command(name = "weaver", mixinStandardHelpOptions = true, version = "weaver 0.1.0",
     description = "Weaves abstract shade trees of GLSL atoms into shaders.",
-    subcommands = {WeaveCommand.class, CheckCommand.class, AtomsCommand.class},
+    subcommands = {WeaveCommand.class, CheckCommand.class, AtomsCommand.class, RenderCommand.class,
+        GoldenCommand.class},
     exitCodeListHeading = "%nExit codes:%n",
     exitCodeList = {"0:success", "1:bad input (diagnostics on stderr)", "2:bad usage",
         "3:internal error (a weaver bug; glslang rejecting woven output is one)",
@@ -26,6 +27,6 @@ final class WeaverCommand implements Runnable {
 
   @Override
   public void run() {
-    throw new ParameterException(spec.commandLine(), "missing subcommand: weave, check or atoms");
+    throw new ParameterException(spec.commandLine(), "missing subcommand: weave, check, atoms, render or golden");
   }
 }

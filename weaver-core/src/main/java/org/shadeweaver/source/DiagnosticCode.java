@@ -2,7 +2,7 @@ package org.shadeweaver.source;
 
 /**
  * Every diagnostic the weaver reports, with a stable code grouped by phase: F files, Y types,
- * A atoms, T trees, W weaving, V validation. Codes never change meaning; new ones are appended.
+ * A atoms, T trees, W weaving, V validation, S scenes. Codes never change meaning; new ones are appended.
  */
 public enum DiagnosticCode {
   FILE_UNREADABLE("F001"),
@@ -57,7 +57,22 @@ public enum DiagnosticCode {
   WEAVE_NO_ATTRIBUTE("W007"),
 
   VALIDATION_REJECTED("V001"),
-  VALIDATION_TOOL_MISSING("V002");
+  VALIDATION_TOOL_MISSING("V002"),
+
+  SCENE_SYNTAX("S001"),
+  SCENE_UNKNOWN_STATEMENT("S002"),
+  SCENE_UNKNOWN_KIND("S003"),
+  SCENE_UNKNOWN_PARAMETER("S004"),
+  SCENE_BAD_VALUE("S005"),
+  SCENE_DUPLICATE("S006"),
+  SCENE_NO_MESH("S007"),
+  SCENE_UNKNOWN_TEXTURE("S008"),
+  SCENE_IMAGE_UNREADABLE("S009"),
+  SCENE_DEFAULTED("S010"),
+  SCENE_UNUSED("S011"),
+  SCENE_TYPE_MISMATCH("S012"),
+  SCENE_WRITE_FAILED("S013"),
+  SCENE_TOOL_MISSING("S014");
 
   private final String code;
 

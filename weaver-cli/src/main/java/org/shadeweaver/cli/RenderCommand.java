@@ -1,0 +1,116 @@
+package org.shadeweaver.cli;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import org.shadeweaver.Weaver;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.render.GoldenImages;
+import org.shadeweaver.render.RenderJob;
+import org.shadeweaver.render.RenderedImage;
+import org.shadeweaver.source.Diagnostic;
+import org.shadeweaver.source.DiagnosticCode;
+import org.shadeweaver.source.Diagnostics;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.ParentCommand;
+
+/** {@code weaver render TREE --scene SCENE -o image.png}: renders offscreen on lavapipe. */
+@Command(name = "render", mixinStandardHelpOptions = true,
+    description = {"Render TREE with SCENE offscreen on lavapipe and write a PNG.",
+        "The float image is clamped to [0, 1] and encoded with the sRGB transfer function."})
+final class RenderCommand implements Callable<Integer> {
+  @ParentCommand WeaverCommand parent;
+  @Mixin Options options;
+
+  @Parameters(paramLabel = "TREE", description = "The tree file.")
+  Path tree;
+
+  @Option(names = "--scene", required = true, paramLabel = "SCENE", description = "The scene file.")
+  Path scene;
+
+  @Option(names = {"-o", "--output"}, required = true, paramLabel = "FILE.png", description = "The image.")
+  Path output;
+
+  @Option(names = "--size", paramLabel = "WxH", description = "Image size (default: the scene's).")
+  String size;
+
+  @Option(names = "--frames", paramLabel = "N", description = "Frames to render and time (default 1).")
+  int frames = 1;
+
+  @Option(names = "--reference", paramLabel = "HAND.frag",
+      description = "Also render this hand-written Vulkan fragment shader with the same scene;"
+          + " print the image difference and the time ratio.")
+  Path reference;
+
+  @Option(names = "--validation-layer", description = "Run under the Khronos validation layer.")
+  boolean validationLayer;
+
+  @Override
+  public Integer call() throws IOException {
+    int width = 0;
+    int height = 0;
+    if (size != null) {
+      String[] wh = size.toLowerCase(java.util.Locale.ROOT).split("x");
+      try {
+        width = Integer.parseInt(wh[0]);
+        height = Integer.parseInt(wh[1]);
+      } catch (RuntimeException e) {
+        parent.err.println("weaver: --size reads WxH, such as 256x256, not '" + size + "'");
+        return Main.USAGE;
+      }
+      if (width < 1 || height < 1 || width > 8192 || height > 8192) {
+        parent.err.println("weaver: --size must be between 1x1 and 8192x8192");
+        return Main.USAGE;
+      }
+    }
+    AtomLibrary.Loaded loaded = options.load();
+    Options.print(loaded.diagnostics(), parent.err);
+    if (loaded.hasErrors()) return Main.BAD_INPUT;
+    Diagnostics d = new Diagnostics();
+    Path work = Files.createTempDirectory("weaver-render");
+    RenderJob.Outcome o = RenderJob.render(new Weaver(loaded.library()), tree, scene, reference,
+        new RenderJob.Options(RenderJob.defaultHarness(), width, height, frames, validationLayer), work, d);
+    Options.print(d.list(), parent.err);
+    if (o == null) {
+      for (Diagnostic x : d.list()) {
+        if (x.code() == DiagnosticCode.VALIDATION_TOOL_MISSING) return Main.TOOL_MISSING;
+      }
+      boolean inputError = d.list().stream().anyMatch(x -> x.isError() && x.code() != DiagnosticCode.VALIDATION_REJECTED);
+      return inputError ? Main.BAD_INPUT : Main.INTERNAL;
+    }
+    o.woven().image().writePng(output, false);
+    parent.out.println("device: " + o.woven().device());
+    report("woven", output, o.woven());
+    if (o.reference() != null) {
+      Path refPng = output.resolveSibling(output.getFileName().toString().replaceFirst("(\\.png)?$", ".reference.png"));
+      o.reference().image().writePng(refPng, false);
+      report("hand-written", refPng, o.reference());
+      RenderedImage a = o.woven().image();
+      RenderedImage b = o.reference().image();
+      double max = 0;
+      double sum = 0;
+      for (int i = 0; i < a.rgba().length; i++) {
+        double diff = Math.abs(a.rgba()[i] - b.rgba()[i]);
+        max = Math.max(max, diff);
+        sum += diff * diff;
+      }
+      parent.out.printf(java.util.Locale.ROOT, "difference: max %.3g, RMSE %.3g (float); %s (8-bit sRGB)%n",
+          max, Math.sqrt(sum / a.rgba().length),
+          GoldenImages.compare(b.toBufferedImage(false), a.toBufferedImage(false)));
+      parent.out.printf(java.util.Locale.ROOT, "time ratio woven/hand-written: %.3f (medians)%n",
+          o.woven().medianMillis() / o.reference().medianMillis());
+    }
+    parent.out.flush();
+    return o.woven().image().nonFiniteCount() == 0 ? Main.OK : Main.INTERNAL;
+  }
+
+  private void report(String what, Path png, RenderJob.Frame f) {
+    parent.out.printf(java.util.Locale.ROOT, "%s: %s, %dx%d, median %.3f ms over %d frame%s, %d non-finite values%n",
+        what, png, f.image().width(), f.image().height(), f.medianMillis(), f.frameMillis().size(),
+        f.frameMillis().size() == 1 ? "" : "s", f.image().nonFiniteCount());
+  }
+}

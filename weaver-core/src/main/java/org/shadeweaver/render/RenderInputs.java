@@ -1,0 +1,256 @@
+package org.shadeweaver.render;
+
+import org.shadeweaver.source.DiagnosticCode;
+
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.shadeweaver.emit.ShaderInterface;
+import org.shadeweaver.emit.ShaderVariable;
+import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.source.Position;
+import org.shadeweaver.validate.GlslangValidator;
+
+/**
+ * The files the harness {@code weaver-render} needs for one scene and one pair of woven shaders,
+ * written into a work folder, and the harness arguments that name them. The one entry point is
+ * {@link #prepare}; the caller compiles the two shaders to SPIR-V and passes their paths to
+ * {@link #arguments}.
+ *
+ * <p>Written: {@code mesh.bin} (WVMESH1); {@code vs.bin} and {@code fs.bin}, each stage's std140
+ * uniform block (only for a stage with uniforms; binding 0 and 1); one {@code tex-B-NAME.tex}
+ * (WVTEX1) per sampler binding B of either stage; and with a {@code shadow} statement whose
+ * sampler a shader reads, {@code shadow.vert.spv} (compiled from {@link #SHADOW_VERTEX_GLSL} with
+ * glslangValidator) and {@code shadow.bin} (its block: {@code matLightO2C}). A sampler the scene
+ * does not give is bound to a 1x1 texture, a flat normal (0.5, 0.5, 1, 1) when its name contains
+ * "normal", else white, with a warning.
+ */
+public final class RenderInputs {
+  /** The depth-only vertex shader of the shadow pre-pass: the mesh seen by the projector. */
+  public static final String SHADOW_VERTEX_GLSL = """
+      #version 450
+      layout(std140, set = 0, binding = 0) uniform ShadowBlock {
+        mat4 matLightO2C;
+      };
+      layout(location = 0) in vec3 position;
+      void main(void) {
+        gl_Position = matLightO2C * vec4(position, 1.0);
+      }
+      """;
+
+  /** One texture the harness binds. */
+  public record BoundTexture(int binding, boolean cube, Path file) {}
+
+  private final Scene scene;
+  private final Path mesh;
+  private final Path vertexUniforms;
+  private final Path fragmentUniforms;
+  private final List<BoundTexture> textures;
+  private final Path shadowVertex;
+  private final Path shadowUniforms;
+  private final int shadowBinding;
+
+  private RenderInputs(Scene scene, Path mesh, Path vertexUniforms, Path fragmentUniforms,
+      List<BoundTexture> textures, Path shadowVertex, Path shadowUniforms, int shadowBinding) {
+    this.scene = scene;
+    this.mesh = mesh;
+    this.vertexUniforms = vertexUniforms;
+    this.fragmentUniforms = fragmentUniforms;
+    this.textures = List.copyOf(textures);
+    this.shadowVertex = shadowVertex;
+    this.shadowUniforms = shadowUniforms;
+    this.shadowBinding = shadowBinding;
+  }
+
+  /**
+   * Computes and writes everything scene-specific for the two stages' interfaces (either may be
+   * null for a stage without an interface). Binding problems are reported to {@code diagnostics}
+   * (errors: a scene value of the wrong size or kind, an unreadable PNG, a file that cannot be
+   * written; warnings: defaults and unused scene entries). Returns null after an error.
+   */
+  public static RenderInputs prepare(Scene scene, ShaderInterface vertex, ShaderInterface fragment,
+      Path workDir, Diagnostics diagnostics) {
+    SceneBinder binder = new SceneBinder(scene, diagnostics);
+    List<ShaderInterface> stages = new ArrayList<>();
+    if (vertex != null) stages.add(vertex);
+    if (fragment != null) stages.add(fragment);
+    byte[] vs = vertex == null ? null : binder.pack(vertex);
+    byte[] fs = fragment == null ? null : binder.pack(fragment);
+
+    Map<Integer, ShaderVariable> samplers = new LinkedHashMap<>();
+    for (ShaderInterface stage : stages) {
+      for (ShaderVariable v : stage.withRole(ShaderVariable.Role.SAMPLER)) {
+        samplers.putIfAbsent(v.binding(), v);
+      }
+    }
+    Map<String, Texture> built = new HashMap<>();
+    Map<Integer, Texture> bound = new LinkedHashMap<>();
+    int shadowBinding = -1;
+    boolean failed = binder.failed();
+    for (ShaderVariable v : samplers.values()) {
+      boolean cube = v.glslType().equals("samplerCube");
+      if (scene.shadow() != null && scene.shadow().name().equals(v.name())) {
+        binder.markUsed(v.name());
+        binder.markProjectorUsed();
+        if (cube) {
+          binder.error(scene.shadow().position(), "'" + v.name()
+              + "' is a samplerCube in the shader; a shadow map is 2D");
+          failed = true;
+        }
+        shadowBinding = v.binding();
+        continue;
+      }
+      Scene.TextureSpec spec = scene.textures().get(v.name());
+      Texture t;
+      if (spec == null) {
+        if (scene.uniforms().containsKey(v.name())) {
+          binder.markUsed(v.name());
+          binder.error(scene.uniforms().get(v.name()).position(), "'" + v.name() + "' is a "
+              + v.glslType() + " in the shader; give it with 'texture', not 'uniform'");
+          failed = true;
+          continue;
+        }
+        boolean normal = v.name().toLowerCase(Locale.ROOT).contains("normal");
+        t = normal ? Texture.solid(cube, 0.5, 0.5, 1, 1) : Texture.solid(cube, 1, 1, 1, 1);
+        diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, new Position(scene.path(), 0, 0),
+            "sampler '" + v.name() + "' (" + v.glslType() + "): the scene gives no texture; using"
+                + (normal ? " a flat normal" : " white"));
+      } else {
+        binder.markUsed(v.name());
+        if (spec.isCube() != cube) {
+          binder.error(spec.position(), "'" + v.name() + "' is a " + v.glslType()
+              + " in the shader, but texture kind '" + spec.kind() + "' makes a "
+              + (spec.isCube() ? "cube map" : "2D texture"));
+          failed = true;
+          continue;
+        }
+        t = build(spec, scene, built, binder, diagnostics);
+        if (t == null) {
+          failed = true;
+          continue;
+        }
+      }
+      bound.put(v.binding(), t);
+    }
+    binder.reportUnused();
+    if (failed || binder.failed()) return null;
+
+    byte[] shadowSpirv = null;
+    byte[] shadowBlock = null;
+    if (shadowBinding >= 0) {
+      GlslangValidator.Result r = new GlslangValidator().validate(SHADOW_VERTEX_GLSL,
+          List.of("-V", "-S", "vert"), true);
+      if (!r.accepted()) {
+        diagnostics.error(DiagnosticCode.SCENE_TOOL_MISSING, scene.shadow().position(),
+            "cannot compile the shadow pre-pass vertex shader: " + r.output().strip());
+        return null;
+      }
+      shadowSpirv = r.spirv();
+      Mat4 light = scene.projector() == null ? Mat4.identity()
+          : binder.projectorMatrix("C").times(scene.model().matrix());
+      ByteBuffer block = ByteBuffer.allocate(64).order(ByteOrder.LITTLE_ENDIAN);
+      Std140.put(block, 0, Std140.shape("mat4"), light.columnMajor());
+      shadowBlock = block.array();
+      if (scene.projector() == null) {
+        diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, scene.shadow().position(),
+            "the shadow map needs a 'projector'; using the identity");
+      }
+    }
+
+    try {
+      Files.createDirectories(workDir);
+      Path meshFile = workDir.resolve("mesh.bin");
+      MeshBuilder.of(scene.mesh()).write(meshFile);
+      Path vsFile = write(workDir.resolve("vs.bin"), vs);
+      Path fsFile = write(workDir.resolve("fs.bin"), fs);
+      List<BoundTexture> files = new ArrayList<>();
+      for (Map.Entry<Integer, Texture> e : bound.entrySet()) {
+        String name = samplers.get(e.getKey()).name();
+        Path file = workDir.resolve("tex-" + e.getKey() + "-" + name + ".tex");
+        e.getValue().write(file);
+        files.add(new BoundTexture(e.getKey(), e.getValue().isCube(), file));
+      }
+      Path shadowVert = write(workDir.resolve("shadow.vert.spv"), shadowSpirv);
+      Path shadowBin = write(workDir.resolve("shadow.bin"), shadowBlock);
+      return new RenderInputs(scene, meshFile, vsFile, fsFile, files, shadowVert, shadowBin,
+          shadowBinding);
+    } catch (IOException e) {
+      diagnostics.error(DiagnosticCode.SCENE_WRITE_FAILED, new Position(workDir.toString(), 0, 0),
+          "cannot write the render inputs: " + e.getMessage());
+      return null;
+    }
+  }
+
+  private static Texture build(Scene.TextureSpec spec, Scene scene, Map<String, Texture> built,
+      SceneBinder binder, Diagnostics diagnostics) {
+    Texture done = built.get(spec.name());
+    if (done != null) return done;
+    if (spec.kind().equals("normals-from")) {
+      Scene.TextureSpec source = scene.textures().get(spec.argument());
+      binder.markUsed(source.name());
+      if (build(source, scene, built, binder, diagnostics) == null) return null;
+    }
+    Texture t = TextureGenerator.make(spec, built, scene.directory(), diagnostics);
+    if (t != null) built.put(spec.name(), t);
+    return t;
+  }
+
+  private static Path write(Path file, byte[] bytes) throws IOException {
+    if (bytes == null) return null;
+    Files.write(file, bytes);
+    return file;
+  }
+
+  /** The harness arguments (without the program name) for these inputs and the given shaders. */
+  public List<String> arguments(Path vertexSpirv, Path fragmentSpirv, Path outImage) {
+    List<String> a = new ArrayList<>(List.of("--vert", vertexSpirv.toString(), "--frag",
+        fragmentSpirv.toString(), "--mesh", mesh.toString(), "--out", outImage.toString()));
+    if (vertexUniforms != null) a.addAll(List.of("--vs-uniforms", vertexUniforms.toString()));
+    if (fragmentUniforms != null) a.addAll(List.of("--fs-uniforms", fragmentUniforms.toString()));
+    for (BoundTexture t : textures) {
+      a.addAll(List.of("--texture", t.binding() + ":" + (t.cube() ? "cube" : "2d") + ":"
+          + t.file()));
+    }
+    if (shadowVertex != null) {
+      a.addAll(List.of("--shadow-vert", shadowVertex.toString(), "--shadow-uniforms",
+          shadowUniforms.toString(), "--shadow-size", Integer.toString(scene.shadow().size()),
+          "--shadow-binding", Integer.toString(shadowBinding)));
+    }
+    a.addAll(List.of("--width", Integer.toString(scene.width()), "--height",
+        Integer.toString(scene.height())));
+    double[] c = scene.background();
+    a.addAll(List.of("--clear", String.format(Locale.ROOT, "%s,%s,%s,%s", num(c[0]), num(c[1]),
+        num(c[2]), num(c[3]))));
+    return a;
+  }
+
+  private static String num(double d) {
+    return d == Math.rint(d) ? Long.toString((long) d) : Double.toString(d);
+  }
+
+  public Path mesh() {
+    return mesh;
+  }
+
+  /** The vertex stage's uniform block file, or null when that stage has no uniforms. */
+  public Path vertexUniforms() {
+    return vertexUniforms;
+  }
+
+  /** The fragment stage's uniform block file, or null when that stage has no uniforms. */
+  public Path fragmentUniforms() {
+    return fragmentUniforms;
+  }
+
+  public List<BoundTexture> textures() {
+    return textures;
+  }
+}

@@ -1,0 +1,116 @@
+package org.shadeweaver.render;
+
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.shadeweaver.source.Position;
+
+/**
+ * What a scene file describes: one mesh, its model transform, a camera, a point light, an
+ * optional projector (the light's view for projective textures and shadow maps), uniform values,
+ * textures, an optional shadow map, the background and the image size. Read by {@link SceneParser};
+ * bound to woven shaders by {@link RenderInputs}.
+ *
+ * @param path the scene file as given, for diagnostics
+ * @param directory the folder relative paths (PNG textures) are resolved against
+ * @param light null when the scene has no {@code light} statement
+ * @param projector null when the scene has no {@code projector} statement
+ * @param shadow null when the scene has no {@code shadow} statement
+ * @param background linear RGBA clear colour
+ */
+public record Scene(String path, Path directory, MeshSpec mesh, Transform model, View camera,
+    Light light, View projector, Map<String, UniformValue> uniforms,
+    Map<String, TextureSpec> textures, Shadow shadow, double[] background, int width, int height) {
+  public Scene {
+    uniforms = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(uniforms));
+    textures = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(textures));
+    background = background.clone();
+  }
+
+  /** The default camera: from {@code 0,0,3} toward the origin, 45 degrees, near 0.1, far 100. */
+  public static final View DEFAULT_CAMERA = new View(new double[] {0, 0, 3}, new double[3],
+      new double[] {0, 1, 0}, 45, 0.1, 100, null);
+
+  /** Identity model transform. */
+  public static final Transform IDENTITY = new Transform(new double[3], new double[3],
+      new double[] {1, 1, 1}, null);
+
+  /** A {@code mesh} statement: the kind and its numeric parameters, defaults filled in. */
+  public record MeshSpec(String kind, Map<String, Double> parameters, Position position) {
+    public MeshSpec {
+      parameters = Map.copyOf(parameters);
+    }
+
+    public double get(String key) {
+      Double v = parameters.get(key);
+      if (v == null) throw new IllegalStateException("mesh parameter '" + key + "' has no value");
+      return v;
+    }
+  }
+
+  /** Object to world: scale, then rotate about X, then Y, then Z (degrees), then translate. */
+  public record Transform(double[] translate, double[] rotateDegrees, double[] scale,
+      Position position) {
+    public Mat4 matrix() {
+      return Mat4.translation(translate[0], translate[1], translate[2])
+          .times(Mat4.rotationZ(rotateDegrees[2]))
+          .times(Mat4.rotationY(rotateDegrees[1]))
+          .times(Mat4.rotationX(rotateDegrees[0]))
+          .times(Mat4.scaling(scale[0], scale[1], scale[2]));
+    }
+  }
+
+  /** A camera or projector: a look-at view and a perspective with a vertical field of view. */
+  public record View(double[] eye, double[] target, double[] up, double fovDegrees, double near,
+      double far, Position position) {
+    public Mat4 view() {
+      return Mat4.lookAt(eye, target, up);
+    }
+  }
+
+  /** A point light in world space with a linear RGB colour. */
+  public record Light(double[] position, double[] color, Position at) {}
+
+  /** A {@code uniform NAME = v,...} statement. */
+  public record UniformValue(String name, double[] values, Position position) {}
+
+  /**
+   * A {@code texture NAME = KIND ...} statement.
+   *
+   * @param argument the source texture of {@code normals-from}, the path of {@code png}, else null
+   * @param parameters numeric parameters with defaults filled in (colours have three components)
+   */
+  public record TextureSpec(String name, String kind, String argument,
+      Map<String, double[]> parameters, Position position) {
+    public TextureSpec {
+      parameters = Map.copyOf(parameters);
+    }
+
+    public double number(String key) {
+      return vector(key)[0];
+    }
+
+    public double[] vector(String key) {
+      double[] v = parameters.get(key);
+      if (v == null) throw new IllegalStateException("texture parameter '" + key + "' has no value");
+      return v.clone();
+    }
+
+    /** Whether a sampler of type {@code TEXCUBE} reads it, rather than {@code TEX2D}. */
+    public boolean isCube() {
+      return kind.equals("sky");
+    }
+  }
+
+  /** A {@code shadow NAME size=N} statement: sampler NAME reads the harness's shadow pre-pass. */
+  public record Shadow(String name, int size, Position position) {}
+
+  /** All names a {@code uniform} or {@code texture} statement gives, in file order. */
+  public List<String> givenNames() {
+    List<String> out = new java.util.ArrayList<>(uniforms.keySet());
+    out.addAll(textures.keySet());
+    if (shadow != null) out.add(shadow.name());
+    return out;
+  }
+}
