@@ -9,7 +9,32 @@
     <version>0.1.0-SNAPSHOT</version>
   </parent>
   <artifactId>weaver-render-tests</artifactId>
-  <packaging>pom</packaging>
   <name>Render tests</name>
-  <description>The C harness (harness/) and, later, the golden-image tests.</description>
+  <description>Golden-image tests of the gallery on lavapipe, through the C harness in harness/.</description>
+
+  <dependencies>
+    <dependency>
+      <groupId>org.shadeweaver</groupId>
+      <artifactId>weaver-core</artifactId>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.junit.jupiter</groupId>
+      <artifactId>junit-jupiter</artifactId>
+      <scope>test</scope>
+    </dependency>
+  </dependencies>
+
+  <build>
+    <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <!-- From the repository root: examples/... and render-tests/harness/build/weaver-render. -->
+          <workingDirectory>${project.basedir}/..</workingDirectory>
+        </configuration>
+      </plugin>
+    </plugins>
+  </build>
 </project>

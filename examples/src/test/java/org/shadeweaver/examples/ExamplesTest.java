@@ -70,6 +70,12 @@ class ExamplesTest {
       for (Path golden : all.filter(p -> p.getParent() != null && p.getParent().getFileName().toString().equals("golden")).toList()) {
         tests.add(DynamicTest.dynamicTest(Goldens.shown(golden), () -> {
           String file = golden.getFileName().toString();
+          if (file.endsWith(".png")) {
+            // A golden image (render-tests): NAME.png beside the tree and its scene.
+            String name = file.substring(0, file.length() - 4);
+            assertTrue(Files.exists(golden.getParent().getParent().resolve(name + ".tree")), "no tree for " + file);
+            return;
+          }
           String[] parts = file.split("\\.");
           assertEquals(3, parts.length, "golden files are NAME.PROFILE.frag or .vert: " + file);
           assertTrue(parts[2].equals("frag") || parts[2].equals("vert"), file);
