@@ -162,7 +162,7 @@ vUnit_18 = normalize(v_18);
 vUnit_20 = normalize(v_20);
     }
 
-    // LightVector, node 'light' [Isotropic diffuse, Anisotropic specular]
+    // LightVector, node 'diffuse.light' [Lambertian diffuse, Anisotropic specular]
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
@@ -179,7 +179,7 @@ toLight_1 = lightPos - surfacePos;
 vUnit_19 = normalize(v_19);
     }
 
-    // Lambert, node 'diffuse' [Isotropic diffuse]
+    // Lambert, node 'diffuse.diffuse' [Lambertian diffuse]
     // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
     // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
     // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
@@ -191,7 +191,7 @@ vUnit_19 = normalize(v_19);
 diffuse = albedo * lightColor * max(dot(normal_2, toLight_2), 0.0);
     }
 
-    // WardSpecular, node 'specular' [Anisotropic specular]
+    // WardSpecular, node 'specular.specular' [Anisotropic specular]
     // Anisotropic specular reflection of a point light by Ward's model (Ward 1992), the
     // brushed-highlight term of the AST paper's Figure 6: specularColor * lightColor * N.L *
     // exp(-((H.T/aT)^2 + (H.B/aB)^2) / (H.N)^2) / (4 pi aT aB sqrt(N.L N.V)), with T and B
@@ -223,7 +223,7 @@ if (nDotL > 0.0 && nDotV > 0.0) {
 }
     }
 
-    // AddRgb, node 'sum' [Isotropic diffuse, Anisotropic specular]
+    // AddRgb, node 'sum' [Lambertian diffuse, Anisotropic specular]
     // Adds two opaque colors (light contributions: ambient, diffuse, specular), so the
     // alpha is not summed as "+" on VEC4_RGB would.
     rgbA = diffuse;

@@ -50,10 +50,12 @@ public final class GlslWriter {
     Map<String, String> macros = new LinkedHashMap<>();
     StringBuilder globals = new StringBuilder();
     List<ShaderVariable> variables = declareGlobals(program, macros, outputLocations, globals);
-    StringBuilder main = new StringBuilder();
+    // Large trees make megabytes of text: size the buffers up front, since every doubling of a
+    // big StringBuilder is a large copy (and, under G1, a humongous allocation).
+    StringBuilder main = new StringBuilder(512 * program.nodes().size() + 1024);
     writeMain(program, macros, main);
 
-    StringBuilder out = new StringBuilder();
+    StringBuilder out = new StringBuilder(main.length() + globals.length() + 64 * macros.size() + 4096);
     out.append(profile.versionLine()).append('\n');
     out.append("// ").append(program.shaderName()).append(": woven from ").append(program.treePath())
         .append(" for profile ").append(profile.name())

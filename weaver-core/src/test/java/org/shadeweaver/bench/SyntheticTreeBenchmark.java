@@ -26,7 +26,8 @@ import org.shadeweaver.atoms.AtomLibrary;
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
 @Warmup(iterations = 3, time = 1)
 @Measurement(iterations = 5, time = 1)
-@Fork(1)
+// A fixed, pre-touched heap: otherwise heap growth makes later iterations fault in fresh pages.
+@Fork(value = 1, jvmArgsAppend = {"-Xms2g", "-Xmx2g", "-XX:+AlwaysPreTouch"})
 @State(Scope.Benchmark)
 public class SyntheticTreeBenchmark {
   @Param({"100", "1000", "10000", "100000"})
