@@ -22,18 +22,14 @@ final class AtomsCommand implements Callable<Integer> {
 
   @Override
   public Integer call() {
-    AtomLibrary.Loaded loaded = options.load();
-    Options.print(loaded.diagnostics(), parent.err);
-    if (loaded.hasErrors()) {
-      Options.summary(loaded.diagnostics(), parent.err);
-      return Main.BAD_INPUT;
-    }
+    AtomLibrary library = options.loadOrReport(parent.err);
+    if (library == null) return Main.BAD_INPUT;
     if (markdown) {
-      parent.out.print(org.shadeweaver.atoms.AtomCatalogue.markdown(loaded.library()));
+      parent.out.print(org.shadeweaver.atoms.AtomCatalogue.markdown(library));
       parent.out.flush();
       return Main.OK;
     }
-    for (Atom a : loaded.library().atoms()) {
+    for (Atom a : library.atoms()) {
       parent.out.println(a.name() + (a.isCoercion() ? "  (coercion, cost " + a.cost() + ")" : "")
           + "  " + a.position());
       for (Port p : a.params()) {

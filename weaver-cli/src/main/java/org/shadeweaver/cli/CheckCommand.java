@@ -1,11 +1,9 @@
 package org.shadeweaver.cli;
 
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.shadeweaver.WeaveRequest;
-import org.shadeweaver.WeaveResult;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.source.Diagnostic;
@@ -26,12 +24,9 @@ final class CheckCommand implements Callable<Integer> {
 
   @Override
   public Integer call() {
-    AtomLibrary.Loaded loaded = options.load();
-    List<Diagnostic> all = new ArrayList<>(loaded.diagnostics());
-    if (!loaded.hasErrors()) {
-      WeaveResult result = new Weaver(loaded.library()).weave(WeaveRequest.of(tree));
-      all.addAll(result.diagnostics());
-    }
+    AtomLibrary library = options.loadOrReport(parent.err);
+    if (library == null) return Main.BAD_INPUT;
+    List<Diagnostic> all = new Weaver(library).weave(WeaveRequest.of(tree)).diagnostics();
     Options.print(all, parent.err);
     Options.summary(all, parent.err);
     return all.stream().anyMatch(Diagnostic::isError) ? Main.BAD_INPUT : Main.OK;

@@ -36,10 +36,9 @@ final class GoldenCommand implements Callable<Integer> {
 
   @Override
   public Integer call() throws IOException {
-    AtomLibrary.Loaded loaded = options.load();
-    Options.print(loaded.diagnostics(), parent.err);
-    if (loaded.hasErrors()) return Main.BAD_INPUT;
-    GoldenRun.Report r = GoldenRun.run(new Weaver(loaded.library()), dir, update,
+    AtomLibrary library = options.loadOrReport(parent.err);
+    if (library == null) return Main.BAD_INPUT;
+    GoldenRun.Report r = GoldenRun.run(new Weaver(library), dir, update,
         new RenderJob.Options(RenderJob.defaultHarness(), 0, 0, 1, validationLayer), report);
     for (GoldenRun.Result x : r.results()) {
       (x.passed() ? parent.out : parent.err).println(x.c().name() + ": " + GoldenRun.summary(x));

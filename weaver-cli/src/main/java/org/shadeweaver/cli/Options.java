@@ -17,8 +17,16 @@ final class Options {
       description = "Load only the --atoms folders (the standard type registry stays).")
   boolean noStandardAtoms;
 
-  AtomLibrary.Loaded load() {
-    return AtomLibrary.load(atomFolders, !noStandardAtoms);
+  /**
+   * Loads the atoms and prints what loading reported; returns null (after a summary) when there
+   * were errors, so a command returns {@link Main#BAD_INPUT}.
+   */
+  AtomLibrary loadOrReport(java.io.PrintStream err) {
+    AtomLibrary.Loaded loaded = AtomLibrary.load(atomFolders, !noStandardAtoms);
+    print(loaded.diagnostics(), err);
+    if (!loaded.hasErrors()) return loaded.library();
+    summary(loaded.diagnostics(), err);
+    return null;
   }
 
   /** Prints diagnostics, errors and warnings alike, in the order found. */

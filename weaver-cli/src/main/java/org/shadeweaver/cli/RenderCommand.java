@@ -67,12 +67,11 @@ final class RenderCommand implements Callable<Integer> {
         return Main.USAGE;
       }
     }
-    AtomLibrary.Loaded loaded = options.load();
-    Options.print(loaded.diagnostics(), parent.err);
-    if (loaded.hasErrors()) return Main.BAD_INPUT;
+    AtomLibrary library = options.loadOrReport(parent.err);
+    if (library == null) return Main.BAD_INPUT;
     Diagnostics d = new Diagnostics();
     Path work = Files.createTempDirectory("weaver-render");
-    RenderJob.Outcome o = RenderJob.render(new Weaver(loaded.library()), tree, scene, reference,
+    RenderJob.Outcome o = RenderJob.render(new Weaver(library), tree, scene, reference,
         new RenderJob.Options(RenderJob.defaultHarness(), width, height, frames, validationLayer), work, d);
     Options.print(d.list(), parent.err);
     if (o == null) {

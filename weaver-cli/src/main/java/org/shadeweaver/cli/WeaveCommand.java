@@ -4,8 +4,6 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.concurrent.Callable;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.WeaveResult;
@@ -61,20 +59,14 @@ final class WeaveCommand implements Callable<Integer> {
 
   @Override
   public Integer call() {
-    AtomLibrary.Loaded loaded = options.load();
-    if (loaded.hasErrors()) {
-      Options.print(loaded.diagnostics(), parent.err);
-      Options.summary(loaded.diagnostics(), parent.err);
-      return Main.BAD_INPUT;
-    }
-    WeaveResult result = new Weaver(loaded.library())
+    AtomLibrary library = options.loadOrReport(parent.err);
+    if (library == null) return Main.BAD_INPUT;
+    WeaveResult result = new Weaver(library)
         .weave(WeaveRequest.of(tree).withProfile(profile).withOrder(order)
             .withVertexStage(vertexFile != null));
-    List<org.shadeweaver.source.Diagnostic> all = new ArrayList<>(loaded.diagnostics());
-    all.addAll(result.diagnostics());
-    Options.print(all, parent.err);
+    Options.print(result.diagnostics(), parent.err);
     if (!result.succeeded()) {
-      Options.summary(all, parent.err);
+      Options.summary(result.diagnostics(), parent.err);
       return Main.BAD_INPUT;
     }
     if (validate) {
