@@ -67,7 +67,7 @@ public record RenderedImage(int width, int height, float[] rgba) {
         int g = Srgb.encode8(rgba[i + 1]);
         int b = Srgb.encode8(rgba[i + 2]);
         float av = rgba[i + 3];
-        int a = Float.isNaN(av) ? 0 : (int) Math.round(Math.min(1, Math.max(0, av)) * 255);
+        int a = Float.isNaN(av) ? 0 : Math.round(Math.min(1, Math.max(0, av)) * 255);
         image.setRGB(x, y, (alpha ? a : 0xff) << 24 | r << 16 | g << 8 | b);
       }
     }
