@@ -8,43 +8,51 @@ import org.shadeweaver.tree.ShadeTree;
 
 /**
  * What to weave: a tree (its file's text, or one built in code), the target profile, the
- * coercion order, and whether to weave the vertex stage that feeds the fragment stage too.
+ * coercion order, whether to weave the vertex stage that feeds the fragment stage too, and the
+ * atom variants to use (speed against accuracy: {@code unguarded}, {@code per-vertex}; see
+ * {@link org.shadeweaver.atoms.AtomLibrary#VARIANT}).
  */
 public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile, Profile profile,
-    SearchOrder order, boolean vertexStage) {
+    SearchOrder order, boolean vertexStage, java.util.List<String> variants) {
   public WeaveRequest {
     if ((treeSource == null) == (tree == null) && treeFile == null) {
       throw new IllegalArgumentException("give a tree file, its text, or a tree");
     }
     profile = profile == null ? Profile.GLSL110 : profile;
     order = order == null ? SearchOrder.PAPER : order;
+    variants = variants == null ? java.util.List.of() : java.util.List.copyOf(variants);
   }
 
   /** Weave the tree file at {@code path}. */
   public static WeaveRequest of(Path path) {
-    return new WeaveRequest(null, null, path, null, null, false);
+    return new WeaveRequest(null, null, path, null, null, false, null);
   }
 
   /** Weave tree-file text; {@code path} is only used in diagnostics. */
   public static WeaveRequest of(String path, String text) {
-    return new WeaveRequest(new SourceFile(path, text), null, null, null, null, false);
+    return new WeaveRequest(new SourceFile(path, text), null, null, null, null, false, null);
   }
 
   /** Weave a tree built in code. */
   public static WeaveRequest of(ShadeTree tree) {
-    return new WeaveRequest(null, tree, null, null, null, false);
+    return new WeaveRequest(null, tree, null, null, null, false, null);
   }
 
   public WeaveRequest withProfile(Profile p) {
-    return new WeaveRequest(treeSource, tree, treeFile, p, order, vertexStage);
+    return new WeaveRequest(treeSource, tree, treeFile, p, order, vertexStage, variants);
   }
 
   public WeaveRequest withOrder(SearchOrder o) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, o, vertexStage);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, o, vertexStage, variants);
   }
 
   /** Also weave the vertex stage (for rendering). */
   public WeaveRequest withVertexStage(boolean v) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, v);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, v, variants);
+  }
+
+  /** Use these atom variants where they exist, the first listed first. */
+  public WeaveRequest withVariants(java.util.List<String> v) {
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, v);
   }
 }

@@ -1,7 +1,6 @@
 package org.shadeweaver;
 
 import java.util.ArrayList;
-import java.util.EnumMap;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
@@ -13,7 +12,6 @@ import org.shadeweaver.emit.GlslWriter;
 import org.shadeweaver.emit.Profile;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.search.CostModel;
-import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
 import org.shadeweaver.source.SourceFile;
@@ -47,7 +45,8 @@ public final class Weaver {
   private final AtomLibrary library;
   private final Atom terminal;
   private final Atom vertexTerminal;
-  private final Map<SearchOrder, CoercionSearch> searches = new EnumMap<>(SearchOrder.class);
+  /** One memoizing search per (order, variants) asked for. */
+  private final Map<List<Object>, CoercionSearch> searches = new java.util.concurrent.ConcurrentHashMap<>();
 
   public Weaver(AtomLibrary library) {
     this.library = library;
@@ -61,9 +60,6 @@ public final class Weaver {
             "the clip-space position", Position.synthetic("terminal"))),
         List.of(), List.of(), List.of(), List.of(), -1, java.util.Set.of(), false, false, List.of(),
         "", Position.synthetic("terminal"), null);
-    for (SearchOrder order : SearchOrder.values()) {
-      searches.put(order, new CoercionSearch(library.coercions(), order, CostModel.declared()));
-    }
   }
 
   public AtomLibrary library() {
@@ -91,11 +87,12 @@ public final class Weaver {
     List<TreeNode> sorted = TopologicalSorter.sort(tree, outputId, diagnostics);
     if (diagnostics.hasErrors()) return failed(diagnostics);
 
-    List<ProgramNode> nodes = instantiate(tree, sorted);
+    List<ProgramNode> nodes = instantiate(tree, sorted, request.variants());
     NameAllocator names = new NameAllocator(request.profile().reservedWords());
     Renamer.rename(nodes.subList(0, nodes.size() - 1), library, names);
 
-    CoercionSearch search = searches.get(request.order());
+    CoercionSearch search = searches.computeIfAbsent(List.of(request.order(), request.variants()),
+        k -> new CoercionSearch(library.coercions(request.variants()), request.order(), CostModel.declared()));
     InputMatcher matcher = new InputMatcher(library, search, names, Stage.FRAGMENT, diagnostics);
     InputMatcher.Matched matched = matcher.match(tree, nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return failed(diagnostics);
@@ -123,7 +120,7 @@ public final class Weaver {
   }
 
   /** One program node per sorted tree node (ids by topological position, from 1), then the terminal. */
-  private List<ProgramNode> instantiate(ShadeTree tree, List<TreeNode> sorted) {
+  private List<ProgramNode> instantiate(ShadeTree tree, List<TreeNode> sorted, List<String> variants) {
     Map<String, List<String>> features = new HashMap<>();
     for (Feature f : tree.features()) {
       for (Endpoint e : f.nodes()) {
@@ -134,7 +131,7 @@ public final class Weaver {
     List<ProgramNode> nodes = new ArrayList<>(sorted.size() + 1);
     for (int i = 0; i < sorted.size(); i++) {
       TreeNode t = sorted.get(i);
-      nodes.add(ProgramNode.forAtom(i + 1, library.atom(t.atom()), t,
+      nodes.add(ProgramNode.forAtom(i + 1, library.resolve(t.atom(), variants), t,
           features.getOrDefault(t.id(), List.of())));
     }
     nodes.add(ProgramNode.terminal(sorted.size() + 1, terminal));

@@ -45,6 +45,12 @@ final class WeaveCommand implements Callable<Integer> {
       description = "paper (fewest steps, then lowest cost; default) or cheapest (lowest cost, then fewest steps).")
   SearchOrder order = SearchOrder.PAPER;
 
+  @Option(names = "--variant", paramLabel = "NAME",
+      description = "Use the NAME variant of atoms where one exists (Atom@NAME), trading accuracy for"
+          + " speed: unguarded (numerics without guards), per-vertex (view and light vectors per"
+          + " vertex); repeatable, the first listed wins.")
+  java.util.List<String> variants = new java.util.ArrayList<>();
+
   @Option(names = "--interface", paramLabel = "FILE.json",
       description = "Write the shader's interface (uniforms, samplers, varyings) as JSON.")
   Path interfaceFile;
@@ -63,7 +69,7 @@ final class WeaveCommand implements Callable<Integer> {
     if (library == null) return Main.BAD_INPUT;
     WeaveResult result = new Weaver(library)
         .weave(WeaveRequest.of(tree).withProfile(profile).withOrder(order)
-            .withVertexStage(vertexFile != null));
+            .withVertexStage(vertexFile != null).withVariants(variants));
     Options.print(result.diagnostics(), parent.err);
     if (!result.succeeded()) {
       Options.summary(result.diagnostics(), parent.err);

@@ -28,6 +28,13 @@ import org.shadeweaver.types.TypeRegistry;
 public final class AtomLibrary {
   /** Classpath folder of the standard library. */
   public static final String STANDARD_ROOT = "weaver/std/";
+  /**
+   * Separates a variant's name from its atom's: {@code NormalizeDirection@unguarded} is the
+   * unguarded variant of {@code NormalizeDirection}, used instead of it when a weave asks for the
+   * variant {@code unguarded}. Variants trade accuracy for speed; they never stand on their own
+   * in the coercion search.
+   */
+  public static final String VARIANT = "@";
   /** File extensions read as atom files in a folder. */
   public static final List<String> EXTENSIONS = List.of(".atom", ".glsl");
 
@@ -233,7 +240,28 @@ public final class AtomLibrary {
 
   /** The coercion atoms, by increasing cost then name: the order the search tries them. */
   public List<Atom> coercions() {
-    return List.copyOf(coercions);
+    return coercions(List.of());
+  }
+
+  /**
+   * The coercions with the given variants: each replaced by its first variant that exists,
+   * variants themselves left out otherwise, in cost-then-name order of the atoms they replace.
+   */
+  public List<Atom> coercions(List<String> variants) {
+    List<Atom> out = new ArrayList<>();
+    for (Atom c : coercions) {
+      if (!c.name().contains(VARIANT)) out.add(resolve(c.name(), variants));
+    }
+    return List.copyOf(out);
+  }
+
+  /** The atom a node of atom {@code name} uses with these variants: the first that exists. */
+  public Atom resolve(String name, List<String> variants) {
+    for (String v : variants) {
+      Atom variant = atoms.get(name + VARIANT + v);
+      if (variant != null) return variant;
+    }
+    return atoms.get(name);
   }
 
   public Global global(String name) {

@@ -75,10 +75,10 @@ public final class VertexStage {
     return diagnostics.hasErrors() ? null : program;
   }
 
-  /** The first vertex-stage atom (load order) with a return named {@code varying}. */
+  /** The first vertex-stage atom (load order, variants aside) with a return named {@code varying}. */
   static Atom provider(AtomLibrary library, String varying) {
     for (Atom a : library.atoms()) {
-      if (a.stage() != Stage.VERTEX) continue;
+      if (a.stage() != Stage.VERTEX || a.name().contains(AtomLibrary.VARIANT)) continue;
       for (Port r : a.returns()) if (r.name().equals(varying)) return a;
     }
     return null;

@@ -1,0 +1,58 @@
+package org.shadeweaver;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.shadeweaver.atoms.AtomLibrary;
+
+/** Atom variants (Name@variant) replace their atoms, node and coercion alike, only when asked. */
+class VariantTest {
+  private static final AtomLibrary LIB = Fixtures.library("""
+      !!! START Glow
+      !!! @param l:VEC3_U_W_VEC = lightDir_w
+      !!! @uniform lightDir_w:VEC3_W_VEC
+      !!! @return c:VEC4_RGB
+      c = vec4(l, 1.0);
+      !!! END Glow
+      !!! START Glow@flat
+      !!! @return c:VEC4_RGB
+      c = vec4(1.0);
+      !!! END Glow@flat
+      !!! START NormalizeDirection@fast
+      !!! @coercion cost=2
+      !!! @param v:VEC3_VEC
+      !!! @return vUnit:VEC3_U_VEC
+      vUnit = v * inversesqrt(dot(v, v));
+      !!! END NormalizeDirection@fast
+      """);
+
+  private static String weave(List<String> variants) {
+    WeaveResult r = new Weaver(LIB).weave(WeaveRequest.of("t.tree", "node g = Glow\n").withVariants(variants));
+    assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
+    return r.glsl();
+  }
+
+  @Test
+  void withoutVariantsTheAtomsThemselvesAreUsed() {
+    String glsl = weave(List.of());
+    assertTrue(glsl.contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)"), glsl);
+    assertFalse(glsl.contains("@fast"));
+  }
+
+  @Test
+  void aCoercionVariantReplacesItsCoercion() {
+    String glsl = weave(List.of("fast"));
+    assertTrue(glsl.contains("// coercion NormalizeDirection@fast: VEC3_W_VEC -> VEC3_U_W_VEC (cost 2)"), glsl);
+    assertTrue(glsl.contains("inversesqrt(dot("));
+  }
+
+  @Test
+  void aNodeVariantReplacesItsAtomAndTheFirstListedWins() {
+    assertTrue(weave(List.of("flat", "fast")).contains("// Glow@flat, node 'g'"));
+    assertFalse(weave(List.of("flat")).contains("lightDir_w"), "the variant reads no light");
+    assertEquals(LIB.coercions().size(), LIB.coercions(List.of("fast")).size());
+  }
+}
