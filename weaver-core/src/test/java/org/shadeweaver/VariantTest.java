@@ -55,4 +55,20 @@ class VariantTest {
     assertFalse(weave(List.of("flat")).contains("lightDir_w"), "the variant reads no light");
     assertEquals(LIB.coercions().size(), LIB.coercions(List.of("fast")).size());
   }
+
+  @Test
+  void theStandardPerVertexVariantComputesTheLightVectorInTheVertexStage() {
+    String tree = "node light = LightVector\nnode diffuse = Lambert\nlight -> diffuse\n";
+    WeaveResult r = new Weaver(Fixtures.standard()).weave(WeaveRequest.of("t.tree", tree)
+        .withProfile(org.shadeweaver.emit.Profile.VULKAN).withVertexStage(true)
+        .withVariants(List.of("per-vertex")));
+    assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
+    assertTrue(r.glsl().contains("// LightVector@per-vertex, node 'light'"), r.glsl());
+    assertFalse(r.glsl().contains("// coercion NormalizeDirection"), "taken as unit per pixel");
+    assertTrue(r.vertex().glsl().contains("vToLight_w = normalize(lightPos_w - position_w);"));
+    org.shadeweaver.validate.GlslangValidator g = new org.shadeweaver.validate.GlslangValidator();
+    assertTrue(g.validate(r.glsl(), org.shadeweaver.emit.Profile.VULKAN).accepted());
+    assertTrue(g.validate(r.vertex().glsl(), org.shadeweaver.emit.Profile.VULKAN,
+        org.shadeweaver.atoms.Stage.VERTEX).accepted());
+  }
 }
