@@ -32,7 +32,7 @@ void main() {
     vec3 N_t = texture(normalMap, uv).xyz * 2.0 - 1.0;
     vec3 N = normalize((matNorO2W * vec4(mat3(tan, bin, nor) * N_t, 0.0)).xyz);
     vec3 I = normalize(vIncoming_w);
-    float fresnel = fresBias + fresScale * pow(max(1.0 + dot(I, N), 0.0), fresPower);
+    float fresnel = fresBias + fresScale * pow(max(1.0 + dot(I, N), 1.0e-37), fresPower);
     fresnel = clamp(fresnel, 0.0, 1.0);
     // Refraction; past the critical angle, total internal reflection.
     float cosI = -dot(I, N);

@@ -37,7 +37,7 @@ void main() {
     vec3 L = normalize(lightPos_w - vPosition_w);
     vec3 V = -normalize(vIncoming_w);
     float NdotL = dot(N, L);
-    float highlight = pow(max(dot(reflect(-L, N), V), 0.0), max(shininess, 1.0e-4));
+    float highlight = pow(clamp(dot(reflect(-L, N), V), 0.0, 1.0), max(shininess, 1.0e-4));
     vec3 specular = NdotL > 0.0 ? specularColor * highlight : vec3(0.0);
     vec3 direct = lightColor * (albedo * max(NdotL, 0.0) + specular);
     fragColor = vec4(direct + ambientColor * albedo, 1.0);

@@ -37,7 +37,7 @@ void main() {
     vec3 H = L - normalize(mat3(matW2E) * vIncoming_w);
     H = dot(H, H) > 1.0e-12 ? H * inversesqrt(dot(H, H)) : N;
     float NdotL = dot(N, L);
-    float highlight = pow(max(dot(N, H), 0.0), max(shininess, 1.0e-4));
+    float highlight = pow(clamp(dot(N, H), 0.0, 1.0), max(shininess, 1.0e-4));
     vec3 specular = NdotL > 0.0 ? specularColor * highlight : vec3(0.0);
     fragColor = vec4(lightColor * (diffuseColor * max(NdotL, 0.0) + specular), 1.0);
 }

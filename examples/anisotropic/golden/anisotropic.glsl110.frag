@@ -100,10 +100,13 @@ nor4_w = matNorO2W * nor4_o;
 nor3Tmp_9 = nor4Tmp_9.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 3)
+    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_9;
     {
-nUnit = normalize(n);
+vec3 nAbs = abs(n);
+vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
+float nLength2 = dot(nScaled, nScaled);
+nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
     }
 
     // coercion ExtendDirection: VEC3_O_VEC -> VEC4_O_VEC (cost 1)
@@ -124,10 +127,13 @@ vec4_w = matO2W * vec4_o;
 vec3Tmp_13 = vec4Tmp_13.xyz;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = vec3Tmp_13;
     {
-vUnit = normalize(v);
+vec3 vAbs = abs(v);
+vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // coercion ExtendDirection: VEC3_O_VEC -> VEC4_O_VEC (cost 1)
@@ -148,16 +154,22 @@ vec4_w_16 = matO2W * vec4_o_16;
 vec3Tmp_17 = vec4Tmp_17.xyz;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_18 = vec3Tmp_17;
     {
-vUnit_18 = normalize(v_18);
+vec3 vAbs = abs(v_18);
+vec3 vScaled = v_18 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_20 = vIncoming_w;
     {
-vUnit_20 = normalize(v_20);
+vec3 vAbs = abs(v_20);
+vec3 vScaled = v_20 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit_20 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // LightVector, node 'diffuse.light' [Lambertian diffuse, Anisotropic specular]
@@ -171,10 +183,13 @@ vUnit_20 = normalize(v_20);
 toLight_1 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_19 = toLight_1;
     {
-vUnit_19 = normalize(v_19);
+vec3 vAbs = abs(v_19);
+vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'diffuse.diffuse' [Lambertian diffuse]

@@ -97,16 +97,22 @@ void main(void) {
     VEC4_RGB b;
     VEC4_RGB sum;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = vIncoming_w;
     {
-vUnit = normalize(v);
+vec3 vAbs = abs(v);
+vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
-    // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
     v_19 = vVew_t;
     {
-vUnit_19 = normalize(v_19);
+vec3 vAbs = abs(v_19);
+vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
@@ -152,10 +158,13 @@ nor4_w = matNorO2W * nor4_o;
 nor3Tmp_17 = nor4Tmp_17.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 3)
+    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_17;
     {
-nUnit = normalize(n);
+vec3 nAbs = abs(n);
+vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
+float nLength2 = dot(nScaled, nScaled);
+nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
     }
 
     // Reflect, node 'reflection.refl' [Reflection]
@@ -175,12 +184,13 @@ colorFromEvt_4 = textureCube(evtCubeMap, cubetexCoo_4);
 
     // Fresnel, node 'reflection.fresnel' [Reflection, Refraction]
     // Empirical Fresnel ratio, bias + scale * (1 + I.N)^power, clamped to [0, 1]
-    // (AST paper, appendix lines 121-129). The base is clamped at 0 so pow never sees a
-    // negative number.
+    // (AST paper, appendix lines 121-129). The base is clamped at 1e-37, not 0, so pow never
+    // sees a negative number (the paper's 1 + I.N is negative for a back-facing or unnormalized
+    // I or N) nor log2(0): pow(0, 0), undefined in GLSL, is 1 here as in C.
     vIncoming_5 = vUnit;
     vNormal_w_5 = nUnit;
     {
-fresnelRatio = clamp(fresBias + fresScale * pow(max(1.0 + dot(vIncoming_5, vNormal_w_5), 0.0), fresPower), 0.0, 1.0);
+fresnelRatio = clamp(fresBias + fresScale * pow(max(1.0 + dot(vIncoming_5, vNormal_w_5), 1.0e-37), fresPower), 0.0, 1.0);
     }
 
     // Modulate, node 'reflection.modulate' [Reflection]

@@ -65,10 +65,13 @@ nor4_w = matNorO2W * nor4_o;
 nor3Tmp_7 = nor4Tmp_7.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 3)
+    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_7;
     {
-nUnit = normalize(n);
+vec3 nAbs = abs(n);
+vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
+float nLength2 = dot(nScaled, nScaled);
+nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
     }
 
     // LightVector, node 'light' [Lambertian diffuse]
@@ -82,10 +85,13 @@ nUnit = normalize(n);
 toLight_1 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = toLight_1;
     {
-vUnit = normalize(v);
+vec3 vAbs = abs(v);
+vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'diffuse' [Lambertian diffuse]

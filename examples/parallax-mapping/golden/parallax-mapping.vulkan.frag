@@ -89,16 +89,22 @@ void main(void) {
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_16 = vIncoming_w;
     {
-vUnit_16 = normalize(v_16);
+vec3 vAbs = abs(v_16);
+vec3 vScaled = v_16 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit_16 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
-    // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
     v_18 = vVew_t;
     {
-vUnit_18 = normalize(v_18);
+vec3 vAbs = abs(v_18);
+vec3 vScaled = v_18 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // ParallaxOcclusion, node 'parallax' [Parallax occlusion mapping]
@@ -167,10 +173,13 @@ nor4_w = matNorO2W * nor4_o;
 nor3Tmp_13 = nor4Tmp_13.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 3)
+    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_13;
     {
-nUnit = normalize(n);
+vec3 nAbs = abs(n);
+vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
+float nLength2 = dot(nScaled, nScaled);
+nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
     }
 
     // TextureMap, node 'texture' [Parallax occlusion mapping]
@@ -199,10 +208,13 @@ rgb_17 = rgba_17.rgb;
 toLight_4 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = toLight_4;
     {
-vUnit = normalize(v);
+vec3 vAbs = abs(v);
+vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'diffuse' [Blinn-Phong]
@@ -222,8 +234,8 @@ diffuse = albedo * lightColor * max(dot(normal_5, toLight_5), 0.0);
     // max(N.H, 0)^shininess with H the unit halfway vector between the directions to the
     // light and to the eye (the space-free paper's Listing 3 and Table 2). Zero where the
     // light is behind the surface (N.L <= 0); where L + V vanishes H falls back to N. The
-    // base of pow is clamped at 0 and the exponent at 1e-4, so pow stays defined (shininess 0
-    // included).
+    // base of pow is clamped to [0, 1] (rounding puts N.H an ulp above 1, and a huge shininess
+    // takes that to Inf) and the exponent at 1e-4, so pow stays defined (shininess 0 included).
     normal_6 = nUnit;
     toLight_6 = vUnit;
     incoming = vUnit_16;
@@ -231,7 +243,7 @@ diffuse = albedo * lightColor * max(dot(normal_5, toLight_5), 0.0);
 vec3 halfway = toLight_6 - incoming;
 float halfwayLength2 = dot(halfway, halfway);
 halfway = halfwayLength2 > 1.0e-12 ? halfway * inversesqrt(halfwayLength2) : normal_6;
-float highlight = pow(max(dot(normal_6, halfway), 0.0), max(shininess, 1.0e-4));
+float highlight = pow(clamp(dot(normal_6, halfway), 0.0, 1.0), max(shininess, 1.0e-4));
 specular = dot(normal_6, toLight_6) > 0.0 ? specularColor * lightColor * highlight : vec3(0.0);
     }
 

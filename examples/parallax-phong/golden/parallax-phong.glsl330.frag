@@ -94,16 +94,22 @@ void main(void) {
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_18 = vIncoming_w;
     {
-vUnit_18 = normalize(v_18);
+vec3 vAbs = abs(v_18);
+vec3 vScaled = v_18 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
-    // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
     v_20 = vVew_t;
     {
-vUnit_20 = normalize(v_20);
+vec3 vAbs = abs(v_20);
+vec3 vScaled = v_20 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit_20 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
@@ -149,10 +155,13 @@ nor4_w = matNorO2W * nor4_o;
 nor3Tmp_15 = nor4Tmp_15.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 3)
+    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_15;
     {
-nUnit = normalize(n);
+vec3 nAbs = abs(n);
+vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
+float nLength2 = dot(nScaled, nScaled);
+nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
     }
 
     // TextureMap, node 'texture.texture' [Texture mapping]
@@ -191,10 +200,13 @@ ambient = ambientColor * albedo_4;
 toLight_5 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = toLight_5;
     {
-vUnit = normalize(v);
+vec3 vAbs = abs(v);
+vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'phong.diffuse' [Phong illumination]
@@ -213,14 +225,15 @@ diffuse = albedo_6 * lightColor * max(dot(normal_6, toLight_6), 0.0);
     // Phong specular highlight of a point light: specularColor * lightColor *
     // max(R.V, 0)^shininess with R the light direction mirrored about the normal and V the
     // direction to the eye (the Phong illumination of the AST paper's Figures 5 and 7). Zero
-    // where the light is behind the surface (N.L <= 0). The base of pow is clamped at 0 and
-    // the exponent at 1e-4, so pow stays defined (shininess 0 included).
+    // where the light is behind the surface (N.L <= 0). The base of pow is clamped to [0, 1]
+    // (rounding puts R.V an ulp above 1, and a huge shininess takes that to Inf) and the
+    // exponent at 1e-4, so pow stays defined (shininess 0 included).
     normal_7 = nUnit;
     toLight_7 = vUnit;
     incoming = vUnit_18;
     {
 vec3 mirrored = reflect(-toLight_7, normal_7);
-float highlight = pow(max(dot(mirrored, -incoming), 0.0), max(shininess, 1.0e-4));
+float highlight = pow(clamp(dot(mirrored, -incoming), 0.0, 1.0), max(shininess, 1.0e-4));
 specular = dot(normal_7, toLight_7) > 0.0 ? specularColor * lightColor * highlight : vec3(0.0);
     }
 

@@ -103,16 +103,22 @@ nor4_w = matNorO2W * nor4_o;
 nor3Tmp_15 = nor4Tmp_15.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 3)
+    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_15;
     {
-nUnit = normalize(n);
+vec3 nAbs = abs(n);
+vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
+float nLength2 = dot(nScaled, nScaled);
+nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_18 = vIncoming_w;
     {
-vUnit_18 = normalize(v_18);
+vec3 vAbs = abs(v_18);
+vec3 vScaled = v_18 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // LightVector, node 'phong.light' [Phong illumination]
@@ -126,10 +132,13 @@ vUnit_18 = normalize(v_18);
 toLight_1 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = toLight_1;
     {
-vUnit = normalize(v);
+vec3 vAbs = abs(v);
+vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'phong.diffuse' [Phong illumination]
@@ -148,14 +157,15 @@ diffuse = albedo_2 * lightColor * max(dot(normal_2, toLight_2), 0.0);
     // Phong specular highlight of a point light: specularColor * lightColor *
     // max(R.V, 0)^shininess with R the light direction mirrored about the normal and V the
     // direction to the eye (the Phong illumination of the AST paper's Figures 5 and 7). Zero
-    // where the light is behind the surface (N.L <= 0). The base of pow is clamped at 0 and
-    // the exponent at 1e-4, so pow stays defined (shininess 0 included).
+    // where the light is behind the surface (N.L <= 0). The base of pow is clamped to [0, 1]
+    // (rounding puts R.V an ulp above 1, and a huge shininess takes that to Inf) and the
+    // exponent at 1e-4, so pow stays defined (shininess 0 included).
     normal_3 = nUnit;
     toLight_3 = vUnit;
     incoming = vUnit_18;
     {
 vec3 mirrored = reflect(-toLight_3, normal_3);
-float highlight = pow(max(dot(mirrored, -incoming), 0.0), max(shininess, 1.0e-4));
+float highlight = pow(clamp(dot(mirrored, -incoming), 0.0, 1.0), max(shininess, 1.0e-4));
 specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * lightColor * highlight : vec3(0.0);
     }
 

@@ -60,10 +60,13 @@ void main(void) {
     VEC3_W_VEC cubetexCoo;
     VEC4_RGB colorFromEvt;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)
+    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = vIncoming_w;
     {
-vUnit = normalize(v);
+vec3 vAbs = abs(v);
+vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+float vLength2 = dot(vScaled, vScaled);
+vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
@@ -84,10 +87,13 @@ nor4_w = matNorO2W * nor4_o;
 nor3Tmp_8 = nor4Tmp_8.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 3)
+    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_8;
     {
-nUnit = normalize(n);
+vec3 nAbs = abs(n);
+vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
+float nLength2 = dot(nScaled, nScaled);
+nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
     }
 
     // SurfaceNormal, node 'normal' [Refraction]

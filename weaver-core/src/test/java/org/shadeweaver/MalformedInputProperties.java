@@ -58,6 +58,12 @@ class MalformedInputProperties {
     }
   }
 
+  /** Once threw: a mangled body identifier that looked like a type made the writer's parse fail. */
+  @net.jqwik.api.Example
+  void regressionSeed875773() {
+    mangledAtomFilesNeverThrow(875773);
+  }
+
   @Property(tries = 300)
   void mangledAtomFilesNeverThrow(@ForAll @LongRange(min = 0, max = 10_000_000) long seed) {
     String atoms = mangle("""

@@ -38,7 +38,7 @@ class VariantTest {
   @Test
   void withoutVariantsTheAtomsThemselvesAreUsed() {
     String glsl = weave(List.of());
-    assertTrue(glsl.contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 3)"), glsl);
+    assertTrue(glsl.contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)"), glsl);
     assertFalse(glsl.contains("@fast"));
   }
 

@@ -190,6 +190,7 @@ public final class TypeRegistry {
    * position of the name's first character) and returns null.
    */
   public SemanticType parse(String text, Position at, Diagnostics diagnostics) {
+    if (at == null) at = Position.synthetic("type");
     SemanticType cached = parsed.get(text);
     if (cached != null) {
       if (diagnostics != null) warnAlias(text, at, diagnostics);
