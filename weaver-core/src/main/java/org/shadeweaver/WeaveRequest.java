@@ -10,10 +10,12 @@ import org.shadeweaver.tree.ShadeTree;
  * What to weave: a tree (its file's text, or one built in code), the target profile, the
  * coercion order, whether to weave the vertex stage that feeds the fragment stage too, and the
  * atom variants to use (speed against accuracy: {@code unguarded}, {@code per-vertex}; see
- * {@link org.shadeweaver.atoms.AtomLibrary#VARIANT}).
+ * {@link org.shadeweaver.atoms.AtomLibrary#VARIANT}), and whether unit varyings are renormalized
+ * after interpolation (the default, accurate; false trusts them, cheaper).
  */
 public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile, Profile profile,
-    SearchOrder order, boolean vertexStage, java.util.List<String> variants) {
+    SearchOrder order, boolean vertexStage, java.util.List<String> variants,
+    boolean renormalizeVaryings) {
   public WeaveRequest {
     if ((treeSource == null) == (tree == null) && treeFile == null) {
       throw new IllegalArgumentException("give a tree file, its text, or a tree");
@@ -25,34 +27,39 @@ public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile,
 
   /** Weave the tree file at {@code path}. */
   public static WeaveRequest of(Path path) {
-    return new WeaveRequest(null, null, path, null, null, false, null);
+    return new WeaveRequest(null, null, path, null, null, false, null, true);
   }
 
   /** Weave tree-file text; {@code path} is only used in diagnostics. */
   public static WeaveRequest of(String path, String text) {
-    return new WeaveRequest(new SourceFile(path, text), null, null, null, null, false, null);
+    return new WeaveRequest(new SourceFile(path, text), null, null, null, null, false, null, true);
   }
 
   /** Weave a tree built in code. */
   public static WeaveRequest of(ShadeTree tree) {
-    return new WeaveRequest(null, tree, null, null, null, false, null);
+    return new WeaveRequest(null, tree, null, null, null, false, null, true);
   }
 
   public WeaveRequest withProfile(Profile p) {
-    return new WeaveRequest(treeSource, tree, treeFile, p, order, vertexStage, variants);
+    return new WeaveRequest(treeSource, tree, treeFile, p, order, vertexStage, variants, renormalizeVaryings);
   }
 
   public WeaveRequest withOrder(SearchOrder o) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, o, vertexStage, variants);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, o, vertexStage, variants, renormalizeVaryings);
   }
 
   /** Also weave the vertex stage (for rendering). */
   public WeaveRequest withVertexStage(boolean v) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, v, variants);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, v, variants, renormalizeVaryings);
+  }
+
+  /** Renormalize interpolated unit varyings (true, the default) or trust them as unit. */
+  public WeaveRequest withRenormalizedVaryings(boolean r) {
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants, r);
   }
 
   /** Use these atom variants where they exist, the first listed first. */
   public WeaveRequest withVariants(java.util.List<String> v) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, v);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, v, renormalizeVaryings);
   }
 }

@@ -27,6 +27,7 @@ import org.shadeweaver.weave.ProgramAssembler;
 import org.shadeweaver.weave.ProgramNode;
 import org.shadeweaver.weave.Renamer;
 import org.shadeweaver.weave.TopologicalSorter;
+import org.shadeweaver.weave.Value;
 import org.shadeweaver.weave.VertexStage;
 import org.shadeweaver.emit.ShaderVariable;
 import org.shadeweaver.weave.WovenProgram;
@@ -93,12 +94,13 @@ public final class Weaver {
 
     CoercionSearch search = searches.computeIfAbsent(List.of(request.order(), request.variants()),
         k -> new CoercionSearch(library.coercions(request.variants()), request.order(), CostModel.declared()));
-    InputMatcher matcher = new InputMatcher(library, search, names, Stage.FRAGMENT, diagnostics);
+    var readType = Value.readType(Stage.FRAGMENT, library.types(), request.renormalizeVaryings());
+    InputMatcher matcher = new InputMatcher(library, search, names, readType, diagnostics);
     InputMatcher.Matched matched = matcher.match(tree, nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return failed(diagnostics);
 
     WovenProgram program = ProgramAssembler.assemble(tree.name(), tree.path(), Stage.FRAGMENT, nodes,
-        matched, library);
+        matched, library, readType);
     GlslWriter writer = new GlslWriter(request.profile(), library.types());
     GlslWriter.Emitted emitted = writer.write(program);
     if (!request.vertexStage()) {

@@ -64,11 +64,22 @@ class VariantTest {
         .withVariants(List.of("per-vertex")));
     assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
     assertTrue(r.glsl().contains("// LightVector@per-vertex, node 'light'"), r.glsl());
-    assertFalse(r.glsl().contains("// coercion NormalizeDirection"), "taken as unit per pixel");
+    assertTrue(r.glsl().contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC"),
+        "interpolation drops unit length: renormalized per pixel");
     assertTrue(r.vertex().glsl().contains("vToLight_w = normalize(lightPos_w - position_w);"));
     org.shadeweaver.validate.GlslangValidator g = new org.shadeweaver.validate.GlslangValidator();
     assertTrue(g.validate(r.glsl(), org.shadeweaver.emit.Profile.VULKAN).accepted());
     assertTrue(g.validate(r.vertex().glsl(), org.shadeweaver.emit.Profile.VULKAN,
         org.shadeweaver.atoms.Stage.VERTEX).accepted());
+  }
+
+  @Test
+  void skippingRenormalizationTrustsInterpolatedUnitVaryings() {
+    String tree = "node light = LightVector\nnode diffuse = Lambert\nlight -> diffuse\n";
+    WeaveResult r = new Weaver(Fixtures.standard()).weave(WeaveRequest.of("t.tree", tree)
+        .withVariants(List.of("per-vertex")).withRenormalizedVaryings(false));
+    assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
+    assertFalse(r.glsl().contains("// coercion NormalizeDirection"), r.glsl());
+    assertTrue(r.glsl().contains("varying VEC3_U_W_VEC vToLight_w;"), r.glsl());
   }
 }

@@ -51,6 +51,11 @@ final class WeaveCommand implements Callable<Integer> {
           + " vertex); repeatable, the first listed wins.")
   java.util.List<String> variants = new java.util.ArrayList<>();
 
+  @Option(names = "--skip-renormalization",
+      description = "Trust unit varyings as unit after interpolation instead of renormalizing them"
+          + " per pixel (cheaper; interpolation shortens them between vertices).")
+  boolean skipRenormalization;
+
   @Option(names = "--interface", paramLabel = "FILE.json",
       description = "Write the shader's interface (uniforms, samplers, varyings) as JSON.")
   Path interfaceFile;
@@ -69,7 +74,8 @@ final class WeaveCommand implements Callable<Integer> {
     if (library == null) return Main.BAD_INPUT;
     WeaveResult result = new Weaver(library)
         .weave(WeaveRequest.of(tree).withProfile(profile).withOrder(order)
-            .withVertexStage(vertexFile != null).withVariants(variants));
+            .withVertexStage(vertexFile != null).withVariants(variants)
+            .withRenormalizedVaryings(!skipRenormalization));
     Options.print(result.diagnostics(), parent.err);
     if (!result.succeeded()) {
       Options.summary(result.diagnostics(), parent.err);

@@ -13,7 +13,6 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Port;
-import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.search.CoercionPath;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.source.DiagnosticCode;
@@ -36,7 +35,7 @@ public final class InputMatcher {
   private final CoercionSearch search;
   private final NameAllocator names;
   private final Diagnostics diagnostics;
-  private final Stage stage;
+  private final java.util.function.Function<Global, SemanticType> readType;
   private final Map<String, List<Arrow>> incoming = new HashMap<>();
   private final Map<String, ProgramNode> byTreeId = new HashMap<>();
   private final Map<String, Value> globals = new LinkedHashMap<>();
@@ -44,9 +43,9 @@ public final class InputMatcher {
   private int nextId;
 
   public InputMatcher(AtomLibrary library, CoercionSearch search, NameAllocator names,
-      Stage stage, Diagnostics diagnostics) {
+      java.util.function.Function<Global, SemanticType> readType, Diagnostics diagnostics) {
     this.library = library;
-    this.stage = stage;
+    this.readType = readType;
     this.search = search;
     this.names = names;
     this.diagnostics = diagnostics;
@@ -231,7 +230,7 @@ public final class InputMatcher {
   }
 
   private Value globalValue(Global g, boolean introduced) {
-    return globals.computeIfAbsent(g.name(), k -> Value.ofGlobal(g, introduced, stage, library.types()));
+    return globals.computeIfAbsent(g.name(), k -> Value.ofGlobal(g, introduced, readType));
   }
 
   private void introduceUniform(ProgramNode node, Port param, SemanticType target) {

@@ -21,7 +21,8 @@ public final class ProgramAssembler {
   private ProgramAssembler() {}
 
   public static WovenProgram assemble(String shaderName, String treePath, Stage stage,
-      List<ProgramNode> sorted, InputMatcher.Matched matched, AtomLibrary library) {
+      List<ProgramNode> sorted, InputMatcher.Matched matched, AtomLibrary library,
+      java.util.function.Function<Global, org.shadeweaver.types.SemanticType> readType) {
     List<ProgramNode> order = new ArrayList<>();
     for (Value g : matched.globals().values()) addProducts(g, order);
     for (ProgramNode n : sorted) {
@@ -44,7 +45,7 @@ public final class ProgramAssembler {
         if (g == null) g = library.global(id);
         if (g == null) continue;
         Value known = matched.globals().get(id);
-        used.put(id, known != null ? known : Value.ofGlobal(g, false, stage, library.types()));
+        used.put(id, known != null ? known : Value.ofGlobal(g, false, readType));
       }
       for (String s : n.atom().structs()) addRoutine(library.routine(s), library, routines, visiting);
       for (String r : n.atom().routines()) addRoutine(library.routine(r), library, routines, visiting);

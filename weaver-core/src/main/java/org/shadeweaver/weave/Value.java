@@ -42,14 +42,20 @@ public final class Value {
     return new Value(producer, port, null, false, null, type);
   }
 
+  /** A global with the type its stage reads it at (see {@link #readType}). */
+  static Value ofGlobal(Global global, boolean introduced, java.util.function.Function<Global, SemanticType> readType) {
+    return new Value(null, null, global, introduced, null, readType.apply(global));
+  }
+
   /**
-   * A global as the given stage reads it: a varying read by the fragment stage has passed
-   * interpolation, which drops unit length, so its type loses the registry's dropped axes.
+   * The type a stage reads a global at: a varying read by the fragment stage has passed
+   * interpolation, which drops unit length (the registry's dropped axes), unless the weave
+   * trusts interpolated unit vectors ({@code renormalize} false, weave --skip-renormalization).
    */
-  static Value ofGlobal(Global global, boolean introduced, Stage stage, TypeRegistry types) {
-    SemanticType type = stage == Stage.FRAGMENT && global.kind() == GlobalKind.VARYING
-        ? types.afterInterpolation(global.type()) : global.type();
-    return new Value(null, null, global, introduced, null, type);
+  public static java.util.function.Function<Global, SemanticType> readType(Stage stage,
+      TypeRegistry types, boolean renormalize) {
+    if (stage != Stage.FRAGMENT || !renormalize) return Global::type;
+    return g -> g.kind() == GlobalKind.VARYING ? types.afterInterpolation(g.type()) : g.type();
   }
 
   /** Records the product of coercing this value with the coercion node {@code producer}. */

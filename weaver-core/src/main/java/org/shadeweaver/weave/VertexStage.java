@@ -59,11 +59,12 @@ public final class VertexStage {
     }
     ShadeTree none = new ShadeTree(fragment.shaderName(), fragment.treePath(), List.of(), List.of(),
         List.of(), null);
-    InputMatcher matcher = new InputMatcher(library, search, names, Stage.VERTEX, diagnostics);
+    var readType = Value.readType(Stage.VERTEX, library.types(), true);
+    InputMatcher matcher = new InputMatcher(library, search, names, readType, diagnostics);
     InputMatcher.Matched matched = matcher.match(none, nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return null;
     WovenProgram program = ProgramAssembler.assemble(fragment.shaderName(), fragment.treePath(),
-        Stage.VERTEX, nodes, matched, library);
+        Stage.VERTEX, nodes, matched, library, readType);
     for (Value g : program.globals()) {
       if (g.global().kind() == GlobalKind.ATTRIBUTE
           && !org.shadeweaver.emit.Profile.MESH_ATTRIBUTES.containsKey(g.name())) {
