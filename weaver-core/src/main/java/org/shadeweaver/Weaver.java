@@ -94,7 +94,8 @@ public final class Weaver {
 
     CoercionSearch search = searches.computeIfAbsent(List.of(request.order(), request.variants()),
         k -> new CoercionSearch(library.coercions(request.variants()), request.order(), CostModel.declared()));
-    var readType = Value.readType(Stage.FRAGMENT, library.types(), request.renormalizeVaryings());
+    var readType = Value.readType(Stage.FRAGMENT, library.types(), request.renormalizeVaryings(),
+        g -> VertexStage.writtenType(library, g, request.variants()));
     InputMatcher matcher = new InputMatcher(library, search, names, readType, diagnostics);
     InputMatcher.Matched matched = matcher.match(tree, nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return failed(diagnostics);
@@ -109,7 +110,8 @@ public final class Weaver {
     }
 
     WovenProgram vertex = VertexStage.weave(program, library, search,
-        new NameAllocator(request.profile().reservedWords()), vertexTerminal, diagnostics);
+        new NameAllocator(request.profile().reservedWords()), vertexTerminal, request.variants(),
+        diagnostics);
     if (vertex == null) return failed(diagnostics);
     Map<String, Integer> locations = new HashMap<>();
     for (ShaderVariable v : emitted.shaderInterface().withRole(ShaderVariable.Role.VARYING)) {

@@ -82,4 +82,20 @@ class VariantTest {
     assertFalse(r.glsl().contains("// coercion NormalizeDirection"), r.glsl());
     assertTrue(r.glsl().contains("varying VEC3_U_W_VEC vToLight_w;"), r.glsl());
   }
+
+  @Test
+  void perVertexViewVectorsAreNormalizedPerVertexAndTrustedOnlyWhenAsked() {
+    String tree = "node r = Reflect\nnode e = CubeMap\nr -> e\n";
+    Weaver w = new Weaver(Fixtures.standard());
+    WeaveResult renormalized = w.weave(WeaveRequest.of("t.tree", tree).withVertexStage(true)
+        .withVariants(List.of("per-vertex")));
+    assertTrue(renormalized.vertex().glsl().contains("vIncoming_w = normalize(position_w - eyePos_w);"));
+    assertTrue(renormalized.glsl().contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC"));
+    WeaveResult trusted = w.weave(WeaveRequest.of("t.tree", tree).withVertexStage(true)
+        .withVariants(List.of("per-vertex")).withRenormalizedVaryings(false));
+    assertFalse(trusted.glsl().contains("// coercion NormalizeDirection"), trusted.glsl());
+    assertTrue(trusted.glsl().contains("varying VEC3_U_W_VEC vIncoming_w;"), trusted.glsl());
+    WeaveResult plain = w.weave(WeaveRequest.of("t.tree", tree).withRenormalizedVaryings(false));
+    assertTrue(plain.glsl().contains("// coercion NormalizeDirection"), "a non-unit varying is never trusted");
+  }
 }

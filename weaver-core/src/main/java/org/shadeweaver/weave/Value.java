@@ -48,14 +48,19 @@ public final class Value {
   }
 
   /**
-   * The type a stage reads a global at: a varying read by the fragment stage has passed
-   * interpolation, which drops unit length (the registry's dropped axes), unless the weave
-   * trusts interpolated unit vectors ({@code renormalize} false, weave --skip-renormalization).
+   * The type a stage reads a global at. A varying read by the fragment stage has the type the
+   * vertex stage writes it with ({@code written}), after interpolation, which drops unit length
+   * (the registry's dropped axes) unless the weave trusts interpolated unit vectors
+   * ({@code renormalize} false, weave --skip-renormalization).
    */
   public static java.util.function.Function<Global, SemanticType> readType(Stage stage,
-      TypeRegistry types, boolean renormalize) {
-    if (stage != Stage.FRAGMENT || !renormalize) return Global::type;
-    return g -> g.kind() == GlobalKind.VARYING ? types.afterInterpolation(g.type()) : g.type();
+      TypeRegistry types, boolean renormalize, java.util.function.Function<Global, SemanticType> written) {
+    if (stage != Stage.FRAGMENT) return Global::type;
+    return g -> {
+      if (g.kind() != GlobalKind.VARYING) return g.type();
+      SemanticType t = written.apply(g);
+      return renormalize ? types.afterInterpolation(t) : t;
+    };
   }
 
   /** Records the product of coercing this value with the coercion node {@code producer}. */

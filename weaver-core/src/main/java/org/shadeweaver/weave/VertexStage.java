@@ -27,12 +27,12 @@ public final class VertexStage {
   private VertexStage() {}
 
   public static WovenProgram weave(WovenProgram fragment, AtomLibrary library, CoercionSearch search,
-      NameAllocator names, Atom terminal, Diagnostics diagnostics) {
+      NameAllocator names, Atom terminal, List<String> variants, Diagnostics diagnostics) {
     List<ProgramNode> nodes = new ArrayList<>();
     Position here = Position.synthetic("vertex stage");
     for (Value v : fragment.globals()) {
       if (v.global().kind() != GlobalKind.VARYING) continue;
-      Atom provider = provider(library, v.name());
+      Atom provider = provider(library, v.name(), variants);
       if (provider == null) {
         diagnostics.error(DiagnosticCode.WEAVE_NO_PROVIDER, v.global().position(), "no vertex-stage"
             + " atom returns varying '" + v.name() + "' (" + v.type() + "); add one with"
@@ -59,7 +59,7 @@ public final class VertexStage {
     }
     ShadeTree none = new ShadeTree(fragment.shaderName(), fragment.treePath(), List.of(), List.of(),
         List.of(), null);
-    var readType = Value.readType(Stage.VERTEX, library.types(), true);
+    var readType = Value.readType(Stage.VERTEX, library.types(), true, org.shadeweaver.atoms.Global::type);
     InputMatcher matcher = new InputMatcher(library, search, names, readType, diagnostics);
     InputMatcher.Matched matched = matcher.match(none, nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return null;
@@ -76,12 +76,26 @@ public final class VertexStage {
     return diagnostics.hasErrors() ? null : program;
   }
 
-  /** The first vertex-stage atom (load order, variants aside) with a return named {@code varying}. */
-  static Atom provider(AtomLibrary library, String varying) {
+  /**
+   * The vertex-stage atom that writes {@code varying}: the first (load order) with a return of
+   * that name, or its variant when one of {@code variants} exists; null when none does.
+   */
+  public static Atom provider(AtomLibrary library, String varying, List<String> variants) {
     for (Atom a : library.atoms()) {
       if (a.stage() != Stage.VERTEX || a.name().contains(AtomLibrary.VARIANT)) continue;
-      for (Port r : a.returns()) if (r.name().equals(varying)) return a;
+      for (Port r : a.returns()) if (r.name().equals(varying)) return library.resolve(a.name(), variants);
     }
     return null;
+  }
+
+  /**
+   * The type a varying leaves the vertex stage with: its provider's return type when that is
+   * more specific than the varying's declared type (a unit vector), else the declared type.
+   */
+  public static org.shadeweaver.types.SemanticType writtenType(AtomLibrary library,
+      org.shadeweaver.atoms.Global varying, List<String> variants) {
+    Atom p = provider(library, varying.name(), variants);
+    Port r = p == null ? null : p.output(varying.name());
+    return r != null && r.type().isCoveredBy(varying.type()) ? r.type() : varying.type();
   }
 }
