@@ -80,8 +80,8 @@ public final class GoldenRun {
       ImageIO.write(actual, "png", reportDir.resolve(c.name() + ".actual.png").toFile());
       int nonFinite = o.woven().image().nonFiniteCount();
       if (update) {
+        // Any differing pixel rewrites the golden: an update makes it exactly what renders now.
         boolean changed = !Files.exists(c.golden())
-            || !GoldenImages.compare(GoldenImages.read(c.golden()), actual).matches()
             || GoldenImages.compare(GoldenImages.read(c.golden()), actual).maxDifference() > 0;
         if (changed) {
           Files.createDirectories(c.golden().getParent());

@@ -66,7 +66,7 @@ public final class CoercionSearch {
     return i < 0 ? Integer.MAX_VALUE : i;
   }
 
-  /** A partial path in the search frontier; {@code ranks} is its coercions by library index. */
+  /** A partial path in the search frontier: its last coercion (library index) and what precedes it. */
   private record Partial(SemanticType type, Partial previous, int coercion, int steps, int cost) {}
 
   private int comparePartials(Partial a, Partial b) {

@@ -51,14 +51,12 @@ public final class ProgramAssembler {
       for (String r : n.atom().routines()) addRoutine(library.routine(r), library, routines, visiting);
     }
     // A vertex stage writes its varyings: they are outputs, declared apart from what it reads.
-    List<Value> read = new ArrayList<>();
     List<Value> written = new ArrayList<>();
     for (ProgramNode n : order) {
       for (Value v : n.outputs()) if (n.writesGlobal(v)) written.add(v);
     }
-    for (Value v : used.values()) read.add(v);
-    return new WovenProgram(shaderName, treePath, stage, order, read, written,
-        new ArrayList<>(routines));
+    return new WovenProgram(shaderName, treePath, stage, order, new ArrayList<>(used.values()),
+        written, new ArrayList<>(routines));
   }
 
   private static void addProducts(Value root, List<ProgramNode> order) {
