@@ -22,6 +22,13 @@ public record WeaveResult(String glsl, ShaderInterface shaderInterface, WovenPro
     diagnostics = List.copyOf(diagnostics);
   }
 
+  /** A result from its woven stages; {@code fragment} null when an error stopped weaving. */
+  static WeaveResult of(Stage fragment, Stage vertex, List<Diagnostic> diagnostics) {
+    if (fragment == null) return new WeaveResult(null, null, null, null, diagnostics);
+    return new WeaveResult(fragment.glsl(), fragment.shaderInterface(), fragment.program(), vertex,
+        diagnostics);
+  }
+
   public boolean succeeded() {
     return glsl != null && diagnostics.stream().noneMatch(Diagnostic::isError);
   }

@@ -1,35 +1,31 @@
 package org.shadeweaver;
 
-import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
 import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.AtomLibrary;
-import org.shadeweaver.atoms.Port;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.emit.GlslWriter;
+import org.shadeweaver.emit.InterfaceLayout;
 import org.shadeweaver.emit.Profile;
+import org.shadeweaver.emit.ShaderInterface;
+import org.shadeweaver.emit.ShaderVariable;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.search.CostModel;
 import org.shadeweaver.source.Diagnostics;
-import org.shadeweaver.source.Position;
 import org.shadeweaver.source.SourceFile;
-import org.shadeweaver.tree.Feature;
 import org.shadeweaver.tree.ShadeTree;
 import org.shadeweaver.tree.TreeChecker;
 import org.shadeweaver.tree.TreeNode;
 import org.shadeweaver.tree.TreeParser;
-import org.shadeweaver.tree.Endpoint;
-import org.shadeweaver.weave.InputMatcher;
+import org.shadeweaver.weave.FragmentStage;
 import org.shadeweaver.weave.NameAllocator;
-import org.shadeweaver.weave.ProgramAssembler;
-import org.shadeweaver.weave.ProgramNode;
-import org.shadeweaver.weave.Renamer;
+import org.shadeweaver.weave.StageSpec;
+import org.shadeweaver.weave.StageWeaver;
 import org.shadeweaver.weave.TopologicalSorter;
-import org.shadeweaver.weave.Value;
 import org.shadeweaver.weave.VertexStage;
-import org.shadeweaver.emit.ShaderVariable;
 import org.shadeweaver.weave.WovenProgram;
 
 /**
@@ -47,20 +43,14 @@ public final class Weaver {
   private final Atom terminal;
   private final Atom vertexTerminal;
   /** One memoizing search per (order, variants) asked for. */
-  private final Map<List<Object>, CoercionSearch> searches = new java.util.concurrent.ConcurrentHashMap<>();
+  private final Map<List<Object>, CoercionSearch> searches = new ConcurrentHashMap<>();
 
   public Weaver(AtomLibrary library) {
     this.library = library;
-    this.terminal = new Atom("terminal", Stage.FRAGMENT,
-        List.of(new Port("fragColor", library.types().parse("VEC4_RGB"), null, "the pixel color",
-            Position.synthetic("terminal"))),
-        List.of(), List.of(), List.of(), List.of(), -1, java.util.Set.of(), false, false, List.of(),
-        "", Position.synthetic("terminal"), null);
-    this.vertexTerminal = new Atom("position", Stage.VERTEX,
-        List.of(new Port("position", library.types().parse("VEC4_C_PNT"), null,
-            "the clip-space position", Position.synthetic("terminal"))),
-        List.of(), List.of(), List.of(), List.of(), -1, java.util.Set.of(), false, false, List.of(),
-        "", Position.synthetic("terminal"), null);
+    this.terminal = StageSpec.terminal("terminal", Stage.FRAGMENT, "fragColor",
+        library.types().parse("VEC4_RGB"), "the pixel color");
+    this.vertexTerminal = StageSpec.terminal("position", Stage.VERTEX, "position",
+        library.types().parse("VEC4_C_PNT"), "the clip-space position");
   }
 
   public AtomLibrary library() {
@@ -68,9 +58,9 @@ public final class Weaver {
   }
 
   /**
-   * The pipeline: parse the tree, check it, sort it, rename, match inputs, assemble, write GLSL;
-   * then, when asked, weave and write the vertex stage that feeds it. Each phase reports into one
-   * list of diagnostics, and weaving stops after a phase with errors.
+   * The pipeline: parse the tree, check it, sort it, weave the fragment stage, lay out its
+   * interface, write its GLSL; then, when asked, the same for the vertex stage that feeds it.
+   * Each phase reports into one list of diagnostics, and weaving stops after a phase with errors.
    */
   public WeaveResult weave(WeaveRequest request) {
     Diagnostics diagnostics = new Diagnostics();
@@ -88,61 +78,54 @@ public final class Weaver {
     List<TreeNode> sorted = TopologicalSorter.sort(tree, outputId, diagnostics);
     if (diagnostics.hasErrors()) return failed(diagnostics);
 
-    List<ProgramNode> nodes = instantiate(tree, sorted, request.variants());
-    NameAllocator names = new NameAllocator(request.profile().reservedWords());
-    Renamer.rename(nodes.subList(0, nodes.size() - 1), library, names);
+    StageWeaver stages = new StageWeaver(library, search(request));
+    StageSpec fragmentSpec = FragmentStage.spec(tree, sorted, library, terminal,
+        request.variants(), request.renormalizeVaryings());
+    WovenProgram fragment = stages.weave(fragmentSpec, names(request), diagnostics);
+    if (fragment == null) return failed(diagnostics);
+    WeaveResult.Stage fragmentStage = write(fragment, request.profile(), Map.of());
+    if (!request.vertexStage()) return WeaveResult.of(fragmentStage, null, diagnostics.list());
 
-    CoercionSearch search = searches.computeIfAbsent(List.of(request.order(), request.variants()),
-        k -> new CoercionSearch(library.coercions(request.variants()), request.order(), CostModel.declared()));
-    var readType = Value.readType(Stage.FRAGMENT, library.types(), request.renormalizeVaryings(),
-        g -> VertexStage.writtenType(library, g, request.variants()));
-    InputMatcher matcher = new InputMatcher(library, search, names, readType, diagnostics);
-    InputMatcher.Matched matched = matcher.match(tree, nodes, nodes.size() + 1);
-    if (diagnostics.hasErrors()) return failed(diagnostics);
-
-    WovenProgram program = ProgramAssembler.assemble(tree.name(), tree.path(), Stage.FRAGMENT, nodes,
-        matched, library, readType);
-    GlslWriter writer = new GlslWriter(request.profile(), library.types());
-    GlslWriter.Emitted emitted = writer.write(program);
-    if (!request.vertexStage()) {
-      return new WeaveResult(emitted.glsl(), emitted.shaderInterface(), program, null,
-          diagnostics.list());
-    }
-
-    WovenProgram vertex = VertexStage.weave(program, library, search,
-        new NameAllocator(request.profile().reservedWords()), vertexTerminal, request.variants(),
+    StageSpec vertexSpec = VertexStage.spec(fragment, library, vertexTerminal, request.variants(),
         diagnostics);
+    if (vertexSpec == null) return failed(diagnostics);
+    WovenProgram vertex = stages.weave(vertexSpec, names(request), diagnostics);
     if (vertex == null) return failed(diagnostics);
-    Map<String, Integer> locations = new HashMap<>();
-    for (ShaderVariable v : emitted.shaderInterface().withRole(ShaderVariable.Role.VARYING)) {
-      locations.put(v.name(), v.location());
-    }
-    GlslWriter.Emitted vertexEmitted = writer.write(vertex, locations);
-    return new WeaveResult(emitted.glsl(), emitted.shaderInterface(), program,
-        new WeaveResult.Stage(vertexEmitted.glsl(), vertexEmitted.shaderInterface(), vertex),
-        diagnostics.list());
+    VertexStage.checkAttributes(vertex, diagnostics);
+    if (diagnostics.hasErrors()) return failed(diagnostics);
+    WeaveResult.Stage vertexStage = write(vertex, request.profile(),
+        varyingLocations(fragmentStage.shaderInterface()));
+    return WeaveResult.of(fragmentStage, vertexStage, diagnostics.list());
   }
 
-  /** One program node per sorted tree node (ids by topological position, from 1), then the terminal. */
-  private List<ProgramNode> instantiate(ShadeTree tree, List<TreeNode> sorted, List<String> variants) {
-    Map<String, List<String>> features = new HashMap<>();
-    for (Feature f : tree.features()) {
-      for (Endpoint e : f.nodes()) {
-        List<String> list = features.computeIfAbsent(e.node(), k -> new ArrayList<>());
-        if (!list.contains(f.name())) list.add(f.name());
-      }
+  /** Lays out a woven stage's interface, then writes its text as the layout says. */
+  private WeaveResult.Stage write(WovenProgram program, Profile profile,
+      Map<String, Integer> outputLocations) {
+    ShaderInterface layout = InterfaceLayout.of(program, profile, outputLocations);
+    String glsl = new GlslWriter(profile, library.types()).write(program, layout);
+    return new WeaveResult.Stage(glsl, layout, program);
+  }
+
+  /** The locations the fragment stage reads its varyings at, for the vertex stage to write. */
+  private static Map<String, Integer> varyingLocations(ShaderInterface fragment) {
+    Map<String, Integer> locations = new HashMap<>();
+    for (ShaderVariable v : fragment.withRole(ShaderVariable.Role.VARYING)) {
+      locations.put(v.name(), v.location());
     }
-    List<ProgramNode> nodes = new ArrayList<>(sorted.size() + 1);
-    for (int i = 0; i < sorted.size(); i++) {
-      TreeNode t = sorted.get(i);
-      nodes.add(ProgramNode.forAtom(i + 1, library.resolve(t.atom(), variants), t,
-          features.getOrDefault(t.id(), List.of())));
-    }
-    nodes.add(ProgramNode.terminal(sorted.size() + 1, terminal));
-    return nodes;
+    return locations;
+  }
+
+  private CoercionSearch search(WeaveRequest request) {
+    return searches.computeIfAbsent(List.of(request.order(), request.variants()),
+        k -> new CoercionSearch(library.coercions(request.variants()), request.order(),
+            CostModel.declared()));
+  }
+
+  private static NameAllocator names(WeaveRequest request) {
+    return new NameAllocator(request.profile().reservedWords());
   }
 
   private static WeaveResult failed(Diagnostics diagnostics) {
-    return new WeaveResult(null, null, null, null, diagnostics.list());
+    return WeaveResult.of(null, null, diagnostics.list());
   }
 }

@@ -12,11 +12,9 @@ import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
 import net.jqwik.api.constraints.LongRange;
 import org.shadeweaver.emit.Profile;
-import org.shadeweaver.search.CoercionPath;
 import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.validate.GlslangValidator;
-import org.shadeweaver.weave.Link;
-import org.shadeweaver.weave.ProgramNode;
+import org.shadeweaver.weave.WovenNode;
 
 /** Properties of weaving random well-formed trees over the standard library. */
 class WeaverProperties {
@@ -41,21 +39,22 @@ class WeaverProperties {
   void theSortRespectsEveryEdgeAndNamesAreUniqueAndNeverReserved(
       @ForAll @LongRange(min = 0, max = 1_000_000) long seed, @ForAll @IntRange(min = 1, max = 40) int size) {
     WeaveResult r = weave(seed, size, Profile.GLSL110, SearchOrder.PAPER);
-    List<ProgramNode> nodes = r.program().nodes();
+    List<WovenNode> nodes = r.program().nodes();
     Set<String> locals = new HashSet<>();
+    java.util.Map<Integer, Integer> position = new java.util.HashMap<>();
+    for (int i = 0; i < nodes.size(); i++) position.put(nodes.get(i).id(), i);
     for (int i = 0; i < nodes.size(); i++) {
-      ProgramNode n = nodes.get(i);
-      for (Link l : n.links()) {
-        if (n.role() == ProgramNode.Role.TERMINAL) continue;
-        ProgramNode producer = l.value().producer();
-        if (producer != null) assertTrue(nodes.indexOf(producer) < i, "a value is made before it is read");
-        if (l.param().type().isOpaque()) continue;
-        String name = n.localName(l.param().name());
+      WovenNode n = nodes.get(i);
+      if (n.role() == WovenNode.Role.TERMINAL) continue;
+      for (WovenNode.Input in : n.inputs()) {
+        if (in.producer() != 0) assertTrue(position.get(in.producer()) < i, "a value is made before it is read");
+        if (in.opaque()) continue;
+        String name = in.local();
         assertTrue(locals.add(name), "unique: " + name);
         assertTrue(!RESERVED.contains(name) && !name.startsWith("gl_") && !name.contains("__"), name);
       }
-      for (var ret : n.atom().returns()) {
-        String name = n.localName(ret.name());
+      for (WovenNode.Output out : n.outputs()) {
+        String name = out.local();
         assertTrue(locals.add(name), "unique: " + name);
         assertTrue(!RESERVED.contains(name), name);
       }
@@ -66,14 +65,14 @@ class WeaverProperties {
   void insertedCoercionsChainTheirTypes(@ForAll @LongRange(min = 0, max = 1_000_000) long seed,
       @ForAll @IntRange(min = 1, max = 40) int size, @ForAll SearchOrder order) {
     WeaveResult r = weave(seed, size, Profile.GLSL110, order);
-    for (ProgramNode n : r.program().nodes()) {
-      for (Link l : n.links()) {
-        assertTrue(l.value().type().withoutVariables().isCoveredBy(n.typeOf(l.param()).withoutVariables())
-            || n.typeOf(l.param()).hasVariables(), () -> l + " into " + n.label());
+    for (WovenNode n : r.program().nodes()) {
+      for (WovenNode.Input in : n.inputs()) {
+        assertTrue(in.valueType().withoutVariables().isCoveredBy(in.type().withoutVariables())
+            || in.type().hasVariables(), () -> in + " into " + n.label());
       }
-      if (n.role() == ProgramNode.Role.COERCION) {
-        CoercionPath.Step step = n.step();
-        assertEquals(step.result(), n.outputs().get(0).type());
+      if (n.role() == WovenNode.Role.COERCION) {
+        assertEquals(n.coercion().to(), n.outputs().get(0).type());
+        assertEquals(n.coercion().from(), n.inputs().get(0).valueType());
       }
     }
   }

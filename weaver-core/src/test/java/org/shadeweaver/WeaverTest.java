@@ -18,8 +18,8 @@ import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.tree.ShadeTree;
-import org.shadeweaver.weave.Link;
-import org.shadeweaver.weave.ProgramNode;
+import org.shadeweaver.weave.LinkSource;
+import org.shadeweaver.weave.WovenNode;
 
 class WeaverTest {
   static final String BUMPY_GLASS = """
@@ -51,16 +51,34 @@ class WeaverTest {
     return n;
   }
 
-  private static ProgramNode node(WeaveResult r, String id) {
-    for (ProgramNode n : r.program().nodes()) {
-      if (n.treeNode() != null && n.treeNode().id().equals(id)) return n;
-    }
-    throw new AssertionError("no node " + id);
+  private static WovenNode node(WeaveResult r, String id) {
+    WovenNode n = r.program().node(id);
+    if (n == null) throw new AssertionError("no node " + id);
+    return n;
   }
 
-  private static Link link(WeaveResult r, String id, String param) {
-    for (Link l : node(r, id).links()) if (l.param().name().equals(param)) return l;
-    throw new AssertionError("no link " + id + "." + param);
+  private static WovenNode byId(WeaveResult r, int id) {
+    for (WovenNode n : r.program().nodes()) if (n.id() == id) return n;
+    throw new AssertionError("no node #" + id);
+  }
+
+  private static WovenNode.Input link(WeaveResult r, String id, String param) {
+    WovenNode.Input in = node(r, id).input(param);
+    if (in == null) throw new AssertionError("no link " + id + "." + param);
+    return in;
+  }
+
+  /** The return or global a linked value was coerced from (itself when it was not). */
+  private static String root(WeaveResult r, WovenNode.Input in) {
+    while (in.producer() != 0 && byId(r, in.producer()).role() == WovenNode.Role.COERCION) {
+      in = byId(r, in.producer()).inputs().get(0);
+    }
+    return in.value();
+  }
+
+  /** The identifier of a node's first return. */
+  private static String output(WeaveResult r, String id) {
+    return node(r, id).outputs().get(0).local();
   }
 
   @Test
@@ -69,15 +87,15 @@ class WeaverTest {
     String glsl = r.glsl();
     assertEquals(1, count(glsl, "// coercion NormalTangentToObject"), "the normal goes to world space once");
     assertEquals(1, count(glsl, "// coercion NormalizeNormal"));
-    String normal = link(r, "refl", "vNormal_w").value().name();
-    assertEquals(normal, link(r, "fresnel", "vNormal_w").value().name());
-    assertEquals(normal, link(r, "refr", "vNormal_w").value().name());
+    String normal = link(r, "refl", "vNormal_w").value();
+    assertEquals(normal, link(r, "fresnel", "vNormal_w").value());
+    assertEquals(normal, link(r, "refr", "vNormal_w").value());
     assertEquals(2, count(glsl, "textureCube\\(evtCubeMap, "), "both CubeMaps read one map");
     assertEquals(1, count(glsl, "uniform TEXCUBE evtCubeMap;"));
-    assertEquals(node(r, "modRefl").outputs().get(0), link(r, "sum", "a").value());
-    assertEquals(node(r, "modRefr").outputs().get(0), link(r, "sum", "b").value());
-    assertEquals(node(r, "fresnel").outputs().get(0), link(r, "invert", "x").value());
-    assertEquals(node(r, "invert").outputs().get(0), link(r, "modRefr", "factor").value());
+    assertEquals(output(r, "modRefl"), link(r, "sum", "a").value());
+    assertEquals(output(r, "modRefr"), link(r, "sum", "b").value());
+    assertEquals(output(r, "fresnel"), link(r, "invert", "x").value());
+    assertEquals(output(r, "invert"), link(r, "modRefr", "factor").value());
     assertTrue(glsl.contains("gl_FragColor = sum;"));
     assertTrue(glsl.contains("// coercion NormalObjectToWorld: VEC4_O_NOR -> VEC4_W_NOR (cost 4)"), glsl);
     assertTrue(glsl.contains("// Fresnel, node 'fresnel' [Reflection, Refraction]"));
@@ -112,13 +130,13 @@ class WeaverTest {
         n -> c
         """.replace("n -> c\n", "output c\nn -> r\n"));
     assertTrue(r.succeeded(), Fixtures.messages(r.diagnostics()));
-    Link incoming = link(r, "r", "vIncoming");
-    assertEquals(Link.Source.DEFAULT_GLOBAL, incoming.source());
-    assertEquals("vIncoming_w", incoming.value().root().name());
-    assertEquals("NormalizeDirection", incoming.value().producer().atom().name(), "the default is coerced");
-    Link coords = link(r, "n", "bumpCoords");
-    assertEquals(Link.Source.DEFAULT_GLOBAL, coords.source());
-    assertEquals("texCoo", coords.value().name());
+    WovenNode.Input incoming = link(r, "r", "vIncoming");
+    assertEquals(LinkSource.DEFAULT_GLOBAL, incoming.source());
+    assertEquals("vIncoming_w", root(r, incoming));
+    assertEquals("NormalizeDirection", byId(r, incoming.producer()).atomName(), "the default is coerced");
+    WovenNode.Input coords = link(r, "n", "bumpCoords");
+    assertEquals(LinkSource.DEFAULT_GLOBAL, coords.source());
+    assertEquals("texCoo", coords.value());
     assertTrue(r.glsl().contains("textureCube(evtCubeMap, cubetexCoo)"), "samplers are substituted");
   }
 
@@ -126,13 +144,13 @@ class WeaverTest {
   void anUnlinkedInputGetsANewUniformNamedAfterIt() {
     WeaveResult r = Fixtures.weave(Fixtures.standard(), "node c = CubeMap\nnode m = Modulate\nc -> m\n");
     assertTrue(r.succeeded(), Fixtures.messages(r.diagnostics()));
-    Link factor = link(r, "m", "factor");
-    assertEquals(Link.Source.NEW_UNIFORM, factor.source());
-    assertEquals("factor", factor.value().name());
+    WovenNode.Input factor = link(r, "m", "factor");
+    assertEquals(LinkSource.NEW_UNIFORM, factor.source());
+    assertEquals("factor", factor.value());
     assertTrue(r.glsl().contains("uniform FLOAT factor;"));
     assertTrue(r.glsl().contains("factor_2 = factor;"), r.glsl());
-    Link coords = link(r, "c", "cubetexCoo");
-    assertEquals("cubetexCoo", coords.value().name());
+    WovenNode.Input coords = link(r, "c", "cubetexCoo");
+    assertEquals("cubetexCoo", coords.value());
     Diagnostic warning = r.diagnostics().get(0);
     assertEquals(DiagnosticCode.WEAVE_NEW_UNIFORM, warning.code());
     assertFalse(warning.isError());
@@ -150,8 +168,8 @@ class WeaverTest {
         e1 -> s
         e2 -> s
         """);
-    assertEquals(node(r, "e1").outputs().get(0), link(r, "s", "a").value());
-    assertEquals(node(r, "e2").outputs().get(0), link(r, "s", "b").value());
+    assertEquals(output(r, "e1"), link(r, "s", "a").value());
+    assertEquals(output(r, "e2"), link(r, "s", "b").value());
   }
 
   @Test
@@ -174,7 +192,7 @@ class WeaverTest {
         i -> m
         """;
     WeaveResult r = Fixtures.woven(Fixtures.standard(), tree);
-    assertEquals(node(r, "g").outputs().get(0), link(r, "i", "x").value());
+    assertEquals(output(r, "g"), link(r, "i", "x").value());
   }
 
   @Test
@@ -263,11 +281,11 @@ class WeaverTest {
         !!! END Shade
         """);
     WeaveResult r = Fixtures.woven(lib, "node n = NormalMap\nnode s = Shade\nn -> s\n");
-    ProgramNode s = node(r, "s");
+    WovenNode s = node(r, "s");
     // The normal comes in tangent space, so $s binds to T there, and the light follows it.
-    assertEquals("VEC3_U_T_NOR", s.typeOf(s.atom().param("n")).toString());
-    assertEquals("VEC3_U_T_VEC", s.typeOf(s.atom().param("l")).toString());
-    assertEquals("VEC3_U_T_VEC", link(r, "s", "l").value().type().toString());
+    assertEquals("VEC3_U_T_NOR", s.input("n").type().toString());
+    assertEquals("VEC3_U_T_VEC", s.input("l").type().toString());
+    assertEquals("VEC3_U_T_VEC", link(r, "s", "l").valueType().toString());
   }
 
   @Test

@@ -8,32 +8,24 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import org.shadeweaver.atoms.Stage;
 
 /**
  * A target language: everything the core leaves open (the version line, how globals and the stage
- * output are declared, the built-ins atoms use that the target renamed, reserved words, how
- * glslang validates it). Atoms are written once, in the AST paper's dialect (GLSL 1.10).
+ * output are declared, the built-ins atoms use that the target renamed, reserved words, where
+ * the interface layout puts bindings and locations, how glslang validates it). One class per
+ * dialect; atoms are written once, in the AST paper's dialect (GLSL 1.10).
  */
-public final class Profile {
-  /** How the profile declares globals. */
-  enum Dialect {
-    GLSL110,
-    GLSL330,
-    VULKAN
-  }
-
+public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
   /** The paper's dialect: {@code varying}, {@code gl_FragColor}, {@code texture2D}. */
-  public static final Profile GLSL110 = new Profile("glsl110", Dialect.GLSL110, "#version 110",
-      Map.of(), List.of("-S", "frag"));
+  public static final Profile GLSL110 = new Glsl110Profile();
   /** The core profile: {@code in}, a declared output, {@code texture}. */
-  public static final Profile GLSL330 = new Profile("glsl330", Dialect.GLSL330, "#version 330 core",
-      renamedBuiltins(), List.of("-S", "frag"));
+  public static final Profile GLSL330 = new Glsl330Profile();
   /**
    * GLSL 450 for SPIR-V: plain uniforms in one std140 block, samplers and varyings with explicit
    * bindings and locations.
    */
-  public static final Profile VULKAN = new Profile("vulkan", Dialect.VULKAN, "#version 450",
-      renamedBuiltins(), List.of("-V", "-S", "frag"));
+  public static final Profile VULKAN = new VulkanProfile();
 
   /** Descriptor set of every resource, and the bindings of the two stages' uniform blocks. */
   public static final int DESCRIPTOR_SET = 0;
@@ -49,28 +41,23 @@ public final class Profile {
       Map.of("aPosition", 0, "aNormal", 1, "aTangent", 2, "aTexCoord", 3);
   /** The fragment stage's output variable in the profiles that declare one. */
   public static final String OUTPUT_NAME = "fragColor";
+  /** The names of the two stages' uniform blocks. */
+  static final String VERTEX_BLOCK = "VertexUniforms";
+  static final String FRAGMENT_BLOCK = "FragmentUniforms";
 
   private static final Set<String> RESERVED = loadReserved();
 
   private final String name;
-  private final Dialect dialect;
   private final String versionLine;
   private final Map<String, String> builtinMacros;
   private final List<String> validatorArguments;
 
-  private Profile(String name, Dialect dialect, String versionLine,
-      Map<String, String> builtinMacros, List<String> validatorArguments) {
+  Profile(String name, String versionLine, Map<String, String> builtinMacros,
+      List<String> validatorArguments) {
     this.name = name;
-    this.dialect = dialect;
     this.versionLine = versionLine;
     this.builtinMacros = builtinMacros;
     this.validatorArguments = validatorArguments;
-  }
-
-  private static Map<String, String> renamedBuiltins() {
-    return Map.of("texture2D", "texture", "textureCube", "texture", "texture2DProj", "textureProj",
-        "texture2DLod", "textureLod", "textureCubeLod", "textureLod",
-        "texture2DProjLod", "textureProjLod");
   }
 
   public static List<Profile> all() {
@@ -87,10 +74,6 @@ public final class Profile {
     return name;
   }
 
-  Dialect dialect() {
-    return dialect;
-  }
-
   public String versionLine() {
     return versionLine;
   }
@@ -101,9 +84,37 @@ public final class Profile {
   }
 
   /** True when plain uniforms live in a std140 block and resources have bindings (Vulkan). */
-  public boolean usesBlocks() {
-    return dialect == Dialect.VULKAN;
-  }
+  public abstract boolean usesBlocks();
+
+  /** True when vertex attributes are declared at their mesh-layout locations. */
+  abstract boolean locatesAttributes();
+
+  /** True when varyings are declared at explicit locations. */
+  abstract boolean locatesVaryings();
+
+  /** The variable the fragment stage writes its color to. */
+  public abstract String colorTarget();
+
+  /** True when the color output is a declared variable at location 0. */
+  abstract boolean declaresColorOutput();
+
+  /** The lines that open a stage's uniforms (a block header), or "". */
+  abstract String uniformsOpen(Stage stage, int binding);
+
+  /** What precedes a plain uniform's type in its declaration. */
+  abstract String uniformPrefix();
+
+  /** The line that closes what {@link #uniformsOpen} opened, or "". */
+  abstract String uniformsClose();
+
+  /** What precedes a sampler's type: {@code uniform}, with a binding where the profile has one. */
+  abstract String samplerPrefix(int binding);
+
+  /** What precedes a stage input's type; {@code location} -1 when it has none. */
+  abstract String inputPrefix(boolean attribute, int location, boolean flat);
+
+  /** What precedes a stage output's (a vertex stage's varying) type. */
+  abstract String outputPrefix(int location, boolean flat);
 
   /** glslangValidator's arguments before the file name, for a fragment stage. */
   public List<String> validatorArguments() {
@@ -111,18 +122,25 @@ public final class Profile {
   }
 
   /** glslangValidator's arguments before the file name, for the given stage. */
-  public List<String> validatorArguments(org.shadeweaver.atoms.Stage stage) {
-    if (stage == org.shadeweaver.atoms.Stage.FRAGMENT) return validatorArguments;
+  public List<String> validatorArguments(Stage stage) {
+    if (stage == Stage.FRAGMENT) return validatorArguments;
     return validatorArguments.stream().map(a -> a.equals("frag") ? "vert" : a).toList();
   }
 
-  /** Names generated code must never take: keywords, built-ins, and this profile's output. */
+  /** Names generated code must never take: keywords, built-ins, and this profile's own names. */
   public Set<String> reservedWords() {
     Set<String> out = new HashSet<>(RESERVED);
     out.add(OUTPUT_NAME);
-    out.add("FragmentUniforms");
-    out.add("VertexUniforms");
+    out.add(FRAGMENT_BLOCK);
+    out.add(VERTEX_BLOCK);
     return out;
+  }
+
+  /** The built-ins the GLSL 3.30 and 4.50 targets spell differently from GLSL 1.10. */
+  static Map<String, String> renamedBuiltins() {
+    return Map.of("texture2D", "texture", "textureCube", "texture", "texture2DProj", "textureProj",
+        "texture2DLod", "textureLod", "textureCubeLod", "textureLod",
+        "texture2DProjLod", "textureProjLod");
   }
 
   private static Set<String> loadReserved() {

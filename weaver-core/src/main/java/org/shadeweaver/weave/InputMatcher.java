@@ -18,7 +18,6 @@ import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.tree.Arrow;
-import org.shadeweaver.tree.ShadeTree;
 import org.shadeweaver.types.SemanticType;
 
 /**
@@ -30,7 +29,7 @@ import org.shadeweaver.types.SemanticType;
  * new uniform is introduced, so matching always succeeds. Inserted coercions become nodes whose
  * products stay available to later inputs.
  */
-public final class InputMatcher {
+final class InputMatcher {
   private final AtomLibrary library;
   private final CoercionSearch search;
   private final NameAllocator names;
@@ -42,7 +41,7 @@ public final class InputMatcher {
   private final List<ProgramNode> coercions = new ArrayList<>();
   private int nextId;
 
-  public InputMatcher(AtomLibrary library, CoercionSearch search, NameAllocator names,
+  InputMatcher(AtomLibrary library, CoercionSearch search, NameAllocator names,
       java.util.function.Function<Global, SemanticType> readType, Diagnostics diagnostics) {
     this.library = library;
     this.readType = readType;
@@ -52,18 +51,18 @@ public final class InputMatcher {
   }
 
   /** What matching made: the coercion nodes (creation order) and the global values it linked. */
-  public record Matched(List<ProgramNode> coercions, Map<String, Value> globals) {}
+  record Matched(List<ProgramNode> coercions, Map<String, Value> globals) {}
 
   /**
    * Links every input of {@code nodes} (tree nodes in topological order, the terminal last) and
    * returns the coercion nodes it inserted. {@code firstCoercionId} numbers them.
    */
-  public Matched match(ShadeTree tree, List<ProgramNode> nodes, int firstCoercionId) {
+  Matched match(List<Arrow> arrows, List<ProgramNode> nodes, int firstCoercionId) {
     nextId = firstCoercionId;
     for (ProgramNode n : nodes) {
       if (n.treeNode() != null) byTreeId.put(n.treeNode().id(), n);
     }
-    for (Arrow a : tree.arrows()) incoming.computeIfAbsent(a.to().node(), k -> new ArrayList<>()).add(a);
+    for (Arrow a : arrows) incoming.computeIfAbsent(a.to().node(), k -> new ArrayList<>()).add(a);
     ProgramNode terminal = nodes.get(nodes.size() - 1);
     for (int i = nodes.size() - 1; i >= 0; i--) {
       ProgramNode n = nodes.get(i);
@@ -117,7 +116,7 @@ public final class InputMatcher {
       parentIndex++;
     }
     if (best != null) {
-      link(node, param, best, Link.Source.PARENT);
+      link(node, param, best, LinkSource.PARENT);
       linkedParents.add(best.parent);
       return;
     }
@@ -134,7 +133,7 @@ public final class InputMatcher {
       Value gv = globalValue(g, false);
       Choice viaDefault = candidates(gv, target, null, false, 0, 0);
       if (viaDefault != null) {
-        link(node, param, viaDefault, Link.Source.DEFAULT_GLOBAL);
+        link(node, param, viaDefault, LinkSource.DEFAULT_GLOBAL);
         return;
       }
     }
@@ -186,7 +185,7 @@ public final class InputMatcher {
     return compare(b, a) < 0 ? b : a;
   }
 
-  private void link(ProgramNode node, Port param, Choice choice, Link.Source source) {
+  private void link(ProgramNode node, Port param, Choice choice, LinkSource source) {
     Value v = choice.value;
     if (!choice.bindings.isEmpty() && v.producer() != null) {
       choice.bindings.forEach(v.producer()::bind);
@@ -222,7 +221,7 @@ public final class InputMatcher {
     c.setStep(step);
     c.setType(in, from.type());
     c.setType(out, step.result());
-    c.addLink(new Link(in, from, Link.Source.PARENT));
+    c.addLink(new Link(in, from, LinkSource.PARENT));
     Value product = from.derive(atom, c, out.name(), step.result());
     c.addOutput(product);
     coercions.add(c);
@@ -244,7 +243,7 @@ public final class InputMatcher {
     Value existing = globals.get(param.name());
     if (existing != null && existing.isIntroduced() && existing.type().equals(type)) {
       link(node, param, new Choice(existing, new CoercionPath(type, List.of(), 0), Map.of(), null,
-          false, 0, 0, 0), Link.Source.NEW_UNIFORM);
+          false, 0, 0, 0), LinkSource.NEW_UNIFORM);
       return;
     }
     String name = param.name();
@@ -263,7 +262,7 @@ public final class InputMatcher {
         + (param.defaultGlobal() == null ? "" : " or default global") + " fits param '"
         + param.name() + "' (" + type + ") of " + node.label() + "; introduced uniform '" + name + "'");
     link(node, param, new Choice(value, new CoercionPath(type, List.of(), 0), Map.of(), null, false,
-        0, 0, 0), Link.Source.NEW_UNIFORM);
+        0, 0, 0), LinkSource.NEW_UNIFORM);
   }
 
   private void matchTerminal(ProgramNode terminal, Port param, ProgramNode output) {
@@ -276,6 +275,6 @@ public final class InputMatcher {
           + output.label() + " makes nothing that converts to a pixel color (" + param.type() + ")");
       return;
     }
-    link(terminal, param, best, Link.Source.PARENT);
+    link(terminal, param, best, LinkSource.PARENT);
   }
 }

@@ -1,28 +1,33 @@
 package org.shadeweaver.weave;
 
 import java.util.ArrayList;
+import java.util.Collections;
+import java.util.HashMap;
+import java.util.IdentityHashMap;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Identifiers;
+import org.shadeweaver.atoms.Port;
 import org.shadeweaver.atoms.Routine;
-import org.shadeweaver.atoms.Stage;
 
 /**
- * Puts the matched nodes in emission order, rewrites each body with its node's names, and
- * gathers the globals, routines and structs the program reads, so that only those are emitted.
- * Coercions of a global come first in main, coercions of a node's return right after that node.
+ * Puts the matched nodes in emission order, rewrites each body with its node's names, gathers the
+ * globals, routines and structs the program reads (so that only those are emitted), and freezes
+ * the result into a {@link WovenProgram}. Coercions of a global come first in main, coercions of
+ * a node's return right after that node.
  */
-public final class ProgramAssembler {
+final class ProgramAssembler {
   private ProgramAssembler() {}
 
-  public static WovenProgram assemble(String shaderName, String treePath, Stage stage,
-      List<ProgramNode> sorted, InputMatcher.Matched matched, AtomLibrary library,
-      java.util.function.Function<Global, org.shadeweaver.types.SemanticType> readType) {
+  static WovenProgram assemble(StageSpec spec, List<ProgramNode> sorted,
+      InputMatcher.Matched matched, AtomLibrary library) {
     List<ProgramNode> order = new ArrayList<>();
     for (Value g : matched.globals().values()) addProducts(g, order);
     for (ProgramNode n : sorted) {
@@ -33,7 +38,6 @@ public final class ProgramAssembler {
     Set<Routine> routines = new LinkedHashSet<>();
     Set<Routine> visiting = new java.util.HashSet<>();
     for (ProgramNode n : order) {
-      n.setBody(Identifiers.rename(n.atom().body(), n.localNames()));
       for (Link l : n.links()) {
         Value root = l.value().root();
         if (root.global() != null) used.putIfAbsent(root.global().name(), root);
@@ -45,18 +49,92 @@ public final class ProgramAssembler {
         if (g == null) g = library.global(id);
         if (g == null) continue;
         Value known = matched.globals().get(id);
-        used.put(id, known != null ? known : Value.ofGlobal(g, false, readType));
+        used.put(id, known != null ? known : Value.ofGlobal(g, false, spec.readType()));
       }
       for (String s : n.atom().structs()) addRoutine(library.routine(s), library, routines, visiting);
       for (String r : n.atom().routines()) addRoutine(library.routine(r), library, routines, visiting);
     }
-    // A vertex stage writes its varyings: they are outputs, declared apart from what it reads.
-    List<Value> written = new ArrayList<>();
-    for (ProgramNode n : order) {
-      for (Value v : n.outputs()) if (n.writesGlobal(v)) written.add(v);
+    Map<String, List<String>> requesters = requesters(order, used.keySet());
+    List<WovenGlobal> reads = new ArrayList<>();
+    for (Value g : used.values()) {
+      reads.add(new WovenGlobal(g.global(), g.type(), g.isIntroduced(),
+          requesters.getOrDefault(g.name(), List.of())));
     }
-    return new WovenProgram(shaderName, treePath, stage, order, new ArrayList<>(used.values()),
-        written, new ArrayList<>(routines));
+    List<WovenNode> nodes = new ArrayList<>(order.size());
+    for (ProgramNode n : order) nodes.add(freeze(n, spec));
+    String color = sorted.get(sorted.size() - 1).links().get(0).value().name();
+    return new WovenProgram(spec.shaderName(), spec.treePath(), spec.stage(), nodes, reads,
+        written(order), new ArrayList<>(routines), color, identifiers(order, routines));
+  }
+
+  /** A vertex stage writes its varyings: they are outputs, declared apart from what it reads. */
+  private static List<WovenGlobal> written(List<ProgramNode> order) {
+    List<WovenGlobal> out = new ArrayList<>();
+    for (ProgramNode n : order) {
+      for (int i = 0; i < n.outputs().size(); i++) {
+        Value v = n.outputs().get(i);
+        if (!n.writesGlobal(v)) continue;
+        Port r = n.atom().returns().get(i);
+        Global varying = new Global(v.name(), GlobalKind.VARYING, r.type(), r.doc(), r.position());
+        out.add(new WovenGlobal(varying, v.type(), false, List.of(n.label())));
+      }
+    }
+    return out;
+  }
+
+  private static WovenNode freeze(ProgramNode n, StageSpec spec) {
+    List<WovenNode.Input> inputs = new ArrayList<>();
+    for (Link l : n.links()) {
+      Port p = l.param();
+      Value v = l.value();
+      String local = n.role() == ProgramNode.Role.TERMINAL ? null : n.localName(p.name());
+      inputs.add(new WovenNode.Input(p.name(), local, n.typeOf(p), v.name(), v.type(),
+          v.producer() == null ? 0 : v.producer().id(), l.source(), p.type().isOpaque()));
+    }
+    List<WovenNode.Output> outputs = new ArrayList<>();
+    for (int i = 0; i < n.atom().returns().size(); i++) {
+      Port r = n.atom().returns().get(i);
+      outputs.add(new WovenNode.Output(r.name(), n.localName(r.name()), n.typeOf(r),
+          n.writesGlobal(n.outputs().get(i))));
+    }
+    WovenNode.Coercion coercion = null;
+    if (n.role() == ProgramNode.Role.COERCION) {
+      coercion = new WovenNode.Coercion(n.typeOf(n.atom().params().get(0)), n.step().result(),
+          n.step().cost());
+    }
+    WovenNode.Role role = WovenNode.Role.valueOf(n.role().name());
+    return new WovenNode(n.id(), role, n.atom().name(),
+        n.treeNode() == null || role != WovenNode.Role.ATOM ? null : n.treeNode().id(),
+        spec.stage(), n.features(), n.atom().docs(), inputs, outputs,
+        Identifiers.rename(n.atom().body(), n.localNames()), !n.atom().unscoped(), coercion);
+  }
+
+  /** For each global, the nodes that link it or read it in their bodies, in emission order. */
+  private static Map<String, List<String>> requesters(List<ProgramNode> order, Set<String> names) {
+    Map<String, Set<String>> found = new HashMap<>();
+    for (ProgramNode n : order) {
+      Set<String> read = new LinkedHashSet<>();
+      for (Link l : n.links()) {
+        if (l.value().root().global() != null) read.add(l.value().root().name());
+      }
+      for (String id : n.atom().identifiers()) {
+        if (names.contains(id) && !n.localNames().containsKey(id)) read.add(id);
+      }
+      String label = n.label();
+      for (String id : read) found.computeIfAbsent(id, k -> new LinkedHashSet<>()).add(label);
+    }
+    Map<String, List<String>> out = new HashMap<>();
+    found.forEach((k, v) -> out.put(k, List.copyOf(v)));
+    return out;
+  }
+
+  /** Every body identifier, each atom counted once, then the routines'. */
+  private static List<String> identifiers(List<ProgramNode> order, Set<Routine> routines) {
+    Set<String> ids = new LinkedHashSet<>();
+    Set<Atom> atoms = Collections.newSetFromMap(new IdentityHashMap<>());
+    for (ProgramNode n : order) if (atoms.add(n.atom())) ids.addAll(n.atom().identifiers());
+    for (Routine r : routines) ids.addAll(Identifiers.in(r.body()));
+    return new ArrayList<>(ids);
   }
 
   private static void addProducts(Value root, List<ProgramNode> order) {

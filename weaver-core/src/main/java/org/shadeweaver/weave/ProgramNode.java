@@ -18,9 +18,9 @@ import org.shadeweaver.types.SemanticType;
  * alpha-renaming), the links of its inputs, the values of its returns, and the variable bindings
  * of its types.
  */
-public final class ProgramNode {
+final class ProgramNode {
   /** What put the node into the program. */
-  public enum Role {
+  enum Role {
     ATOM,
     COERCION,
     TERMINAL
@@ -37,7 +37,6 @@ public final class ProgramNode {
   private final List<Link> links = new ArrayList<>();
   private final List<Value> outputs = new ArrayList<>();
   private CoercionPath.Step step;
-  private String body;
   private final java.util.Set<String> writtenGlobals = new java.util.HashSet<>();
 
   ProgramNode(int id, Role role, Atom atom, TreeNode treeNode, List<String> features) {
@@ -49,45 +48,45 @@ public final class ProgramNode {
   }
 
   /** A node for one use of an atom in the tree; its returns become values. */
-  public static ProgramNode forAtom(int id, Atom atom, TreeNode treeNode, List<String> features) {
+  static ProgramNode forAtom(int id, Atom atom, TreeNode treeNode, List<String> features) {
     ProgramNode n = new ProgramNode(id, Role.ATOM, atom, treeNode, features);
     for (Port r : atom.returns()) n.addOutput(Value.ofReturn(n, r.name(), r.type()));
     return n;
   }
 
   /** The node that writes the stage output from its one input. */
-  public static ProgramNode terminal(int id, Atom atom) {
+  static ProgramNode terminal(int id, Atom atom) {
     return new ProgramNode(id, Role.TERMINAL, atom, null, List.of());
   }
 
-  public int id() {
+  int id() {
     return id;
   }
 
-  public Role role() {
+  Role role() {
     return role;
   }
 
-  public Atom atom() {
+  Atom atom() {
     return atom;
   }
 
   /** The tree node this came from; null for coercions and the terminal. */
-  public TreeNode treeNode() {
+  TreeNode treeNode() {
     return treeNode;
   }
 
-  public Stage stage() {
+  Stage stage() {
     return atom.stage();
   }
 
   /** The features (from the tree) this node belongs to, in feature order. */
-  public List<String> features() {
+  List<String> features() {
     return features;
   }
 
   /** The identifier that stands for {@code port} in the emitted body. */
-  public String localName(String port) {
+  String localName(String port) {
     String name = localNames.get(port);
     if (name == null) throw new IllegalStateException("no local name for '" + port + "' in node " + id);
     return name;
@@ -104,7 +103,7 @@ public final class ProgramNode {
   }
 
   /** True when {@code value} is a return written straight into a global. */
-  public boolean writesGlobal(Value value) {
+  boolean writesGlobal(Value value) {
     return value.producer() == this && writtenGlobals.contains(portOf(value));
   }
 
@@ -114,12 +113,12 @@ public final class ProgramNode {
   }
 
   /** Port name to identifier, for rewriting the body. */
-  public Map<String, String> localNames() {
+  Map<String, String> localNames() {
     return localNames;
   }
 
   /** The type of a port in this node: declared, with its variables bound, or as coerced. */
-  public SemanticType typeOf(Port port) {
+  SemanticType typeOf(Port port) {
     SemanticType t = instanceTypes.get(port.name());
     return t != null ? t : port.type().bind(bindings);
   }
@@ -143,7 +142,7 @@ public final class ProgramNode {
     links.add(link);
   }
 
-  public List<Link> links() {
+  List<Link> links() {
     return links;
   }
 
@@ -152,12 +151,12 @@ public final class ProgramNode {
   }
 
   /** The values of the returns, in declaration order. */
-  public List<Value> outputs() {
+  List<Value> outputs() {
     return outputs;
   }
 
   /** For a coercion node: the step of the path it implements (its result type and cost). */
-  public CoercionPath.Step step() {
+  CoercionPath.Step step() {
     return step;
   }
 
@@ -165,17 +164,8 @@ public final class ProgramNode {
     this.step = step;
   }
 
-  /** The atom's body with this node's local names, byte for byte otherwise. */
-  public String body() {
-    return body;
-  }
-
-  void setBody(String body) {
-    this.body = body;
-  }
-
   /** A short label for comments and the interface: {@code node 'refl' (Reflect)}. */
-  public String label() {
+  String label() {
     return switch (role) {
       case ATOM -> "node '" + treeNode.id() + "' (" + atom.name() + ")";
       case COERCION -> "coercion " + atom.name() + " #" + id;

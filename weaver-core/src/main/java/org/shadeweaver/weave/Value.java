@@ -16,7 +16,7 @@ import org.shadeweaver.types.SemanticType;
  * for an unlinked input), or a coercion product derived from one of those. Products are kept with
  * their root so that later inputs reuse them instead of coercing again.
  */
-public final class Value {
+final class Value {
   private final ProgramNode producer;
   private final String port;
   private final Global global;
@@ -53,7 +53,7 @@ public final class Value {
    * (the registry's dropped axes) unless the weave trusts interpolated unit vectors
    * ({@code renormalize} false, weave --skip-renormalization).
    */
-  public static java.util.function.Function<Global, SemanticType> readType(Stage stage,
+  static java.util.function.Function<Global, SemanticType> readType(Stage stage,
       TypeRegistry types, boolean renormalize, java.util.function.Function<Global, SemanticType> written) {
     if (stage != Stage.FRAGMENT) return Global::type;
     return g -> {
@@ -77,11 +77,11 @@ public final class Value {
   }
 
   /** The GLSL identifier that holds this value. */
-  public String name() {
+  String name() {
     return global != null ? global.name() : producer.localName(port);
   }
 
-  public SemanticType type() {
+  SemanticType type() {
     return type;
   }
 
@@ -90,26 +90,26 @@ public final class Value {
   }
 
   /** The node that computes this value; null for a global. */
-  public ProgramNode producer() {
+  ProgramNode producer() {
     return producer;
   }
 
-  public Global global() {
+  Global global() {
     return global;
   }
 
   /** True for a uniform the weaver introduced because no output or default fitted an input. */
-  public boolean isIntroduced() {
+  boolean isIntroduced() {
     return introduced;
   }
 
   /** The value this product was coerced from; null for a return or a global. */
-  public Value source() {
+  Value source() {
     return source;
   }
 
   /** The return or global this value derives from (itself when it is one). */
-  public Value root() {
+  Value root() {
     return root;
   }
 
@@ -118,7 +118,7 @@ public final class Value {
     return products;
   }
 
-  public Frequency frequency() {
+  Frequency frequency() {
     if (global == null) return Frequency.PIXEL;
     return switch (global.kind()) {
       case UNIFORM -> Frequency.MODEL;

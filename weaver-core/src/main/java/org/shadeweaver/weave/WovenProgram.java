@@ -5,24 +5,30 @@ import org.shadeweaver.atoms.Routine;
 import org.shadeweaver.atoms.Stage;
 
 /**
- * A woven stage before it becomes text: nodes in emission order (each coercion after the value
- * it coerces, the terminal last), the globals they read in first-use order, the varyings a vertex
- * stage writes, and the routines and structs they need, dependencies first. Every value knows its
- * frequency and every node its stage, so later passes (space inference, stage splitting) work on
- * this rather than on text.
+ * A woven stage before it becomes text, final: nodes in emission order (each coercion after the
+ * value it coerces, the terminal last), the globals they read in first-use order, the varyings a
+ * vertex stage writes, and the routines and structs they need, dependencies first. Every node
+ * knows its stage and every global its frequency, so later passes (space inference, stage
+ * splitting) work on this rather than on text.
+ *
+ * @param color the identifier the terminal writes to the stage output
+ * @param identifiers every identifier of the bodies and routines used, in first-use order (the
+ *     writer emits a built-in or type macro only when one of these names it)
  */
-public record WovenProgram(String shaderName, String treePath, Stage stage,
-    List<ProgramNode> nodes, List<Value> globals, List<Value> outputs, List<Routine> routines) {
+public record WovenProgram(String shaderName, String treePath, Stage stage, List<WovenNode> nodes,
+    List<WovenGlobal> reads, List<WovenGlobal> writes, List<Routine> routines, String color,
+    List<String> identifiers) {
   public WovenProgram {
     nodes = List.copyOf(nodes);
-    globals = List.copyOf(globals);
-    outputs = List.copyOf(outputs);
+    reads = List.copyOf(reads);
+    writes = List.copyOf(writes);
     routines = List.copyOf(routines);
+    identifiers = List.copyOf(identifiers);
   }
 
-  /** The terminal's input: the value written to the stage output. */
-  public Value color() {
-    ProgramNode terminal = nodes.get(nodes.size() - 1);
-    return terminal.links().get(0).value();
+  /** The node of that tree id, or null. */
+  public WovenNode node(String treeId) {
+    for (WovenNode n : nodes) if (treeId.equals(n.treeId())) return n;
+    return null;
   }
 }

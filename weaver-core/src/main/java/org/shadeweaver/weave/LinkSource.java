@@ -1,0 +1,11 @@
+package org.shadeweaver.weave;
+
+/** Why an input reads the value it reads. */
+public enum LinkSource {
+  /** An output of a parent node (through coercions when needed). */
+  PARENT,
+  /** The param's default global. */
+  DEFAULT_GLOBAL,
+  /** A uniform the weaver introduced because nothing else fitted. */
+  NEW_UNIFORM
+}

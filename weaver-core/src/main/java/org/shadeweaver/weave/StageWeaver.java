@@ -1,0 +1,46 @@
+package org.shadeweaver.weave;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.search.CoercionSearch;
+import org.shadeweaver.source.Diagnostics;
+
+/**
+ * Weaves one stage (AST paper, section 5) from its spec: instantiate a node per spec node (ids by
+ * position, from 1) and the terminal, alpha-rename, match inputs to outputs from the terminal up,
+ * assemble. The fragment and the vertex stage both come through here, so moving work between
+ * stages is a change of specs, not of pipelines.
+ */
+public final class StageWeaver {
+  private final AtomLibrary library;
+  private final CoercionSearch search;
+
+  public StageWeaver(AtomLibrary library, CoercionSearch search) {
+    this.library = library;
+    this.search = search;
+  }
+
+  /** The woven stage, or null after reporting errors. */
+  public WovenProgram weave(StageSpec spec, NameAllocator names, Diagnostics diagnostics) {
+    List<ProgramNode> nodes = instantiate(spec);
+    Renamer.rename(nodes.subList(0, nodes.size() - 1), library, names);
+    for (int i = 0; i < spec.nodes().size(); i++) {
+      String port = spec.nodes().get(i).writesGlobal();
+      if (port != null) nodes.get(i).writeGlobal(port, port);
+    }
+    InputMatcher matcher = new InputMatcher(library, search, names, spec.readType(), diagnostics);
+    InputMatcher.Matched matched = matcher.match(spec.arrows(), nodes, nodes.size() + 1);
+    if (diagnostics.hasErrors()) return null;
+    return ProgramAssembler.assemble(spec, nodes, matched, library);
+  }
+
+  private static List<ProgramNode> instantiate(StageSpec spec) {
+    List<ProgramNode> nodes = new ArrayList<>(spec.nodes().size() + 1);
+    for (StageSpec.StageNode n : spec.nodes()) {
+      nodes.add(ProgramNode.forAtom(nodes.size() + 1, n.atom(), n.treeNode(), n.features()));
+    }
+    nodes.add(ProgramNode.terminal(nodes.size() + 1, spec.terminal()));
+    return nodes;
+  }
+}

@@ -1,0 +1,39 @@
+package org.shadeweaver.weave;
+
+import java.util.List;
+import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.GlobalKind;
+import org.shadeweaver.types.SemanticType;
+
+/**
+ * A global a woven stage reads (a uniform, sampler, varying or mesh attribute) or writes (a
+ * vertex stage's varying), final.
+ *
+ * @param global its declaration (for a written varying, the vertex atom's return as a varying)
+ * @param type the type the stage reads it at (a varying after interpolation) or writes it with
+ * @param introduced true for a uniform the weaver made up because nothing fed an input
+ * @param requestedBy the nodes that link it or read it in their bodies, as node labels
+ */
+public record WovenGlobal(Global global, SemanticType type, boolean introduced,
+    List<String> requestedBy) {
+  public WovenGlobal {
+    requestedBy = List.copyOf(requestedBy);
+  }
+
+  public String name() {
+    return global.name();
+  }
+
+  public GlobalKind kind() {
+    return global.kind();
+  }
+
+  public String doc() {
+    return global.doc();
+  }
+
+  /** How often the value changes: per model for uniforms, per vertex for the others. */
+  public Frequency frequency() {
+    return kind() == GlobalKind.UNIFORM ? Frequency.MODEL : Frequency.VERTEX;
+  }
+}

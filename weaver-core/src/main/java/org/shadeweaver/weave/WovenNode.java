@@ -1,0 +1,95 @@
+package org.shadeweaver.weave;
+
+import java.util.List;
+import org.shadeweaver.atoms.Stage;
+import org.shadeweaver.types.SemanticType;
+
+/**
+ * One node of a woven stage, final: a use of an atom from the tree, a coercion the weaver
+ * inserted, or the terminal that writes the stage output. It knows its stage, its inputs with the
+ * values they read, its outputs, and its body with the node's own names.
+ *
+ * @param treeId the tree node this came from; null for coercions and the terminal
+ * @param coercion the step a coercion node implements; null for other nodes
+ * @param scoped true when the body is wrapped in braces (every atom but an {@code @unscoped} one)
+ */
+public record WovenNode(
+    int id,
+    Role role,
+    String atomName,
+    String treeId,
+    Stage stage,
+    List<String> features,
+    List<String> docs,
+    List<Input> inputs,
+    List<Output> outputs,
+    String body,
+    boolean scoped,
+    Coercion coercion) {
+  public WovenNode {
+    features = List.copyOf(features);
+    docs = List.copyOf(docs);
+    inputs = List.copyOf(inputs);
+    outputs = List.copyOf(outputs);
+    if ((role == Role.COERCION) != (coercion != null)) {
+      throw new IllegalArgumentException("a coercion node, and only one, has a coercion step");
+    }
+  }
+
+  /** What put the node into the program. */
+  public enum Role {
+    ATOM,
+    COERCION,
+    TERMINAL
+  }
+
+  /**
+   * One linked param.
+   *
+   * @param local the identifier that holds it in the body
+   * @param type its type in this node (declared, variables bound, or as coerced)
+   * @param value the identifier of the value it reads
+   * @param valueType that value's type
+   * @param producer the id of the node that computes the value, or 0 for a global
+   * @param opaque a sampler: linked by name, never assigned
+   */
+  public record Input(String param, String local, SemanticType type, String value,
+      SemanticType valueType, int producer, LinkSource source, boolean opaque) {}
+
+  /**
+   * One return.
+   *
+   * @param writesGlobal true when the body writes the global of that name directly (a vertex
+   *     stage's varying), so no local is declared
+   */
+  public record Output(String port, String local, SemanticType type, boolean writesGlobal) {}
+
+  /** The coercion a node implements: from and to which type, at what cost. */
+  public record Coercion(SemanticType from, SemanticType to, int cost) {}
+
+  /** How often the node runs: per pixel in the fragment stage, per vertex in the vertex stage. */
+  public Frequency frequency() {
+    return stage == Stage.VERTEX ? Frequency.VERTEX : Frequency.PIXEL;
+  }
+
+  /** The input of that param, or null. */
+  public Input input(String param) {
+    for (Input i : inputs) if (i.param().equals(param)) return i;
+    return null;
+  }
+
+  /** The output of that port, or null. */
+  public Output output(String port) {
+    for (Output o : outputs) if (o.port().equals(port)) return o;
+    return null;
+  }
+
+  /** A short label for comments and the interface: {@code node 'refl' (Reflect)}. */
+  public String label() {
+    return switch (role) {
+      case ATOM -> "node '" + treeId + "' (" + atomName + ")";
+      case COERCION -> "coercion " + atomName + " #" + id;
+      case TERMINAL -> "terminal";
+    };
+  }
+}
