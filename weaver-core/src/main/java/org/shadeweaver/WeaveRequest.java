@@ -4,6 +4,8 @@ import java.nio.file.Path;
 import org.shadeweaver.emit.Profile;
 import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.source.SourceFile;
+import org.shadeweaver.space.CostOrder;
+import org.shadeweaver.space.SpaceModel;
 import org.shadeweaver.tree.ShadeTree;
 
 /**
@@ -11,11 +13,12 @@ import org.shadeweaver.tree.ShadeTree;
  * coercion order, whether to weave the vertex stage that feeds the fragment stage too, and the
  * atom variants to use (speed against accuracy: {@code unguarded}, {@code per-vertex}; see
  * {@link org.shadeweaver.atoms.AtomLibrary#VARIANT}), and whether unit varyings are renormalized
- * after interpolation (the default, accurate; false trusts them, cheaper).
+ * after interpolation (the default, accurate; false trusts them, cheaper), what the application
+ * declares about its spaces and how space inference ranks costs (space-free paper).
  */
 public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile, Profile profile,
     SearchOrder order, boolean vertexStage, java.util.List<String> variants,
-    boolean renormalizeVaryings) {
+    boolean renormalizeVaryings, SpaceModel spaces, CostOrder costOrder) {
   public WeaveRequest {
     if ((treeSource == null) == (tree == null) && treeFile == null) {
       throw new IllegalArgumentException("give a tree file, its text, or a tree");
@@ -23,43 +26,60 @@ public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile,
     profile = profile == null ? Profile.GLSL110 : profile;
     order = order == null ? SearchOrder.PAPER : order;
     variants = variants == null ? java.util.List.of() : java.util.List.copyOf(variants);
+    spaces = spaces == null ? SpaceModel.safe() : spaces;
+    costOrder = costOrder == null ? CostOrder.LEXICOGRAPHIC : costOrder;
   }
 
   /** Weave the tree file at {@code path}. */
   public static WeaveRequest of(Path path) {
-    return new WeaveRequest(null, null, path, null, null, false, null, true);
+    return new WeaveRequest(null, null, path, null, null, false, null, true, null, null);
   }
 
   /** Weave tree-file text; {@code path} is only used in diagnostics. */
   public static WeaveRequest of(String path, String text) {
-    return new WeaveRequest(new SourceFile(path, text), null, null, null, null, false, null, true);
+    return new WeaveRequest(new SourceFile(path, text), null, null, null, null, false, null, true, null, null);
   }
 
   /** Weave a tree built in code. */
   public static WeaveRequest of(ShadeTree tree) {
-    return new WeaveRequest(null, tree, null, null, null, false, null, true);
+    return new WeaveRequest(null, tree, null, null, null, false, null, true, null, null);
   }
 
   public WeaveRequest withProfile(Profile p) {
-    return new WeaveRequest(treeSource, tree, treeFile, p, order, vertexStage, variants, renormalizeVaryings);
+    return new WeaveRequest(treeSource, tree, treeFile, p, order, vertexStage, variants, renormalizeVaryings, spaces, costOrder);
   }
 
   public WeaveRequest withOrder(SearchOrder o) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, o, vertexStage, variants, renormalizeVaryings);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, o, vertexStage, variants, renormalizeVaryings, spaces, costOrder);
   }
 
   /** Also weave the vertex stage (for rendering). */
   public WeaveRequest withVertexStage(boolean v) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, v, variants, renormalizeVaryings);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, v, variants, renormalizeVaryings, spaces, costOrder);
   }
 
   /** Renormalize interpolated unit varyings (true, the default) or trust them as unit. */
   public WeaveRequest withRenormalizedVaryings(boolean r) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants, r);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants, r, spaces, costOrder);
   }
 
   /** Use these atom variants where they exist, the first listed first. */
   public WeaveRequest withVariants(java.util.List<String> v) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, v, renormalizeVaryings);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, v, renormalizeVaryings, spaces, costOrder);
+  }
+
+  /**
+   * What the application declares about its spaces (which transforms are unitary); the default
+   * declares nothing unitary, the safe choice.
+   */
+  public WeaveRequest withSpaces(SpaceModel s) {
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants,
+        renormalizeVaryings, s, costOrder);
+  }
+
+  /** How space inference ranks candidate programs (default: pixel, then vertex, then model). */
+  public WeaveRequest withCostOrder(CostOrder c) {
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants,
+        renormalizeVaryings, spaces, c);
   }
 }

@@ -3,6 +3,7 @@ package org.shadeweaver;
 import java.util.List;
 import org.shadeweaver.emit.ShaderInterface;
 import org.shadeweaver.source.Diagnostic;
+import org.shadeweaver.space.SpaceChoice;
 import org.shadeweaver.weave.WovenProgram;
 
 /**
@@ -12,9 +13,10 @@ import org.shadeweaver.weave.WovenProgram;
  * @param glsl the fragment shader, or null when an error stopped weaving
  * @param program the woven fragment program the text was written from, or null
  * @param vertex the vertex stage, when the request asked for it, else null
+ * @param spaces the spaces chosen for space-free nodes and the program's cost, or null
  */
 public record WeaveResult(String glsl, ShaderInterface shaderInterface, WovenProgram program,
-    Stage vertex, List<Diagnostic> diagnostics) {
+    Stage vertex, SpaceChoice spaces, List<Diagnostic> diagnostics) {
   /** A woven vertex stage: its GLSL, interface and program. */
   public record Stage(String glsl, ShaderInterface shaderInterface, WovenProgram program) {}
 
@@ -23,10 +25,11 @@ public record WeaveResult(String glsl, ShaderInterface shaderInterface, WovenPro
   }
 
   /** A result from its woven stages; {@code fragment} null when an error stopped weaving. */
-  static WeaveResult of(Stage fragment, Stage vertex, List<Diagnostic> diagnostics) {
-    if (fragment == null) return new WeaveResult(null, null, null, null, diagnostics);
+  static WeaveResult of(Stage fragment, Stage vertex, SpaceChoice spaces,
+      List<Diagnostic> diagnostics) {
+    if (fragment == null) return new WeaveResult(null, null, null, null, null, diagnostics);
     return new WeaveResult(fragment.glsl(), fragment.shaderInterface(), fragment.program(), vertex,
-        diagnostics);
+        spaces, diagnostics);
   }
 
   public boolean succeeded() {

@@ -16,12 +16,18 @@ import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.search.CostModel;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.SourceFile;
+import org.shadeweaver.space.Cost;
+import org.shadeweaver.space.ProgramCost;
+import org.shadeweaver.space.SpaceChoice;
+import org.shadeweaver.space.SpaceInference;
+import org.shadeweaver.space.SpaceModel;
 import org.shadeweaver.tree.ShadeTree;
 import org.shadeweaver.tree.TreeChecker;
 import org.shadeweaver.tree.TreeNode;
 import org.shadeweaver.tree.TreeParser;
 import org.shadeweaver.weave.FragmentStage;
 import org.shadeweaver.weave.NameAllocator;
+import org.shadeweaver.weave.PerVertexSplit;
 import org.shadeweaver.weave.StageSpec;
 import org.shadeweaver.weave.StageWeaver;
 import org.shadeweaver.weave.TopologicalSorter;
@@ -79,29 +85,68 @@ public final class Weaver {
     if (diagnostics.hasErrors()) return failed(diagnostics);
 
     StageWeaver stages = new StageWeaver(library, search(request));
-    StageSpec fragmentSpec = FragmentStage.spec(tree, sorted, library, terminal,
-        request.variants(), request.renormalizeVaryings());
-    WovenProgram fragment = stages.weave(fragmentSpec, names(request), diagnostics);
-    if (fragment == null) return failed(diagnostics);
-    WeaveResult.Stage fragmentStage = write(fragment, request.profile(), Map.of());
-    if (!request.vertexStage()) return WeaveResult.of(fragmentStage, null, diagnostics.list());
+    StageSpec unplanned = FragmentStage.spec(tree, sorted, library, terminal, request.variants(),
+        request.renormalizeVaryings(), Map.of());
+    SpaceInference inference = new SpaceInference(library, search(request), request.spaces(),
+        request.costOrder(), unplanned.readType(), request.variants());
+    SpaceInference.Plan plan = inference.plan(unplanned.nodes(), unplanned.arrows());
+    Woven chosen = weaveStages(stages, unplanned, plan.spaces(), plan, request, diagnostics);
+    if (chosen == null) return failed(diagnostics);
+    SpaceChoice choice = choice(stages, unplanned, plan, chosen, inference, request);
 
+    WeaveResult.Stage fragmentStage = write(chosen.fragment, request.profile(), Map.of(), choice);
+    if (!request.vertexStage()) return WeaveResult.of(fragmentStage, null, choice, diagnostics.list());
+    if (chosen.vertex == null) return failed(diagnostics);
+    WeaveResult.Stage vertexStage = write(chosen.vertex, request.profile(),
+        varyingLocations(fragmentStage.shaderInterface()), choice);
+    return WeaveResult.of(fragmentStage, vertexStage, choice, diagnostics.list());
+  }
+
+  /** Both stages woven with one assignment of spaces; the vertex stage null when it failed. */
+  private record Woven(WovenProgram fragment, WovenProgram vertex) {}
+
+  /**
+   * Weaves the fragment stage with the given spaces, then the vertex stage that feeds it. The
+   * vertex stage is woven even when only the fragment is asked for, when spaces were chosen,
+   * since its cost is part of the choice; its errors count only when it was asked for.
+   */
+  private Woven weaveStages(StageWeaver stages, StageSpec unplanned, Map<String, String> spaces,
+      SpaceInference.Plan plan, WeaveRequest request, Diagnostics diagnostics) {
+    StageSpec bound = unplanned.withBindings(plan.bindings(unplanned.nodes(), spaces));
+    PerVertexSplit split = PerVertexSplit.of(bound, plan.perVertex(), library, request.variants());
+    WovenProgram fragment = stages.weave(split.fragment(), names(request), diagnostics);
+    if (fragment == null) return null;
+    if (!request.vertexStage() && spaces.isEmpty()) return new Woven(fragment, null);
+    Diagnostics vertexDiagnostics = request.vertexStage() ? diagnostics : new Diagnostics();
     StageSpec vertexSpec = VertexStage.spec(fragment, library, vertexTerminal, request.variants(),
-        diagnostics);
-    if (vertexSpec == null) return failed(diagnostics);
-    WovenProgram vertex = stages.weave(vertexSpec, names(request), diagnostics);
-    if (vertex == null) return failed(diagnostics);
-    VertexStage.checkAttributes(vertex, diagnostics);
-    if (diagnostics.hasErrors()) return failed(diagnostics);
-    WeaveResult.Stage vertexStage = write(vertex, request.profile(),
-        varyingLocations(fragmentStage.shaderInterface()));
-    return WeaveResult.of(fragmentStage, vertexStage, diagnostics.list());
+        split, vertexDiagnostics);
+    WovenProgram vertex = vertexSpec == null ? null
+        : stages.weave(vertexSpec, names(request), vertexDiagnostics);
+    if (vertex != null) VertexStage.checkAttributes(vertex, vertexDiagnostics);
+    if (vertexDiagnostics.hasErrors()) vertex = null;
+    return new Woven(fragment, vertex);
+  }
+
+  /** What was chosen, with the woven cost of the choice and of the runner-up. */
+  private SpaceChoice choice(StageWeaver stages, StageSpec unplanned, SpaceInference.Plan plan,
+      Woven chosen, SpaceInference inference, WeaveRequest request) {
+    Cost cost = ProgramCost.of(chosen.fragment, chosen.vertex);
+    if (plan.spaces().isEmpty()) return SpaceChoice.fixed(cost);
+    Cost runnerUpCost = null;
+    if (plan.runnerUp() != null) {
+      Woven other = weaveStages(stages, unplanned, plan.runnerUp(), plan,
+          request.withVertexStage(false), new Diagnostics());
+      if (other != null) runnerUpCost = ProgramCost.of(other.fragment, other.vertex);
+    }
+    return new SpaceChoice(plan.spaces(), plan.perVertex(), cost, plan.runnerUp(), runnerUpCost,
+        inference.assumptions(plan, unplanned.nodes()), plan.exact());
   }
 
   /** Lays out a woven stage's interface, then writes its text as the layout says. */
   private WeaveResult.Stage write(WovenProgram program, Profile profile,
-      Map<String, Integer> outputLocations) {
-    ShaderInterface layout = InterfaceLayout.of(program, profile, outputLocations);
+      Map<String, Integer> outputLocations, SpaceChoice choice) {
+    ShaderInterface layout = InterfaceLayout.of(program, profile, outputLocations)
+        .withSpaceChoice(choice);
     String glsl = new GlslWriter(profile, library.types()).write(program, layout);
     return new WeaveResult.Stage(glsl, layout, program);
   }
@@ -116,9 +161,10 @@ public final class Weaver {
   }
 
   private CoercionSearch search(WeaveRequest request) {
-    return searches.computeIfAbsent(List.of(request.order(), request.variants()),
+    SpaceModel spaces = request.spaces();
+    return searches.computeIfAbsent(List.of(request.order(), request.variants(), spaces),
         k -> new CoercionSearch(library.coercions(request.variants()), request.order(),
-            CostModel.declared()));
+            CostModel.declared(), CoercionSearch.MAX_DEPTH, spaces::keepsLength));
   }
 
   private static NameAllocator names(WeaveRequest request) {
@@ -126,6 +172,6 @@ public final class Weaver {
   }
 
   private static WeaveResult failed(Diagnostics diagnostics) {
-    return WeaveResult.of(null, null, diagnostics.list());
+    return WeaveResult.of(null, null, null, diagnostics.list());
   }
 }

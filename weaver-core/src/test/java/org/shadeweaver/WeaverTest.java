@@ -275,17 +275,25 @@ class WeaverTest {
         !!! START Shade
         !!! @param n:VEC3_U_$s_NOR
         !!! @param l:VEC3_U_$s_VEC = lightDir
-        !!! @uniform lightDir:VEC3_U_W_VEC
+        !!! @uniform lightDir:VEC3_U_T_VEC
         !!! @return c:VEC4_RGB
         c = vec4(max(dot(n, l), 0.0));
         !!! END Shade
         """);
-    WeaveResult r = Fixtures.woven(lib, "node n = NormalMap\nnode s = Shade\nn -> s\n");
+    String tree = "node n = NormalMap\nnode s = Shade\nn -> s\n";
+    // A metric atom (the default class for one with a basis variable) runs in eye space when
+    // nothing is declared unitary, whatever its inputs cost to bring there.
+    WovenNode safe = node(Fixtures.woven(lib, tree), "s");
+    assertEquals("VEC3_U_E_NOR", safe.input("n").type().toString());
+    // With every transform unitary, tangent space is cheapest: both inputs are there already.
+    WeaveResult r = new Weaver(lib).weave(WeaveRequest.of("t.tree", tree)
+        .withSpaces(new org.shadeweaver.space.SpaceModel(java.util.Set.of("T2O", "O2W", "W2E"))));
+    assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
     WovenNode s = node(r, "s");
-    // The normal comes in tangent space, so $s binds to T there, and the light follows it.
     assertEquals("VEC3_U_T_NOR", s.input("n").type().toString());
     assertEquals("VEC3_U_T_VEC", s.input("l").type().toString());
     assertEquals("VEC3_U_T_VEC", link(r, "s", "l").valueType().toString());
+    assertEquals("T", r.spaces().spaces().get("s"));
   }
 
   @Test

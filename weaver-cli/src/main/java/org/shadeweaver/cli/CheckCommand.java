@@ -18,6 +18,7 @@ import picocli.CommandLine.ParentCommand;
 final class CheckCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
+  @Mixin SpaceOptions spaces;
 
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
@@ -26,7 +27,7 @@ final class CheckCommand implements Callable<Integer> {
   public Integer call() {
     AtomLibrary library = options.loadOrReport(parent.err);
     if (library == null) return Main.BAD_INPUT;
-    List<Diagnostic> all = new Weaver(library).weave(WeaveRequest.of(tree)).diagnostics();
+    List<Diagnostic> all = new Weaver(library).weave(spaces.apply(WeaveRequest.of(tree))).diagnostics();
     Options.print(all, parent.err);
     Options.summary(all, parent.err);
     return all.stream().anyMatch(Diagnostic::isError) ? Main.BAD_INPUT : Main.OK;

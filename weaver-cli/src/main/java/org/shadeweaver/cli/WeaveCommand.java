@@ -27,6 +27,7 @@ import picocli.CommandLine.TypeConversionException;
 final class WeaveCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
+  @Mixin SpaceOptions spaces;
 
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
@@ -73,7 +74,7 @@ final class WeaveCommand implements Callable<Integer> {
     AtomLibrary library = options.loadOrReport(parent.err);
     if (library == null) return Main.BAD_INPUT;
     WeaveResult result = new Weaver(library)
-        .weave(WeaveRequest.of(tree).withProfile(profile).withOrder(order)
+        .weave(spaces.apply(WeaveRequest.of(tree)).withProfile(profile).withOrder(order)
             .withVertexStage(vertexFile != null).withVariants(variants)
             .withRenormalizedVaryings(!skipRenormalization));
     Options.print(result.diagnostics(), parent.err);

@@ -10,6 +10,8 @@ import org.shadeweaver.source.Position;
  *
  * @param body the text between the declaration lines, byte for byte
  * @param cost the coercion cost, or -1 for an ordinary atom
+ * @param operation how the body behaves under a change of space ({@code @operation}; metric when
+ *     an atom with basis variables does not say, the safe choice)
  * @param identifiers every variable-position identifier of the body, computed from it (pass
  *     null): weaving asks for them per node, and bodies are shared by many nodes
  */
@@ -26,6 +28,7 @@ public record Atom(
     boolean multiAspect,
     boolean unscoped,
     List<String> docs,
+    Operation operation,
     String body,
     Position position,
     Set<String> identifiers) {
@@ -37,6 +40,7 @@ public record Atom(
     structs = List.copyOf(structs);
     resets = Set.copyOf(resets);
     docs = List.copyOf(docs);
+    if (operation == null) throw new IllegalArgumentException("an atom has an operation class");
     identifiers = java.util.Collections.unmodifiableSet(Identifiers.in(body));
   }
 

@@ -136,6 +136,7 @@ public final class AtomParser {
     final Set<String> resets = new HashSet<>();
     Position costPosition;
     Stage stage = Stage.FRAGMENT;
+    Operation operation;
     int cost = -1;
     boolean multiAspect;
     boolean unscoped;
@@ -210,12 +211,19 @@ public final class AtomParser {
         case "@resets" -> {
           for (String axis : rest.split("[\\s,]+")) if (!axis.isEmpty()) resets.add(axis);
         }
+        case "@operation" -> {
+          operation = Operation.named(rest);
+          if (operation == null) {
+            error(DiagnosticCode.ATOM_BAD_DECLARATION, at, "@operation is 'independent',"
+                + " 'dependent' or 'metric', not '" + rest + "'");
+          }
+        }
         case "@multi-aspect" -> multiAspect = true;
         case "@unscoped" -> unscoped = true;
         case "@doc" -> docs.add(rest);
         default -> error(DiagnosticCode.ATOM_UNKNOWN_DIRECTIVE, at, "unknown declaration '" + word
             + "' (known: @param @return @uniform @varying @attribute @stage @routine @struct"
-            + " @coercion @resets @multi-aspect @unscoped @doc)");
+            + " @coercion @resets @operation @multi-aspect @unscoped @doc)");
       }
     }
 
@@ -273,7 +281,15 @@ public final class AtomParser {
       }
       if (broken) return null;
       return new Atom(name, stage, params, returns, globals, routines, structs, cost, resets,
-          multiAspect, unscoped, docs, String.join("\n", body), position, null);
+          multiAspect, unscoped, docs, operation != null ? operation : defaultOperation(),
+          String.join("\n", body), position, null);
+    }
+
+    /** Metric for an atom with basis variables (the safe class), else independent. */
+    private Operation defaultOperation() {
+      for (Port p : params) if (p.type().hasVariables()) return Operation.METRIC;
+      for (Port p : returns) if (p.type().hasVariables()) return Operation.METRIC;
+      return Operation.INDEPENDENT;
     }
 
     private void checkCoercion() {

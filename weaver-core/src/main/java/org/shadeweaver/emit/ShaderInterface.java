@@ -2,6 +2,8 @@ package org.shadeweaver.emit;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.shadeweaver.space.Cost;
+import org.shadeweaver.space.SpaceChoice;
 
 /**
  * What a woven shader reads and writes: its uniforms, samplers, varyings and output, with their
@@ -9,11 +11,23 @@ import java.util.List;
  * std140 offsets. Enough for an application or the renderer to feed the shader.
  *
  * @param uniformBlockSize the std140 size of the fragment uniform block in bytes (Vulkan), else 0
+ * @param spaceChoice the spaces chosen for space-free nodes and the program's cost, or null
  */
 public record ShaderInterface(String profile, String stage, List<ShaderVariable> variables,
-    int uniformBlockSize) {
+    int uniformBlockSize, SpaceChoice spaceChoice) {
   public ShaderInterface {
     variables = List.copyOf(variables);
+  }
+
+  /** An interface without a space choice (a hand-written shader's). */
+  public ShaderInterface(String profile, String stage, List<ShaderVariable> variables,
+      int uniformBlockSize) {
+    this(profile, stage, variables, uniformBlockSize, null);
+  }
+
+  /** This interface with what space inference chose. */
+  public ShaderInterface withSpaceChoice(SpaceChoice choice) {
+    return new ShaderInterface(profile, stage, variables, uniformBlockSize, choice);
   }
 
   public List<ShaderVariable> withRole(ShaderVariable.Role role) {
@@ -51,8 +65,35 @@ public record ShaderInterface(String profile, String stage, List<ShaderVariable>
       }
       out.append("]}");
     }
-    out.append(variables.isEmpty() ? "]\n" : "\n  ]\n").append("}\n");
+    out.append(variables.isEmpty() ? "]" : "\n  ]");
+    if (spaceChoice != null) spaceJson(out);
+    out.append("\n}\n");
     return out.toString();
+  }
+
+  /** {@code "spaces"} (node id to basis code) and {@code "cost"}, with the runner-up's. */
+  private void spaceJson(StringBuilder out) {
+    out.append(",\n  \"spaces\": {");
+    int i = 0;
+    for (var e : new java.util.TreeMap<>(spaceChoice.spaces()).entrySet()) {
+      out.append(i++ == 0 ? "" : ", ").append(quote(e.getKey())).append(": ")
+          .append(quote(e.getValue()));
+    }
+    out.append("},\n  \"cost\": ").append(costJson(spaceChoice.cost()));
+    if (spaceChoice.runnerUpCost() != null) {
+      out.append(",\n  \"runnerUpCost\": ").append(costJson(spaceChoice.runnerUpCost()));
+    }
+    out.append(",\n  \"unitaryAssumptions\": [");
+    i = 0;
+    for (String a : new java.util.TreeSet<>(spaceChoice.assumptions())) {
+      out.append(i++ == 0 ? "" : ", ").append(quote(a));
+    }
+    out.append("]");
+  }
+
+  private static String costJson(Cost c) {
+    return "{\"pixel\": " + c.pixel() + ", \"vertex\": " + c.vertex() + ", \"model\": "
+        + c.model() + "}";
   }
 
   static String quote(String s) {

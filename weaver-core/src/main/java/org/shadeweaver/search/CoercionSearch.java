@@ -8,6 +8,7 @@ import java.util.Optional;
 import java.util.PriorityQueue;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
+import java.util.function.Predicate;
 import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.types.Axis;
 import org.shadeweaver.types.SemanticType;
@@ -27,16 +28,27 @@ public final class CoercionSearch {
   private final int[] costs;
   private final SearchOrder order;
   private final int maxDepth;
+  private final Predicate<Atom> keepsLength;
   private final Map<List<SemanticType>, Optional<CoercionPath>> memo = new ConcurrentHashMap<>();
 
   public CoercionSearch(List<Atom> coercions, SearchOrder order, CostModel model) {
-    this(coercions, order, model, MAX_DEPTH);
+    this(coercions, order, model, MAX_DEPTH, c -> false);
   }
 
   public CoercionSearch(List<Atom> coercions, SearchOrder order, CostModel model, int maxDepth) {
+    this(coercions, order, model, maxDepth, c -> false);
+  }
+
+  /**
+   * A search whose {@code keepsLength} coercions keep a unit vector unit despite their
+   * {@code @resets length} (basis changes by a transform the application declared unitary).
+   */
+  public CoercionSearch(List<Atom> coercions, SearchOrder order, CostModel model, int maxDepth,
+      Predicate<Atom> keepsLength) {
     this.coercions = List.copyOf(coercions);
     this.order = order;
     this.maxDepth = maxDepth;
+    this.keepsLength = keepsLength;
     this.costs = new int[coercions.size()];
     for (int i = 0; i < costs.length; i++) costs[i] = model.cost(coercions.get(i));
   }
@@ -93,7 +105,8 @@ public final class CoercionSearch {
       if (p.type.isCoveredBy(target)) return Optional.of(toPath(from, p));
       if (p.steps >= maxDepth) continue;
       for (int i = 0; i < coercions.size(); i++) {
-        SemanticType next = apply(coercions.get(i), p.type);
+        Atom c = coercions.get(i);
+        SemanticType next = apply(c, p.type, keepsLength.test(c));
         if (next != null && !done.contains(next)) {
           frontier.add(new Partial(next, p, i, p.steps + 1, p.cost + costs[i]));
         }
@@ -117,6 +130,11 @@ public final class CoercionSearch {
    * wildcards.
    */
   public static SemanticType apply(Atom coercion, SemanticType value) {
+    return apply(coercion, value, false);
+  }
+
+  /** As {@link #apply(Atom, SemanticType)}; a unitary basis change keeps the length axis. */
+  public static SemanticType apply(Atom coercion, SemanticType value, boolean keepsLength) {
     SemanticType param = coercion.params().get(0).type();
     if (!value.isCoveredBy(param)) return null;
     SemanticType result = coercion.returns().get(0).type();
@@ -129,7 +147,9 @@ public final class CoercionSearch {
         }
       }
     }
-    for (String axis : coercion.resets()) result = result.with(axis, null);
+    for (String axis : coercion.resets()) {
+      if (!(keepsLength && axis.equals("length"))) result = result.with(axis, null);
+    }
     return result;
   }
 }

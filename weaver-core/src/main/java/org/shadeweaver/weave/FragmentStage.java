@@ -20,9 +20,11 @@ public final class FragmentStage {
    * The spec for {@code sorted} (the tree's nodes the output depends on, in topological order).
    * A varying is read at the type its vertex atom writes, without unit length after
    * interpolation unless {@code renormalize} is false (weave --skip-renormalization).
+   * {@code spaces} binds the type variables of space-free nodes (tree id to bindings).
    */
   public static StageSpec spec(ShadeTree tree, List<TreeNode> sorted, AtomLibrary library,
-      Atom terminal, List<String> variants, boolean renormalize) {
+      Atom terminal, List<String> variants, boolean renormalize,
+      Map<String, Map<String, String>> spaces) {
     Map<String, List<String>> features = new HashMap<>();
     for (Feature f : tree.features()) {
       for (Endpoint e : f.nodes()) {
@@ -32,8 +34,8 @@ public final class FragmentStage {
     }
     List<StageSpec.StageNode> nodes = new ArrayList<>(sorted.size());
     for (TreeNode t : sorted) {
-      nodes.add(new StageSpec.StageNode(t, library.resolve(t.atom(), variants),
-          features.getOrDefault(t.id(), List.of()), null));
+      nodes.add(StageSpec.StageNode.of(t, library.resolve(t.atom(), variants),
+          features.getOrDefault(t.id(), List.of()), spaces.getOrDefault(t.id(), Map.of())));
     }
     var readType = Value.readType(Stage.FRAGMENT, library.types(), renormalize,
         g -> VertexStage.writtenType(library, g, variants));

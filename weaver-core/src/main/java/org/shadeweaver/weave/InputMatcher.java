@@ -39,6 +39,7 @@ final class InputMatcher {
   private final Map<String, ProgramNode> byTreeId = new HashMap<>();
   private final Map<String, Value> globals = new LinkedHashMap<>();
   private final List<ProgramNode> coercions = new ArrayList<>();
+  private final Map<String, Instance> instances = new HashMap<>();
   private int nextId;
 
   InputMatcher(AtomLibrary library, CoercionSearch search, NameAllocator names,
@@ -51,7 +52,11 @@ final class InputMatcher {
   }
 
   /** What matching made: the coercion nodes (creation order) and the global values it linked. */
-  record Matched(List<ProgramNode> coercions, Map<String, Value> globals) {}
+  record Matched(List<ProgramNode> coercions, Map<String, Value> globals,
+      Map<String, Instance> instances) {}
+
+  /** A space-free global taken in one space: the declared name and the bindings used. */
+  record Instance(String base, Map<String, String> bindings) {}
 
   /**
    * Links every input of {@code nodes} (tree nodes in topological order, the terminal last) and
@@ -75,7 +80,7 @@ final class InputMatcher {
         }
       }
     }
-    return new Matched(coercions, globals);
+    return new Matched(coercions, globals, instances);
   }
 
   /** A candidate value with its path, ranked as the class comment says. */
@@ -130,6 +135,7 @@ final class InputMatcher {
     if (param.defaultGlobal() != null) {
       Global g = node.atom().global(param.defaultGlobal());
       if (g == null) g = library.global(param.defaultGlobal());
+      g = instance(g, node.bindings());
       Value gv = globalValue(g, false);
       Choice viaDefault = candidates(gv, target, null, false, 0, 0);
       if (viaDefault != null) {
@@ -226,6 +232,27 @@ final class InputMatcher {
     c.addOutput(product);
     coercions.add(c);
     return product;
+  }
+
+  /**
+   * A global whose type has variables (a space-free varying), taken in the space the node's
+   * bindings give: {@code surfaceNormal} in eye space is the varying {@code surfaceNormal_e}.
+   * Unbound variables leave the global as declared.
+   */
+  private Global instance(Global g, Map<String, String> bindings) {
+    if (!g.type().hasVariables()) return g;
+    SemanticType bound = g.type().bind(bindings);
+    if (bound.hasVariables()) return g;
+    Map<String, String> used = new java.util.TreeMap<>();
+    StringBuilder name = new StringBuilder(g.name());
+    for (String slot : g.type().slots()) {
+      if (slot != null && slot.startsWith("$")) {
+        used.put(slot, bindings.get(slot));
+        name.append('_').append(bindings.get(slot).toLowerCase(java.util.Locale.ROOT));
+      }
+    }
+    instances.putIfAbsent(name.toString(), new Instance(g.name(), used));
+    return new Global(name.toString(), g.kind(), bound, g.doc(), g.position());
   }
 
   private Value globalValue(Global g, boolean introduced) {

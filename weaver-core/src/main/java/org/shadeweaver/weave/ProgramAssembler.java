@@ -57,8 +57,10 @@ final class ProgramAssembler {
     Map<String, List<String>> requesters = requesters(order, used.keySet());
     List<WovenGlobal> reads = new ArrayList<>();
     for (Value g : used.values()) {
-      reads.add(new WovenGlobal(g.global(), g.type(), g.isIntroduced(),
-          requesters.getOrDefault(g.name(), List.of())));
+      InputMatcher.Instance instance = matched.instances().get(g.name());
+      List<String> by = requesters.getOrDefault(g.name(), List.of());
+      reads.add(instance == null ? WovenGlobal.of(g.global(), g.type(), g.isIntroduced(), by)
+          : new WovenGlobal(g.global(), g.type(), false, by, instance.base(), instance.bindings()));
     }
     List<WovenNode> nodes = new ArrayList<>(order.size());
     for (ProgramNode n : order) nodes.add(freeze(n, spec));
@@ -76,7 +78,7 @@ final class ProgramAssembler {
         if (!n.writesGlobal(v)) continue;
         Port r = n.atom().returns().get(i);
         Global varying = new Global(v.name(), GlobalKind.VARYING, r.type(), r.doc(), r.position());
-        out.add(new WovenGlobal(varying, v.type(), false, List.of(n.label())));
+        out.add(WovenGlobal.of(varying, v.type(), false, List.of(n.label())));
       }
     }
     return out;

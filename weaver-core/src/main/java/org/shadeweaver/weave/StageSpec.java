@@ -1,10 +1,12 @@
 package org.shadeweaver.weave;
 
 import java.util.List;
+import java.util.Map;
 import java.util.Set;
 import java.util.function.Function;
 import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.Operation;
 import org.shadeweaver.atoms.Port;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.source.Position;
@@ -27,24 +29,46 @@ public record StageSpec(String shaderName, String treePath, Stage stage, List<St
     arrows = List.copyOf(arrows);
   }
 
+  /** This spec with the type variables of nodes bound (tree id to bindings). */
+  public StageSpec withBindings(Map<String, Map<String, String>> bindings) {
+    if (bindings.isEmpty()) return this;
+    List<StageNode> bound = new java.util.ArrayList<>();
+    for (StageNode n : nodes) {
+      Map<String, String> b = bindings.get(n.treeNode().id());
+      bound.add(b == null ? n : new StageNode(n.treeNode(), n.atom(), n.features(), b, n.writes()));
+    }
+    return new StageSpec(shaderName, treePath, stage, bound, arrows, terminal, readType);
+  }
+
   /** The atom of a stage's terminal: one param, the stage output, and no body. */
   public static Atom terminal(String name, Stage stage, String param, SemanticType type,
       String doc) {
     Position here = Position.synthetic("terminal");
     return new Atom(name, stage, List.of(new Port(param, type, null, doc, here)), List.of(),
-        List.of(), List.of(), List.of(), -1, Set.of(), false, false, List.of(), "", here, null);
+        List.of(), List.of(), List.of(), -1, Set.of(), false, false, List.of(),
+        Operation.INDEPENDENT, "", here, null);
   }
 
   /**
    * One node of the stage.
    *
    * @param features the tree's features that hold it, in feature order
-   * @param writesGlobal the return the body writes straight into the global of the same name (a
-   *     vertex stage's varying), or null
+   * @param bindings the codes its type variables take (the spaces space inference chose)
+   * @param writes returns the body writes straight into globals (a vertex stage's varyings):
+   *     port name to global name
    */
-  public record StageNode(TreeNode treeNode, Atom atom, List<String> features, String writesGlobal) {
+  public record StageNode(TreeNode treeNode, Atom atom, List<String> features,
+      Map<String, String> bindings, Map<String, String> writes) {
     public StageNode {
       features = List.copyOf(features);
+      bindings = Map.copyOf(bindings);
+      writes = Map.copyOf(writes);
+    }
+
+    /** A node of the tree, its variables bound as given. */
+    public static StageNode of(TreeNode treeNode, Atom atom, List<String> features,
+        Map<String, String> bindings) {
+      return new StageNode(treeNode, atom, features, bindings, Map.of());
     }
   }
 }

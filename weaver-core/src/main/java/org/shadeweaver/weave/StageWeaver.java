@@ -26,8 +26,7 @@ public final class StageWeaver {
     List<ProgramNode> nodes = instantiate(spec);
     Renamer.rename(nodes.subList(0, nodes.size() - 1), library, names);
     for (int i = 0; i < spec.nodes().size(); i++) {
-      String port = spec.nodes().get(i).writesGlobal();
-      if (port != null) nodes.get(i).writeGlobal(port, port);
+      spec.nodes().get(i).writes().forEach(nodes.get(i)::writeGlobal);
     }
     InputMatcher matcher = new InputMatcher(library, search, names, spec.readType(), diagnostics);
     InputMatcher.Matched matched = matcher.match(spec.arrows(), nodes, nodes.size() + 1);
@@ -38,7 +37,9 @@ public final class StageWeaver {
   private static List<ProgramNode> instantiate(StageSpec spec) {
     List<ProgramNode> nodes = new ArrayList<>(spec.nodes().size() + 1);
     for (StageSpec.StageNode n : spec.nodes()) {
-      nodes.add(ProgramNode.forAtom(nodes.size() + 1, n.atom(), n.treeNode(), n.features()));
+      ProgramNode p = ProgramNode.forAtom(nodes.size() + 1, n.atom(), n.treeNode(), n.features());
+      n.bindings().forEach(p::bind);
+      nodes.add(p);
     }
     nodes.add(ProgramNode.terminal(nodes.size() + 1, spec.terminal()));
     return nodes;

@@ -2,6 +2,7 @@ package org.shadeweaver.weave;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import java.util.TreeSet;
 import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.AtomLibrary;
@@ -21,7 +22,8 @@ import org.shadeweaver.types.SemanticType;
  * reads, the vertex-stage atom that returns it (writing the varying directly), plus
  * {@code VertexPosition} for {@code gl_Position}. The same matching links their inputs to mesh
  * attributes and uniforms (their defaults, coerced), so a world-space position computed for one
- * varying serves all. Only what is read is computed.
+ * varying serves all. Only what is read is computed. Nodes moved from the fragment stage
+ * ({@link PerVertexSplit}) come after the varyings' atoms.
  */
 public final class VertexStage {
   /** The vertex atom whose return feeds gl_Position. */
@@ -31,12 +33,12 @@ public final class VertexStage {
 
   /** The spec, or null after reporting a varying no vertex atom provides. */
   public static StageSpec spec(WovenProgram fragment, AtomLibrary library, Atom terminal,
-      List<String> variants, Diagnostics diagnostics) {
+      List<String> variants, PerVertexSplit moved, Diagnostics diagnostics) {
     List<StageSpec.StageNode> nodes = new ArrayList<>();
     Position here = Position.synthetic("vertex stage");
     for (WovenGlobal v : fragment.reads()) {
-      if (v.kind() != GlobalKind.VARYING) continue;
-      Atom provider = provider(library, v.name(), variants);
+      if (v.kind() != GlobalKind.VARYING || moved.varyings().contains(v.name())) continue;
+      Atom provider = provider(library, v.baseName(), variants);
       if (provider == null) {
         diagnostics.error(DiagnosticCode.WEAVE_NO_PROVIDER, v.global().position(),
             "no vertex-stage atom returns varying '" + v.name() + "' (" + v.type()
@@ -44,8 +46,9 @@ public final class VertexStage {
             + v.global().type() + "'");
         continue;
       }
+      String port = v.baseName();
       nodes.add(new StageSpec.StageNode(new TreeNode(v.name(), provider.name(), here), provider,
-          List.of(), v.name()));
+          List.of(), v.bindings(), Map.of(port, v.name())));
     }
     Atom position = library.atom(POSITION_ATOM);
     if (position == null || position.stage() != Stage.VERTEX) {
@@ -54,10 +57,11 @@ public final class VertexStage {
       return null;
     }
     if (diagnostics.hasErrors()) return null;
-    nodes.add(new StageSpec.StageNode(new TreeNode("position", POSITION_ATOM, here), position,
-        List.of(), null));
+    nodes.addAll(moved.vertexNodes());
+    nodes.add(StageSpec.StageNode.of(new TreeNode("position", POSITION_ATOM, here), position,
+        List.of(), Map.of()));
     return new StageSpec(fragment.shaderName(), fragment.treePath(), Stage.VERTEX, nodes,
-        List.of(), terminal, Global::type);
+        moved.vertexArrows(), terminal, Global::type);
   }
 
   /** Reports every attribute the woven vertex stage reads that the mesh layout lacks. */

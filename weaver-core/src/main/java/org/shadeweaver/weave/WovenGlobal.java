@@ -1,6 +1,7 @@
 package org.shadeweaver.weave;
 
 import java.util.List;
+import java.util.Map;
 import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.types.SemanticType;
@@ -13,11 +14,21 @@ import org.shadeweaver.types.SemanticType;
  * @param type the type the stage reads it at (a varying after interpolation) or writes it with
  * @param introduced true for a uniform the weaver made up because nothing fed an input
  * @param requestedBy the nodes that link it or read it in their bodies, as node labels
+ * @param baseName the declared global this is an instance of (a space-free varying such as
+ *     {@code surfaceNormal}, instantiated as {@code surfaceNormal_e}); its own name otherwise
+ * @param bindings the codes the declared global's type variables took in this instance
  */
 public record WovenGlobal(Global global, SemanticType type, boolean introduced,
-    List<String> requestedBy) {
+    List<String> requestedBy, String baseName, Map<String, String> bindings) {
   public WovenGlobal {
     requestedBy = List.copyOf(requestedBy);
+    bindings = Map.copyOf(bindings);
+  }
+
+  /** A global read or written as it was declared. */
+  public static WovenGlobal of(Global global, SemanticType type, boolean introduced,
+      List<String> requestedBy) {
+    return new WovenGlobal(global, type, introduced, requestedBy, global.name(), Map.of());
   }
 
   public String name() {

@@ -1,0 +1,23 @@
+package org.shadeweaver.space;
+
+import org.shadeweaver.weave.WovenNode;
+import org.shadeweaver.weave.WovenProgram;
+
+/** The cost of woven stages: every coercion's declared cost, at its node's frequency. */
+public final class ProgramCost {
+  private ProgramCost() {}
+
+  /** The cost of a fragment stage and (when not null) the vertex stage that feeds it. */
+  public static Cost of(WovenProgram fragment, WovenProgram vertex) {
+    Cost total = of(fragment);
+    return vertex == null ? total : total.plus(of(vertex));
+  }
+
+  private static Cost of(WovenProgram program) {
+    Cost total = Cost.ZERO;
+    for (WovenNode n : program.nodes()) {
+      if (n.coercion() != null) total = total.plus(Cost.at(n.frequency(), n.coercion().cost()));
+    }
+    return total;
+  }
+}

@@ -1,0 +1,44 @@
+package org.shadeweaver.space;
+
+import java.util.Map;
+import java.util.Set;
+
+/**
+ * What space inference chose and why, as tools and the shader's header show it.
+ *
+ * @param spaces tree node id to the basis code chosen for it (T, O, W, E), space-free nodes only,
+ *     in topological order
+ * @param perVertex the space-free nodes moved to the vertex stage (section 2.3)
+ * @param cost the woven program's cost (both stages' coercions at their frequencies)
+ * @param runnerUp the best other assignment of spaces, or null when there is none
+ * @param runnerUpCost the cost of the program woven with {@code runnerUp}, or null
+ * @param assumptions the unitary transforms the chosen spaces rely on
+ * @param exact false when the minimization fell back to local search (a very entangled tree)
+ */
+public record SpaceChoice(Map<String, String> spaces, Set<String> perVertex, Cost cost,
+    Map<String, String> runnerUp, Cost runnerUpCost, Set<String> assumptions, boolean exact) {
+  public SpaceChoice {
+    spaces = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(spaces));
+    perVertex = Set.copyOf(perVertex);
+    runnerUp = runnerUp == null ? null : Map.copyOf(runnerUp);
+    assumptions = Set.copyOf(assumptions);
+  }
+
+  /** The choice for a tree without space-free nodes: only the program's cost. */
+  public static SpaceChoice fixed(Cost cost) {
+    return new SpaceChoice(Map.of(), Set.of(), cost, null, null, Set.of(), true);
+  }
+
+  /** The full name of a basis code, for comments. */
+  public static String spaceName(String code) {
+    return switch (code) {
+      case "T" -> "tangent";
+      case "O" -> "object";
+      case "W" -> "world";
+      case "E" -> "eye";
+      case "C" -> "clip";
+      case "S" -> "screen";
+      default -> code;
+    };
+  }
+}

@@ -1,0 +1,359 @@
+package org.shadeweaver.space;
+
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Optional;
+import java.util.Set;
+import java.util.TreeSet;
+import java.util.function.Function;
+import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.GlobalKind;
+import org.shadeweaver.atoms.Operation;
+import org.shadeweaver.atoms.Port;
+import org.shadeweaver.search.CoercionPath;
+import org.shadeweaver.search.CoercionSearch;
+import org.shadeweaver.tree.Arrow;
+import org.shadeweaver.types.SemanticType;
+import org.shadeweaver.weave.Frequency;
+import org.shadeweaver.weave.StageSpec;
+import org.shadeweaver.weave.VertexStage;
+
+/**
+ * Chooses the space of every space-free node (space-free paper, sections 2 and 3): a node whose
+ * params share a basis variable ({@code VEC3_U_$s_NOR}) may run in any space its operation class
+ * allows (metric work only where the viewer's metric holds, given the declared unitary
+ * transforms), and the weaver picks the assignment of spaces whose coercions cost least in the
+ * cost order, per pixel first. The cost is a sum of factors: per node, the coercions that bring
+ * its sources (fixed-space parents, default uniforms and varyings) into its space and its
+ * results to fixed-space consumers; per link between two space-free nodes, the coercion between
+ * their spaces. Each coercion is costed at the frequency it runs at: a space-free varying is
+ * transformed in the vertex stage and renormalized per pixel. {@link Elimination} minimizes the
+ * sum exactly. Sharing of one coercion product by several consumers is not modelled (each
+ * consumer pays), which is what makes the sum separable; the woven program's own cost is
+ * measured afterwards, and the gallery's brute-force test checks the choice.
+ */
+public final class SpaceInference {
+  private final AtomLibrary library;
+  private final CoercionSearch search;
+  private final SpaceModel spaces;
+  private final CostOrder order;
+  private final Function<Global, SemanticType> readType;
+  private final List<String> variants;
+
+  public SpaceInference(AtomLibrary library, CoercionSearch search, SpaceModel spaces,
+      CostOrder order, Function<Global, SemanticType> readType, List<String> variants) {
+    this.library = library;
+    this.search = search;
+    this.spaces = spaces;
+    this.order = order;
+    this.readType = readType;
+    this.variants = variants;
+  }
+
+  /**
+   * What was chosen: the space of each space-free node (tree id to basis code), the model's cost
+   * of that choice and of the best other one (null when there is no other), and whether the
+   * minimization was exact.
+   */
+  public record Plan(Map<String, String> spaces, Set<String> perVertex, Cost cost,
+      Map<String, String> runnerUp, Cost runnerUpCost, boolean exact) {
+    public Plan {
+      spaces = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(spaces));
+      perVertex = Set.copyOf(perVertex);
+      runnerUp = runnerUp == null ? null : Map.copyOf(runnerUp);
+    }
+
+    /** No space-free node: nothing to choose. */
+    public static final Plan NONE = new Plan(Map.of(), Set.of(), Cost.ZERO, null, null, true);
+
+    /** Tree id to the bindings of its type variables, for the spaces given. */
+    public Map<String, Map<String, String>> bindings(List<StageSpec.StageNode> nodes,
+        Map<String, String> spaces) {
+      Map<String, Map<String, String>> out = new HashMap<>();
+      for (StageSpec.StageNode n : nodes) {
+        String space = spaces.get(n.treeNode().id());
+        if (space == null) continue;
+        Map<String, String> b = new HashMap<>();
+        for (String v : variables(n.atom())) b.put(v, space);
+        out.put(n.treeNode().id(), b);
+      }
+      return out;
+    }
+  }
+
+  /** The plan for the nodes of a fragment spec (its nodes in topological order, its arrows). */
+  public Plan plan(List<StageSpec.StageNode> nodes, List<Arrow> arrows) {
+    Map<String, Integer> variable = new LinkedHashMap<>();
+    List<List<String>> domains = new ArrayList<>();
+    Map<String, StageSpec.StageNode> byId = new HashMap<>();
+    for (StageSpec.StageNode n : nodes) {
+      byId.put(n.treeNode().id(), n);
+      if (variables(n.atom()).isEmpty()) continue;
+      variable.put(n.treeNode().id(), domains.size());
+      domains.add(domain(n.atom()));
+    }
+    if (variable.isEmpty()) return Plan.NONE;
+    int[] sizes = domains.stream().mapToInt(List::size).toArray();
+    Set<String> perVertex = perVertex(nodes, variable.keySet(), byId, arrows);
+    List<Factor> factors = new ArrayList<>();
+    for (StageSpec.StageNode n : nodes) {
+      Integer x = variable.get(n.treeNode().id());
+      if (x != null) addNodeFactors(n, x, domains, variable, byId, arrows, perVertex, factors);
+    }
+    Elimination.Result best = Elimination.minimize(sizes, factors, order);
+    if (best.cost() == null) return Plan.NONE;
+    Map<String, String> chosen = assignment(variable, domains, best.assignment());
+    Elimination.Result second = runnerUp(sizes, factors, best);
+    return new Plan(chosen, perVertex, best.cost(),
+        second == null ? null : assignment(variable, domains, second.assignment()),
+        second == null ? null : second.cost(), best.exact());
+  }
+
+  /**
+   * The best assignment that differs from {@code best} somewhere: the best with one variable
+   * held at another value, over every variable and value (every other assignment differs from
+   * the best at some variable, so this is exactly the second best). Only for small trees.
+   */
+  private Elimination.Result runnerUp(int[] sizes, List<Factor> factors, Elimination.Result best) {
+    if (sizes.length > 32) return null;
+    Elimination.Result out = null;
+    for (int v = 0; v < sizes.length; v++) {
+      for (int value = 0; value < sizes[v]; value++) {
+        if (value == best.assignment()[v]) continue;
+        List<Factor> pinned = new ArrayList<>(factors);
+        Cost[] table = new Cost[sizes[v]];
+        table[value] = Cost.ZERO;
+        pinned.add(new Factor(List.of(v), table));
+        Elimination.Result r = Elimination.minimize(sizes, pinned, order);
+        if (r.cost() != null && (out == null || order.compare(r.cost(), out.cost()) < 0)) out = r;
+      }
+    }
+    return out;
+  }
+
+  private static Map<String, String> assignment(Map<String, Integer> variable,
+      List<List<String>> domains, int[] values) {
+    Map<String, String> out = new LinkedHashMap<>();
+    variable.forEach((id, x) -> out.put(id, domains.get(x).get(values[x])));
+    return out;
+  }
+
+  /** The type variables of an atom's ports, in declaration order. */
+  static Set<String> variables(Atom atom) {
+    Set<String> out = new java.util.LinkedHashSet<>();
+    for (List<Port> ports : List.of(atom.params(), atom.returns())) {
+      for (Port p : ports) {
+        for (String slot : p.type().slots()) if (slot != null && slot.startsWith("$")) out.add(slot);
+      }
+    }
+    return out;
+  }
+
+  /** The spaces the operation class allows. */
+  private List<String> domain(Atom atom) {
+    Set<String> metric = spaces.metricSpaces();
+    List<String> out = new ArrayList<>();
+    for (String s : SpaceModel.SPACES) {
+      if (atom.operation() != Operation.METRIC || metric.contains(s)) out.add(s);
+    }
+    return out;
+  }
+
+  private static Map<String, String> bind(Atom atom, String space) {
+    Map<String, String> b = new HashMap<>();
+    for (String v : variables(atom)) b.put(v, space);
+    return b;
+  }
+
+  /**
+   * The space-free nodes that run per vertex (space-free paper, section 2.3): a space-dependent
+   * node (affine, so interpolating its result is exact) whose every input comes from uniforms,
+   * varyings or other per-vertex nodes. Decided before the spaces, since it does not depend on
+   * them; topological order lets a node follow its parents.
+   */
+  private Set<String> perVertex(List<StageSpec.StageNode> nodes, Set<String> free,
+      Map<String, StageSpec.StageNode> byId, List<Arrow> arrows) {
+    Set<String> out = new java.util.LinkedHashSet<>();
+    for (StageSpec.StageNode n : nodes) {
+      String id = n.treeNode().id();
+      if (!free.contains(id) || n.atom().operation() != Operation.DEPENDENT) continue;
+      boolean movable = true;
+      for (Arrow a : arrows) {
+        if (a.to().node().equals(id) && !out.contains(a.from().node())) movable = false;
+      }
+      for (Port p : n.atom().params()) {
+        Source s = source(n, p, byId, arrows);
+        if (s == null || s.parent == null && s.global.kind() == GlobalKind.ATTRIBUTE) movable = false;
+      }
+      for (Port r : n.atom().returns()) if (r.type().withoutVariables().storage() == null) movable = false;
+      if (movable) out.add(id);
+    }
+    return out;
+  }
+
+  /** The factors of one space-free node: its inputs, and its results for fixed-space children. */
+  private void addNodeFactors(StageSpec.StageNode n, int x, List<List<String>> domains,
+      Map<String, Integer> variable, Map<String, StageSpec.StageNode> byId, List<Arrow> arrows,
+      Set<String> perVertex, List<Factor> factors) {
+    List<String> mine = domains.get(x);
+    boolean vertex = perVertex.contains(n.treeNode().id());
+    for (Port p : n.atom().params()) {
+      if (!p.type().hasVariables()) continue;
+      Source source = source(n, p, byId, arrows);
+      if (source == null) continue;
+      Integer q = source.parent == null ? null : variable.get(source.parent.treeNode().id());
+      if (q != null && q != x) {
+        // A per-vertex parent reaches a per-pixel node as an interpolated varying.
+        boolean interpolated = !vertex && perVertex.contains(source.parent.treeNode().id());
+        Frequency at = vertex ? Frequency.VERTEX : Frequency.PIXEL;
+        List<String> theirs = domains.get(q);
+        Cost[] table = new Cost[theirs.size() * mine.size()];
+        for (int a = 0; a < theirs.size(); a++) {
+          SemanticType from = source.type.bind(bind(source.parent.atom(), theirs.get(a)));
+          if (interpolated) from = library.types().afterInterpolation(from);
+          for (int b = 0; b < mine.size(); b++) {
+            table[a * mine.size() + b] = pathCost(from, p.type().bind(bind(n.atom(), mine.get(b))),
+                at);
+          }
+        }
+        factors.add(new Factor(List.of(q, x), table));
+      } else {
+        Cost[] table = new Cost[mine.size()];
+        for (int b = 0; b < mine.size(); b++) {
+          table[b] = sourceCost(source, p.type().bind(bind(n.atom(), mine.get(b))), mine.get(b),
+              vertex);
+        }
+        factors.add(new Factor(List.of(x), table));
+      }
+    }
+    Cost[] toChildren = childrenCost(n, mine, variable, byId, arrows, vertex);
+    if (toChildren != null) factors.add(new Factor(List.of(x), toChildren));
+  }
+
+  /** Where an input's value comes from, as matching will find it: a parent's output or a default. */
+  private record Source(StageSpec.StageNode parent, SemanticType type, Global global) {}
+
+  private Source source(StageSpec.StageNode n, Port p, Map<String, StageSpec.StageNode> byId,
+      List<Arrow> arrows) {
+    List<Arrow> into = new ArrayList<>();
+    for (Arrow a : arrows) if (a.to().node().equals(n.treeNode().id())) into.add(a);
+    boolean pinned = into.stream().anyMatch(a -> p.name().equals(a.to().port()));
+    Source best = null;
+    CoercionPath bestPath = null;
+    SemanticType want = p.type().withoutVariables();
+    for (Arrow a : into) {
+      if (pinned ? !p.name().equals(a.to().port()) : a.to().port() != null) continue;
+      StageSpec.StageNode parent = byId.get(a.from().node());
+      if (parent == null) continue;
+      for (Port o : parent.atom().returns()) {
+        if (a.from().port() != null && !a.from().port().equals(o.name())) continue;
+        Optional<CoercionPath> path = search.find(o.type().withoutVariables(), want);
+        if (path.isEmpty()) continue;
+        if (bestPath == null || search.compare(path.get(), bestPath) < 0) {
+          best = new Source(parent, o.type(), null);
+          bestPath = path.get();
+        }
+      }
+    }
+    if (best != null || p.defaultGlobal() == null) return best;
+    Global g = n.atom().global(p.defaultGlobal());
+    if (g == null) g = library.global(p.defaultGlobal());
+    return g == null ? null : new Source(null, g.type(), g);
+  }
+
+  /**
+   * The cost of bringing a fixed source (parent output or default global) to {@code target}, for
+   * a node that runs per vertex ({@code vertex}) or per pixel.
+   */
+  private Cost sourceCost(Source source, SemanticType target, String space, boolean vertex) {
+    if (source.global == null) return pathCost(source.type, target, Frequency.PIXEL);
+    Global g = source.global;
+    if (g.kind() == GlobalKind.VARYING && g.type().hasVariables()) {
+      return freeVaryingCost(g, target, space, vertex);
+    }
+    if (vertex) return pathCost(g.type(), target, Frequency.VERTEX);
+    return pathCost(readType.apply(g), target, Frequency.PIXEL);
+  }
+
+  /**
+   * A space-free varying in {@code space}: its vertex atom transforms its mesh attribute there per
+   * vertex; the fragment stage reads it after interpolation and coerces (renormalizes) per pixel.
+   */
+  private Cost freeVaryingCost(Global g, SemanticType target, String space, boolean vertexNode) {
+    Atom provider = VertexStage.provider(library, g.name(), variants);
+    if (provider == null) return null;
+    Port ret = provider.output(g.name());
+    SemanticType written = (ret != null ? ret.type() : g.type()).bind(bind(provider, space));
+    Cost vertex = Cost.ZERO;
+    for (Port p : provider.params()) {
+      if (!p.type().hasVariables() || p.defaultGlobal() == null) continue;
+      Global attribute = provider.global(p.defaultGlobal());
+      if (attribute == null) attribute = library.global(p.defaultGlobal());
+      if (attribute == null) return null;
+      vertex = Elimination.add(vertex,
+          pathCost(attribute.type(), p.type().bind(bind(provider, space)), Frequency.VERTEX));
+    }
+    if (vertexNode) return Elimination.add(vertex, pathCost(written, target, Frequency.VERTEX));
+    return Elimination.add(vertex,
+        pathCost(library.types().afterInterpolation(written), target, Frequency.PIXEL));
+  }
+
+  /** What the node's variable-typed results cost to bring to its fixed-space children. */
+  private Cost[] childrenCost(StageSpec.StageNode n, List<String> mine,
+      Map<String, Integer> variable, Map<String, StageSpec.StageNode> byId, List<Arrow> arrows,
+      boolean vertex) {
+    Cost[] table = null;
+    for (Arrow a : arrows) {
+      if (!a.from().node().equals(n.treeNode().id())) continue;
+      StageSpec.StageNode child = byId.get(a.to().node());
+      if (child == null || variable.containsKey(child.treeNode().id())) continue;
+      Port bestIn = null;
+      Port bestOut = null;
+      CoercionPath bestPath = null;
+      for (Port o : n.atom().returns()) {
+        if (!o.type().hasVariables()) continue;
+        for (Port in : child.atom().params()) {
+          if (a.to().port() != null && !a.to().port().equals(in.name())) continue;
+          Optional<CoercionPath> path = search.find(o.type().withoutVariables(), in.type());
+          if (path.isPresent() && (bestPath == null || search.compare(path.get(), bestPath) < 0)) {
+            bestPath = path.get();
+            bestIn = in;
+            bestOut = o;
+          }
+        }
+      }
+      if (bestIn == null) continue;
+      if (table == null) {
+        table = new Cost[mine.size()];
+        java.util.Arrays.fill(table, Cost.ZERO);
+      }
+      for (int b = 0; b < mine.size(); b++) {
+        SemanticType from = bestOut.type().bind(bind(n.atom(), mine.get(b)));
+        if (vertex) from = library.types().afterInterpolation(from);
+        table[b] = Elimination.add(table[b], pathCost(from, bestIn.type(), Frequency.PIXEL));
+      }
+    }
+    return table;
+  }
+
+  /** The cost of the best coercion path at one frequency; null when there is none. */
+  private Cost pathCost(SemanticType from, SemanticType to, Frequency frequency) {
+    Optional<CoercionPath> path = search.find(from, to);
+    return path.map(p -> Cost.at(frequency, p.cost())).orElse(null);
+  }
+
+  /** The unitary transforms the chosen spaces rely on, for the shader's header. */
+  public Set<String> assumptions(Plan plan, List<StageSpec.StageNode> nodes) {
+    Set<String> out = new TreeSet<>();
+    for (StageSpec.StageNode n : nodes) {
+      String s = plan.spaces().get(n.treeNode().id());
+      if (s != null && n.atom().operation() == Operation.METRIC) out.addAll(spaces.assumptionsFor(s));
+    }
+    return out;
+  }
+}
