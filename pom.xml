@@ -13,9 +13,9 @@
   <modules>
     <module>atoms</module>
     <module>weaver-core</module>
+    <module>render-tests</module>
     <module>weaver-cli</module>
     <module>examples</module>
-    <module>render-tests</module>
   </modules>
 
   <properties>
@@ -44,6 +44,11 @@
         <artifactId>weaver-core</artifactId>
         <version>${project.version}</version>
         <type>test-jar</type>
+      </dependency>
+      <dependency>
+        <groupId>org.shadeweaver</groupId>
+        <artifactId>weaver-render</artifactId>
+        <version>${project.version}</version>
       </dependency>
       <dependency>
         <groupId>org.shadeweaver</groupId>

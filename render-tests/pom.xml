@@ -8,15 +8,16 @@
     <artifactId>weaver-parent</artifactId>
     <version>0.1.0-SNAPSHOT</version>
   </parent>
-  <artifactId>weaver-render-tests</artifactId>
-  <name>Render tests</name>
-  <description>Golden-image tests of the gallery on lavapipe, through the C harness in harness/.</description>
+  <artifactId>weaver-render</artifactId>
+  <name>Weaver render</name>
+  <description>Renders woven shaders offscreen on lavapipe through the C harness in harness/: scenes,
+    meshes, textures, the harness driver, golden images; and the gallery's golden-image tests.</description>
 
   <dependencies>
+    <!-- Only weaver-core's public face: Weaver, WeaveResult, ShaderInterface and their value types. -->
     <dependency>
       <groupId>org.shadeweaver</groupId>
       <artifactId>weaver-core</artifactId>
-      <scope>test</scope>
     </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>

@@ -18,6 +18,10 @@
       <artifactId>weaver-core</artifactId>
     </dependency>
     <dependency>
+      <groupId>org.shadeweaver</groupId>
+      <artifactId>weaver-render</artifactId>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>

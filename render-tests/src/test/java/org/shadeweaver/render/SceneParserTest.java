@@ -118,7 +118,7 @@ class SceneParserTest {
    */
   @TestFactory
   Stream<DynamicTest> badScenes() throws IOException {
-    Path dir = Path.of("src/test/resources/render/bad");
+    Path dir = Path.of("render-tests/src/test/resources/render/bad");
     List<Path> files;
     try (Stream<Path> list = Files.list(dir)) {
       files = list.filter(p -> p.toString().endsWith(".scene")).sorted().toList();

@@ -13,10 +13,10 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
-import org.shadeweaver.Fixtures;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.WeaveResult;
 import org.shadeweaver.Weaver;
+import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.emit.Profile;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.Diagnostics;
@@ -32,7 +32,7 @@ class ExampleScenesTest {
 
   @TestFactory
   Stream<DynamicTest> everyExampleHasAMatchingScene() throws IOException {
-    Path examples = Path.of("").toAbsolutePath().getParent().resolve("examples");
+    Path examples = Path.of("examples");
     List<Path> folders;
     try (Stream<Path> list = Files.list(examples)) {
       folders = list.filter(p -> Files.exists(p.resolve(p.getFileName() + ".tree"))
@@ -48,7 +48,7 @@ class ExampleScenesTest {
           assertNotNull(scene, () -> messages(d));
           Path tree = folder.resolve(folder.getFileName() + ".tree");
           if (!Files.exists(tree)) return;
-          WeaveResult woven = new Weaver(Fixtures.standard())
+          WeaveResult woven = new Weaver(AtomLibrary.standard().library())
               .weave(WeaveRequest.of(tree).withProfile(Profile.VULKAN));
           assertTrue(woven.succeeded(), () -> woven.errors().toString());
           RenderInputs in = RenderInputs.prepare(scene, null, woven.shaderInterface(),

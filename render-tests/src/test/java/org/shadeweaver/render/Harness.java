@@ -24,7 +24,7 @@ final class Harness {
     if (root == null) throw new IllegalStateException("no render-tests/harness above the tests");
     Path built = root.resolve("render-tests/harness/build/weaver-render");
     if (Files.isExecutable(built)) return built;
-    Path dir = root.resolve("weaver-core/target/harness-build");
+    Path dir = root.resolve("render-tests/target/harness-build");
     Path local = dir.resolve("weaver-render");
     if (Files.isExecutable(local)) return local;
     run(List.of("cmake", "-S", root.resolve("render-tests/harness").toString(), "-B",
