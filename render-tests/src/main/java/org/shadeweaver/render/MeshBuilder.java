@@ -3,7 +3,8 @@ package org.shadeweaver.render;
 import java.util.Arrays;
 
 /**
- * Builds the scene meshes: sphere, torus, plane, cube and (with {@link Teapot}) the Utah teapot.
+ * Builds the scene meshes ({@link MeshKind} lists them): sphere, torus, plane, cube and (with
+ * {@link Teapot}) the Utah teapot.
  * Vertices get positions, normals and texture coordinates; {@link #build} derives the tangent
  * frames from the texture coordinates.
  */
@@ -13,18 +14,9 @@ public final class MeshBuilder {
   private int[] indices = new int[64];
   private int indexCount;
 
-  /** The mesh a scene's {@code mesh} statement asks for. */
+  /** The mesh a scene's {@code mesh} statement asks for (built as its {@link MeshKind} says). */
   public static Mesh of(Scene.MeshSpec spec) {
-    return switch (spec.kind()) {
-      case "sphere" -> sphere(spec.get("radius"), (int) spec.get("segments"),
-          (int) spec.get("rings"));
-      case "torus" -> torus(spec.get("major"), spec.get("minor"), (int) spec.get("segments"),
-          (int) spec.get("rings"));
-      case "plane" -> plane(spec.get("size"), (int) spec.get("segments"));
-      case "cube" -> cube(spec.get("size"));
-      case "teapot" -> Teapot.mesh((int) spec.get("subdivisions"), spec.get("scale"));
-      default -> throw new IllegalStateException("unknown mesh kind " + spec.kind());
-    };
+    return spec.kind().build(spec);
   }
 
   /**

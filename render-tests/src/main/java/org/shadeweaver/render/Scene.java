@@ -37,7 +37,7 @@ public record Scene(String path, Path directory, MeshSpec mesh, Transform model,
       new double[] {1, 1, 1}, null);
 
   /** A {@code mesh} statement: the kind and its numeric parameters, defaults filled in. */
-  public record MeshSpec(String kind, Map<String, Double> parameters, Position position) {
+  public record MeshSpec(MeshKind kind, Map<String, Double> parameters, Position position) {
     public MeshSpec {
       parameters = Map.copyOf(parameters);
     }

@@ -1,6 +1,11 @@
 package org.shadeweaver.render;
 
-import org.shadeweaver.source.DiagnosticCode;
+import static org.shadeweaver.render.SceneParameter.count;
+import static org.shadeweaver.render.SceneParameter.number;
+import static org.shadeweaver.render.SceneParameter.positive;
+import static org.shadeweaver.render.SceneParameter.schema;
+import static org.shadeweaver.render.SceneParameter.vector;
+import static org.shadeweaver.render.SceneParameter.whole;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -8,6 +13,7 @@ import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
 import org.shadeweaver.source.SourceFile;
@@ -39,6 +45,9 @@ import org.shadeweaver.source.SourceFile;
  * image width=256 height=256
  * </pre>
  *
+ * <p>The {@code mesh} lines are the {@link MeshKind} table the parser reads and the meshes are
+ * built from ({@link MeshKind#synopsis()}); a test keeps this listing and the README in step.
+ *
  * <p>Exactly one {@code mesh} is required; {@code model}, {@code camera}, {@code light},
  * {@code projector}, {@code background}, {@code image} and {@code shadow} may appear once; a
  * {@code uniform} or {@code texture} name once. Without {@code camera} the camera is
@@ -47,38 +56,28 @@ import org.shadeweaver.source.SourceFile;
  * when it reported an error.
  */
 public final class SceneParser {
-  private static final Map<String, Map<String, Param>> MESHES = new LinkedHashMap<>();
-  private static final Map<String, Map<String, Param>> TEXTURES = new LinkedHashMap<>();
-  private static final Map<String, Param> MODEL = params(
-      vec("translate", 0, 0, 0), vec("rotate", 0, 0, 0), new Param("scale", new int[] {1, 3},
-          new double[] {1}, Double.NEGATIVE_INFINITY, false));
-  private static final Map<String, Param> VIEW = params(vec("eye", 0, 0, 3), vec("target", 0, 0, 0),
-      vec("up", 0, 1, 0), positive("fov", 45), positive("near", 0.1), positive("far", 100));
-  private static final Map<String, Param> LIGHT = params(vec("position", 2, 3, 2.5),
-      vec("color", 1, 1, 1));
-  private static final Map<String, Param> SHADOW = params(count("size", 1024, 1));
-  private static final Map<String, Param> IMAGE = params(count("width", 256, 1),
+  private static final Map<String, Map<String, SceneParameter>> TEXTURES = new LinkedHashMap<>();
+  private static final Map<String, SceneParameter> MODEL = schema(
+      vector("translate", 0, 0, 0), vector("rotate", 0, 0, 0), new SceneParameter("scale",
+          new int[] {1, 3}, new double[] {1}, Double.NEGATIVE_INFINITY, false));
+  private static final Map<String, SceneParameter> VIEW = schema(vector("eye", 0, 0, 3),
+      vector("target", 0, 0, 0), vector("up", 0, 1, 0), positive("fov", 45), positive("near", 0.1),
+      positive("far", 100));
+  private static final Map<String, SceneParameter> LIGHT = schema(vector("position", 2, 3, 2.5),
+      vector("color", 1, 1, 1));
+  private static final Map<String, SceneParameter> SHADOW = schema(count("size", 1024, 1));
+  private static final Map<String, SceneParameter> IMAGE = schema(count("width", 256, 1),
       count("height", 256, 1));
 
   static {
-    MESHES.put("sphere", params(positive("radius", 1), count("segments", 64, 3),
-        count("rings", 32, 2)));
-    MESHES.put("torus", params(positive("major", 1), positive("minor", 0.35),
-        count("segments", 64, 3), count("rings", 32, 3)));
-    MESHES.put("plane", params(positive("size", 2), count("segments", 1, 1)));
-    MESHES.put("cube", params(positive("size", 1)));
-    MESHES.put("teapot", params(count("subdivisions", 8, 1), positive("scale", 1)));
-    TEXTURES.put("bumps", params(count("size", 256, 1), count("count", 40, 0),
-        new Param("seed", new int[] {1}, new double[] {1}, -1e9, true), positive("radius", 0.08)));
-    TEXTURES.put("normals-from", params(number("strength", 4)));
-    TEXTURES.put("checker", params(count("size", 256, 1), count("squares", 8, 1), vec("a", 1, 1, 1),
-        vec("b", 0.2, 0.2, 0.2)));
-    TEXTURES.put("sky", params(count("size", 128, 1)));
-    TEXTURES.put("png", params(count("srgb", 1, 0)));
+    TEXTURES.put("bumps", schema(count("size", 256, 1), count("count", 40, 0), whole("seed", 1),
+        positive("radius", 0.08)));
+    TEXTURES.put("normals-from", schema(number("strength", 4)));
+    TEXTURES.put("checker", schema(count("size", 256, 1), count("squares", 8, 1),
+        vector("a", 1, 1, 1), vector("b", 0.2, 0.2, 0.2)));
+    TEXTURES.put("sky", schema(count("size", 128, 1)));
+    TEXTURES.put("png", schema(count("srgb", 1, 0)));
   }
-
-  /** Largest value of a count parameter (segments, texture sizes, image sizes). */
-  static final int MAX_COUNT = 4096;
 
   private final Diagnostics diagnostics;
   private SourceFile file;
@@ -128,21 +127,21 @@ public final class SceneParser {
         if (once(b.seen, head)) return;
         if (t.size() < 2) {
           error(DiagnosticCode.SCENE_SYNTAX, end(head), "expected a mesh kind after 'mesh' ("
-              + String.join(", ", MESHES.keySet()) + ")");
+              + String.join(", ", MeshKind.keywords()) + ")");
           return;
         }
         Token kind = t.get(1);
-        Map<String, Param> schema = MESHES.get(kind.text);
-        if (schema == null) {
+        MeshKind mesh = MeshKind.named(kind.text);
+        if (mesh == null) {
           error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kind), "unknown mesh kind '" + kind.text
-              + "' (expected " + String.join(", ", MESHES.keySet()) + ")");
+              + "' (expected " + String.join(", ", MeshKind.keywords()) + ")");
           return;
         }
-        Map<String, double[]> p = parameters(t, 2, schema, "mesh " + kind.text);
+        Map<String, double[]> p = parameters(t, 2, mesh.parameters(), "mesh " + kind.text);
         if (p == null) return;
         Map<String, Double> flat = new HashMap<>();
         p.forEach((k, v) -> flat.put(k, v[0]));
-        b.mesh = new Scene.MeshSpec(kind.text, flat, at);
+        b.mesh = new Scene.MeshSpec(mesh, flat, at);
       }
       case "model" -> {
         if (once(b.seen, head)) return;
@@ -272,7 +271,7 @@ public final class SceneParser {
       return;
     }
     Token kind = t.get(3);
-    Map<String, Param> schema = TEXTURES.get(kind.text);
+    Map<String, SceneParameter> schema = TEXTURES.get(kind.text);
     if (schema == null || kind.quoted) {
       error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kind), "unknown texture kind '" + kind.text
           + "' (expected " + String.join(", ", TEXTURES.keySet()) + ")");
@@ -347,8 +346,8 @@ public final class SceneParser {
   }
 
   /** Parses {@code key=value} triples from index {@code from}; fills defaults; null on error. */
-  private Map<String, double[]> parameters(List<Token> t, int from, Map<String, Param> schema,
-      String what) {
+  private Map<String, double[]> parameters(List<Token> t, int from,
+      Map<String, SceneParameter> schema, String what) {
     Map<String, double[]> out = new HashMap<>();
     Map<String, Token> given = new HashMap<>();
     boolean ok = true;
@@ -366,7 +365,7 @@ public final class SceneParser {
       }
       Token value = t.get(i + 2);
       i += 3;
-      Param p = schema.get(key.text);
+      SceneParameter p = schema.get(key.text);
       if (p == null) {
         error(DiagnosticCode.SCENE_UNKNOWN_PARAMETER, pos(key), "'" + what + "' has no parameter '"
             + key.text + "'" + (schema.isEmpty() ? "" : " (expected "
@@ -380,14 +379,16 @@ public final class SceneParser {
         continue;
       }
       double[] v = numbers(value);
-      if (v == null || !check(p, v, value)) {
+      String problem = v == null ? null : p.problem(v, value.text);
+      if (problem != null) error(DiagnosticCode.SCENE_BAD_VALUE, pos(value), problem);
+      if (v == null || problem != null) {
         ok = false;
         continue;
       }
       out.put(key.text, v);
     }
     if (!ok) return null;
-    for (Param p : schema.values()) out.putIfAbsent(p.name, p.fallback.clone());
+    for (SceneParameter p : schema.values()) out.putIfAbsent(p.name(), p.fallback().clone());
     return out;
   }
 
@@ -412,61 +413,13 @@ public final class SceneParser {
     return out;
   }
 
-  /** A parameter's schema: allowed component counts, default, and range. */
-  private record Param(String name, int[] arities, double[] fallback, double min,
-      boolean integer) {}
-
-  private boolean check(Param p, double[] v, Token value) {
-    boolean arityOk = false;
-    for (int a : p.arities) arityOk |= a == v.length;
-    if (!arityOk) {
-      String expected = p.arities.length == 1 ? Integer.toString(p.arities[0])
-          : p.arities[0] + " or " + p.arities[1];
-      error(DiagnosticCode.SCENE_BAD_VALUE, pos(value), "'" + p.name + "' takes " + expected
-          + (expected.equals("1") ? " number" : " numbers") + ", not " + v.length);
-      return false;
-    }
-    for (double d : v) {
-      if (p.integer && (d != Math.rint(d) || Math.abs(d) > (p.min > -1 ? MAX_COUNT : 1e9))) {
-        error(DiagnosticCode.SCENE_BAD_VALUE, pos(value), "'" + p.name + "' must be a whole number"
-            + (p.min > -1 ? " from " + fmt(p.min) + " to " + MAX_COUNT : "") + ", not "
-            + value.text);
-        return false;
-      }
-      if (d < p.min || (p.min == 0 && d == 0 && !p.integer)) {
-        error(DiagnosticCode.SCENE_BAD_VALUE, pos(value), "'" + p.name + "' must be "
-            + (p.integer ? "at least " + fmt(p.min) : "positive") + ", not " + value.text);
-        return false;
-      }
-    }
-    return true;
-  }
-
-  private static Param vec(String name, double... fallback) {
-    return new Param(name, new int[] {3}, fallback, Double.NEGATIVE_INFINITY, false);
-  }
-
-  private static Param number(String name, double fallback) {
-    return new Param(name, new int[] {1}, new double[] {fallback}, Double.NEGATIVE_INFINITY, false);
-  }
-
-  private static Param positive(String name, double fallback) {
-    return new Param(name, new int[] {1}, new double[] {fallback}, 0, false);
-  }
-
-  private static Param count(String name, int fallback, int min) {
-    return new Param(name, new int[] {1}, new double[] {fallback}, min, true);
-  }
-
-  private static Map<String, Param> params(Param... list) {
-    Map<String, Param> out = new LinkedHashMap<>();
-    for (Param p : list) out.put(p.name, p);
-    return out;
-  }
-
   private void error(DiagnosticCode code, Position at, String message) {
     failed = true;
     diagnostics.error(code, at, message);
+  }
+
+  private static String fmt(double d) {
+    return SceneParameter.format(d);
   }
 
   private Position pos(Token t) {
@@ -475,10 +428,6 @@ public final class SceneParser {
 
   private Position end(Token t) {
     return new Position(file.path(), t.line, t.column + t.text.length() + (t.quoted ? 2 : 0));
-  }
-
-  private static String fmt(double d) {
-    return d == Math.rint(d) && Math.abs(d) < 1e9 ? Long.toString((long) d) : Double.toString(d);
   }
 
   /** One word, {@code =}, or quoted string of a line, with its 1-based column. */

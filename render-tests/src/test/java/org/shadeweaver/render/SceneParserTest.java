@@ -51,7 +51,7 @@ class SceneParserTest {
         """);
     assertEquals(List.of(), diagnostics.list());
     assertNotNull(s);
-    assertEquals("torus", s.mesh().kind());
+    assertEquals(MeshKind.TORUS, s.mesh().kind());
     assertEquals(1.5, s.mesh().get("major"));
     assertEquals(64, s.mesh().get("segments"));
     assertArrayEquals(new double[] {2, 2, 2}, s.model().scale());
