@@ -127,7 +127,7 @@ public final class RenderInputs {
         binder.markUsed(v.name());
         if (spec.isCube() != cube) {
           binder.error(spec.position(), "'" + v.name() + "' is a " + v.glslType()
-              + " in the shader, but texture kind '" + spec.kind() + "' makes a "
+              + " in the shader, but texture kind '" + spec.kind().keyword() + "' makes a "
               + (spec.isCube() ? "cube map" : "2D texture"));
           failed = true;
           continue;
@@ -193,7 +193,7 @@ public final class RenderInputs {
       SceneBinder binder, Diagnostics diagnostics) {
     Texture done = built.get(spec.name());
     if (done != null) return done;
-    if (spec.kind().equals("normals-from")) {
+    if (spec.kind().argument() == TextureKind.Argument.TEXTURE) {
       Scene.TextureSpec source = scene.textures().get(spec.argument());
       binder.markUsed(source.name());
       if (build(source, scene, built, binder, diagnostics) == null) return null;

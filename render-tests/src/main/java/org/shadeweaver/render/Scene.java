@@ -81,7 +81,7 @@ public record Scene(String path, Path directory, MeshSpec mesh, Transform model,
    * @param argument the source texture of {@code normals-from}, the path of {@code png}, else null
    * @param parameters numeric parameters with defaults filled in (colours have three components)
    */
-  public record TextureSpec(String name, String kind, String argument,
+  public record TextureSpec(String name, TextureKind kind, String argument,
       Map<String, double[]> parameters, Position position) {
     public TextureSpec {
       parameters = Map.copyOf(parameters);
@@ -99,7 +99,7 @@ public record Scene(String path, Path directory, MeshSpec mesh, Transform model,
 
     /** Whether a sampler of type {@code TEXCUBE} reads it, rather than {@code TEX2D}. */
     public boolean isCube() {
-      return kind.equals("sky");
+      return kind.isCube();
     }
   }
 

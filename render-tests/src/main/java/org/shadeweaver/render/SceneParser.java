@@ -1,11 +1,9 @@
 package org.shadeweaver.render;
 
 import static org.shadeweaver.render.SceneParameter.count;
-import static org.shadeweaver.render.SceneParameter.number;
 import static org.shadeweaver.render.SceneParameter.positive;
 import static org.shadeweaver.render.SceneParameter.schema;
 import static org.shadeweaver.render.SceneParameter.vector;
-import static org.shadeweaver.render.SceneParameter.whole;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -45,8 +43,9 @@ import org.shadeweaver.source.SourceFile;
  * image width=256 height=256
  * </pre>
  *
- * <p>The {@code mesh} lines are the {@link MeshKind} table the parser reads and the meshes are
- * built from ({@link MeshKind#synopsis()}); a test keeps this listing and the README in step.
+ * <p>The {@code mesh} and {@code texture} lines are the {@link MeshKind} and {@link TextureKind}
+ * tables the parser reads and the meshes and textures are built from ({@code synopsis()}); a test
+ * keeps this listing and the README in step.
  *
  * <p>Exactly one {@code mesh} is required; {@code model}, {@code camera}, {@code light},
  * {@code projector}, {@code background}, {@code image} and {@code shadow} may appear once; a
@@ -56,7 +55,6 @@ import org.shadeweaver.source.SourceFile;
  * when it reported an error.
  */
 public final class SceneParser {
-  private static final Map<String, Map<String, SceneParameter>> TEXTURES = new LinkedHashMap<>();
   private static final Map<String, SceneParameter> MODEL = schema(
       vector("translate", 0, 0, 0), vector("rotate", 0, 0, 0), new SceneParameter("scale",
           new int[] {1, 3}, new double[] {1}, Double.NEGATIVE_INFINITY, false));
@@ -69,15 +67,6 @@ public final class SceneParser {
   private static final Map<String, SceneParameter> IMAGE = schema(count("width", 256, 1),
       count("height", 256, 1));
 
-  static {
-    TEXTURES.put("bumps", schema(count("size", 256, 1), count("count", 40, 0), whole("seed", 1),
-        positive("radius", 0.08)));
-    TEXTURES.put("normals-from", schema(number("strength", 4)));
-    TEXTURES.put("checker", schema(count("size", 256, 1), count("squares", 8, 1),
-        vector("a", 1, 1, 1), vector("b", 0.2, 0.2, 0.2)));
-    TEXTURES.put("sky", schema(count("size", 128, 1)));
-    TEXTURES.put("png", schema(count("srgb", 1, 0)));
-  }
 
   private final Diagnostics diagnostics;
   private SourceFile file;
@@ -262,50 +251,55 @@ public final class SceneParser {
     b.uniforms.put(name.text, new Scene.UniformValue(name.text, v, pos(name)));
   }
 
+  /** {@code texture NAME = KIND [SOURCE or PATH] key=value...}, as {@link TextureKind} says. */
   private void texture(List<Token> t, Builder b) {
     Token name = named(t, "texture");
     if (name == null || taken(b, name)) return;
     if (t.size() == 3) {
       error(DiagnosticCode.SCENE_SYNTAX, end(t.get(2)), "expected a texture kind after '=' ("
-          + String.join(", ", TEXTURES.keySet()) + ")");
+          + String.join(", ", TextureKind.keywords()) + ")");
       return;
     }
-    Token kind = t.get(3);
-    Map<String, SceneParameter> schema = TEXTURES.get(kind.text);
-    if (schema == null || kind.quoted) {
-      error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kind), "unknown texture kind '" + kind.text
-          + "' (expected " + String.join(", ", TEXTURES.keySet()) + ")");
+    Token kindToken = t.get(3);
+    TextureKind kind = kindToken.quoted ? null : TextureKind.named(kindToken.text);
+    if (kind == null) {
+      error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kindToken), "unknown texture kind '"
+          + kindToken.text + "' (expected " + String.join(", ", TextureKind.keywords()) + ")");
       return;
     }
-    String argument = null;
-    int first = 4;
-    if (kind.text.equals("normals-from") || kind.text.equals("png")) {
-      String what = kind.text.equals("png") ? "a file path" : "a texture name";
-      if (t.size() <= 4 || t.get(4).text.equals("=") || (t.size() > 5 && t.get(5).text.equals("="))) {
-        error(DiagnosticCode.SCENE_SYNTAX, t.size() <= 4 ? end(kind) : pos(t.get(4)), "expected " + what
-            + " after '" + kind.text + "'");
-        return;
-      }
-      Token arg = t.get(4);
-      argument = arg.text;
-      first = 5;
-      if (kind.text.equals("normals-from")) {
-        Scene.TextureSpec source = b.textures.get(argument);
-        if (source == null) {
-          error(DiagnosticCode.SCENE_UNKNOWN_TEXTURE, pos(arg), "no texture '" + argument
-              + "' is defined above this line");
-          return;
-        }
-        if (source.isCube()) {
-          error(DiagnosticCode.SCENE_TYPE_MISMATCH, pos(arg), "'normals-from' needs a 2D height texture;"
-              + " '" + argument + "' is a cube map");
-          return;
-        }
-      }
+    Token argument = null;
+    if (kind.argument() != TextureKind.Argument.NONE) {
+      argument = textureArgument(t, kind, b);
+      if (argument == null) return;
     }
-    Map<String, double[]> p = parameters(t, first, schema, "texture " + kind.text);
+    Map<String, double[]> p = parameters(t, argument == null ? 4 : 5, kind.parameters(),
+        "texture " + kind.keyword());
     if (p == null) return;
-    b.textures.put(name.text, new Scene.TextureSpec(name.text, kind.text, argument, p, pos(name)));
+    b.textures.put(name.text, new Scene.TextureSpec(name.text, kind,
+        argument == null ? null : argument.text, p, pos(name)));
+  }
+
+  /** The word after a texture kind that takes one: a source texture or a path; null on error. */
+  private Token textureArgument(List<Token> t, TextureKind kind, Builder b) {
+    if (t.size() <= 4 || t.get(4).text.equals("=") || (t.size() > 5 && t.get(5).text.equals("="))) {
+      error(DiagnosticCode.SCENE_SYNTAX, t.size() <= 4 ? end(t.get(3)) : pos(t.get(4)), "expected "
+          + kind.argument().description() + " after '" + kind.keyword() + "'");
+      return null;
+    }
+    Token arg = t.get(4);
+    if (kind.argument() != TextureKind.Argument.TEXTURE) return arg;
+    Scene.TextureSpec source = b.textures.get(arg.text);
+    if (source == null) {
+      error(DiagnosticCode.SCENE_UNKNOWN_TEXTURE, pos(arg), "no texture '" + arg.text
+          + "' is defined above this line");
+      return null;
+    }
+    if (source.isCube()) {
+      error(DiagnosticCode.SCENE_TYPE_MISMATCH, pos(arg), "'" + kind.keyword() + "' needs a 2D"
+          + " height texture; '" + arg.text + "' is a cube map");
+      return null;
+    }
+    return arg;
   }
 
   /** Checks {@code KEYWORD NAME =} and returns the name token. */

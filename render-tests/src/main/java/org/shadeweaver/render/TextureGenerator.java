@@ -12,9 +12,9 @@ import javax.imageio.ImageIO;
 import org.shadeweaver.source.Diagnostics;
 
 /**
- * Makes the textures of {@code texture} statements. All 2D generators tile (they wrap at the
- * edges, for the harness's REPEAT addressing) and work in texel space with x along u and rows
- * along v.
+ * Makes the textures of {@code texture} statements ({@link TextureKind} lists the kinds and their
+ * parameters). All 2D generators tile (they wrap at the edges, for the harness's REPEAT
+ * addressing) and work in texel space with x along u and rows along v.
  *
  * <ul>
  *   <li>{@code bumps}: {@code count} raised-cosine bumps of random centre, radius (from
@@ -47,16 +47,7 @@ public final class TextureGenerator {
    */
   public static Texture make(Scene.TextureSpec spec, Map<String, Texture> built, Path directory,
       Diagnostics diagnostics) {
-    return switch (spec.kind()) {
-      case "bumps" -> bumps((int) spec.number("size"), (int) spec.number("count"),
-          (long) spec.number("seed"), spec.number("radius"));
-      case "normals-from" -> normalsFrom(built.get(spec.argument()), spec.number("strength"));
-      case "checker" -> checker((int) spec.number("size"), (int) spec.number("squares"),
-          spec.vector("a"), spec.vector("b"));
-      case "sky" -> sky((int) spec.number("size"));
-      case "png" -> png(spec, directory, diagnostics);
-      default -> throw new IllegalStateException("unknown texture kind " + spec.kind());
-    };
+    return spec.kind().make(spec, built, directory, diagnostics);
   }
 
   public static Texture bumps(int size, int count, long seed, double radius) {
@@ -164,7 +155,7 @@ public final class TextureGenerator {
     return a + (b - a) * k;
   }
 
-  private static Texture png(Scene.TextureSpec spec, Path directory, Diagnostics diagnostics) {
+  static Texture png(Scene.TextureSpec spec, Path directory, Diagnostics diagnostics) {
     Path file = directory.resolve(spec.argument());
     BufferedImage image;
     try {

@@ -66,6 +66,7 @@ class SceneParserTest {
     assertEquals("some dir/photo.png", s.textures().get("photo").argument());
     assertEquals(0, s.textures().get("photo").number("srgb"));
     assertTrue(s.textures().get("evtCubeMap").isCube());
+    assertEquals(TextureKind.SKY, s.textures().get("evtCubeMap").kind());
     assertEquals(512, s.shadow().size());
     assertArrayEquals(new double[] {0.1, 0.1, 0.12, 1}, s.background());
     assertEquals(320, s.width());

@@ -11,8 +11,9 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 
 /**
- * The scene-file reference (SceneParser's Javadoc) and the README list the mesh kinds as the
- * {@link MeshKind} table the parser and the builders use: one fact, written once, checked here.
+ * The scene-file reference (SceneParser's Javadoc) and the README list the mesh and texture kinds
+ * as the {@link MeshKind} and {@link TextureKind} tables the parser and the builders use: one fact,
+ * written once, checked here.
  */
 class SceneReferenceTest {
   static final Path PARSER =
@@ -44,6 +45,19 @@ class SceneReferenceTest {
     for (MeshKind k : MeshKind.values()) table.add(k.synopsis());
     assertEquals(table, startingWith(reference(), "mesh "), PARSER.toString());
     String readme = "`mesh " + String.join("|", MeshKind.keywords()) + " ...`";
+    assertTrue(Files.readString(README).contains(readme), "README.md should read " + readme);
+  }
+
+  @Test
+  void textureKindsAreListedAsTheTableHasThem() throws IOException {
+    List<String> table = new ArrayList<>();
+    List<String> usages = new ArrayList<>();
+    for (TextureKind k : TextureKind.values()) {
+      table.add(k.synopsis());
+      usages.add(k.usage());
+    }
+    assertEquals(table, startingWith(reference(), "texture "), PARSER.toString());
+    String readme = "`texture NAME = " + String.join("|", usages) + "`";
     assertTrue(Files.readString(README).contains(readme), "README.md should read " + readme);
   }
 }
