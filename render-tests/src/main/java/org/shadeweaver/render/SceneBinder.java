@@ -1,7 +1,5 @@
 package org.shadeweaver.render;
 
-import org.shadeweaver.source.DiagnosticCode;
-
 import java.nio.ByteBuffer;
 import java.util.HashSet;
 import java.util.List;
@@ -10,6 +8,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.shadeweaver.emit.ShaderInterface;
 import org.shadeweaver.emit.ShaderVariable;
+import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
 
@@ -20,26 +19,36 @@ import org.shadeweaver.source.Position;
  * <ol>
  *   <li>A {@code uniform NAME = ...} statement of the scene, whatever the type; it must have as
  *       many numbers as the GLSL type holds (a {@code mat4} 16, column-major).
- *   <li>A name {@code matLight<X>2<Y>} ({@code X}: {@code O} object or {@code W} world; {@code Y}:
- *       {@code E} the projector's eye space, {@code C} its clip space, {@code T} its texture space)
- *       gets the projector's matrices: {@code matLightW2E} its view, {@code matLightW2C}
- *       {@code projection * view}, {@code matLightW2T = bias * projection * view} with
- *       {@code bias} mapping clip x, y from [-1, 1] to [0, 1] and keeping z (Vulkan depth is
- *       already 0..1), {@code O} variants times the model matrix; {@code matLightTex} (the standard
- *       library's vertex atom) is {@code matLightW2T}. The projector's projection is
- *       square (aspect 1, as the shadow map) and keeps +Y up (no flip), so {@code xy/w} of
- *       {@code matLightW2T * p} addresses both a slide (v up) and the harness's shadow map, whose
- *       row 0 is the bottom of the projector's view.
- *   <li>A matrix type with a transform code, {@code MAT4_X2Y} or {@code MAT3_X2Y}, {@code X} and
- *       {@code Y} among {@code O} (object), {@code W} (world), {@code E} (the camera's eye space:
- *       right-handed, looking down -Z) and {@code C} (clip: {@code projection * view}, Vulkan
- *       depth 0..1, Y flipped so the image is upright with a positive-height viewport, aspect
- *       from the scene's image size), is the transform from X to Y; with {@code NOR} its inverse
- *       transpose (the normal matrix). {@code MAT3} takes the upper 3x3 (for {@code NOR}, the
- *       inverse transpose of that). {@code UNI} changes nothing.
- *   <li>{@code lightPos...}: the light's position, and {@code eyePos...}: the camera's, both in
- *       the basis of the type ({@code VEC3_W_PNT} world, {@code _O_} object, {@code _E_} eye; world
- *       when none; a {@code vec4} gets w = 1); {@code lightColor}: the light's colour.
+ *   <li>The first row of the {@link Source} table whose semantic type fits, where the type alone
+ *       cannot tell two scene values apart, also by name:
+ *       <ul>
+ *         <li>{@link Source#PROJECTOR_MATRIX}: a matrix named {@code matLight<X>2<Y>} ({@code X}:
+ *             {@code O} object or {@code W} world; {@code Y}: {@code E} the projector's eye space,
+ *             {@code C} its clip space, {@code T} its texture space) gets the projector's
+ *             matrices: {@code matLightW2E} its view, {@code matLightW2C}
+ *             {@code projection * view}, {@code matLightW2T = bias * projection * view} with
+ *             {@code bias} mapping clip x, y from [-1, 1] to [0, 1] and keeping z (Vulkan depth
+ *             is already 0..1), {@code O} variants times the model matrix; {@code matLightTex}
+ *             (the standard library's vertex atom) is {@code matLightW2T}. The projector's
+ *             projection is square (aspect 1, as the shadow map) and keeps +Y up (no flip), so
+ *             {@code xy/w} of {@code matLightW2T * p} addresses both a slide (v up) and the
+ *             harness's shadow map, whose row 0 is the bottom of the projector's view.
+ *         <li>{@link Source#TRANSFORM}: a matrix type with a transform code, {@code MAT4_X2Y} or
+ *             {@code MAT3_X2Y}, {@code X} and {@code Y} among {@code O} (object), {@code W}
+ *             (world), {@code E} (the camera's eye space: right-handed, looking down -Z) and
+ *             {@code C} (clip: {@code projection * view}, Vulkan depth 0..1, Y flipped so the
+ *             image is upright with a positive-height viewport, aspect from the scene's image
+ *             size), is the transform from X to Y; with {@code NOR} its inverse transpose (the
+ *             normal matrix). {@code MAT3} takes the upper 3x3 (for {@code NOR}, the inverse
+ *             transpose of that). {@code UNI} changes nothing.
+ *         <li>{@link Source#LIGHT_POSITION} and {@link Source#EYE_POSITION}: a point
+ *             ({@code _PNT}) vector named {@code lightPos...} is the light's position, one named
+ *             {@code eyePos...} the camera's, both in the basis of the type ({@code VEC3_W_PNT}
+ *             world, {@code _O_} object, {@code _E_} eye; world when none; a {@code vec4} gets
+ *             w = 1).
+ *         <li>{@link Source#LIGHT_COLOR}: a colour ({@code _RGB}) vector named
+ *             {@code lightColor} is the light's colour.
+ *       </ul>
  *   <li>Anything else, or a rule whose scene statement is missing (no {@code light}, no
  *       {@code projector}), gets a default and a warning ({@link DiagnosticCode#SCENE_DEFAULTED}):
  *       identity matrices, 0.5 for float scalars, 0 for int and bool, white for colours
@@ -50,8 +59,109 @@ import org.shadeweaver.source.Position;
  * <p>Scene entries no shader reads are reported by {@link #reportUnused}.
  */
 final class SceneBinder {
-  private static final Pattern LIGHT_MATRIX = Pattern.compile("matLight([OW])2([ECT])");
-  private static final Pattern TRANSFORM = Pattern.compile("([OWECTS])2([OWECTS])");
+  /**
+   * Where a uniform the scene does not name gets its value. The semantic type picks the row; a
+   * name pattern is there only where the standard library's types cannot tell scene values
+   * apart: the light's and the camera's positions are both {@code VEC3_W_PNT}, the light's colour
+   * is a {@code VEC3_RGB} like every material colour, and {@code matLightTex} is a bare
+   * {@code MAT4} (no basis code names the projector's spaces).
+   */
+  enum Source {
+    PROJECTOR_MATRIX("matLight(?:([OW])2([ECT])|Tex)") {
+      @Override
+      boolean fits(UniformType type, Std140.Shape shape) {
+        return type.isMatrix() && shape.columns() > 1;
+      }
+
+      @Override
+      double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+          Matcher name) {
+        String from = name.group(1) == null ? "W" : name.group(1);
+        String to = name.group(2) == null ? "T" : name.group(2);
+        return matrixValue(b.lightMatrix(from, to, v), shape, false);
+      }
+    },
+    TRANSFORM(null) {
+      @Override
+      boolean fits(UniformType type, Std140.Shape shape) {
+        return type.isMatrix() && shape.columns() > 1 && type.transform() != null;
+      }
+
+      @Override
+      double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+          Matcher name) {
+        String from = type.transform().substring(0, 1);
+        String to = type.transform().substring(2);
+        Mat4 t = b.transform(from, to);
+        if (t == null) {
+          return b.defaulted(v, shape, "no scene transform reaches basis '"
+              + (isScene(from) ? to : from) + "'");
+        }
+        return matrixValue(t, shape, type.has("NOR"));
+      }
+    },
+    LIGHT_POSITION("lightPos.*") {
+      @Override
+      boolean fits(UniformType type, Std140.Shape shape) {
+        return type.isPoint();
+      }
+
+      @Override
+      double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+          Matcher name) {
+        return b.point(b.lightPosition(v), v, type, shape);
+      }
+    },
+    EYE_POSITION("eyePos.*") {
+      @Override
+      boolean fits(UniformType type, Std140.Shape shape) {
+        return type.isPoint();
+      }
+
+      @Override
+      double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+          Matcher name) {
+        return b.point(b.scene.camera().eye(), v, type, shape);
+      }
+    },
+    LIGHT_COLOR("lightColor") {
+      @Override
+      boolean fits(UniformType type, Std140.Shape shape) {
+        return type.isColor();
+      }
+
+      @Override
+      double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+          Matcher name) {
+        b.lightUsed = true;
+        if (b.scene.light() == null) return b.defaulted(v, shape, "the scene has no 'light'");
+        return fit(b.scene.light().color(), shape, 1);
+      }
+    };
+
+    private final Pattern name;
+
+    Source(String name) {
+      this.name = name == null ? null : Pattern.compile(name);
+    }
+
+    /** Whether a uniform of this semantic type and storage shape can take this row's value. */
+    abstract boolean fits(UniformType type, Std140.Shape shape);
+
+    /** The value in storage order; a default (with a warning) when the scene lacks it. */
+    abstract double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+        Matcher name);
+
+    /** The name's match when this row applies to the uniform, else null. */
+    Matcher match(ShaderVariable v, UniformType type, Std140.Shape shape) {
+      if (!fits(type, shape)) return null;
+      Matcher m = (name == null ? ANY : name).matcher(v.name());
+      return m.matches() ? m : null;
+    }
+
+    private static final Pattern ANY = Pattern.compile(".*");
+  }
+
   static final double[] DEFAULT_LIGHT = {2, 3, 2.5};
 
   private final Scene scene;
@@ -117,51 +227,24 @@ final class SceneBinder {
       error(at, "'" + name + "' is a " + v.glslType() + " uniform in the shader, not a sampler");
       return null;
     }
-    if (name.equals("matLightTex") && shape.columns() > 1) {
-      return matrixValue(lightMatrix("W", "T", v), shape, false);
-    }
-    Matcher light = LIGHT_MATRIX.matcher(name);
-    if (light.matches() && shape.columns() > 1) {
-      return matrixValue(lightMatrix(light.group(1), light.group(2), v), shape, false);
-    }
-    String[] codes = v.semanticType().split("_");
-    if (codes[0].startsWith("MAT") && shape.columns() > 1) {
-      for (String code : codes) {
-        Matcher m = TRANSFORM.matcher(code);
-        if (!m.matches()) continue;
-        Mat4 t = transform(m.group(1), m.group(2));
-        if (t == null) {
-          return defaulted(v, shape, "no scene transform reaches basis '"
-              + (isScene(m.group(1)) ? m.group(2) : m.group(1)) + "'");
-        }
-        return matrixValue(t, shape, has(codes, "NOR"));
-      }
-    }
-    if (name.startsWith("lightPos") || name.startsWith("eyePos")) {
-      boolean isLight = name.startsWith("lightPos");
-      double[] p;
-      if (isLight) {
-        p = lightPosition(v);
-      } else {
-        p = scene.camera().eye();
-      }
-      String basis = basis(codes);
-      if (!basis.equals("W")) {
-        Mat4 t = transform("W", basis);
-        if (t == null) return defaulted(v, shape, "no scene transform reaches basis '" + basis + "'");
-        p = t.transformPoint(p);
-      }
-      return fit(p, shape, 1);
-    }
-    if (name.equals("lightColor")) {
-      Scene.Light l = scene.light();
-      lightUsed = true;
-      if (l == null) {
-        return defaulted(v, shape, "the scene has no 'light'");
-      }
-      return fit(l.color(), shape, 1);
+    UniformType type = UniformType.of(v.semanticType());
+    for (Source source : Source.values()) {
+      Matcher m = source.match(v, type, shape);
+      if (m != null) return source.value(this, v, type, shape, m);
     }
     return defaulted(v, shape, "the scene does not give it");
+  }
+
+  /** A scene point (world space) in the basis of the uniform's type, w = 1 for a vec4. */
+  private double[] point(double[] world, ShaderVariable v, UniformType type, Std140.Shape shape) {
+    String basis = type.basis();
+    double[] p = world;
+    if (!basis.equals("W")) {
+      Mat4 t = transform("W", basis);
+      if (t == null) return defaulted(v, shape, "no scene transform reaches basis '" + basis + "'");
+      p = t.transformPoint(p);
+    }
+    return fit(p, shape, 1);
   }
 
   private double[] lightPosition(ShaderVariable v) {
@@ -258,15 +341,15 @@ final class SceneBinder {
 
   /** The documented default of a uniform the scene does not give. */
   static double[] defaultValue(ShaderVariable v, Std140.Shape shape) {
-    String[] codes = v.semanticType().split("_");
+    UniformType type = UniformType.of(v.semanticType());
     double[] out = new double[shape.components()];
     if (shape.columns() > 1) {
       for (int i = 0; i < shape.columns(); i++) out[i * shape.rows() + i] = 1;
-    } else if (has(codes, "RGB")) {
+    } else if (type.has("RGB")) {
       java.util.Arrays.fill(out, 1);
     } else if (shape.components() == 1) {
       out[0] = shape.scalar() == 'f' ? 0.5 : 0;
-    } else if (has(codes, "U")) {
+    } else if (type.has("U")) {
       out[2 < out.length ? 2 : out.length - 1] = 1;
     }
     return out;
@@ -281,16 +364,6 @@ final class SceneBinder {
           : Double.toString(d));
     }
     return out.toString();
-  }
-
-  private static boolean has(String[] codes, String code) {
-    for (String c : codes) if (c.equals(code)) return true;
-    return false;
-  }
-
-  private static String basis(String[] codes) {
-    for (String c : codes) if (c.length() == 1 && "TOWECS".contains(c)) return c;
-    return "W";
   }
 
   void markUsed(String name) {

@@ -138,4 +138,24 @@ class MatricesTest {
     Mat4 w2c = Mat4.ofColumnMajor(value(b, "matLightW2C", "MAT4", "mat4"));
     assertEquals(1, w2c.transformPoint(new double[] {0, 0, -5})[2], 1e-12);
   }
+
+  @Test
+  void theSemanticTypePicksTheSceneValueAndTheNameOnlyTellsLightFromEye() {
+    SceneBinder b = binder("""
+        mesh sphere
+        model translate=1,0,0
+        camera eye=0,0,5
+        light position=2,3,4 color=0.5,0.25,1
+        projector eye=0,0,4 target=0,0,0 fov=90 near=1 far=9
+        """);
+    assertArrayEquals(new double[] {1, 3, 4}, value(b, "lightPos_o", "VEC3_O_PNT", "vec3"), 1e-12);
+    assertArrayEquals(new double[] {0, 0, 5, 1}, value(b, "eyePos_w", "VEC4_W_PNT", "vec4"), 0);
+    assertArrayEquals(new double[] {0.5, 0.25, 1}, value(b, "lightColor", "VEC3_RGB", "vec3"), 0);
+    assertArrayEquals(value(b, "matLightW2T", "MAT4", "mat4"),
+        value(b, "matLightTex", "MAT4", "mat4"), 0);
+    // A name alone binds nothing: not a point, a colour or a matrix gets the documented default.
+    assertArrayEquals(new double[] {0, 0, 0}, value(b, "lightPos_w", "VEC3_W_VEC", "vec3"), 0);
+    assertArrayEquals(new double[] {0.5}, value(b, "lightColor", "FLOAT", "float"), 0);
+    assertArrayEquals(new double[] {0.5}, value(b, "matLightTex", "FLOAT", "float"), 0);
+  }
 }
