@@ -1,7 +1,5 @@
 package org.shadeweaver.render;
 
-import org.shadeweaver.source.DiagnosticCode;
-
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
@@ -15,6 +13,7 @@ import java.util.Locale;
 import java.util.Map;
 import org.shadeweaver.emit.ShaderInterface;
 import org.shadeweaver.emit.ShaderVariable;
+import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
 import org.shadeweaver.validate.GlslangValidator;
@@ -75,77 +74,151 @@ public final class RenderInputs {
    * null for a stage without an interface). Binding problems are reported to {@code diagnostics}
    * (errors: a scene value of the wrong size or kind, an unreadable PNG, a file that cannot be
    * written; warnings: defaults and unused scene entries). Returns null after an error.
+   *
+   * <p>The steps: pack each stage's uniform block; bind every sampler to a texture or the shadow
+   * pre-pass; report unused scene entries; compile the shadow pre-pass when a sampler reads it;
+   * write the files.
    */
   public static RenderInputs prepare(Scene scene, ShaderInterface vertex, ShaderInterface fragment,
       Path workDir, Diagnostics diagnostics) {
     SceneBinder binder = new SceneBinder(scene, diagnostics);
-    List<ShaderInterface> stages = new ArrayList<>();
-    if (vertex != null) stages.add(vertex);
-    if (fragment != null) stages.add(fragment);
     byte[] vs = vertex == null ? null : binder.pack(vertex);
     byte[] fs = fragment == null ? null : binder.pack(fragment);
-
-    Map<Integer, ShaderVariable> samplers = new LinkedHashMap<>();
-    for (ShaderInterface stage : stages) {
-      for (ShaderVariable v : stage.withRole(ShaderVariable.Role.SAMPLER)) {
-        samplers.putIfAbsent(v.binding(), v);
-      }
+    Samplers samplers = new Samplers(scene, binder, diagnostics);
+    samplers.bindAll(vertex, fragment);
+    binder.reportUnused();
+    if (samplers.failed || binder.failed()) return null;
+    ShadowPass shadow = null;
+    if (samplers.shadowBinding >= 0) {
+      shadow = ShadowPass.compile(scene, binder, diagnostics);
+      if (shadow == null) return null;
     }
-    Map<String, Texture> built = new HashMap<>();
-    Map<Integer, Texture> bound = new LinkedHashMap<>();
-    int shadowBinding = -1;
-    boolean failed = binder.failed();
-    for (ShaderVariable v : samplers.values()) {
-      boolean cube = v.glslType().equals("samplerCube");
-      if (scene.shadow() != null && scene.shadow().name().equals(v.name())) {
-        binder.markUsed(v.name());
-        binder.markProjectorUsed();
-        if (cube) {
-          binder.error(scene.shadow().position(), "'" + v.name()
-              + "' is a samplerCube in the shader; a shadow map is 2D");
-          failed = true;
+    try {
+      Files.createDirectories(workDir);
+      Path meshFile = workDir.resolve("mesh.bin");
+      MeshBuilder.of(scene.mesh()).write(meshFile);
+      Path vsFile = write(workDir.resolve("vs.bin"), vs);
+      Path fsFile = write(workDir.resolve("fs.bin"), fs);
+      List<BoundTexture> files = samplers.write(workDir);
+      Path shadowVert = shadow == null ? null
+          : write(workDir.resolve("shadow.vert.spv"), shadow.spirv());
+      Path shadowBin = shadow == null ? null : write(workDir.resolve("shadow.bin"), shadow.block());
+      return new RenderInputs(scene, meshFile, vsFile, fsFile, files, shadowVert, shadowBin,
+          samplers.shadowBinding);
+    } catch (IOException e) {
+      diagnostics.error(DiagnosticCode.SCENE_WRITE_FAILED, new Position(workDir.toString(), 0, 0),
+          "cannot write the render inputs: " + e.getMessage());
+      return null;
+    }
+  }
+
+  /**
+   * The sampler step: each sampler binding of either stage (the first stage to declare a binding
+   * names it) gets a texture the scene makes, a 1x1 placeholder, or the shadow pre-pass.
+   */
+  private static final class Samplers {
+    private final Scene scene;
+    private final SceneBinder binder;
+    private final Diagnostics diagnostics;
+    private final Map<Integer, ShaderVariable> byBinding = new LinkedHashMap<>();
+    private final Map<String, Texture> built = new HashMap<>();
+    private final Map<Integer, Texture> bound = new LinkedHashMap<>();
+    private int shadowBinding = -1;
+    private boolean failed;
+
+    Samplers(Scene scene, SceneBinder binder, Diagnostics diagnostics) {
+      this.scene = scene;
+      this.binder = binder;
+      this.diagnostics = diagnostics;
+    }
+
+    void bindAll(ShaderInterface... stages) {
+      for (ShaderInterface stage : stages) {
+        if (stage == null) continue;
+        for (ShaderVariable v : stage.withRole(ShaderVariable.Role.SAMPLER)) {
+          byBinding.putIfAbsent(v.binding(), v);
         }
-        shadowBinding = v.binding();
-        continue;
       }
-      Scene.TextureSpec spec = scene.textures().get(v.name());
-      Texture t;
-      if (spec == null) {
-        if (scene.uniforms().containsKey(v.name())) {
-          binder.markUsed(v.name());
-          binder.error(scene.uniforms().get(v.name()).position(), "'" + v.name() + "' is a "
-              + v.glslType() + " in the shader; give it with 'texture', not 'uniform'");
-          failed = true;
+      for (ShaderVariable v : byBinding.values()) {
+        if (scene.shadow() != null && scene.shadow().name().equals(v.name())) {
+          bindShadow(v);
           continue;
         }
-        boolean normal = v.name().toLowerCase(Locale.ROOT).contains("normal");
-        t = normal ? Texture.solid(cube, 0.5, 0.5, 1, 1) : Texture.solid(cube, 1, 1, 1, 1);
-        diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, new Position(scene.path(), 0, 0),
-            "sampler '" + v.name() + "' (" + v.glslType() + "): the scene gives no texture; using"
-                + (normal ? " a flat normal" : " white"));
-      } else {
-        binder.markUsed(v.name());
-        if (spec.isCube() != cube) {
-          binder.error(spec.position(), "'" + v.name() + "' is a " + v.glslType()
-              + " in the shader, but texture kind '" + spec.kind().keyword() + "' makes a "
-              + (spec.isCube() ? "cube map" : "2D texture"));
-          failed = true;
-          continue;
-        }
-        t = build(spec, scene, built, binder, diagnostics);
+        Texture t = texture(v);
         if (t == null) {
           failed = true;
-          continue;
+        } else {
+          bound.put(v.binding(), t);
         }
       }
-      bound.put(v.binding(), t);
     }
-    binder.reportUnused();
-    if (failed || binder.failed()) return null;
 
-    byte[] shadowSpirv = null;
-    byte[] shadowBlock = null;
-    if (shadowBinding >= 0) {
+    /** The sampler that reads the shadow pre-pass: a 2D sampler, marking the projector used. */
+    private void bindShadow(ShaderVariable v) {
+      binder.markUsed(v.name());
+      binder.markProjectorUsed();
+      if (isCube(v)) {
+        binder.error(scene.shadow().position(), "'" + v.name()
+            + "' is a samplerCube in the shader; a shadow map is 2D");
+        failed = true;
+      }
+      shadowBinding = v.binding();
+    }
+
+    /** The scene's texture for {@code v}, or a placeholder when it gives none; null on error. */
+    private Texture texture(ShaderVariable v) {
+      Scene.TextureSpec spec = scene.textures().get(v.name());
+      if (spec == null) return placeholder(v);
+      binder.markUsed(v.name());
+      if (spec.isCube() != isCube(v)) {
+        binder.error(spec.position(), "'" + v.name() + "' is a " + v.glslType()
+            + " in the shader, but texture kind '" + spec.kind().keyword() + "' makes a "
+            + (spec.isCube() ? "cube map" : "2D texture"));
+        return null;
+      }
+      return build(spec, scene, built, binder, diagnostics);
+    }
+
+    /**
+     * A 1x1 texture for a sampler the scene gives nothing for (a flat normal when its name says
+     * normal, else white), with a warning; null after an error when a uniform statement names it.
+     */
+    private Texture placeholder(ShaderVariable v) {
+      if (scene.uniforms().containsKey(v.name())) {
+        binder.markUsed(v.name());
+        binder.error(scene.uniforms().get(v.name()).position(), "'" + v.name() + "' is a "
+            + v.glslType() + " in the shader; give it with 'texture', not 'uniform'");
+        return null;
+      }
+      boolean normal = v.name().toLowerCase(Locale.ROOT).contains("normal");
+      diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, new Position(scene.path(), 0, 0),
+          "sampler '" + v.name() + "' (" + v.glslType() + "): the scene gives no texture; using"
+              + (normal ? " a flat normal" : " white"));
+      return normal ? Texture.solid(isCube(v), 0.5, 0.5, 1, 1)
+          : Texture.solid(isCube(v), 1, 1, 1, 1);
+    }
+
+    private static boolean isCube(ShaderVariable v) {
+      return v.glslType().equals("samplerCube");
+    }
+
+    /** Writes one {@code tex-B-NAME.tex} per bound sampler. */
+    List<BoundTexture> write(Path workDir) throws IOException {
+      List<BoundTexture> files = new ArrayList<>();
+      for (Map.Entry<Integer, Texture> e : bound.entrySet()) {
+        String name = byBinding.get(e.getKey()).name();
+        Path file = workDir.resolve("tex-" + e.getKey() + "-" + name + ".tex");
+        e.getValue().write(file);
+        files.add(new BoundTexture(e.getKey(), e.getValue().isCube(), file));
+      }
+      return files;
+    }
+  }
+
+  /** The shadow pre-pass: its vertex shader as SPIR-V and its uniform block. */
+  private record ShadowPass(byte[] spirv, byte[] block) {
+    /** Compiles {@link #SHADOW_VERTEX_GLSL} and packs {@code matLightO2C}; null on error. */
+    static ShadowPass compile(Scene scene, SceneBinder binder, Diagnostics diagnostics) {
       GlslangValidator.Result r = new GlslangValidator().validate(SHADOW_VERTEX_GLSL,
           List.of("-V", "-S", "vert"), true);
       if (!r.accepted()) {
@@ -153,39 +226,15 @@ public final class RenderInputs {
             "cannot compile the shadow pre-pass vertex shader: " + r.output().strip());
         return null;
       }
-      shadowSpirv = r.spirv();
       Mat4 light = scene.projector() == null ? Mat4.identity()
           : binder.projectorMatrix("C").times(scene.model().matrix());
       ByteBuffer block = ByteBuffer.allocate(64).order(ByteOrder.LITTLE_ENDIAN);
       Std140.put(block, 0, Std140.shape("mat4"), light.columnMajor());
-      shadowBlock = block.array();
       if (scene.projector() == null) {
         diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, scene.shadow().position(),
             "the shadow map needs a 'projector'; using the identity");
       }
-    }
-
-    try {
-      Files.createDirectories(workDir);
-      Path meshFile = workDir.resolve("mesh.bin");
-      MeshBuilder.of(scene.mesh()).write(meshFile);
-      Path vsFile = write(workDir.resolve("vs.bin"), vs);
-      Path fsFile = write(workDir.resolve("fs.bin"), fs);
-      List<BoundTexture> files = new ArrayList<>();
-      for (Map.Entry<Integer, Texture> e : bound.entrySet()) {
-        String name = samplers.get(e.getKey()).name();
-        Path file = workDir.resolve("tex-" + e.getKey() + "-" + name + ".tex");
-        e.getValue().write(file);
-        files.add(new BoundTexture(e.getKey(), e.getValue().isCube(), file));
-      }
-      Path shadowVert = write(workDir.resolve("shadow.vert.spv"), shadowSpirv);
-      Path shadowBin = write(workDir.resolve("shadow.bin"), shadowBlock);
-      return new RenderInputs(scene, meshFile, vsFile, fsFile, files, shadowVert, shadowBin,
-          shadowBinding);
-    } catch (IOException e) {
-      diagnostics.error(DiagnosticCode.SCENE_WRITE_FAILED, new Position(workDir.toString(), 0, 0),
-          "cannot write the render inputs: " + e.getMessage());
-      return null;
+      return new ShadowPass(r.spirv(), block.array());
     }
   }
 
