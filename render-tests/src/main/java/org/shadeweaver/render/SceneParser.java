@@ -108,94 +108,122 @@ public final class SceneParser {
         b.width, b.height);
   }
 
+  /** One statement: {@code uniform} and {@code texture} once per name, the others once. */
   private void statement(List<Token> t, Builder b) {
     Token head = t.get(0);
-    Position at = pos(head);
     switch (head.text) {
       case "mesh" -> {
-        if (once(b.seen, head)) return;
-        if (t.size() < 2) {
-          error(DiagnosticCode.SCENE_SYNTAX, end(head), "expected a mesh kind after 'mesh' ("
-              + String.join(", ", MeshKind.keywords()) + ")");
-          return;
-        }
-        Token kind = t.get(1);
-        MeshKind mesh = MeshKind.named(kind.text);
-        if (mesh == null) {
-          error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kind), "unknown mesh kind '" + kind.text
-              + "' (expected " + String.join(", ", MeshKind.keywords()) + ")");
-          return;
-        }
-        Map<String, double[]> p = parameters(t, 2, mesh.parameters(), "mesh " + kind.text);
-        if (p == null) return;
-        Map<String, Double> flat = new HashMap<>();
-        p.forEach((k, v) -> flat.put(k, v[0]));
-        b.mesh = new Scene.MeshSpec(mesh, flat, at);
+        if (!repeated(b, head)) mesh(t, b);
       }
       case "model" -> {
-        if (once(b.seen, head)) return;
-        Map<String, double[]> p = parameters(t, 1, MODEL, "model");
-        if (p == null) return;
-        double[] s = p.get("scale");
-        if (s.length == 1) s = new double[] {s[0], s[0], s[0]};
-        for (double c : s) {
-          if (c == 0) {
-            error(DiagnosticCode.SCENE_BAD_VALUE, at, "'scale' must not be zero");
-            return;
-          }
-        }
-        b.model = new Scene.Transform(p.get("translate"), p.get("rotate"), s, at);
+        if (!repeated(b, head)) model(t, b);
       }
-      case "camera", "projector" -> {
-        if (once(b.seen, head)) return;
-        Map<String, double[]> p = parameters(t, 1, VIEW, head.text);
-        if (p == null) return;
-        Scene.View v = view(p, at, head.text);
-        if (v == null) return;
-        if (head.text.equals("camera")) b.camera = v;
-        else b.projector = v;
+      case "camera" -> {
+        if (!repeated(b, head)) b.camera = view(t);
+      }
+      case "projector" -> {
+        if (!repeated(b, head)) b.projector = view(t);
       }
       case "light" -> {
-        if (once(b.seen, head)) return;
-        Map<String, double[]> p = parameters(t, 1, LIGHT, "light");
-        if (p != null) b.light = new Scene.Light(p.get("position"), p.get("color"), at);
+        if (!repeated(b, head)) light(t, b);
       }
       case "uniform" -> uniform(t, b);
       case "texture" -> texture(t, b);
       case "shadow" -> {
-        if (once(b.seen, head)) return;
-        Token name = named(t, "shadow");
-        if (name == null || taken(b, name)) return;
-        Map<String, double[]> p = parameters(t, 2, SHADOW, "shadow");
-        if (p != null) b.shadow = new Scene.Shadow(name.text, (int) p.get("size")[0], pos(name));
+        if (!repeated(b, head)) shadow(t, b);
       }
       case "background" -> {
-        if (once(b.seen, head)) return;
-        if (t.size() != 2) {
-          error(DiagnosticCode.SCENE_SYNTAX, t.size() < 2 ? end(head) : pos(t.get(2)),
-              "expected one colour after 'background', such as 0.1,0.1,0.12");
-          return;
-        }
-        double[] c = numbers(t.get(1));
-        if (c == null) return;
-        if (c.length != 3 && c.length != 4) {
-          error(DiagnosticCode.SCENE_BAD_VALUE, pos(t.get(1)), "a background has 3 or 4 components, not "
-              + c.length);
-          return;
-        }
-        b.background = c.length == 4 ? c : new double[] {c[0], c[1], c[2], 1};
+        if (!repeated(b, head)) background(t, b);
       }
       case "image" -> {
-        if (once(b.seen, head)) return;
-        Map<String, double[]> p = parameters(t, 1, IMAGE, "image");
-        if (p == null) return;
-        b.width = (int) p.get("width")[0];
-        b.height = (int) p.get("height")[0];
+        if (!repeated(b, head)) image(t, b);
       }
-      default -> error(DiagnosticCode.SCENE_UNKNOWN_STATEMENT, at, "unknown statement '" + head.text
-          + "' (expected mesh, model, camera, light, projector, uniform, texture, shadow,"
-          + " background or image)");
+      default -> error(DiagnosticCode.SCENE_UNKNOWN_STATEMENT, pos(head), "unknown statement '"
+          + head.text + "' (expected mesh, model, camera, light, projector, uniform, texture,"
+          + " shadow, background or image)");
     }
+  }
+
+  /** {@code mesh KIND key=value...}, as {@link MeshKind} says. */
+  private void mesh(List<Token> t, Builder b) {
+    Token head = t.get(0);
+    if (t.size() < 2) {
+      error(DiagnosticCode.SCENE_SYNTAX, end(head), "expected a mesh kind after 'mesh' ("
+          + String.join(", ", MeshKind.keywords()) + ")");
+      return;
+    }
+    Token kind = t.get(1);
+    MeshKind mesh = MeshKind.named(kind.text);
+    if (mesh == null) {
+      error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kind), "unknown mesh kind '" + kind.text
+          + "' (expected " + String.join(", ", MeshKind.keywords()) + ")");
+      return;
+    }
+    Map<String, double[]> p = parameters(t, 2, mesh.parameters(), "mesh " + kind.text);
+    if (p == null) return;
+    Map<String, Double> flat = new HashMap<>();
+    p.forEach((k, v) -> flat.put(k, v[0]));
+    b.mesh = new Scene.MeshSpec(mesh, flat, pos(head));
+  }
+
+  /** {@code model translate= rotate= scale=}; a scale of one number scales uniformly. */
+  private void model(List<Token> t, Builder b) {
+    Position at = pos(t.get(0));
+    Map<String, double[]> p = parameters(t, 1, MODEL, "model");
+    if (p == null) return;
+    double[] s = p.get("scale");
+    if (s.length == 1) s = new double[] {s[0], s[0], s[0]};
+    for (double c : s) {
+      if (c == 0) {
+        error(DiagnosticCode.SCENE_BAD_VALUE, at, "'scale' must not be zero");
+        return;
+      }
+    }
+    b.model = new Scene.Transform(p.get("translate"), p.get("rotate"), s, at);
+  }
+
+  /** {@code camera ...} or {@code projector ...}; null after an error. */
+  private Scene.View view(List<Token> t) {
+    Token head = t.get(0);
+    Map<String, double[]> p = parameters(t, 1, VIEW, head.text);
+    return p == null ? null : view(p, pos(head), head.text);
+  }
+
+  private void light(List<Token> t, Builder b) {
+    Map<String, double[]> p = parameters(t, 1, LIGHT, "light");
+    if (p != null) b.light = new Scene.Light(p.get("position"), p.get("color"), pos(t.get(0)));
+  }
+
+  /** {@code shadow NAME size=N}. */
+  private void shadow(List<Token> t, Builder b) {
+    Token name = named(t, "shadow");
+    if (name == null || taken(b, name)) return;
+    Map<String, double[]> p = parameters(t, 2, SHADOW, "shadow");
+    if (p != null) b.shadow = new Scene.Shadow(name.text, (int) p.get("size")[0], pos(name));
+  }
+
+  /** {@code background r,g,b} or {@code r,g,b,a}. */
+  private void background(List<Token> t, Builder b) {
+    if (t.size() != 2) {
+      error(DiagnosticCode.SCENE_SYNTAX, t.size() < 2 ? end(t.get(0)) : pos(t.get(2)),
+          "expected one colour after 'background', such as 0.1,0.1,0.12");
+      return;
+    }
+    double[] c = numbers(t.get(1));
+    if (c == null) return;
+    if (c.length != 3 && c.length != 4) {
+      error(DiagnosticCode.SCENE_BAD_VALUE, pos(t.get(1)), "a background has 3 or 4 components,"
+          + " not " + c.length);
+      return;
+    }
+    b.background = c.length == 4 ? c : new double[] {c[0], c[1], c[2], 1};
+  }
+
+  private void image(List<Token> t, Builder b) {
+    Map<String, double[]> p = parameters(t, 1, IMAGE, "image");
+    if (p == null) return;
+    b.width = (int) p.get("width")[0];
+    b.height = (int) p.get("height")[0];
   }
 
   private Scene.View view(Map<String, double[]> p, Position at, String what) {
@@ -331,8 +359,9 @@ public final class SceneParser {
     return true;
   }
 
-  private boolean once(Map<String, Position> seen, Token head) {
-    Position first = seen.putIfAbsent(head.text, pos(head));
+  /** Whether a once-only statement appeared before (reported); else records it. */
+  private boolean repeated(Builder b, Token head) {
+    Position first = b.seen.putIfAbsent(head.text, pos(head));
     if (first == null) return false;
     error(DiagnosticCode.SCENE_DUPLICATE, pos(head), "a scene has one '" + head.text
         + "' statement; the first is at line " + first.line());
