@@ -51,7 +51,7 @@ class SceneParserTest {
         """);
     assertEquals(List.of(), diagnostics.list());
     assertNotNull(s);
-    assertEquals("torus", s.mesh().kind());
+    assertEquals(MeshKind.TORUS, s.mesh().kind());
     assertEquals(1.5, s.mesh().get("major"));
     assertEquals(64, s.mesh().get("segments"));
     assertArrayEquals(new double[] {2, 2, 2}, s.model().scale());
@@ -66,6 +66,7 @@ class SceneParserTest {
     assertEquals("some dir/photo.png", s.textures().get("photo").argument());
     assertEquals(0, s.textures().get("photo").number("srgb"));
     assertTrue(s.textures().get("evtCubeMap").isCube());
+    assertEquals(TextureKind.SKY, s.textures().get("evtCubeMap").kind());
     assertEquals(512, s.shadow().size());
     assertArrayEquals(new double[] {0.1, 0.1, 0.12, 1}, s.background());
     assertEquals(320, s.width());
@@ -118,7 +119,7 @@ class SceneParserTest {
    */
   @TestFactory
   Stream<DynamicTest> badScenes() throws IOException {
-    Path dir = Path.of("src/test/resources/render/bad");
+    Path dir = Path.of("render-tests/src/test/resources/render/bad");
     List<Path> files;
     try (Stream<Path> list = Files.list(dir)) {
       files = list.filter(p -> p.toString().endsWith(".scene")).sorted().toList();

@@ -1,6 +1,9 @@
 package org.shadeweaver.render;
 
-import org.shadeweaver.source.DiagnosticCode;
+import static org.shadeweaver.render.SceneParameter.count;
+import static org.shadeweaver.render.SceneParameter.positive;
+import static org.shadeweaver.render.SceneParameter.schema;
+import static org.shadeweaver.render.SceneParameter.vector;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -8,6 +11,7 @@ import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
 import org.shadeweaver.source.SourceFile;
@@ -39,6 +43,10 @@ import org.shadeweaver.source.SourceFile;
  * image width=256 height=256
  * </pre>
  *
+ * <p>The {@code mesh} and {@code texture} lines are the {@link MeshKind} and {@link TextureKind}
+ * tables the parser reads and the meshes and textures are built from ({@code synopsis()}); a test
+ * keeps this listing and the README in step.
+ *
  * <p>Exactly one {@code mesh} is required; {@code model}, {@code camera}, {@code light},
  * {@code projector}, {@code background}, {@code image} and {@code shadow} may appear once; a
  * {@code uniform} or {@code texture} name once. Without {@code camera} the camera is
@@ -47,38 +55,18 @@ import org.shadeweaver.source.SourceFile;
  * when it reported an error.
  */
 public final class SceneParser {
-  private static final Map<String, Map<String, Param>> MESHES = new LinkedHashMap<>();
-  private static final Map<String, Map<String, Param>> TEXTURES = new LinkedHashMap<>();
-  private static final Map<String, Param> MODEL = params(
-      vec("translate", 0, 0, 0), vec("rotate", 0, 0, 0), new Param("scale", new int[] {1, 3},
-          new double[] {1}, Double.NEGATIVE_INFINITY, false));
-  private static final Map<String, Param> VIEW = params(vec("eye", 0, 0, 3), vec("target", 0, 0, 0),
-      vec("up", 0, 1, 0), positive("fov", 45), positive("near", 0.1), positive("far", 100));
-  private static final Map<String, Param> LIGHT = params(vec("position", 2, 3, 2.5),
-      vec("color", 1, 1, 1));
-  private static final Map<String, Param> SHADOW = params(count("size", 1024, 1));
-  private static final Map<String, Param> IMAGE = params(count("width", 256, 1),
+  private static final Map<String, SceneParameter> MODEL = schema(
+      vector("translate", 0, 0, 0), vector("rotate", 0, 0, 0), new SceneParameter("scale",
+          new int[] {1, 3}, new double[] {1}, Double.NEGATIVE_INFINITY, false));
+  private static final Map<String, SceneParameter> VIEW = schema(vector("eye", 0, 0, 3),
+      vector("target", 0, 0, 0), vector("up", 0, 1, 0), positive("fov", 45), positive("near", 0.1),
+      positive("far", 100));
+  private static final Map<String, SceneParameter> LIGHT = schema(vector("position", 2, 3, 2.5),
+      vector("color", 1, 1, 1));
+  private static final Map<String, SceneParameter> SHADOW = schema(count("size", 1024, 1));
+  private static final Map<String, SceneParameter> IMAGE = schema(count("width", 256, 1),
       count("height", 256, 1));
 
-  static {
-    MESHES.put("sphere", params(positive("radius", 1), count("segments", 64, 3),
-        count("rings", 32, 2)));
-    MESHES.put("torus", params(positive("major", 1), positive("minor", 0.35),
-        count("segments", 64, 3), count("rings", 32, 3)));
-    MESHES.put("plane", params(positive("size", 2), count("segments", 1, 1)));
-    MESHES.put("cube", params(positive("size", 1)));
-    MESHES.put("teapot", params(count("subdivisions", 8, 1), positive("scale", 1)));
-    TEXTURES.put("bumps", params(count("size", 256, 1), count("count", 40, 0),
-        new Param("seed", new int[] {1}, new double[] {1}, -1e9, true), positive("radius", 0.08)));
-    TEXTURES.put("normals-from", params(number("strength", 4)));
-    TEXTURES.put("checker", params(count("size", 256, 1), count("squares", 8, 1), vec("a", 1, 1, 1),
-        vec("b", 0.2, 0.2, 0.2)));
-    TEXTURES.put("sky", params(count("size", 128, 1)));
-    TEXTURES.put("png", params(count("srgb", 1, 0)));
-  }
-
-  /** Largest value of a count parameter (segments, texture sizes, image sizes). */
-  static final int MAX_COUNT = 4096;
 
   private final Diagnostics diagnostics;
   private SourceFile file;
@@ -120,94 +108,122 @@ public final class SceneParser {
         b.width, b.height);
   }
 
+  /** One statement: {@code uniform} and {@code texture} once per name, the others once. */
   private void statement(List<Token> t, Builder b) {
     Token head = t.get(0);
-    Position at = pos(head);
     switch (head.text) {
       case "mesh" -> {
-        if (once(b.seen, head)) return;
-        if (t.size() < 2) {
-          error(DiagnosticCode.SCENE_SYNTAX, end(head), "expected a mesh kind after 'mesh' ("
-              + String.join(", ", MESHES.keySet()) + ")");
-          return;
-        }
-        Token kind = t.get(1);
-        Map<String, Param> schema = MESHES.get(kind.text);
-        if (schema == null) {
-          error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kind), "unknown mesh kind '" + kind.text
-              + "' (expected " + String.join(", ", MESHES.keySet()) + ")");
-          return;
-        }
-        Map<String, double[]> p = parameters(t, 2, schema, "mesh " + kind.text);
-        if (p == null) return;
-        Map<String, Double> flat = new HashMap<>();
-        p.forEach((k, v) -> flat.put(k, v[0]));
-        b.mesh = new Scene.MeshSpec(kind.text, flat, at);
+        if (!repeated(b, head)) mesh(t, b);
       }
       case "model" -> {
-        if (once(b.seen, head)) return;
-        Map<String, double[]> p = parameters(t, 1, MODEL, "model");
-        if (p == null) return;
-        double[] s = p.get("scale");
-        if (s.length == 1) s = new double[] {s[0], s[0], s[0]};
-        for (double c : s) {
-          if (c == 0) {
-            error(DiagnosticCode.SCENE_BAD_VALUE, at, "'scale' must not be zero");
-            return;
-          }
-        }
-        b.model = new Scene.Transform(p.get("translate"), p.get("rotate"), s, at);
+        if (!repeated(b, head)) model(t, b);
       }
-      case "camera", "projector" -> {
-        if (once(b.seen, head)) return;
-        Map<String, double[]> p = parameters(t, 1, VIEW, head.text);
-        if (p == null) return;
-        Scene.View v = view(p, at, head.text);
-        if (v == null) return;
-        if (head.text.equals("camera")) b.camera = v;
-        else b.projector = v;
+      case "camera" -> {
+        if (!repeated(b, head)) b.camera = view(t);
+      }
+      case "projector" -> {
+        if (!repeated(b, head)) b.projector = view(t);
       }
       case "light" -> {
-        if (once(b.seen, head)) return;
-        Map<String, double[]> p = parameters(t, 1, LIGHT, "light");
-        if (p != null) b.light = new Scene.Light(p.get("position"), p.get("color"), at);
+        if (!repeated(b, head)) light(t, b);
       }
       case "uniform" -> uniform(t, b);
       case "texture" -> texture(t, b);
       case "shadow" -> {
-        if (once(b.seen, head)) return;
-        Token name = named(t, "shadow");
-        if (name == null || taken(b, name)) return;
-        Map<String, double[]> p = parameters(t, 2, SHADOW, "shadow");
-        if (p != null) b.shadow = new Scene.Shadow(name.text, (int) p.get("size")[0], pos(name));
+        if (!repeated(b, head)) shadow(t, b);
       }
       case "background" -> {
-        if (once(b.seen, head)) return;
-        if (t.size() != 2) {
-          error(DiagnosticCode.SCENE_SYNTAX, t.size() < 2 ? end(head) : pos(t.get(2)),
-              "expected one colour after 'background', such as 0.1,0.1,0.12");
-          return;
-        }
-        double[] c = numbers(t.get(1));
-        if (c == null) return;
-        if (c.length != 3 && c.length != 4) {
-          error(DiagnosticCode.SCENE_BAD_VALUE, pos(t.get(1)), "a background has 3 or 4 components, not "
-              + c.length);
-          return;
-        }
-        b.background = c.length == 4 ? c : new double[] {c[0], c[1], c[2], 1};
+        if (!repeated(b, head)) background(t, b);
       }
       case "image" -> {
-        if (once(b.seen, head)) return;
-        Map<String, double[]> p = parameters(t, 1, IMAGE, "image");
-        if (p == null) return;
-        b.width = (int) p.get("width")[0];
-        b.height = (int) p.get("height")[0];
+        if (!repeated(b, head)) image(t, b);
       }
-      default -> error(DiagnosticCode.SCENE_UNKNOWN_STATEMENT, at, "unknown statement '" + head.text
-          + "' (expected mesh, model, camera, light, projector, uniform, texture, shadow,"
-          + " background or image)");
+      default -> error(DiagnosticCode.SCENE_UNKNOWN_STATEMENT, pos(head), "unknown statement '"
+          + head.text + "' (expected mesh, model, camera, light, projector, uniform, texture,"
+          + " shadow, background or image)");
     }
+  }
+
+  /** {@code mesh KIND key=value...}, as {@link MeshKind} says. */
+  private void mesh(List<Token> t, Builder b) {
+    Token head = t.get(0);
+    if (t.size() < 2) {
+      error(DiagnosticCode.SCENE_SYNTAX, end(head), "expected a mesh kind after 'mesh' ("
+          + String.join(", ", MeshKind.keywords()) + ")");
+      return;
+    }
+    Token kind = t.get(1);
+    MeshKind mesh = MeshKind.named(kind.text);
+    if (mesh == null) {
+      error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kind), "unknown mesh kind '" + kind.text
+          + "' (expected " + String.join(", ", MeshKind.keywords()) + ")");
+      return;
+    }
+    Map<String, double[]> p = parameters(t, 2, mesh.parameters(), "mesh " + kind.text);
+    if (p == null) return;
+    Map<String, Double> flat = new HashMap<>();
+    p.forEach((k, v) -> flat.put(k, v[0]));
+    b.mesh = new Scene.MeshSpec(mesh, flat, pos(head));
+  }
+
+  /** {@code model translate= rotate= scale=}; a scale of one number scales uniformly. */
+  private void model(List<Token> t, Builder b) {
+    Position at = pos(t.get(0));
+    Map<String, double[]> p = parameters(t, 1, MODEL, "model");
+    if (p == null) return;
+    double[] s = p.get("scale");
+    if (s.length == 1) s = new double[] {s[0], s[0], s[0]};
+    for (double c : s) {
+      if (c == 0) {
+        error(DiagnosticCode.SCENE_BAD_VALUE, at, "'scale' must not be zero");
+        return;
+      }
+    }
+    b.model = new Scene.Transform(p.get("translate"), p.get("rotate"), s, at);
+  }
+
+  /** {@code camera ...} or {@code projector ...}; null after an error. */
+  private Scene.View view(List<Token> t) {
+    Token head = t.get(0);
+    Map<String, double[]> p = parameters(t, 1, VIEW, head.text);
+    return p == null ? null : view(p, pos(head), head.text);
+  }
+
+  private void light(List<Token> t, Builder b) {
+    Map<String, double[]> p = parameters(t, 1, LIGHT, "light");
+    if (p != null) b.light = new Scene.Light(p.get("position"), p.get("color"), pos(t.get(0)));
+  }
+
+  /** {@code shadow NAME size=N}. */
+  private void shadow(List<Token> t, Builder b) {
+    Token name = named(t, "shadow");
+    if (name == null || taken(b, name)) return;
+    Map<String, double[]> p = parameters(t, 2, SHADOW, "shadow");
+    if (p != null) b.shadow = new Scene.Shadow(name.text, (int) p.get("size")[0], pos(name));
+  }
+
+  /** {@code background r,g,b} or {@code r,g,b,a}. */
+  private void background(List<Token> t, Builder b) {
+    if (t.size() != 2) {
+      error(DiagnosticCode.SCENE_SYNTAX, t.size() < 2 ? end(t.get(0)) : pos(t.get(2)),
+          "expected one colour after 'background', such as 0.1,0.1,0.12");
+      return;
+    }
+    double[] c = numbers(t.get(1));
+    if (c == null) return;
+    if (c.length != 3 && c.length != 4) {
+      error(DiagnosticCode.SCENE_BAD_VALUE, pos(t.get(1)), "a background has 3 or 4 components,"
+          + " not " + c.length);
+      return;
+    }
+    b.background = c.length == 4 ? c : new double[] {c[0], c[1], c[2], 1};
+  }
+
+  private void image(List<Token> t, Builder b) {
+    Map<String, double[]> p = parameters(t, 1, IMAGE, "image");
+    if (p == null) return;
+    b.width = (int) p.get("width")[0];
+    b.height = (int) p.get("height")[0];
   }
 
   private Scene.View view(Map<String, double[]> p, Position at, String what) {
@@ -263,50 +279,55 @@ public final class SceneParser {
     b.uniforms.put(name.text, new Scene.UniformValue(name.text, v, pos(name)));
   }
 
+  /** {@code texture NAME = KIND [SOURCE or PATH] key=value...}, as {@link TextureKind} says. */
   private void texture(List<Token> t, Builder b) {
     Token name = named(t, "texture");
     if (name == null || taken(b, name)) return;
     if (t.size() == 3) {
       error(DiagnosticCode.SCENE_SYNTAX, end(t.get(2)), "expected a texture kind after '=' ("
-          + String.join(", ", TEXTURES.keySet()) + ")");
+          + String.join(", ", TextureKind.keywords()) + ")");
       return;
     }
-    Token kind = t.get(3);
-    Map<String, Param> schema = TEXTURES.get(kind.text);
-    if (schema == null || kind.quoted) {
-      error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kind), "unknown texture kind '" + kind.text
-          + "' (expected " + String.join(", ", TEXTURES.keySet()) + ")");
+    Token kindToken = t.get(3);
+    TextureKind kind = kindToken.quoted ? null : TextureKind.named(kindToken.text);
+    if (kind == null) {
+      error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kindToken), "unknown texture kind '"
+          + kindToken.text + "' (expected " + String.join(", ", TextureKind.keywords()) + ")");
       return;
     }
-    String argument = null;
-    int first = 4;
-    if (kind.text.equals("normals-from") || kind.text.equals("png")) {
-      String what = kind.text.equals("png") ? "a file path" : "a texture name";
-      if (t.size() <= 4 || t.get(4).text.equals("=") || (t.size() > 5 && t.get(5).text.equals("="))) {
-        error(DiagnosticCode.SCENE_SYNTAX, t.size() <= 4 ? end(kind) : pos(t.get(4)), "expected " + what
-            + " after '" + kind.text + "'");
-        return;
-      }
-      Token arg = t.get(4);
-      argument = arg.text;
-      first = 5;
-      if (kind.text.equals("normals-from")) {
-        Scene.TextureSpec source = b.textures.get(argument);
-        if (source == null) {
-          error(DiagnosticCode.SCENE_UNKNOWN_TEXTURE, pos(arg), "no texture '" + argument
-              + "' is defined above this line");
-          return;
-        }
-        if (source.isCube()) {
-          error(DiagnosticCode.SCENE_TYPE_MISMATCH, pos(arg), "'normals-from' needs a 2D height texture;"
-              + " '" + argument + "' is a cube map");
-          return;
-        }
-      }
+    Token argument = null;
+    if (kind.argument() != TextureKind.Argument.NONE) {
+      argument = textureArgument(t, kind, b);
+      if (argument == null) return;
     }
-    Map<String, double[]> p = parameters(t, first, schema, "texture " + kind.text);
+    Map<String, double[]> p = parameters(t, argument == null ? 4 : 5, kind.parameters(),
+        "texture " + kind.keyword());
     if (p == null) return;
-    b.textures.put(name.text, new Scene.TextureSpec(name.text, kind.text, argument, p, pos(name)));
+    b.textures.put(name.text, new Scene.TextureSpec(name.text, kind,
+        argument == null ? null : argument.text, p, pos(name)));
+  }
+
+  /** The word after a texture kind that takes one: a source texture or a path; null on error. */
+  private Token textureArgument(List<Token> t, TextureKind kind, Builder b) {
+    if (t.size() <= 4 || t.get(4).text.equals("=") || (t.size() > 5 && t.get(5).text.equals("="))) {
+      error(DiagnosticCode.SCENE_SYNTAX, t.size() <= 4 ? end(t.get(3)) : pos(t.get(4)), "expected "
+          + kind.argument().description() + " after '" + kind.keyword() + "'");
+      return null;
+    }
+    Token arg = t.get(4);
+    if (kind.argument() != TextureKind.Argument.TEXTURE) return arg;
+    Scene.TextureSpec source = b.textures.get(arg.text);
+    if (source == null) {
+      error(DiagnosticCode.SCENE_UNKNOWN_TEXTURE, pos(arg), "no texture '" + arg.text
+          + "' is defined above this line");
+      return null;
+    }
+    if (source.isCube()) {
+      error(DiagnosticCode.SCENE_TYPE_MISMATCH, pos(arg), "'" + kind.keyword() + "' needs a 2D"
+          + " height texture; '" + arg.text + "' is a cube map");
+      return null;
+    }
+    return arg;
   }
 
   /** Checks {@code KEYWORD NAME =} and returns the name token. */
@@ -338,8 +359,9 @@ public final class SceneParser {
     return true;
   }
 
-  private boolean once(Map<String, Position> seen, Token head) {
-    Position first = seen.putIfAbsent(head.text, pos(head));
+  /** Whether a once-only statement appeared before (reported); else records it. */
+  private boolean repeated(Builder b, Token head) {
+    Position first = b.seen.putIfAbsent(head.text, pos(head));
     if (first == null) return false;
     error(DiagnosticCode.SCENE_DUPLICATE, pos(head), "a scene has one '" + head.text
         + "' statement; the first is at line " + first.line());
@@ -347,8 +369,8 @@ public final class SceneParser {
   }
 
   /** Parses {@code key=value} triples from index {@code from}; fills defaults; null on error. */
-  private Map<String, double[]> parameters(List<Token> t, int from, Map<String, Param> schema,
-      String what) {
+  private Map<String, double[]> parameters(List<Token> t, int from,
+      Map<String, SceneParameter> schema, String what) {
     Map<String, double[]> out = new HashMap<>();
     Map<String, Token> given = new HashMap<>();
     boolean ok = true;
@@ -366,7 +388,7 @@ public final class SceneParser {
       }
       Token value = t.get(i + 2);
       i += 3;
-      Param p = schema.get(key.text);
+      SceneParameter p = schema.get(key.text);
       if (p == null) {
         error(DiagnosticCode.SCENE_UNKNOWN_PARAMETER, pos(key), "'" + what + "' has no parameter '"
             + key.text + "'" + (schema.isEmpty() ? "" : " (expected "
@@ -380,14 +402,16 @@ public final class SceneParser {
         continue;
       }
       double[] v = numbers(value);
-      if (v == null || !check(p, v, value)) {
+      String problem = v == null ? null : p.problem(v, value.text);
+      if (problem != null) error(DiagnosticCode.SCENE_BAD_VALUE, pos(value), problem);
+      if (v == null || problem != null) {
         ok = false;
         continue;
       }
       out.put(key.text, v);
     }
     if (!ok) return null;
-    for (Param p : schema.values()) out.putIfAbsent(p.name, p.fallback.clone());
+    for (SceneParameter p : schema.values()) out.putIfAbsent(p.name(), p.fallback().clone());
     return out;
   }
 
@@ -412,61 +436,13 @@ public final class SceneParser {
     return out;
   }
 
-  /** A parameter's schema: allowed component counts, default, and range. */
-  private record Param(String name, int[] arities, double[] fallback, double min,
-      boolean integer) {}
-
-  private boolean check(Param p, double[] v, Token value) {
-    boolean arityOk = false;
-    for (int a : p.arities) arityOk |= a == v.length;
-    if (!arityOk) {
-      String expected = p.arities.length == 1 ? Integer.toString(p.arities[0])
-          : p.arities[0] + " or " + p.arities[1];
-      error(DiagnosticCode.SCENE_BAD_VALUE, pos(value), "'" + p.name + "' takes " + expected
-          + (expected.equals("1") ? " number" : " numbers") + ", not " + v.length);
-      return false;
-    }
-    for (double d : v) {
-      if (p.integer && (d != Math.rint(d) || Math.abs(d) > (p.min > -1 ? MAX_COUNT : 1e9))) {
-        error(DiagnosticCode.SCENE_BAD_VALUE, pos(value), "'" + p.name + "' must be a whole number"
-            + (p.min > -1 ? " from " + fmt(p.min) + " to " + MAX_COUNT : "") + ", not "
-            + value.text);
-        return false;
-      }
-      if (d < p.min || (p.min == 0 && d == 0 && !p.integer)) {
-        error(DiagnosticCode.SCENE_BAD_VALUE, pos(value), "'" + p.name + "' must be "
-            + (p.integer ? "at least " + fmt(p.min) : "positive") + ", not " + value.text);
-        return false;
-      }
-    }
-    return true;
-  }
-
-  private static Param vec(String name, double... fallback) {
-    return new Param(name, new int[] {3}, fallback, Double.NEGATIVE_INFINITY, false);
-  }
-
-  private static Param number(String name, double fallback) {
-    return new Param(name, new int[] {1}, new double[] {fallback}, Double.NEGATIVE_INFINITY, false);
-  }
-
-  private static Param positive(String name, double fallback) {
-    return new Param(name, new int[] {1}, new double[] {fallback}, 0, false);
-  }
-
-  private static Param count(String name, int fallback, int min) {
-    return new Param(name, new int[] {1}, new double[] {fallback}, min, true);
-  }
-
-  private static Map<String, Param> params(Param... list) {
-    Map<String, Param> out = new LinkedHashMap<>();
-    for (Param p : list) out.put(p.name, p);
-    return out;
-  }
-
   private void error(DiagnosticCode code, Position at, String message) {
     failed = true;
     diagnostics.error(code, at, message);
+  }
+
+  private static String fmt(double d) {
+    return SceneParameter.format(d);
   }
 
   private Position pos(Token t) {
@@ -475,10 +451,6 @@ public final class SceneParser {
 
   private Position end(Token t) {
     return new Position(file.path(), t.line, t.column + t.text.length() + (t.quoted ? 2 : 0));
-  }
-
-  private static String fmt(double d) {
-    return d == Math.rint(d) && Math.abs(d) < 1e9 ? Long.toString((long) d) : Double.toString(d);
   }
 
   /** One word, {@code =}, or quoted string of a line, with its 1-based column. */
