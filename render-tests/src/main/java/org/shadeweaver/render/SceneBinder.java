@@ -69,12 +69,12 @@ final class SceneBinder {
   enum Source {
     PROJECTOR_MATRIX("matLight(?:([OW])2([ECT])|Tex)") {
       @Override
-      boolean fits(UniformType type, Std140.Shape shape) {
+      boolean fits(UniformType type, org.shadeweaver.emit.Std140.Shape shape) {
         return type.isMatrix() && shape.columns() > 1;
       }
 
       @Override
-      double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+      double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
           Matcher name) {
         String from = name.group(1) == null ? "W" : name.group(1);
         String to = name.group(2) == null ? "T" : name.group(2);
@@ -83,12 +83,12 @@ final class SceneBinder {
     },
     TRANSFORM(null) {
       @Override
-      boolean fits(UniformType type, Std140.Shape shape) {
+      boolean fits(UniformType type, org.shadeweaver.emit.Std140.Shape shape) {
         return type.isMatrix() && shape.columns() > 1 && type.transform() != null;
       }
 
       @Override
-      double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+      double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
           Matcher name) {
         String from = type.transform().substring(0, 1);
         String to = type.transform().substring(2);
@@ -102,36 +102,36 @@ final class SceneBinder {
     },
     LIGHT_POSITION("lightPos.*") {
       @Override
-      boolean fits(UniformType type, Std140.Shape shape) {
+      boolean fits(UniformType type, org.shadeweaver.emit.Std140.Shape shape) {
         return type.isPoint();
       }
 
       @Override
-      double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+      double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
           Matcher name) {
         return b.point(b.lightPosition(v), v, type, shape);
       }
     },
     EYE_POSITION("eyePos.*") {
       @Override
-      boolean fits(UniformType type, Std140.Shape shape) {
+      boolean fits(UniformType type, org.shadeweaver.emit.Std140.Shape shape) {
         return type.isPoint();
       }
 
       @Override
-      double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+      double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
           Matcher name) {
         return b.point(b.scene.camera().eye(), v, type, shape);
       }
     },
     LIGHT_COLOR("lightColor") {
       @Override
-      boolean fits(UniformType type, Std140.Shape shape) {
+      boolean fits(UniformType type, org.shadeweaver.emit.Std140.Shape shape) {
         return type.isColor();
       }
 
       @Override
-      double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+      double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
           Matcher name) {
         b.lightUsed = true;
         if (b.scene.light() == null) return b.defaulted(v, shape, "the scene has no 'light'");
@@ -146,14 +146,14 @@ final class SceneBinder {
     }
 
     /** Whether a uniform of this semantic type and storage shape can take this row's value. */
-    abstract boolean fits(UniformType type, Std140.Shape shape);
+    abstract boolean fits(UniformType type, org.shadeweaver.emit.Std140.Shape shape);
 
     /** The value in storage order; a default (with a warning) when the scene lacks it. */
-    abstract double[] value(SceneBinder b, ShaderVariable v, UniformType type, Std140.Shape shape,
+    abstract double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
         Matcher name);
 
     /** The name's match when this row applies to the uniform, else null. */
-    Matcher match(ShaderVariable v, UniformType type, Std140.Shape shape) {
+    Matcher match(ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape) {
       if (!fits(type, shape)) return null;
       Matcher m = (name == null ? ANY : name).matcher(v.name());
       return m.matches() ? m : null;
@@ -194,7 +194,7 @@ final class SceneBinder {
     if (uniforms.isEmpty()) return null;
     ByteBuffer block = ByteBuffer.allocate(stage.uniformBlockSize());
     for (ShaderVariable v : uniforms) {
-      Std140.Shape shape = Std140.shape(v.glslType());
+      org.shadeweaver.emit.Std140.Shape shape = Std140.shape(v.glslType());
       if (shape == null) {
         throw new IllegalStateException("uniform '" + v.name() + "' has type " + v.glslType()
             + ", which a std140 block here cannot hold");
@@ -206,7 +206,7 @@ final class SceneBinder {
   }
 
   /** The value of one uniform, in storage order; null after reporting an error. */
-  double[] value(ShaderVariable v, Std140.Shape shape) {
+  double[] value(ShaderVariable v, org.shadeweaver.emit.Std140.Shape shape) {
     String name = v.name();
     Scene.UniformValue given = scene.uniforms().get(name);
     if (given != null) {
@@ -236,7 +236,7 @@ final class SceneBinder {
   }
 
   /** A scene point (world space) in the basis of the uniform's type, w = 1 for a vec4. */
-  private double[] point(double[] world, ShaderVariable v, UniformType type, Std140.Shape shape) {
+  private double[] point(double[] world, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape) {
     String basis = type.basis();
     double[] p = world;
     if (!basis.equals("W")) {
@@ -309,7 +309,7 @@ final class SceneBinder {
     };
   }
 
-  private static double[] matrixValue(Mat4 m, Std140.Shape shape, boolean normal) {
+  private static double[] matrixValue(Mat4 m, org.shadeweaver.emit.Std140.Shape shape, boolean normal) {
     if (shape.columns() == 4) return (normal ? m.inverseTranspose() : m).columnMajor();
     Mat4 linear = m.linearPart();
     if (normal) linear = linear.inverseTranspose();
@@ -323,7 +323,7 @@ final class SceneBinder {
   }
 
   /** A vector fitted to the shape: truncated, or extended with {@code last} then zeros. */
-  private static double[] fit(double[] v, Std140.Shape shape, double last) {
+  private static double[] fit(double[] v, org.shadeweaver.emit.Std140.Shape shape, double last) {
     double[] out = new double[shape.components()];
     for (int i = 0; i < out.length; i++) {
       out[i] = i < v.length ? v[i] : i == v.length ? last : 0;
@@ -331,7 +331,7 @@ final class SceneBinder {
     return out;
   }
 
-  private double[] defaulted(ShaderVariable v, Std140.Shape shape, String why) {
+  private double[] defaulted(ShaderVariable v, org.shadeweaver.emit.Std140.Shape shape, String why) {
     double[] value = defaultValue(v, shape);
     diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, new Position(scene.path(), 0, 0),
         "uniform '" + v.name() + "' (" + v.semanticType() + "): " + why + "; using "
@@ -340,7 +340,7 @@ final class SceneBinder {
   }
 
   /** The documented default of a uniform the scene does not give. */
-  static double[] defaultValue(ShaderVariable v, Std140.Shape shape) {
+  static double[] defaultValue(ShaderVariable v, org.shadeweaver.emit.Std140.Shape shape) {
     UniformType type = UniformType.of(v.semanticType());
     double[] out = new double[shape.components()];
     if (shape.columns() > 1) {
@@ -355,7 +355,7 @@ final class SceneBinder {
     return out;
   }
 
-  private static String describe(double[] value, Std140.Shape shape) {
+  private static String describe(double[] value, org.shadeweaver.emit.Std140.Shape shape) {
     if (shape.columns() > 1) return "the identity";
     StringBuilder out = new StringBuilder();
     for (int i = 0; i < value.length; i++) {

@@ -2,6 +2,7 @@ package org.shadeweaver.render;
 
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
+import org.shadeweaver.emit.Std140.Shape;
 
 /**
  * std140 storage of GLSL uniform types (OpenGL 4.5 specification, section 7.6.2.2): scalars 4
@@ -9,49 +10,16 @@ import java.nio.ByteOrder;
  * 16; a {@code matCxR} is C column vectors, each stored as a {@code vec4} (stride 16), aligned to
  * 16: {@code mat3} 48 bytes, {@code mat4} 64. Column-major, little endian (what SPIR-V's
  * {@code ColMajor}, {@code MatrixStride 16} decorations say). {@code int}/{@code uint} are stored
- * as 32-bit integers, {@code bool} as 0 or 1.
+ * as 32-bit integers, {@code bool} as 0 or 1. The shapes (sizes and alignments) are weaver-core's
+ * {@link org.shadeweaver.emit.Std140}, the same rules its interface layout placed the offsets by;
+ * this class only writes the bytes.
  */
 public final class Std140 {
   private Std140() {}
 
-  /** The shape of a GLSL type: scalar kind, columns (1 for non-matrices) and rows. */
-  public record Shape(char scalar, int columns, int rows) {
-    public int components() {
-      return columns * rows;
-    }
-
-    public int size() {
-      return columns > 1 ? 16 * columns : 4 * rows;
-    }
-
-    public int alignment() {
-      return columns > 1 || rows >= 3 ? 16 : 4 * rows;
-    }
-  }
-
-  /** The shape of {@code glslType}, or null for types a uniform block here cannot hold. */
+  /** The shape of {@code glslType}, or null for types a uniform block cannot hold here. */
   public static Shape shape(String glslType) {
-    switch (glslType) {
-      case "float":
-        return new Shape('f', 1, 1);
-      case "int":
-        return new Shape('i', 1, 1);
-      case "uint":
-        return new Shape('u', 1, 1);
-      case "bool":
-        return new Shape('b', 1, 1);
-      default:
-        break;
-    }
-    if (glslType.matches("mat[234]")) {
-      int n = glslType.charAt(3) - '0';
-      return new Shape('f', n, n);
-    }
-    if (glslType.matches("[ibu]?vec[234]")) {
-      char scalar = glslType.startsWith("vec") ? 'f' : glslType.charAt(0);
-      return new Shape(scalar, 1, glslType.charAt(glslType.length() - 1) - '0');
-    }
-    return null;
+    return org.shadeweaver.emit.Std140.shape(glslType);
   }
 
   /**
@@ -70,12 +38,12 @@ public final class Std140 {
           + block.capacity() + "-byte block for a " + shape);
     }
     ByteBuffer b = block.duplicate().order(ByteOrder.LITTLE_ENDIAN);
-    for (int col = 0; col < shape.columns; col++) {
-      int base = offset + (shape.columns > 1 ? 16 * col : 0);
-      for (int row = 0; row < shape.rows; row++) {
-        double v = values[col * shape.rows + row];
+    for (int col = 0; col < shape.columns(); col++) {
+      int base = offset + (shape.columns() > 1 ? 16 * col : 0);
+      for (int row = 0; row < shape.rows(); row++) {
+        double v = values[col * shape.rows() + row];
         int at = base + 4 * row;
-        switch (shape.scalar) {
+        switch (shape.scalar()) {
           case 'f' -> b.putFloat(at, (float) v);
           case 'b' -> b.putInt(at, v != 0 ? 1 : 0);
           default -> b.putInt(at, (int) Math.round(v));
