@@ -4,7 +4,7 @@ import java.util.List;
 import org.shadeweaver.emit.ShaderInterface;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.space.SpaceChoice;
-import org.shadeweaver.weave.WovenProgram;
+import org.shadeweaver.program.WovenProgram;
 
 /**
  * The outcome of weaving: the GLSL text and the shader's interface when it succeeded, and every

@@ -32,7 +32,7 @@ import org.shadeweaver.weave.StageSpec;
 import org.shadeweaver.weave.StageWeaver;
 import org.shadeweaver.weave.TopologicalSorter;
 import org.shadeweaver.weave.VertexStage;
-import org.shadeweaver.weave.WovenProgram;
+import org.shadeweaver.program.WovenProgram;
 
 /**
  * Weaves abstract shade trees into shaders (McGuire et al., "Abstract Shade Trees", I3D 2006).

@@ -14,7 +14,7 @@ import net.jqwik.api.constraints.LongRange;
 import org.shadeweaver.emit.Profile;
 import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.validate.GlslangValidator;
-import org.shadeweaver.weave.WovenNode;
+import org.shadeweaver.program.WovenNode;
 
 /** Properties of weaving random well-formed trees over the standard library. */
 class WeaverProperties {

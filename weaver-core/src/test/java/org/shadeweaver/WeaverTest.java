@@ -18,8 +18,8 @@ import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.tree.ShadeTree;
-import org.shadeweaver.weave.LinkSource;
-import org.shadeweaver.weave.WovenNode;
+import org.shadeweaver.program.LinkSource;
+import org.shadeweaver.program.WovenNode;
 
 class WeaverTest {
   static final String BUMPY_GLASS = """

@@ -19,7 +19,7 @@ import org.shadeweaver.types.TypeRegistry;
  * On a malformed block it reports, then resynchronizes at the next header, so one run shows every
  * problem in the file.
  */
-public final class AtomParser {
+final class AtomParser {
   private static final Pattern PORT = Pattern.compile(
       "([A-Za-z_][A-Za-z0-9_]*)\\s*:\\s*([A-Za-z0-9_$]+)\\s*(?:=\\s*([A-Za-z_][A-Za-z0-9_]*))?\\s*(.*)");
   private static final Pattern NAME = Pattern.compile("[A-Za-z_][A-Za-z0-9_]*");

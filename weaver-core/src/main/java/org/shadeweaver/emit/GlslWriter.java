@@ -10,9 +10,9 @@ import org.shadeweaver.space.Cost;
 import org.shadeweaver.space.SpaceChoice;
 import org.shadeweaver.types.SemanticType;
 import org.shadeweaver.types.TypeRegistry;
-import org.shadeweaver.weave.WovenGlobal;
-import org.shadeweaver.weave.WovenNode;
-import org.shadeweaver.weave.WovenProgram;
+import org.shadeweaver.program.WovenGlobal;
+import org.shadeweaver.program.WovenNode;
+import org.shadeweaver.program.WovenProgram;
 
 /**
  * Concatenation (AST paper, section 5.4) for one profile: the version line, the macros of the

@@ -6,8 +6,8 @@ import java.util.Map;
 import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.types.SemanticType;
-import org.shadeweaver.weave.WovenGlobal;
-import org.shadeweaver.weave.WovenProgram;
+import org.shadeweaver.program.WovenGlobal;
+import org.shadeweaver.program.WovenProgram;
 
 /**
  * The interface-layout step, before any text: which globals a stage declares and where they live

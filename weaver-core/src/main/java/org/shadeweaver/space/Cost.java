@@ -1,6 +1,6 @@
 package org.shadeweaver.space;
 
-import org.shadeweaver.weave.Frequency;
+import org.shadeweaver.program.Frequency;
 
 /**
  * What a program costs per pixel, per vertex and per model (space-free paper, section 2.3), in

@@ -1,7 +1,7 @@
 package org.shadeweaver.space;
 
-import org.shadeweaver.weave.WovenNode;
-import org.shadeweaver.weave.WovenProgram;
+import org.shadeweaver.program.WovenNode;
+import org.shadeweaver.program.WovenProgram;
 
 /** The cost of woven stages: every coercion's declared cost, at its node's frequency. */
 public final class ProgramCost {

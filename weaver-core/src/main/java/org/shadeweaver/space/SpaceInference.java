@@ -19,7 +19,7 @@ import org.shadeweaver.search.CoercionPath;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.tree.Arrow;
 import org.shadeweaver.types.SemanticType;
-import org.shadeweaver.weave.Frequency;
+import org.shadeweaver.program.Frequency;
 import org.shadeweaver.weave.StageSpec;
 import org.shadeweaver.weave.VertexStage;
 

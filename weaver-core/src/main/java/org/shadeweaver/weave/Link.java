@@ -1,5 +1,6 @@
 package org.shadeweaver.weave;
 
+import org.shadeweaver.program.LinkSource;
 import org.shadeweaver.atoms.Port;
 
 /** How one input of a node is fed while weaving: the value it reads and why that one. */

@@ -1,5 +1,8 @@
 package org.shadeweaver.weave;
 
+import org.shadeweaver.program.WovenProgram;
+import org.shadeweaver.program.WovenNode;
+import org.shadeweaver.program.WovenGlobal;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.HashMap;

@@ -1,5 +1,6 @@
 package org.shadeweaver.weave;
 
+import org.shadeweaver.program.WovenProgram;
 import java.util.ArrayList;
 import java.util.List;
 import org.shadeweaver.atoms.AtomLibrary;

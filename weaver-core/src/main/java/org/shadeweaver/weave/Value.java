@@ -1,5 +1,6 @@
 package org.shadeweaver.weave;
 
+import org.shadeweaver.program.Frequency;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;

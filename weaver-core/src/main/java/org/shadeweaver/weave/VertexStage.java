@@ -1,5 +1,7 @@
 package org.shadeweaver.weave;
 
+import org.shadeweaver.program.WovenProgram;
+import org.shadeweaver.program.WovenGlobal;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;

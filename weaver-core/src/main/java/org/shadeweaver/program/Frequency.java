@@ -1,4 +1,4 @@
-package org.shadeweaver.weave;
+package org.shadeweaver.program;
 
 /**
  * How often a value is computed (space-free paper, section 2.3): once per model (uniforms), per

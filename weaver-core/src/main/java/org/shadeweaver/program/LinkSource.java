@@ -1,4 +1,4 @@
-package org.shadeweaver.weave;
+package org.shadeweaver.program;
 
 /** Why an input reads the value it reads. */
 public enum LinkSource {

@@ -1,4 +1,4 @@
-package org.shadeweaver.weave;
+package org.shadeweaver.program;
 
 import java.util.List;
 import org.shadeweaver.atoms.Routine;
