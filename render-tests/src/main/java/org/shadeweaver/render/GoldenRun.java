@@ -68,7 +68,8 @@ public final class GoldenRun {
     for (Case c : discover(dir, update)) {
       Diagnostics d = new Diagnostics();
       Path work = reportDir.resolve("work").resolve(c.name());
-      RenderJob.Outcome o = RenderJob.render(weaver, c.tree(), c.scene(), null, options, work, d);
+      RenderJob.Outcome o = RenderJob.render(weaver, c.tree(), c.scene(), (RenderJob.Reference) null,
+          options, work, d);
       if (o == null) {
         StringBuilder why = new StringBuilder();
         for (Diagnostic x : d.list()) if (x.isError()) why.append(x.headline()).append('\n');

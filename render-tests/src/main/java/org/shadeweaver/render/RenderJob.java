@@ -4,7 +4,10 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Collections;
+import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Set;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.shadeweaver.WeaveRequest;
@@ -15,24 +18,63 @@ import org.shadeweaver.emit.Profile;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
+import org.shadeweaver.space.CostOrder;
+import org.shadeweaver.space.SpaceModel;
 import org.shadeweaver.validate.GlslangValidator;
 
 /**
- * Renders a tree with a scene: weaves both stages for Vulkan, compiles them with glslang, lets
- * the scene compute what the shaders' interfaces ask for, and runs the {@code weaver-render}
- * harness on lavapipe. Optionally renders a hand-written fragment shader with the same vertex
- * stage and inputs, for comparison.
+ * Renders a tree with a scene: weaves both stages for Vulkan with the transforms the scene (or
+ * the options) declare unitary ({@link SceneSpaces}), compiles them with glslang, lets the scene
+ * compute what the shaders' interfaces ask for, and runs the {@code weaver-render} harness on
+ * lavapipe. Optionally renders a hand-written shader for comparison: a fragment shader alone,
+ * with the woven vertex stage and the woven interface's inputs; or a hand-written pair, vertex
+ * and fragment, with its own varyings and uniforms, bound by the scene by name and the atom
+ * library's types ({@link HandWrittenStage}).
  */
 public final class RenderJob {
-  /** Where the harness is, how big, how many frames (timed), and an optional size override. */
-  public record Options(Path harness, int width, int height, int frames, boolean validation) {}
+  /**
+   * Where the harness is, how big, how many frames (timed), whether under the validation layer,
+   * and what the command line declares about spaces.
+   *
+   * @param width the image size, or 0 for the scene's
+   * @param unitary transforms declared unitary instead of the scene's {@code unitary} statement,
+   *     or null to take the scene's
+   * @param costOrder how space inference ranks programs, or null for the default
+   */
+  public record Options(Path harness, int width, int height, int frames, boolean validation,
+      Set<String> unitary, CostOrder costOrder) {
+    public Options {
+      unitary = unitary == null ? null : Collections.unmodifiableSet(new LinkedHashSet<>(unitary));
+    }
+
+    /** The scene's unitary transforms, the default cost order. */
+    public Options(Path harness, int width, int height, int frames, boolean validation) {
+      this(harness, width, height, frames, validation, null, null);
+    }
+
+    /** These options with {@code codes} declared unitary instead of the scene's statement. */
+    public Options withUnitary(Set<String> codes) {
+      return new Options(harness, width, height, frames, validation, codes, costOrder);
+    }
+  }
+
+  /**
+   * A hand-written shader to render beside the woven one.
+   *
+   * @param fragment the fragment shader
+   * @param vertex its own vertex shader, or null to use the woven vertex stage and interface
+   */
+  public record Reference(Path fragment, Path vertex) {}
 
   /** One rendered image with the device it ran on and its frame times. */
   public record Frame(RenderedImage image, String device, String driver, List<Double> frameMillis,
       double medianMillis) {}
 
-  /** The woven render, and the reference's when one was given. */
-  public record Outcome(Frame woven, Frame reference) {}
+  /**
+   * The woven render, the reference's when one was given, and the weave (its shaders, interfaces
+   * and the spaces chosen).
+   */
+  public record Outcome(Frame woven, Frame reference, WeaveResult weave) {}
 
   /** The harness binary: {@code -Dweaver.render}, {@code $WEAVER_RENDER}, or the CMake build. */
   public static Path defaultHarness() {
@@ -42,19 +84,28 @@ public final class RenderJob {
 
   private RenderJob() {}
 
-  /** Returns null after reporting a problem (weaving, compiling, the scene or the harness). */
+  /** {@link #render(Weaver, Path, Path, Reference, Options, Path, Diagnostics)} with a fragment reference. */
   public static Outcome render(Weaver weaver, Path tree, Path scenePath, Path reference,
       Options options, Path workDir, Diagnostics diagnostics) throws IOException {
-    WeaveResult woven = weaver.weave(WeaveRequest.of(tree).withProfile(Profile.VULKAN).withVertexStage(true));
-    diagnostics.addAll(woven.diagnostics());
-    if (!woven.succeeded()) return null;
+    return render(weaver, tree, scenePath, reference == null ? null : new Reference(reference, null),
+        options, workDir, diagnostics);
+  }
+
+  /**
+   * Renders {@code tree} with the scene, and {@code reference} when not null. Returns null after
+   * reporting a problem (the scene, its unitary declarations, weaving, compiling, binding, the
+   * harness).
+   */
+  public static Outcome render(Weaver weaver, Path tree, Path scenePath, Reference reference,
+      Options options, Path workDir, Diagnostics diagnostics) throws IOException {
     Scene scene = new SceneParser(diagnostics).read(scenePath);
     if (scene == null || diagnostics.hasErrors()) return null;
-    if (options.width() > 0) {
-      scene = new Scene(scene.path(), scene.directory(), scene.mesh(), scene.model(), scene.camera(),
-          scene.light(), scene.projector(), scene.uniforms(), scene.textures(), scene.shadow(),
-          scene.background(), options.width(), options.height());
-    }
+    SpaceModel spaces = SceneSpaces.declared(scene, options.unitary(), diagnostics);
+    if (spaces == null) return null;
+    WeaveResult woven = weaver.weave(request(tree, spaces, options));
+    diagnostics.addAll(woven.diagnostics());
+    if (!woven.succeeded()) return null;
+    if (options.width() > 0) scene = scene.withSize(options.width(), options.height());
     Files.createDirectories(workDir);
     RenderInputs inputs = RenderInputs.prepare(scene, woven.vertex().shaderInterface(),
         woven.shaderInterface(), workDir, diagnostics);
@@ -63,7 +114,24 @@ public final class RenderJob {
     Path frag = compile(woven.glsl(), Stage.FRAGMENT, workDir.resolve("woven.frag.spv"), tree, diagnostics);
     if (vert == null || frag == null) return null;
     Frame wovenFrame = run(inputs, vert, frag, workDir.resolve("woven.img"), options, diagnostics);
-    if (wovenFrame == null || reference == null) return wovenFrame == null ? null : new Outcome(wovenFrame, null);
+    if (wovenFrame == null) return null;
+    if (reference == null) return new Outcome(wovenFrame, null, woven);
+    Frame referenceFrame = reference.vertex() == null
+        ? renderFragment(reference.fragment(), inputs, vert, options, workDir, diagnostics)
+        : renderPair(reference, weaver, scene, options, workDir, diagnostics);
+    return referenceFrame == null ? null : new Outcome(wovenFrame, referenceFrame, woven);
+  }
+
+  /** The weave a render asks for: both stages, Vulkan, the declared spaces. */
+  public static WeaveRequest request(Path tree, SpaceModel spaces, Options options) {
+    WeaveRequest r = WeaveRequest.of(tree).withProfile(Profile.VULKAN).withVertexStage(true)
+        .withSpaces(spaces);
+    return options.costOrder() == null ? r : r.withCostOrder(options.costOrder());
+  }
+
+  /** A hand-written fragment shader with the woven vertex stage and the woven inputs. */
+  private static Frame renderFragment(Path reference, RenderInputs inputs, Path vert,
+      Options options, Path workDir, Diagnostics diagnostics) throws IOException {
     String hand;
     try {
       hand = Files.readString(reference);
@@ -74,8 +142,27 @@ public final class RenderJob {
     }
     Path handFrag = compile(hand, Stage.FRAGMENT, workDir.resolve("reference.frag.spv"), reference, diagnostics);
     if (handFrag == null) return null;
-    Frame referenceFrame = run(inputs, vert, handFrag, workDir.resolve("reference.img"), options, diagnostics);
-    return referenceFrame == null ? null : new Outcome(wovenFrame, referenceFrame);
+    return run(inputs, vert, handFrag, workDir.resolve("reference.img"), options, diagnostics);
+  }
+
+  /**
+   * A hand-written pair: both stages compiled and reflected, typed by the weaver's atom library,
+   * bound by the same scene into {@code reference/} of the work folder.
+   */
+  private static Frame renderPair(Reference reference, Weaver weaver, Scene scene, Options options,
+      Path workDir, Diagnostics diagnostics) throws IOException {
+    HandWrittenStage v = HandWrittenStage.compile(reference.vertex(), Stage.VERTEX, weaver.library(),
+        diagnostics);
+    HandWrittenStage f = HandWrittenStage.compile(reference.fragment(), Stage.FRAGMENT,
+        weaver.library(), diagnostics);
+    if (v == null || f == null || !HandWrittenStage.checkLinked(v, f, diagnostics)) return null;
+    Path dir = workDir.resolve("reference");
+    RenderInputs inputs = RenderInputs.prepare(scene, v.shaderInterface(), f.shaderInterface(), dir,
+        diagnostics);
+    if (inputs == null || diagnostics.hasErrors()) return null;
+    Path vert = Files.write(dir.resolve("reference.vert.spv"), v.spirv());
+    Path frag = Files.write(dir.resolve("reference.frag.spv"), f.spirv());
+    return run(inputs, vert, frag, dir.resolve("reference.img"), options, diagnostics);
   }
 
   private static Path compile(String glsl, Stage stage, Path out, Path source, Diagnostics diagnostics)

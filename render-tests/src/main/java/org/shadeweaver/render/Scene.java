@@ -9,8 +9,9 @@ import org.shadeweaver.source.Position;
 /**
  * What a scene file describes: one mesh, its model transform, a camera, a point light, an
  * optional projector (the light's view for projective textures and shadow maps), uniform values,
- * textures, an optional shadow map, the background and the image size. Read by {@link SceneParser};
- * bound to woven shaders by {@link RenderInputs}.
+ * textures, an optional shadow map, the background, the image size, and the transforms the scene
+ * declares unitary (space-free shading; checked against the model and the camera by
+ * {@link SceneSpaces}). Read by {@link SceneParser}; bound to woven shaders by {@link RenderInputs}.
  *
  * @param path the scene file as given, for diagnostics
  * @param directory the folder relative paths (PNG textures) are resolved against
@@ -18,15 +19,37 @@ import org.shadeweaver.source.Position;
  * @param projector null when the scene has no {@code projector} statement
  * @param shadow null when the scene has no {@code shadow} statement
  * @param background linear RGBA clear colour
+ * @param unitary the codes of the {@code unitary} statement in file order, empty without one
  */
 public record Scene(String path, Path directory, MeshSpec mesh, Transform model, View camera,
     Light light, View projector, Map<String, UniformValue> uniforms,
-    Map<String, TextureSpec> textures, Shadow shadow, double[] background, int width, int height) {
+    Map<String, TextureSpec> textures, Shadow shadow, double[] background, int width, int height,
+    List<Unitary> unitary) {
   public Scene {
     uniforms = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(uniforms));
     textures = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(textures));
     background = background.clone();
+    unitary = List.copyOf(unitary);
   }
+
+  /** This scene rendered at another image size. */
+  public Scene withSize(int newWidth, int newHeight) {
+    return new Scene(path, directory, mesh, model, camera, light, projector, uniforms, textures,
+        shadow, background, newWidth, newHeight, unitary);
+  }
+
+  /** The transform codes the scene declares unitary, in file order. */
+  public java.util.Set<String> unitaryCodes() {
+    java.util.Set<String> out = new java.util.LinkedHashSet<>();
+    for (Unitary u : unitary) out.add(u.code());
+    return out;
+  }
+
+  /**
+   * One transform code of a {@code unitary O2W,W2E} statement ({@code X2Y}, X and Y among T, O,
+   * W, E), where it was written: the application's promise that the transform is rigid.
+   */
+  public record Unitary(String code, Position position) {}
 
   /** The default camera: from {@code 0,0,3} toward the origin, 45 degrees, near 0.1, far 100. */
   public static final View DEFAULT_CAMERA = new View(new double[] {0, 0, 3}, new double[3],

@@ -41,14 +41,23 @@ import org.shadeweaver.source.SourceFile;
  * shadow NAME size=1024                 # sampler NAME reads the harness's shadow pre-pass
  * background 0.1,0.1,0.12               # RGB or RGBA, alpha 1 when left out
  * image width=256 height=256
+ * unitary O2W,W2E                       # transforms the application keeps rigid (space-free)
  * </pre>
  *
  * <p>The {@code mesh} and {@code texture} lines are the {@link MeshKind} and {@link TextureKind}
  * tables the parser reads and the meshes and textures are built from ({@code synopsis()}); a test
  * keeps this listing and the README in step.
  *
+ * <p>{@code unitary} lists transform codes {@code X2Y} (X and Y two of T, O, W, E; each with its
+ * inverse), commas between them: what the render's weave may assume rigid (space inference:
+ * with {@code O2W,W2E} a space-free Lambert runs in object space; without, in eye space). The
+ * scene must make them true ({@link SceneSpaces}): a declared {@code O2W} with a {@code model}
+ * that scales or shears, or a {@code T2O} whose mesh has a frame that is not orthonormal, is an
+ * error at the code. {@code weaver render --unitary} replaces the statement.
+ *
  * <p>Exactly one {@code mesh} is required; {@code model}, {@code camera}, {@code light},
- * {@code projector}, {@code background}, {@code image} and {@code shadow} may appear once; a
+ * {@code projector}, {@code background}, {@code image}, {@code unitary} and {@code shadow} may
+ * appear once; a
  * {@code uniform} or {@code texture} name once. Without {@code camera} the camera is
  * {@link Scene#DEFAULT_CAMERA}; without {@code model} the identity. Every problem is reported with
  * its line and column (codes S001 on); the parser never throws on bad input and returns null
@@ -100,12 +109,18 @@ public final class SceneParser {
       error(DiagnosticCode.SCENE_NO_MESH, new Position(file.path(), 1, 1),
           "scene has no 'mesh' statement");
     }
-    if (failed) return null;
-    return new Scene(file.path(), directory, b.mesh,
+    if (b.mesh == null) return null;
+    Scene scene = new Scene(file.path(), directory, b.mesh,
         b.model == null ? Scene.IDENTITY : b.model,
         b.camera == null ? Scene.DEFAULT_CAMERA : b.camera, b.light, b.projector, b.uniforms,
         b.textures, b.shadow, b.background == null ? new double[] {0, 0, 0, 1} : b.background,
-        b.width, b.height);
+        b.width, b.height, b.unitary);
+    // Checked even after another error, so every broken promise is reported at once.
+    for (Scene.Unitary u : scene.unitary()) {
+      SceneSpaces.Problem p = SceneSpaces.problem(scene, u.code());
+      if (p != null) error(DiagnosticCode.SCENE_BAD_VALUE, u.position(), p.message());
+    }
+    return failed ? null : scene;
   }
 
   /** One statement: {@code uniform} and {@code texture} once per name, the others once. */
@@ -138,9 +153,12 @@ public final class SceneParser {
       case "image" -> {
         if (!repeated(b, head)) image(t, b);
       }
+      case "unitary" -> {
+        if (!repeated(b, head)) unitary(t, b);
+      }
       default -> error(DiagnosticCode.SCENE_UNKNOWN_STATEMENT, pos(head), "unknown statement '"
           + head.text + "' (expected mesh, model, camera, light, projector, uniform, texture,"
-          + " shadow, background or image)");
+          + " shadow, background, image or unitary)");
     }
   }
 
@@ -224,6 +242,50 @@ public final class SceneParser {
     if (p == null) return;
     b.width = (int) p.get("width")[0];
     b.height = (int) p.get("height")[0];
+  }
+
+  /**
+   * {@code unitary O2W,W2E}: transform codes, commas or blanks between them; each once,
+   * counting a code and its inverse as one.
+   */
+  private void unitary(List<Token> t, Builder b) {
+    if (t.size() < 2) {
+      error(DiagnosticCode.SCENE_SYNTAX, end(t.get(0)), "expected transform codes after"
+          + " 'unitary', such as O2W,W2E");
+      return;
+    }
+    Map<String, Position> seen = new HashMap<>();
+    List<Scene.Unitary> out = new ArrayList<>();
+    for (int i = 1; i < t.size(); i++) {
+      Token token = t.get(i);
+      int column = token.column;
+      String[] parts = token.text.split(",", -1);
+      for (int k = 0; k < parts.length; k++) {
+        String code = parts[k];
+        Position at = new Position(file.path(), token.line, column);
+        column += code.length() + 1;
+        if (code.isEmpty()) {
+          // "O2W, W2E": the comma may end a word when another word follows.
+          if (k == parts.length - 1 && k > 0 && i < t.size() - 1) continue;
+          error(DiagnosticCode.SCENE_SYNTAX, at, "missing transform code in '" + token.text + "'");
+          continue;
+        }
+        if (token.quoted || !org.shadeweaver.space.SpaceModel.isTransform(code)) {
+          error(DiagnosticCode.SCENE_BAD_VALUE, at, SceneSpaces.notATransform(code));
+          continue;
+        }
+        String inverse = code.charAt(2) + "2" + code.charAt(0);
+        Position first = seen.containsKey(code) ? seen.get(code) : seen.get(inverse);
+        if (first != null) {
+          error(DiagnosticCode.SCENE_DUPLICATE, at, "'" + code + "' is already declared at column "
+              + first.column() + " (a transform is unitary with its inverse)");
+          continue;
+        }
+        seen.put(code, at);
+        out.add(new Scene.Unitary(code, at));
+      }
+    }
+    b.unitary = out;
   }
 
   private Scene.View view(Map<String, double[]> p, Position at, String what) {
@@ -502,5 +564,6 @@ public final class SceneParser {
     double[] background;
     int width = 256;
     int height = 256;
+    List<Scene.Unitary> unitary = List.of();
   }
 }

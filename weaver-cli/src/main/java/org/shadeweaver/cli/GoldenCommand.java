@@ -2,6 +2,7 @@ package org.shadeweaver.cli;
 
 import java.io.IOException;
 import java.nio.file.Path;
+import java.util.LinkedHashSet;
 import java.util.concurrent.Callable;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
@@ -21,6 +22,7 @@ import picocli.CommandLine.ParentCommand;
 final class GoldenCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
+  @Mixin SpaceOptions spaces;
 
   @Parameters(paramLabel = "DIR", description = "The folder of trees.")
   Path dir;
@@ -38,8 +40,11 @@ final class GoldenCommand implements Callable<Integer> {
   public Integer call() throws IOException {
     AtomLibrary library = options.loadOrReport(parent.err);
     if (library == null) return Main.BAD_INPUT;
+    // --unitary replaces every scene's own unitary statement; without it each scene's holds.
     GoldenRun.Report r = GoldenRun.run(new Weaver(library), dir, update,
-        new RenderJob.Options(RenderJob.defaultHarness(), 0, 0, 1, validationLayer), report);
+        new RenderJob.Options(RenderJob.defaultHarness(), 0, 0, 1, validationLayer,
+            spaces.unitary.isEmpty() ? null : new LinkedHashSet<>(spaces.unitary), spaces.costOrder),
+        report);
     for (GoldenRun.Result x : r.results()) {
       (x.passed() ? parent.out : parent.err).println(x.c().name() + ": " + GoldenRun.summary(x));
     }

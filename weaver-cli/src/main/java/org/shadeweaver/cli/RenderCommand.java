@@ -3,6 +3,8 @@ package org.shadeweaver.cli;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.LinkedHashSet;
+import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
@@ -12,6 +14,7 @@ import org.shadeweaver.render.RenderedImage;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.space.SpaceChoice;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -25,6 +28,7 @@ import picocli.CommandLine.ParentCommand;
 final class RenderCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
+  @Mixin SpaceOptions spaces;
 
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
@@ -45,6 +49,12 @@ final class RenderCommand implements Callable<Integer> {
       description = "Also render this hand-written Vulkan fragment shader with the same scene;"
           + " print the image difference and the time ratio.")
   Path reference;
+
+  @Option(names = "--reference-vertex", paramLabel = "HAND.vert",
+      description = "The reference's own vertex shader: render the hand-written pair with its own"
+          + " varyings and uniforms, bound by the scene by name and the atom library's types"
+          + " (default: the woven vertex stage and the woven interface).")
+  Path referenceVertex;
 
   @Option(names = "--validation-layer", description = "Run under the Khronos validation layer.")
   boolean validationLayer;
@@ -67,22 +77,39 @@ final class RenderCommand implements Callable<Integer> {
         return Main.USAGE;
       }
     }
+    if (referenceVertex != null && reference == null) {
+      parent.err.println("weaver: --reference-vertex needs --reference HAND.frag");
+      return Main.USAGE;
+    }
     AtomLibrary library = options.loadOrReport(parent.err);
     if (library == null) return Main.BAD_INPUT;
     Diagnostics d = new Diagnostics();
     Path work = Files.createTempDirectory("weaver-render");
-    RenderJob.Outcome o = RenderJob.render(new Weaver(library), tree, scene, reference,
-        new RenderJob.Options(RenderJob.defaultHarness(), width, height, frames, validationLayer), work, d);
+    RenderJob.Options job = new RenderJob.Options(RenderJob.defaultHarness(), width, height, frames,
+        validationLayer, spaces.unitary.isEmpty() ? null : new LinkedHashSet<>(spaces.unitary),
+        spaces.costOrder);
+    RenderJob.Outcome o = RenderJob.render(new Weaver(library), tree, scene,
+        reference == null ? null : new RenderJob.Reference(reference, referenceVertex), job, work, d);
     Options.print(d.list(), parent.err);
     if (o == null) {
       for (Diagnostic x : d.list()) {
         if (x.code() == DiagnosticCode.VALIDATION_TOOL_MISSING) return Main.TOOL_MISSING;
       }
-      boolean inputError = d.list().stream().anyMatch(x -> x.isError() && x.code() != DiagnosticCode.VALIDATION_REJECTED);
+      // glslang rejecting woven code is a weaver bug; rejecting a hand-written file is bad input.
+      boolean inputError = d.list().stream().anyMatch(x -> x.isError()
+          && (x.code() != DiagnosticCode.VALIDATION_REJECTED || isReference(x.position().path())));
       return inputError ? Main.BAD_INPUT : Main.INTERNAL;
     }
     o.woven().image().writePng(output, false);
     parent.out.println("device: " + o.woven().device());
+    SpaceChoice chosen = o.weave().spaces();
+    if (chosen != null && !chosen.spaces().isEmpty()) {
+      StringBuilder line = new StringBuilder("spaces:");
+      chosen.spaces().forEach((node, space) -> line.append(' ').append(node).append('=').append(space));
+      line.append(" (unitary: ").append(chosen.assumptions().isEmpty() ? "none"
+          : String.join(",", new TreeSet<>(chosen.assumptions()))).append(')');
+      parent.out.println(line);
+    }
     report("woven", output, o.woven());
     if (o.reference() != null) {
       Path refPng = output.resolveSibling(output.getFileName().toString().replaceFirst("(\\.png)?$", ".reference.png"));
@@ -105,6 +132,10 @@ final class RenderCommand implements Callable<Integer> {
     }
     parent.out.flush();
     return o.woven().image().nonFiniteCount() == 0 ? Main.OK : Main.INTERNAL;
+  }
+
+  private boolean isReference(String path) {
+    return path.equals(String.valueOf(reference)) || path.equals(String.valueOf(referenceVertex));
   }
 
   private void report(String what, Path png, RenderJob.Frame f) {

@@ -80,9 +80,7 @@ public final class BenchInputs {
           ok = false;
           break;
         }
-        Scene small = new Scene(scene.path(), scene.directory(), scene.mesh(), scene.model(),
-            scene.camera(), scene.light(), scene.projector(), scene.uniforms(), scene.textures(),
-            scene.shadow(), scene.background(), countSize,
+        Scene small = scene.withSize(countSize,
             Math.max(1, (int) Math.round(countSize * (double) scene.height() / scene.width())));
         e.append(",\n  ").append(q(o)).append(": {");
         List<String> shaders = new ArrayList<>(List.of(o));
