@@ -69,6 +69,14 @@ public final class Weaver {
    * Each phase reports into one list of diagnostics, and weaving stops after a phase with errors.
    */
   public WeaveResult weave(WeaveRequest request) {
+    return weave(request, null);
+  }
+
+  /**
+   * Weaves with the spaces of space-free nodes given rather than chosen (null: chosen), so tests
+   * can cost every alternative against the choice.
+   */
+  WeaveResult weave(WeaveRequest request, Map<String, String> forcedSpaces) {
     Diagnostics diagnostics = new Diagnostics();
     ShadeTree tree = request.tree();
     if (tree == null) {
@@ -90,6 +98,7 @@ public final class Weaver {
     SpaceInference inference = new SpaceInference(library, search(request), request.spaces(),
         request.costOrder(), unplanned.readType(), request.variants());
     SpaceInference.Plan plan = inference.plan(unplanned.nodes(), unplanned.arrows());
+    if (forcedSpaces != null) plan = plan.withSpaces(forcedSpaces);
     Woven chosen = weaveStages(stages, unplanned, plan.spaces(), plan, request, diagnostics);
     if (chosen == null) return failed(diagnostics);
     SpaceChoice choice = choice(stages, unplanned, plan, chosen, inference, request);
@@ -112,7 +121,8 @@ public final class Weaver {
    */
   private Woven weaveStages(StageWeaver stages, StageSpec unplanned, Map<String, String> spaces,
       SpaceInference.Plan plan, WeaveRequest request, Diagnostics diagnostics) {
-    StageSpec bound = unplanned.withBindings(plan.bindings(unplanned.nodes(), spaces));
+    StageSpec bound = unplanned.withBindings(plan.bindings(unplanned.nodes(), spaces))
+        .withHoistedUniforms(!spaces.isEmpty());
     PerVertexSplit split = PerVertexSplit.of(bound, plan.perVertex(), library, request.variants());
     WovenProgram fragment = stages.weave(split.fragment(), names(request), diagnostics);
     if (fragment == null) return null;
@@ -138,7 +148,8 @@ public final class Weaver {
           request.withVertexStage(false), new Diagnostics());
       if (other != null) runnerUpCost = ProgramCost.of(other.fragment, other.vertex);
     }
-    return new SpaceChoice(plan.spaces(), plan.perVertex(), cost, plan.runnerUp(), runnerUpCost,
+    return new SpaceChoice(plan.spaces(), plan.domains(), plan.perVertex(), cost, plan.runnerUp(),
+        runnerUpCost,
         inference.assumptions(plan, unplanned.nodes()), plan.exact());
   }
 

@@ -8,6 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
+import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -236,6 +237,23 @@ public final class AtomLibrary {
   /** Every atom, in load order. */
   public List<Atom> atoms() {
     return List.copyOf(atoms.values());
+  }
+
+  /** By return name, the first vertex-stage atom (load order, no variant) that returns it. */
+  private volatile Map<String, Atom> vertexProviders;
+
+  /** The first vertex-stage atom in load order (variants aside) with a return of that name. */
+  public Atom vertexProvider(String varying) {
+    Map<String, Atom> index = vertexProviders;
+    if (index == null) {
+      Map<String, Atom> built = new HashMap<>();
+      for (Atom a : atoms.values()) {
+        if (a.stage() != Stage.VERTEX || a.name().contains(VARIANT)) continue;
+        for (Port r : a.returns()) built.putIfAbsent(r.name(), a);
+      }
+      vertexProviders = index = Map.copyOf(built);
+    }
+    return index.get(varying);
   }
 
   /** The coercion atoms, by increasing cost then name: the order the search tries them. */

@@ -48,8 +48,12 @@ public final class InterfaceLayout {
       vars.add(variable(v, ShaderVariable.Role.VARYING, -1, profile.locatesVaryings() ? at : -1, -1));
     }
     vars.add(stageOutput(vertex, profile));
+    Map<String, String> derived = new java.util.LinkedHashMap<>();
+    for (WovenGlobal g : program.reads()) {
+      if (g.derivation() != null) derived.put(g.name(), g.derivation().expression());
+    }
     return new ShaderInterface(profile.name(), vertex ? "vertex" : "fragment", vars,
-        end > 0 ? Std140.blockSize(end) : 0);
+        end > 0 ? Std140.blockSize(end) : 0, derived, null);
   }
 
   /** Adds the plain uniforms; returns the end of the std140 block (0 without a block). */

@@ -2,6 +2,7 @@ package org.shadeweaver.emit;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import org.shadeweaver.space.Cost;
 import org.shadeweaver.space.SpaceChoice;
 
@@ -11,23 +12,37 @@ import org.shadeweaver.space.SpaceChoice;
  * std140 offsets. Enough for an application or the renderer to feed the shader.
  *
  * @param uniformBlockSize the std140 size of the fragment uniform block in bytes (Vulkan), else 0
+ * @param derived the uniforms the host computes from declared ones (space-free paper, 2.3): name
+ *     to expression, such as {@code PointWorldToObject(ExtendPoint(lightPos_w))}
  * @param spaceChoice the spaces chosen for space-free nodes and the program's cost, or null
  */
 public record ShaderInterface(String profile, String stage, List<ShaderVariable> variables,
-    int uniformBlockSize, SpaceChoice spaceChoice) {
+    int uniformBlockSize, Map<String, String> derived, SpaceChoice spaceChoice) {
   public ShaderInterface {
     variables = List.copyOf(variables);
+    derived = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(derived));
   }
 
-  /** An interface without a space choice (a hand-written shader's). */
+  /** An interface without derived uniforms or a space choice (a hand-written shader's). */
   public ShaderInterface(String profile, String stage, List<ShaderVariable> variables,
       int uniformBlockSize) {
-    this(profile, stage, variables, uniformBlockSize, null);
+    this(profile, stage, variables, uniformBlockSize, Map.of(), null);
   }
 
   /** This interface with what space inference chose. */
   public ShaderInterface withSpaceChoice(SpaceChoice choice) {
-    return new ShaderInterface(profile, stage, variables, uniformBlockSize, choice);
+    return new ShaderInterface(profile, stage, variables, uniformBlockSize, derived, choice);
+  }
+
+  /** {@code "derived"}: each derived uniform's expression over the declared uniforms. */
+  private void derivedJson(StringBuilder out) {
+    out.append(",\n  \"derived\": {");
+    int i = 0;
+    for (var e : derived.entrySet()) {
+      out.append(i++ == 0 ? "" : ", ").append(quote(e.getKey())).append(": ")
+          .append(quote(e.getValue()));
+    }
+    out.append('}');
   }
 
   public List<ShaderVariable> withRole(ShaderVariable.Role role) {
@@ -66,6 +81,7 @@ public record ShaderInterface(String profile, String stage, List<ShaderVariable>
       out.append("]}");
     }
     out.append(variables.isEmpty() ? "]" : "\n  ]");
+    if (!derived.isEmpty()) derivedJson(out);
     if (spaceChoice != null) spaceJson(out);
     out.append("\n}\n");
     return out.toString();

@@ -17,18 +17,37 @@ import org.shadeweaver.types.SemanticType;
  * @param baseName the declared global this is an instance of (a space-free varying such as
  *     {@code surfaceNormal}, instantiated as {@code surfaceNormal_e}); its own name otherwise
  * @param bindings the codes the declared global's type variables took in this instance
+ * @param derivation how the host computes a derived uniform from a declared one, or null
  */
 public record WovenGlobal(Global global, SemanticType type, boolean introduced,
-    List<String> requestedBy, String baseName, Map<String, String> bindings) {
+    List<String> requestedBy, String baseName, Map<String, String> bindings,
+    Derivation derivation) {
   public WovenGlobal {
     requestedBy = List.copyOf(requestedBy);
     bindings = Map.copyOf(bindings);
   }
 
+  /**
+   * A uniform computed once per model on the host (space-free paper, section 2.3): the declared
+   * uniform it comes from, the coercions applied to it in order, and what they cost.
+   */
+  public record Derivation(String source, List<String> coercions, int cost) {
+    public Derivation {
+      coercions = List.copyOf(coercions);
+    }
+
+    /** The derivation as an expression, innermost first: {@code PointWorldToObject(...)}. */
+    public String expression() {
+      String e = source;
+      for (String c : coercions) e = c + "(" + e + ")";
+      return e;
+    }
+  }
+
   /** A global read or written as it was declared. */
   public static WovenGlobal of(Global global, SemanticType type, boolean introduced,
       List<String> requestedBy) {
-    return new WovenGlobal(global, type, introduced, requestedBy, global.name(), Map.of());
+    return new WovenGlobal(global, type, introduced, requestedBy, global.name(), Map.of(), null);
   }
 
   public String name() {

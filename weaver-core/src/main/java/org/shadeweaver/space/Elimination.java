@@ -25,33 +25,56 @@ final class Elimination {
   private Elimination() {}
 
   static Result minimize(int[] sizes, List<Factor> factors, CostOrder order) {
-    List<Factor> pool = new ArrayList<>(factors);
     int n = sizes.length;
-    boolean[] eliminated = new boolean[n];
+    // Factors by variable, and the interaction graph, kept current as variables go.
+    List<Set<Factor>> byVariable = new ArrayList<>();
+    List<Set<Integer>> neighbours = new ArrayList<>();
+    for (int v = 0; v < n; v++) {
+      byVariable.add(new LinkedHashSet<>());
+      neighbours.add(new TreeSet<>());
+    }
+    List<Factor> constants = new ArrayList<>();
+    for (Factor f : factors) {
+      if (f.scope().isEmpty()) constants.add(f);
+      for (int v : f.scope()) {
+        byVariable.get(v).add(f);
+        neighbours.get(v).addAll(f.scope());
+      }
+    }
+    for (int v = 0; v < n; v++) neighbours.get(v).remove(v);
+    // Min-degree order: a set ordered by (degree, variable), updated as edges fill in.
+    TreeSet<long[]> ready = new TreeSet<>((a, b) -> a[0] != b[0] ? Long.compare(a[0], b[0])
+        : Long.compare(a[1], b[1]));
+    long[][] keys = new long[n][];
+    for (int v = 0; v < n; v++) {
+      keys[v] = new long[] {neighbours.get(v).size(), v};
+      ready.add(keys[v]);
+    }
     List<Integer> orderOut = new ArrayList<>();
     List<Factor> argmins = new ArrayList<>();
-    for (int step = 0; step < n; step++) {
-      int x = pickVariable(pool, eliminated, n);
-      List<Factor> touching = new ArrayList<>();
-      Set<Integer> scope = new TreeSet<>();
-      for (Factor f : pool) {
-        if (f.scope().contains(x)) {
-          touching.add(f);
-          scope.addAll(f.scope());
-        }
-      }
-      scope.remove(x);
+    int[] scratch = new int[n];
+    while (!ready.isEmpty()) {
+      int x = (int) ready.pollFirst()[1];
+      Set<Integer> scope = neighbours.get(x);
       if (scope.size() > MAX_SCOPE) return localSearch(sizes, factors, order);
-      pool.removeAll(touching);
+      List<Factor> touching = new ArrayList<>(byVariable.get(x));
       List<Integer> rest = new ArrayList<>(scope);
-      Factor[] made = eliminate(x, rest, touching, sizes, order);
-      pool.add(made[0]);
+      Factor[] made = eliminate(x, rest, touching, sizes, order, scratch);
+      for (Factor f : touching) for (int v : f.scope()) if (v != x) byVariable.get(v).remove(f);
+      for (int v : rest) {
+        ready.remove(keys[v]);
+        byVariable.get(v).add(made[0]);
+        neighbours.get(v).remove(x);
+        for (int w : rest) if (w != v) neighbours.get(v).add(w);
+        keys[v] = new long[] {neighbours.get(v).size(), v};
+        ready.add(keys[v]);
+      }
+      if (rest.isEmpty()) constants.add(made[0]);
       argmins.add(made[1]);
       orderOut.add(x);
-      eliminated[x] = true;
     }
     Cost total = Cost.ZERO;
-    for (Factor f : pool) total = add(total, f.table()[0]);
+    for (Factor f : constants) total = add(total, f.table()[0]);
     int[] assignment = new int[n];
     for (int i = orderOut.size() - 1; i >= 0; i--) {
       Factor choice = argmins.get(i);
@@ -60,29 +83,12 @@ final class Elimination {
     return new Result(assignment, total, true);
   }
 
-  /** The variable whose elimination makes the smallest factor (fewest distinct neighbours). */
-  private static int pickVariable(List<Factor> pool, boolean[] eliminated, int n) {
-    int best = -1;
-    int bestSize = Integer.MAX_VALUE;
-    for (int x = 0; x < n; x++) {
-      if (eliminated[x]) continue;
-      Set<Integer> neighbours = new LinkedHashSet<>();
-      for (Factor f : pool) if (f.scope().contains(x)) neighbours.addAll(f.scope());
-      if (neighbours.size() < bestSize) {
-        best = x;
-        bestSize = neighbours.size();
-      }
-    }
-    return best;
-  }
-
   /** The factor over {@code rest} left by minimizing out {@code x}, and the argmin as a factor. */
   private static Factor[] eliminate(int x, List<Integer> rest, List<Factor> touching, int[] sizes,
-      CostOrder order) {
+      CostOrder order, int[] assignment) {
     int entries = Factor.entries(rest, sizes);
     Cost[] best = new Cost[entries];
     Cost[] arg = new Cost[entries];
-    int[] assignment = new int[sizes.length];
     for (int e = 0; e < entries; e++) {
       int rem = e;
       for (int i = rest.size() - 1; i >= 0; i--) {

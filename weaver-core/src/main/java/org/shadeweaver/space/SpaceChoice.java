@@ -1,5 +1,6 @@
 package org.shadeweaver.space;
 
+import java.util.List;
 import java.util.Map;
 import java.util.Set;
 
@@ -8,6 +9,8 @@ import java.util.Set;
  *
  * @param spaces tree node id to the basis code chosen for it (T, O, W, E), space-free nodes only,
  *     in topological order
+ * @param candidates each space-free node's allowed spaces (its operation class and the declared
+ *     unitary transforms decide them), in the order ties prefer
  * @param perVertex the space-free nodes moved to the vertex stage (section 2.3)
  * @param cost the woven program's cost (both stages' coercions at their frequencies)
  * @param runnerUp the best other assignment of spaces, or null when there is none
@@ -15,10 +18,12 @@ import java.util.Set;
  * @param assumptions the unitary transforms the chosen spaces rely on
  * @param exact false when the minimization fell back to local search (a very entangled tree)
  */
-public record SpaceChoice(Map<String, String> spaces, Set<String> perVertex, Cost cost,
-    Map<String, String> runnerUp, Cost runnerUpCost, Set<String> assumptions, boolean exact) {
+public record SpaceChoice(Map<String, String> spaces, Map<String, List<String>> candidates,
+    Set<String> perVertex, Cost cost, Map<String, String> runnerUp, Cost runnerUpCost,
+    Set<String> assumptions, boolean exact) {
   public SpaceChoice {
     spaces = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(spaces));
+    candidates = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(candidates));
     perVertex = Set.copyOf(perVertex);
     runnerUp = runnerUp == null ? null : Map.copyOf(runnerUp);
     assumptions = Set.copyOf(assumptions);
@@ -26,7 +31,7 @@ public record SpaceChoice(Map<String, String> spaces, Set<String> perVertex, Cos
 
   /** The choice for a tree without space-free nodes: only the program's cost. */
   public static SpaceChoice fixed(Cost cost) {
-    return new SpaceChoice(Map.of(), Set.of(), cost, null, null, Set.of(), true);
+    return new SpaceChoice(Map.of(), Map.of(), Set.of(), cost, null, null, Set.of(), true);
   }
 
   /** The full name of a basis code, for comments. */

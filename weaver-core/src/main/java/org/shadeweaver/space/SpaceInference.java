@@ -38,6 +38,11 @@ import org.shadeweaver.weave.VertexStage;
  * measured afterwards, and the gallery's brute-force test checks the choice.
  */
 public final class SpaceInference {
+  /** The most readers one shared-varying factor spans. */
+  private static final int SHARED_SCOPE = 4;
+  /** Trees up to this many space-free nodes also get the runner-up (one elimination a value). */
+  private static final int RUNNER_UP_LIMIT = 16;
+
   private final AtomLibrary library;
   private final CoercionSearch search;
   private final SpaceModel spaces;
@@ -60,16 +65,24 @@ public final class SpaceInference {
    * of that choice and of the best other one (null when there is no other), and whether the
    * minimization was exact.
    */
-  public record Plan(Map<String, String> spaces, Set<String> perVertex, Cost cost,
-      Map<String, String> runnerUp, Cost runnerUpCost, boolean exact) {
+  public record Plan(Map<String, String> spaces, Map<String, List<String>> domains,
+      Set<String> perVertex, Cost cost, Map<String, String> runnerUp, Cost runnerUpCost,
+      boolean exact) {
     public Plan {
       spaces = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(spaces));
+      domains = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(domains));
       perVertex = Set.copyOf(perVertex);
       runnerUp = runnerUp == null ? null : Map.copyOf(runnerUp);
     }
 
     /** No space-free node: nothing to choose. */
-    public static final Plan NONE = new Plan(Map.of(), Set.of(), Cost.ZERO, null, null, true);
+    public static final Plan NONE =
+        new Plan(Map.of(), Map.of(), Set.of(), Cost.ZERO, null, null, true);
+
+    /** This plan with other spaces (for comparing with every alternative in tests). */
+    public Plan withSpaces(Map<String, String> other) {
+      return new Plan(other, domains, perVertex, cost, runnerUp, runnerUpCost, exact);
+    }
 
     /** Tree id to the bindings of its type variables, for the spaces given. */
     public Map<String, Map<String, String>> bindings(List<StageSpec.StageNode> nodes,
@@ -87,7 +100,8 @@ public final class SpaceInference {
   }
 
   /** The plan for the nodes of a fragment spec (its nodes in topological order, its arrows). */
-  public Plan plan(List<StageSpec.StageNode> nodes, List<Arrow> arrows) {
+  public Plan plan(List<StageSpec.StageNode> nodes, List<Arrow> allArrows) {
+    Arrows arrows = new Arrows(allArrows);
     Map<String, Integer> variable = new LinkedHashMap<>();
     List<List<String>> domains = new ArrayList<>();
     Map<String, StageSpec.StageNode> byId = new HashMap<>();
@@ -101,15 +115,23 @@ public final class SpaceInference {
     int[] sizes = domains.stream().mapToInt(List::size).toArray();
     Set<String> perVertex = perVertex(nodes, variable.keySet(), byId, arrows);
     List<Factor> factors = new ArrayList<>();
+    Map<String, Map<Integer, Function<String, Cost>>> shared = new LinkedHashMap<>();
     for (StageSpec.StageNode n : nodes) {
       Integer x = variable.get(n.treeNode().id());
-      if (x != null) addNodeFactors(n, x, domains, variable, byId, arrows, perVertex, factors);
+      if (x != null) {
+        addNodeFactors(n, x, domains, variable, byId, arrows, perVertex, shared, factors);
+      }
+    }
+    for (Map<Integer, Function<String, Cost>> users : shared.values()) {
+      addSharedFactor(users, domains, factors);
     }
     Elimination.Result best = Elimination.minimize(sizes, factors, order);
     if (best.cost() == null) return Plan.NONE;
     Map<String, String> chosen = assignment(variable, domains, best.assignment());
     Elimination.Result second = runnerUp(sizes, factors, best);
-    return new Plan(chosen, perVertex, best.cost(),
+    Map<String, List<String>> byNode = new LinkedHashMap<>();
+    variable.forEach((id, x) -> byNode.put(id, domains.get(x)));
+    return new Plan(chosen, byNode, perVertex, best.cost(),
         second == null ? null : assignment(variable, domains, second.assignment()),
         second == null ? null : second.cost(), best.exact());
   }
@@ -120,7 +142,7 @@ public final class SpaceInference {
    * the best at some variable, so this is exactly the second best). Only for small trees.
    */
   private Elimination.Result runnerUp(int[] sizes, List<Factor> factors, Elimination.Result best) {
-    if (sizes.length > 32) return null;
+    if (sizes.length > RUNNER_UP_LIMIT) return null;
     Elimination.Result out = null;
     for (int v = 0; v < sizes.length; v++) {
       for (int value = 0; value < sizes[v]; value++) {
@@ -177,15 +199,13 @@ public final class SpaceInference {
    * them; topological order lets a node follow its parents.
    */
   private Set<String> perVertex(List<StageSpec.StageNode> nodes, Set<String> free,
-      Map<String, StageSpec.StageNode> byId, List<Arrow> arrows) {
+      Map<String, StageSpec.StageNode> byId, Arrows arrows) {
     Set<String> out = new java.util.LinkedHashSet<>();
     for (StageSpec.StageNode n : nodes) {
       String id = n.treeNode().id();
       if (!free.contains(id) || n.atom().operation() != Operation.DEPENDENT) continue;
       boolean movable = true;
-      for (Arrow a : arrows) {
-        if (a.to().node().equals(id) && !out.contains(a.from().node())) movable = false;
-      }
+      for (Arrow a : arrows.into(id)) if (!out.contains(a.from().node())) movable = false;
       for (Port p : n.atom().params()) {
         Source s = source(n, p, byId, arrows);
         if (s == null || s.parent == null && s.global.kind() == GlobalKind.ATTRIBUTE) movable = false;
@@ -198,8 +218,9 @@ public final class SpaceInference {
 
   /** The factors of one space-free node: its inputs, and its results for fixed-space children. */
   private void addNodeFactors(StageSpec.StageNode n, int x, List<List<String>> domains,
-      Map<String, Integer> variable, Map<String, StageSpec.StageNode> byId, List<Arrow> arrows,
-      Set<String> perVertex, List<Factor> factors) {
+      Map<String, Integer> variable, Map<String, StageSpec.StageNode> byId, Arrows arrows,
+      Set<String> perVertex, Map<String, Map<Integer, Function<String, Cost>>> shared,
+      List<Factor> factors) {
     List<String> mine = domains.get(x);
     boolean vertex = perVertex.contains(n.treeNode().id());
     for (Port p : n.atom().params()) {
@@ -229,19 +250,46 @@ public final class SpaceInference {
               vertex);
         }
         factors.add(new Factor(List.of(x), table));
+        if (source.global != null && source.global.kind() == GlobalKind.VARYING
+            && source.global.type().hasVariables()) {
+          // The vertex stage computes the varying once per space, whoever reads it.
+          Global g = source.global;
+          shared.computeIfAbsent(g.name(), k -> new LinkedHashMap<>())
+              .put(x, space -> providerCost(g, space));
+        }
       }
     }
     Cost[] toChildren = childrenCost(n, mine, variable, byId, arrows, vertex);
     if (toChildren != null) factors.add(new Factor(List.of(x), toChildren));
   }
 
+  /** The arrows into and out of each node, indexed once. */
+  private static final class Arrows {
+    private final Map<String, List<Arrow>> into = new HashMap<>();
+    private final Map<String, List<Arrow>> outOf = new HashMap<>();
+
+    Arrows(List<Arrow> arrows) {
+      for (Arrow a : arrows) {
+        into.computeIfAbsent(a.to().node(), k -> new ArrayList<>()).add(a);
+        outOf.computeIfAbsent(a.from().node(), k -> new ArrayList<>()).add(a);
+      }
+    }
+
+    List<Arrow> into(String id) {
+      return into.getOrDefault(id, List.of());
+    }
+
+    List<Arrow> outOf(String id) {
+      return outOf.getOrDefault(id, List.of());
+    }
+  }
+
   /** Where an input's value comes from, as matching will find it: a parent's output or a default. */
   private record Source(StageSpec.StageNode parent, SemanticType type, Global global) {}
 
   private Source source(StageSpec.StageNode n, Port p, Map<String, StageSpec.StageNode> byId,
-      List<Arrow> arrows) {
-    List<Arrow> into = new ArrayList<>();
-    for (Arrow a : arrows) if (a.to().node().equals(n.treeNode().id())) into.add(a);
+      Arrows arrows) {
+    List<Arrow> into = arrows.into(n.treeNode().id());
     boolean pinned = into.stream().anyMatch(a -> p.name().equals(a.to().port()));
     Source best = null;
     CoercionPath bestPath = null;
@@ -276,6 +324,8 @@ public final class SpaceInference {
     if (g.kind() == GlobalKind.VARYING && g.type().hasVariables()) {
       return freeVaryingCost(g, target, space, vertex);
     }
+    // Work on a uniform alone is hoisted to the host, once per model.
+    if (g.kind() == GlobalKind.UNIFORM) return pathCost(g.type(), target, Frequency.MODEL);
     if (vertex) return pathCost(g.type(), target, Frequency.VERTEX);
     return pathCost(readType.apply(g), target, Frequency.PIXEL);
   }
@@ -289,27 +339,94 @@ public final class SpaceInference {
     if (provider == null) return null;
     Port ret = provider.output(g.name());
     SemanticType written = (ret != null ? ret.type() : g.type()).bind(bind(provider, space));
+    if (providerCost(g, space) == null) return null;
+    if (vertexNode) return pathCost(written, target, Frequency.VERTEX);
+    return pathCost(library.types().afterInterpolation(written), target, Frequency.PIXEL);
+  }
+
+  /**
+   * What the vertex stage pays to compute a space-free varying in {@code space}: its vertex
+   * atom's inputs coerced from their mesh attributes, less the coercions the clip-space
+   * position already makes from the same attribute (coercion products are shared).
+   */
+  private Cost providerCost(Global g, String space) {
+    Atom provider = VertexStage.provider(library, g.name(), variants);
+    if (provider == null) return null;
     Cost vertex = Cost.ZERO;
     for (Port p : provider.params()) {
       if (!p.type().hasVariables() || p.defaultGlobal() == null) continue;
       Global attribute = provider.global(p.defaultGlobal());
       if (attribute == null) attribute = library.global(p.defaultGlobal());
       if (attribute == null) return null;
-      vertex = Elimination.add(vertex,
-          pathCost(attribute.type(), p.type().bind(bind(provider, space)), Frequency.VERTEX));
+      Optional<CoercionPath> path = search.find(attribute.type(), p.type().bind(bind(provider, space)));
+      if (path.isEmpty()) return null;
+      vertex = vertex.plus(Cost.at(Frequency.VERTEX, beyondPosition(attribute, path.get())));
     }
-    if (vertexNode) return Elimination.add(vertex, pathCost(written, target, Frequency.VERTEX));
-    return Elimination.add(vertex,
-        pathCost(library.types().afterInterpolation(written), target, Frequency.PIXEL));
+    return vertex;
+  }
+
+  /** The cost of the steps of {@code path} that the clip-space position does not make too. */
+  private int beyondPosition(Global attribute, CoercionPath path) {
+    Atom position = library.atom(VertexStage.POSITION_ATOM);
+    int shared = 0;
+    if (position != null && !position.params().isEmpty()
+        && attribute.name().equals(position.params().get(0).defaultGlobal())) {
+      Optional<CoercionPath> clip = search.find(attribute.type(), position.params().get(0).type());
+      if (clip.isPresent()) {
+        List<CoercionPath.Step> a = path.steps();
+        List<CoercionPath.Step> b = clip.get().steps();
+        for (int i = 0; i < Math.min(a.size(), b.size()) && a.get(i).coercion() == b.get(i).coercion(); i++) {
+          shared += a.get(i).cost();
+        }
+      }
+    }
+    return path.cost() - shared;
+  }
+
+  /**
+   * One factor over every node that reads a space-free varying: the vertex stage pays for each
+   * distinct space they pick once. Past {@link #SHARED_SCOPE} readers, each pays alone (an
+   * over-estimate that keeps the factors small).
+   */
+  private static void addSharedFactor(Map<Integer, Function<String, Cost>> users,
+      List<List<String>> domains, List<Factor> factors) {
+    List<Integer> scope = new ArrayList<>(new TreeSet<>(users.keySet()));
+    Function<String, Cost> provider = users.values().iterator().next();
+    Map<String, Cost> bySpace = new HashMap<>();
+    for (String s : SpaceModel.SPACES) bySpace.put(s, provider.apply(s));
+    Function<String, Cost> cost = bySpace::get;
+    if (scope.size() > SHARED_SCOPE) {
+      for (int x : scope) {
+        Cost[] table = new Cost[domains.get(x).size()];
+        for (int b = 0; b < table.length; b++) table[b] = cost.apply(domains.get(x).get(b));
+        factors.add(new Factor(List.of(x), table));
+      }
+      return;
+    }
+    int[] sizes = scope.stream().mapToInt(x -> domains.get(x).size()).toArray();
+    int entries = 1;
+    for (int s : sizes) entries *= s;
+    Cost[] table = new Cost[entries];
+    for (int e = 0; e < entries; e++) {
+      Set<String> spaces = new TreeSet<>();
+      int rem = e;
+      for (int i = scope.size() - 1; i >= 0; i--) {
+        spaces.add(domains.get(scope.get(i)).get(rem % sizes[i]));
+        rem /= sizes[i];
+      }
+      Cost sum = Cost.ZERO;
+      for (String s : spaces) sum = Elimination.add(sum, cost.apply(s));
+      table[e] = sum;
+    }
+    factors.add(new Factor(scope, table));
   }
 
   /** What the node's variable-typed results cost to bring to its fixed-space children. */
   private Cost[] childrenCost(StageSpec.StageNode n, List<String> mine,
-      Map<String, Integer> variable, Map<String, StageSpec.StageNode> byId, List<Arrow> arrows,
+      Map<String, Integer> variable, Map<String, StageSpec.StageNode> byId, Arrows arrows,
       boolean vertex) {
     Cost[] table = null;
-    for (Arrow a : arrows) {
-      if (!a.from().node().equals(n.treeNode().id())) continue;
+    for (Arrow a : arrows.outOf(n.treeNode().id())) {
       StageSpec.StageNode child = byId.get(a.to().node());
       if (child == null || variable.containsKey(child.treeNode().id())) continue;
       Port bestIn = null;

@@ -40,6 +40,6 @@ public final class FragmentStage {
     var readType = Value.readType(Stage.FRAGMENT, library.types(), renormalize,
         g -> VertexStage.writtenType(library, g, variants));
     return new StageSpec(tree.name(), tree.path(), Stage.FRAGMENT, nodes, tree.arrows(), terminal,
-        readType);
+        readType, false);
   }
 }

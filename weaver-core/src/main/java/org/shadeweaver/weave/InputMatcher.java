@@ -41,10 +41,14 @@ final class InputMatcher {
   private final Map<String, Value> globals = new LinkedHashMap<>();
   private final List<ProgramNode> coercions = new ArrayList<>();
   private final Map<String, Instance> instances = new HashMap<>();
+  private final Map<String, Derivation> derivations = new LinkedHashMap<>();
+  private final boolean hoistUniforms;
   private int nextId;
 
   InputMatcher(AtomLibrary library, CoercionSearch search, NameAllocator names,
-      java.util.function.Function<Global, SemanticType> readType, Diagnostics diagnostics) {
+      java.util.function.Function<Global, SemanticType> readType, boolean hoistUniforms,
+      Diagnostics diagnostics) {
+    this.hoistUniforms = hoistUniforms;
     this.library = library;
     this.readType = readType;
     this.search = search;
@@ -54,7 +58,7 @@ final class InputMatcher {
 
   /** What matching made: the coercion nodes (creation order) and the global values it linked. */
   record Matched(List<ProgramNode> coercions, Map<String, Value> globals,
-      Map<String, Instance> instances) {}
+      Map<String, Instance> instances, Map<String, Derivation> derivations) {}
 
   /** A space-free global taken in one space: the declared name and the bindings used. */
   record Instance(String base, Map<String, String> bindings) {}
@@ -81,7 +85,7 @@ final class InputMatcher {
         }
       }
     }
-    return new Matched(coercions, globals, instances);
+    return new Matched(coercions, globals, instances, derivations);
   }
 
   /** A candidate value with its path, ranked as the class comment says. */
@@ -139,6 +143,10 @@ final class InputMatcher {
       g = instance(g, node.bindings());
       Value gv = globalValue(g, false);
       Choice viaDefault = candidates(gv, target, null, false, 0, 0);
+      if (viaDefault != null && hoistUniforms && g.kind() == GlobalKind.UNIFORM
+          && !viaDefault.path.steps().isEmpty() && viaDefault.value.source() == null) {
+        viaDefault = hoisted(g, viaDefault.path);
+      }
       if (viaDefault != null) {
         link(node, param, viaDefault, LinkSource.DEFAULT_GLOBAL);
         return;
@@ -234,6 +242,50 @@ final class InputMatcher {
     coercions.add(c);
     return product;
   }
+
+  /**
+   * Work on a uniform alone runs once per model, on the host (space-free paper, section 2.3): the
+   * coercion path becomes a derived uniform of the path's result type, which the application
+   * computes ({@code lightPos_w} taken to object space is {@code lightPos_o}), listed with its
+   * derivation in the interface. The same derivation is made once however many inputs need it.
+   */
+  private Choice hoisted(Global source, CoercionPath path) {
+    SemanticType type = path.result();
+    String name = derivedName(source, type);
+    Value existing = globals.get(name);
+    if (existing == null) {
+      List<String> steps = new ArrayList<>();
+      for (CoercionPath.Step s : path.steps()) steps.add(s.coercion().name());
+      Global derived = new Global(name, GlobalKind.UNIFORM, type, source.name() + " through "
+          + String.join(", ", steps) + ", computed on the host", source.position());
+      derivations.put(name, new Derivation(source.name(), steps, path.cost()));
+      names.claim(name);
+      existing = globalValue(derived, false);
+    }
+    return new Choice(existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0,
+        0);
+  }
+
+  /** {@code lightPos_w} in object space is {@code lightPos_o}; otherwise a suffix is added. */
+  private String derivedName(Global source, SemanticType type) {
+    String from = source.type().code("basis");
+    String to = type.code("basis");
+    String base = source.name();
+    String suffix = to != null ? to.toLowerCase(java.util.Locale.ROOT) : "host";
+    if (from != null && base.endsWith("_" + from.toLowerCase(java.util.Locale.ROOT))) {
+      base = base.substring(0, base.length() - 2);
+    }
+    String name = base + "_" + suffix;
+    Global clash = library.global(name);
+    if (clash != null && !clash.type().equals(type) || clash == null && !names.isFree(name)
+        && !globals.containsKey(name)) {
+      name = names.newName(name + "_host", "", false, Set.of());
+    }
+    return name;
+  }
+
+  /** A derived uniform: the uniform it comes from, the coercions applied, their total cost. */
+  record Derivation(String source, List<String> coercions, int cost) {}
 
   /**
    * A global whose type has variables (a space-free varying), taken in the space the node's

@@ -70,7 +70,8 @@ public record PerVertexSplit(StageSpec fragment, List<StageSpec.StageNode> verte
       if (moved.contains(a.from().node()) && moved.contains(a.to().node())) vertexArrows.add(a);
     }
     StageSpec split = new StageSpec(fragment.shaderName(), fragment.treePath(), fragment.stage(),
-        fragmentNodes, fragment.arrows(), fragment.terminal(), fragment.readType());
+        fragmentNodes, fragment.arrows(), fragment.terminal(), fragment.readType(),
+        fragment.hoistUniforms());
     return new PerVertexSplit(split, vertexNodes, vertexArrows, varyings);
   }
 

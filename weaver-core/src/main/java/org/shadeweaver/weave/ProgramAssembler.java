@@ -62,8 +62,14 @@ final class ProgramAssembler {
     for (Value g : used.values()) {
       InputMatcher.Instance instance = matched.instances().get(g.name());
       List<String> by = requesters.getOrDefault(g.name(), List.of());
-      reads.add(instance == null ? WovenGlobal.of(g.global(), g.type(), g.isIntroduced(), by)
-          : new WovenGlobal(g.global(), g.type(), false, by, instance.base(), instance.bindings()));
+      InputMatcher.Derivation d = matched.derivations().get(g.name());
+      WovenGlobal.Derivation derivation = d == null ? null
+          : new WovenGlobal.Derivation(d.source(), d.coercions(), d.cost());
+      reads.add(instance != null
+          ? new WovenGlobal(g.global(), g.type(), false, by, instance.base(), instance.bindings(),
+              null)
+          : new WovenGlobal(g.global(), g.type(), g.isIntroduced(), by, g.name(), Map.of(),
+              derivation));
     }
     List<WovenNode> nodes = new ArrayList<>(order.size());
     for (ProgramNode n : order) nodes.add(freeze(n, spec));

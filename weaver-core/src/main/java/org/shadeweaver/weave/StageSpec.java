@@ -21,9 +21,12 @@ import org.shadeweaver.types.SemanticType;
  * stage reads ({@link VertexStage}). Both go through {@link StageWeaver}.
  *
  * @param readType the type the stage reads a global at (a varying after interpolation)
+ * @param hoistUniforms true when coercions of a uniform alone become derived uniforms computed on
+ *     the host (space-free trees; a fixed-space tree keeps its atoms' author's choices)
  */
 public record StageSpec(String shaderName, String treePath, Stage stage, List<StageNode> nodes,
-    List<Arrow> arrows, Atom terminal, Function<Global, SemanticType> readType) {
+    List<Arrow> arrows, Atom terminal, Function<Global, SemanticType> readType,
+    boolean hoistUniforms) {
   public StageSpec {
     nodes = List.copyOf(nodes);
     arrows = List.copyOf(arrows);
@@ -37,7 +40,13 @@ public record StageSpec(String shaderName, String treePath, Stage stage, List<St
       Map<String, String> b = bindings.get(n.treeNode().id());
       bound.add(b == null ? n : new StageNode(n.treeNode(), n.atom(), n.features(), b, n.writes()));
     }
-    return new StageSpec(shaderName, treePath, stage, bound, arrows, terminal, readType);
+    return new StageSpec(shaderName, treePath, stage, bound, arrows, terminal, readType,
+        hoistUniforms);
+  }
+
+  /** This spec with uniform-only coercions hoisted to the host, or not. */
+  public StageSpec withHoistedUniforms(boolean hoist) {
+    return new StageSpec(shaderName, treePath, stage, nodes, arrows, terminal, readType, hoist);
   }
 
   /** The atom of a stage's terminal: one param, the stage output, and no body. */

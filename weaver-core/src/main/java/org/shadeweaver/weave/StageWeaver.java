@@ -29,7 +29,8 @@ public final class StageWeaver {
     for (int i = 0; i < spec.nodes().size(); i++) {
       spec.nodes().get(i).writes().forEach(nodes.get(i)::writeGlobal);
     }
-    InputMatcher matcher = new InputMatcher(library, search, names, spec.readType(), diagnostics);
+    InputMatcher matcher = new InputMatcher(library, search, names, spec.readType(),
+        spec.hoistUniforms(), diagnostics);
     InputMatcher.Matched matched = matcher.match(spec.arrows(), nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return null;
     return ProgramAssembler.assemble(spec, nodes, matched, library);

@@ -63,7 +63,7 @@ public final class VertexStage {
     nodes.add(StageSpec.StageNode.of(new TreeNode("position", POSITION_ATOM, here), position,
         List.of(), Map.of()));
     return new StageSpec(fragment.shaderName(), fragment.treePath(), Stage.VERTEX, nodes,
-        moved.vertexArrows(), terminal, Global::type);
+        moved.vertexArrows(), terminal, Global::type, moved.fragment().hoistUniforms());
   }
 
   /** Reports every attribute the woven vertex stage reads that the mesh layout lacks. */
@@ -83,13 +83,8 @@ public final class VertexStage {
    * that name, or its variant when one of {@code variants} exists; null when none does.
    */
   public static Atom provider(AtomLibrary library, String varying, List<String> variants) {
-    for (Atom a : library.atoms()) {
-      if (a.stage() != Stage.VERTEX || a.name().contains(AtomLibrary.VARIANT)) continue;
-      for (Port r : a.returns()) {
-        if (r.name().equals(varying)) return library.resolve(a.name(), variants);
-      }
-    }
-    return null;
+    Atom a = library.vertexProvider(varying);
+    return a == null ? null : library.resolve(a.name(), variants);
   }
 
   /**

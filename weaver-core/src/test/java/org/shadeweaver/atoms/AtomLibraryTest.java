@@ -148,7 +148,7 @@ class AtomLibraryTest {
   }
 
   @Test
-  void theIndexListsEveryStandardAtomFile() throws IOException {
+  void theGeneratedIndexListsEveryStandardAtomFileInOrder() throws IOException {
     Path root = Path.of("../atoms/src/main/resources/weaver/std");
     List<String> onDisk;
     try (Stream<Path> walk = Files.walk(root)) {
@@ -160,8 +160,9 @@ class AtomLibraryTest {
       index = new String(in.readAllBytes(), StandardCharsets.UTF_8);
     }
     List<String> listed = index.lines().map(String::trim)
-        .filter(l -> !l.isEmpty() && !l.startsWith("#")).sorted().toList();
-    assertEquals(onDisk, listed, "atoms/src/main/resources/weaver/std/index.txt is stale");
+        .filter(l -> !l.isEmpty() && !l.startsWith("#")).toList();
+    // The atoms module's build writes the index (atoms/pom.xml); load order is its sorted order.
+    assertEquals(onDisk, listed, "the generated weaver/std/index.txt");
   }
 
   private static Diagnostic only(AtomLibrary.Loaded loaded, DiagnosticCode code) {

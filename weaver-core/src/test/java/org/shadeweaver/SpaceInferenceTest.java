@@ -1,0 +1,154 @@
+package org.shadeweaver;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.emit.Profile;
+import org.shadeweaver.space.Cost;
+import org.shadeweaver.space.CostOrder;
+import org.shadeweaver.space.SpaceChoice;
+import org.shadeweaver.space.SpaceModel;
+
+/**
+ * Space inference (space-free paper): the spaces chosen follow what the application declares
+ * unitary, and the choice is the cheapest of all assignments of spaces, woven and costed one by
+ * one (brute force) on every space-free example and on trees that mix fixed and free atoms.
+ */
+class SpaceInferenceTest {
+  private static final AtomLibrary STANDARD = Fixtures.standard();
+  private static final List<Set<String>> DECLARATIONS = List.of(Set.of(), Set.of("W2E"),
+      Set.of("O2W", "W2E"), Set.of("T2O", "O2W", "W2E"));
+  private static final String MIXED = """
+      node n = NormalMap
+      node l = FreeLightVector
+      node d = FreeLambert
+      n -> d
+      l -> d
+      """;
+  private static final String FIXED_AND_FREE = """
+      node light = LightVector
+      node d = FreeLambert
+      light -> d
+      """;
+
+  private static WeaveResult weave(String path, String tree, Set<String> unitary) {
+    WeaveResult r = new Weaver(STANDARD).weave(WeaveRequest.of(path, tree)
+        .withProfile(Profile.VULKAN).withSpaces(new SpaceModel(unitary)));
+    assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
+    return r;
+  }
+
+  private static String lambert() throws IOException {
+    return Files.readString(Path.of("../examples/space-free/lambert/lambert.tree"));
+  }
+
+  @Test
+  void lambertRunsInEyeSpaceUnlessTheModelIsDeclaredRigid() throws IOException {
+    SpaceChoice safe = weave("l.tree", lambert(), Set.of()).spaces();
+    assertEquals("E", safe.spaces().get("diffuse"));
+    assertEquals(Set.of(), safe.assumptions());
+    SpaceChoice rigid = weave("l.tree", lambert(), Set.of("O2W", "W2E")).spaces();
+    assertEquals("O", rigid.spaces().get("diffuse"));
+    assertEquals("O", rigid.spaces().get("light"));
+    assertEquals(Set.of("O2W", "W2E"), rigid.assumptions());
+    // Only the view rigid: world space, one transform fewer per vertex than eye space.
+    assertEquals("W", weave("l.tree", lambert(), Set.of("W2E")).spaces().spaces().get("diffuse"));
+  }
+
+  @Test
+  void theLightVectorRunsPerVertexAndTheHeaderSaysWhatWasChosen() throws IOException {
+    WeaveResult r = weave("l.tree", lambert(), Set.of("O2W", "W2E"));
+    assertEquals(Set.of("light"), r.spaces().perVertex());
+    assertTrue(r.glsl().contains("//   node 'light': object space (O), per vertex\n"), r.glsl());
+    assertTrue(r.glsl().contains("//   node 'diffuse': object space (O), per pixel\n"), r.glsl());
+    assertTrue(r.glsl().contains("// Unitary transforms assumed: O2W, W2E\n"), r.glsl());
+    assertTrue(r.glsl().contains("in VEC3_O_VEC toLight_light;"), r.glsl());
+    String json = r.shaderInterface().toJson();
+    assertTrue(json.contains("\"spaces\": {\"diffuse\": \"O\", \"light\": \"O\"}"), json);
+    assertTrue(json.contains("\"cost\": {\"pixel\": "), json);
+  }
+
+  @Test
+  void aUnitNormalStaysUnitThroughAUnitaryTransformOnly() {
+    String tree = "node d = FreeLambert\nnode n = NormalMap\nn -> d\n";
+    // Tangent-space normal into world space: renormalized unless T2O and O2W are unitary.
+    String general = weave("t.tree", tree, Set.of("W2E")).glsl();
+    String rigid = weave("t.tree", tree, Set.of("T2O", "O2W", "W2E")).glsl();
+    assertTrue(general.contains("coercion NormalizeNormal"), general);
+    assertTrue(rigid.contains("node 'd': tangent space (T)"), rigid);
+  }
+
+  @Test
+  void theChoiceIsTheCheapestOfEveryAssignmentWovenOneByOne() throws IOException {
+    Map<String, String> trees = new LinkedHashMap<>();
+    try (Stream<Path> files = Files.walk(Path.of("../examples/space-free"))) {
+      for (Path p : files.filter(f -> f.toString().endsWith(".tree")).sorted().toList()) {
+        trees.put(p.toString(), Files.readString(p));
+      }
+    }
+    trees.put("mixed.tree", MIXED);
+    trees.put("fixed-and-free.tree", FIXED_AND_FREE);
+    int compared = 0;
+    for (var tree : trees.entrySet()) {
+      for (Set<String> unitary : DECLARATIONS) {
+        compared += checkAgainstBruteForce(tree.getKey(), tree.getValue(), unitary);
+      }
+    }
+    assertTrue(compared > 20, "brute force compared " + compared + " assignments");
+  }
+
+  /** Weaves every assignment of the candidates; none may cost less than the choice. */
+  private static int checkAgainstBruteForce(String path, String tree, Set<String> unitary) {
+    WeaveResult chosen = weave(path, tree, unitary);
+    SpaceChoice choice = chosen.spaces();
+    List<Map<String, String>> all = assignments(choice.candidates());
+    Weaver weaver = new Weaver(STANDARD);
+    WeaveRequest request = WeaveRequest.of(path, tree).withProfile(Profile.VULKAN)
+        .withVertexStage(true).withSpaces(new SpaceModel(unitary));
+    long introduced = newUniforms(weaver.weave(request));
+    for (Map<String, String> a : all) {
+      WeaveResult r = weaver.weave(request, a);
+      // An assignment that needs a made-up uniform (no coercion reaches its space) computes
+      // something else; it is no alternative.
+      if (!r.succeeded() || newUniforms(r) > introduced) continue;
+      Cost other = r.spaces().cost();
+      assertTrue(CostOrder.LEXICOGRAPHIC.compare(other, choice.cost()) >= 0, () -> path + " with "
+          + unitary + ": " + a + " costs " + other + ", less than the choice " + choice.spaces()
+          + " at " + choice.cost());
+    }
+    return all.size();
+  }
+
+  private static long newUniforms(WeaveResult r) {
+    return r.diagnostics().stream()
+        .filter(d -> d.code() == org.shadeweaver.source.DiagnosticCode.WEAVE_NEW_UNIFORM).count();
+  }
+
+  private static List<Map<String, String>> assignments(Map<String, List<String>> candidates) {
+    List<Map<String, String>> out = new ArrayList<>();
+    out.add(new LinkedHashMap<>());
+    for (var e : candidates.entrySet()) {
+      List<Map<String, String>> next = new ArrayList<>();
+      for (Map<String, String> partial : out) {
+        for (String space : e.getValue()) {
+          Map<String, String> m = new LinkedHashMap<>(partial);
+          m.put(e.getKey(), space);
+          next.add(m);
+        }
+      }
+      out = next;
+    }
+    return out;
+  }
+}
