@@ -23,6 +23,7 @@ typedef struct {
     const char *vs_uniforms_path, *fs_uniforms_path;
     const char *shadow_vert_path, *shadow_uniforms_path;
     uint32_t shadow_size;
+    int shadow_size_given;
     int shadow_binding; /* -1: no shadow pass */
     TextureArg textures[MAX_TEXTURES];
     uint32_t texture_count;

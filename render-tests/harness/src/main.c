@@ -107,95 +107,127 @@ static void parse_texture(App *app, const char *s)
     o->texture_count++;
 }
 
-static void parse_args(App *app, int argc, char **argv)
+static void set_defaults(Options *o)
 {
-    Options *o = &app->opt;
     o->width = o->height = 256;
     o->frames = 1;
     o->clear[3] = 1.0f;
     o->shadow_binding = -1;
     o->shadow_size = 1024;
     o->device = DEVICE_LAVAPIPE;
-    int shadow_size_given = 0;
+}
 
-    for (int i = 1; i < argc; i++) {
-        const char *arg = argv[i];
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            fputs(usage_text, stdout);
-            exit(EXIT_OK);
-        }
-        if (strcmp(arg, "--version") == 0) {
-            printf("weaver-render 1.0 (spirv-validation: %s, preview: %s)\n",
+static _Noreturn void print_version(void)
+{
+    printf("weaver-render 1.0 (spirv-validation: %s, preview: %s)\n",
 #ifdef WEAVER_HAVE_SPIRV_TOOLS
-                   "spirv-tools",
+           "spirv-tools",
 #else
-                   "scan-only",
+           "scan-only",
 #endif
 #ifdef WEAVER_HAVE_PREVIEW
-                   "glfw");
+           "glfw");
 #else
-                   "none");
+           "none");
 #endif
-            exit(EXIT_OK);
-        }
-        if (strcmp(arg, "--validation") == 0) {
-            o->validation = 1;
-            continue;
-        }
-        if (strcmp(arg, "--window") == 0) {
-#ifdef WEAVER_HAVE_PREVIEW
-            o->window = 1;
-            continue;
-#else
-            app_fail(app, EXIT_USAGE, "--window: this build has no GLFW preview");
-#endif
-        }
-        if (strncmp(arg, "--", 2) != 0)
-            app_fail(app, EXIT_USAGE, "unexpected argument \"%s\"", arg);
+    exit(EXIT_OK);
+}
 
-        static const char *const valued[] = {
-            "--vert", "--frag", "--mesh", "--out", "--vs-uniforms", "--fs-uniforms", "--texture",
-            "--shadow-vert", "--shadow-uniforms", "--shadow-size", "--shadow-binding", "--width", "--height",
-            "--frames", "--clear", "--timings", "--device", NULL};
-        int known = 0;
-        for (int k = 0; valued[k]; k++)
-            known |= strcmp(arg, valued[k]) == 0;
-        if (!known)
-            app_fail(app, EXIT_USAGE, "unknown option \"%s\"", arg);
-        if (i + 1 >= argc)
-            app_fail(app, EXIT_USAGE, "%s needs a value", arg);
-        const char *v = argv[++i];
-
-        if (!strcmp(arg, "--vert")) o->vert_path = v;
-        else if (!strcmp(arg, "--frag")) o->frag_path = v;
-        else if (!strcmp(arg, "--mesh")) o->mesh_path = v;
-        else if (!strcmp(arg, "--out")) o->out_path = v;
-        else if (!strcmp(arg, "--vs-uniforms")) o->vs_uniforms_path = v;
-        else if (!strcmp(arg, "--fs-uniforms")) o->fs_uniforms_path = v;
-        else if (!strcmp(arg, "--texture")) parse_texture(app, v);
-        else if (!strcmp(arg, "--shadow-vert")) o->shadow_vert_path = v;
-        else if (!strcmp(arg, "--shadow-uniforms")) o->shadow_uniforms_path = v;
-        else if (!strcmp(arg, "--shadow-size")) { o->shadow_size = parse_u32(app, arg, v, 1, 16384); shadow_size_given = 1; }
-        else if (!strcmp(arg, "--shadow-binding")) o->shadow_binding = (int)parse_u32(app, arg, v, 0, 1023);
-        else if (!strcmp(arg, "--width")) o->width = parse_u32(app, arg, v, 1, 16384);
-        else if (!strcmp(arg, "--height")) o->height = parse_u32(app, arg, v, 1, 16384);
-        else if (!strcmp(arg, "--frames")) { o->frames = parse_u32(app, arg, v, 1, 1000000); o->frames_given = 1; }
-        else if (!strcmp(arg, "--clear")) parse_clear(app, v);
-        else if (!strcmp(arg, "--timings")) o->timings_path = v;
-        else if (!strcmp(arg, "--device")) {
-            if (!strcmp(v, "lavapipe")) o->device = DEVICE_LAVAPIPE;
-            else if (!strcmp(v, "any")) o->device = DEVICE_ANY;
-            else { o->device = DEVICE_INDEX; o->device_index = parse_u32(app, arg, v, 0, 1023); }
-        }
+/* Options without a value; returns 1 if arg was one of them. */
+static int parse_flag(App *app, const char *arg)
+{
+    if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+        fputs(usage_text, stdout);
+        exit(EXIT_OK);
     }
+    if (strcmp(arg, "--version") == 0)
+        print_version();
+    if (strcmp(arg, "--validation") == 0) {
+        app->opt.validation = 1;
+        return 1;
+    }
+    if (strcmp(arg, "--window") == 0) {
+#ifdef WEAVER_HAVE_PREVIEW
+        app->opt.window = 1;
+        return 1;
+#else
+        app_fail(app, EXIT_USAGE, "--window: this build has no GLFW preview");
+#endif
+    }
+    return 0;
+}
 
+static int is_valued_option(const char *arg)
+{
+    static const char *const valued[] = {
+        "--vert", "--frag", "--mesh", "--out", "--vs-uniforms", "--fs-uniforms", "--texture",
+        "--shadow-vert", "--shadow-uniforms", "--shadow-size", "--shadow-binding", "--width", "--height",
+        "--frames", "--clear", "--timings", "--device", NULL};
+    int known = 0;
+    for (int k = 0; valued[k]; k++)
+        known |= strcmp(arg, valued[k]) == 0;
+    return known;
+}
+
+static void parse_device(App *app, const char *arg, const char *v)
+{
+    Options *o = &app->opt;
+    if (!strcmp(v, "lavapipe")) o->device = DEVICE_LAVAPIPE;
+    else if (!strcmp(v, "any")) o->device = DEVICE_ANY;
+    else { o->device = DEVICE_INDEX; o->device_index = parse_u32(app, arg, v, 0, 1023); }
+}
+
+/* arg is one of is_valued_option's names, v its value. */
+static void parse_valued(App *app, const char *arg, const char *v)
+{
+    Options *o = &app->opt;
+    if (!strcmp(arg, "--vert")) o->vert_path = v;
+    else if (!strcmp(arg, "--frag")) o->frag_path = v;
+    else if (!strcmp(arg, "--mesh")) o->mesh_path = v;
+    else if (!strcmp(arg, "--out")) o->out_path = v;
+    else if (!strcmp(arg, "--vs-uniforms")) o->vs_uniforms_path = v;
+    else if (!strcmp(arg, "--fs-uniforms")) o->fs_uniforms_path = v;
+    else if (!strcmp(arg, "--texture")) parse_texture(app, v);
+    else if (!strcmp(arg, "--shadow-vert")) o->shadow_vert_path = v;
+    else if (!strcmp(arg, "--shadow-uniforms")) o->shadow_uniforms_path = v;
+    else if (!strcmp(arg, "--shadow-size")) { o->shadow_size = parse_u32(app, arg, v, 1, 16384); o->shadow_size_given = 1; }
+    else if (!strcmp(arg, "--shadow-binding")) o->shadow_binding = (int)parse_u32(app, arg, v, 0, 1023);
+    else if (!strcmp(arg, "--width")) o->width = parse_u32(app, arg, v, 1, 16384);
+    else if (!strcmp(arg, "--height")) o->height = parse_u32(app, arg, v, 1, 16384);
+    else if (!strcmp(arg, "--frames")) { o->frames = parse_u32(app, arg, v, 1, 1000000); o->frames_given = 1; }
+    else if (!strcmp(arg, "--clear")) parse_clear(app, v);
+    else if (!strcmp(arg, "--timings")) o->timings_path = v;
+    else if (!strcmp(arg, "--device")) parse_device(app, arg, v);
+}
+
+static void check_required(App *app)
+{
+    const Options *o = &app->opt;
     const char *missing = !o->vert_path ? "--vert" : !o->frag_path ? "--frag" : !o->mesh_path ? "--mesh"
                         : !o->out_path ? "--out" : NULL;
     if (missing)
         app_fail(app, EXIT_USAGE, "missing required option %s", missing);
-    int shadow_any = o->shadow_vert_path || o->shadow_uniforms_path || shadow_size_given || o->shadow_binding >= 0;
+    int shadow_any = o->shadow_vert_path || o->shadow_uniforms_path || o->shadow_size_given || o->shadow_binding >= 0;
     if (shadow_any && (!o->shadow_vert_path || o->shadow_binding < 0))
         app_fail(app, EXIT_USAGE, "the shadow pre-pass needs both --shadow-vert and --shadow-binding");
+}
+
+static void parse_args(App *app, int argc, char **argv)
+{
+    set_defaults(&app->opt);
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i];
+        if (parse_flag(app, arg))
+            continue;
+        if (strncmp(arg, "--", 2) != 0)
+            app_fail(app, EXIT_USAGE, "unexpected argument \"%s\"", arg);
+        if (!is_valued_option(arg))
+            app_fail(app, EXIT_USAGE, "unknown option \"%s\"", arg);
+        if (i + 1 >= argc)
+            app_fail(app, EXIT_USAGE, "%s needs a value", arg);
+        parse_valued(app, arg, argv[++i]);
+    }
+    check_required(app);
 }
 
 /* -------------------------------------------------------------- main */
