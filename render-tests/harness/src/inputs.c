@@ -309,6 +309,83 @@ static int constant_u32(Scan *s, uint32_t id, uint32_t *value)
     return 0;
 }
 
+static int type_extent(Scan *s, uint32_t id, uint32_t matrix_stride, int row_major, int depth,
+                       uint64_t *out);
+
+static int scalar_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, uint64_t *out)
+{
+    if (wc < 3 || p[2] == 0 || p[2] % 8 != 0 || p[2] > 64)
+        return scan_error(s, "bad scalar type %%%u", id);
+    *out = p[2] / 8;
+    return 0;
+}
+
+static int vector_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, int depth, uint64_t *out)
+{
+    uint64_t comp;
+    if (wc < 4 || p[3] < 2 || p[3] > 4)
+        return scan_error(s, "bad vector type %%%u", id);
+    if (type_extent(s, p[2], 0, 0, depth + 1, &comp))
+        return -1;
+    *out = comp * p[3];
+    return 0;
+}
+
+static int matrix_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, uint32_t matrix_stride,
+                         int row_major, int depth, uint64_t *out)
+{
+    uint32_t cop, cwc;
+    const uint32_t *col = wc >= 4 ? def_of(s, p[2], &cop, &cwc) : NULL;
+    if (!col || cop != SpvOpTypeVector || cwc < 4 || p[3] < 2 || p[3] > 4)
+        return scan_error(s, "bad matrix type %%%u", id);
+    if (matrix_stride == 0)
+        return scan_error(s, "matrix in uniform block without MatrixStride");
+    uint64_t comp;
+    if (type_extent(s, col[2], 0, 0, depth + 1, &comp))
+        return -1;
+    uint32_t cols = p[3], rows = col[3];
+    if (row_major)
+        *out = (uint64_t)(rows - 1) * matrix_stride + cols * comp;
+    else
+        *out = (uint64_t)(cols - 1) * matrix_stride + rows * comp;
+    return 0;
+}
+
+static int array_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, uint32_t matrix_stride,
+                        int row_major, int depth, uint64_t *out)
+{
+    uint32_t len;
+    uint64_t elem;
+    if (wc < 4)
+        return scan_error(s, "bad array type %%%u", id);
+    if (constant_u32(s, p[3], &len))
+        return -1;
+    uint32_t stride = s->ids[id].array_stride;
+    if (len == 0 || stride == 0)
+        return scan_error(s, "array %%%u without length or ArrayStride", id);
+    if (type_extent(s, p[2], matrix_stride, row_major, depth + 1, &elem))
+        return -1;
+    *out = (uint64_t)(len - 1) * stride + elem;
+    return 0;
+}
+
+static int struct_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, int depth, uint64_t *out)
+{
+    uint64_t extent = 0;
+    for (uint32_t m = 0; m + 2 < wc; m++) {
+        MemberInfo *mi = member_info(s, id, m, 0);
+        if (!mi || !mi->has_offset)
+            return scan_error(s, "struct %%%u member %u has no Offset", id, m);
+        uint64_t sz;
+        if (type_extent(s, p[2 + m], mi->matrix_stride, mi->row_major, depth + 1, &sz))
+            return -1;
+        if (mi->offset + sz > extent)
+            extent = mi->offset + sz;
+    }
+    *out = extent;
+    return 0;
+}
+
 /* The number of bytes a shader can read from a value of this type, i.e.
  * from its first byte to its last, with std140/std430 strides taken from the
  * module's own decorations rather than re-derived. */
@@ -324,66 +401,15 @@ static int type_extent(Scan *s, uint32_t id, uint32_t matrix_stride, int row_maj
     switch (op) {
     case SpvOpTypeInt:
     case SpvOpTypeFloat:
-        if (wc < 3 || p[2] == 0 || p[2] % 8 != 0 || p[2] > 64)
-            return scan_error(s, "bad scalar type %%%u", id);
-        *out = p[2] / 8;
-        return 0;
-    case SpvOpTypeVector: {
-        uint64_t comp;
-        if (wc < 4 || p[3] < 2 || p[3] > 4)
-            return scan_error(s, "bad vector type %%%u", id);
-        if (type_extent(s, p[2], 0, 0, depth + 1, &comp))
-            return -1;
-        *out = comp * p[3];
-        return 0;
-    }
-    case SpvOpTypeMatrix: {
-        uint32_t cop, cwc;
-        const uint32_t *col = wc >= 4 ? def_of(s, p[2], &cop, &cwc) : NULL;
-        if (!col || cop != SpvOpTypeVector || cwc < 4 || p[3] < 2 || p[3] > 4)
-            return scan_error(s, "bad matrix type %%%u", id);
-        if (matrix_stride == 0)
-            return scan_error(s, "matrix in uniform block without MatrixStride");
-        uint64_t comp;
-        if (type_extent(s, col[2], 0, 0, depth + 1, &comp))
-            return -1;
-        uint32_t cols = p[3], rows = col[3];
-        if (row_major)
-            *out = (uint64_t)(rows - 1) * matrix_stride + cols * comp;
-        else
-            *out = (uint64_t)(cols - 1) * matrix_stride + rows * comp;
-        return 0;
-    }
-    case SpvOpTypeArray: {
-        uint32_t len;
-        uint64_t elem;
-        if (wc < 4)
-            return scan_error(s, "bad array type %%%u", id);
-        if (constant_u32(s, p[3], &len))
-            return -1;
-        uint32_t stride = s->ids[id].array_stride;
-        if (len == 0 || stride == 0)
-            return scan_error(s, "array %%%u without length or ArrayStride", id);
-        if (type_extent(s, p[2], matrix_stride, row_major, depth + 1, &elem))
-            return -1;
-        *out = (uint64_t)(len - 1) * stride + elem;
-        return 0;
-    }
-    case SpvOpTypeStruct: {
-        uint64_t extent = 0;
-        for (uint32_t m = 0; m + 2 < wc; m++) {
-            MemberInfo *mi = member_info(s, id, m, 0);
-            if (!mi || !mi->has_offset)
-                return scan_error(s, "struct %%%u member %u has no Offset", id, m);
-            uint64_t sz;
-            if (type_extent(s, p[2 + m], mi->matrix_stride, mi->row_major, depth + 1, &sz))
-                return -1;
-            if (mi->offset + sz > extent)
-                extent = mi->offset + sz;
-        }
-        *out = extent;
-        return 0;
-    }
+        return scalar_extent(s, id, p, wc, out);
+    case SpvOpTypeVector:
+        return vector_extent(s, id, p, wc, depth, out);
+    case SpvOpTypeMatrix:
+        return matrix_extent(s, id, p, wc, matrix_stride, row_major, depth, out);
+    case SpvOpTypeArray:
+        return array_extent(s, id, p, wc, matrix_stride, row_major, depth, out);
+    case SpvOpTypeStruct:
+        return struct_extent(s, id, p, wc, depth, out);
     default:
         return scan_error(s, "unsupported type (opcode %u) in uniform block", op);
     }
@@ -403,41 +429,79 @@ static uint32_t location_count(Scan *s, uint32_t id, int depth)
     return 1;
 }
 
-static int scan_variable(Scan *s, Shader *sh, ShaderStage stage, const uint32_t *p)
+static int scan_input_variable(Scan *s, Shader *sh, ShaderStage stage, uint32_t id, uint32_t pointee)
 {
-    uint32_t ptr = p[1], id = p[2], sc = p[3];
-    uint32_t op, wc;
-    const uint32_t *pt = def_of(s, ptr, &op, &wc);
-    if (!pt || op != SpvOpTypePointer || wc < 4)
-        return scan_error(s, "variable %%%u has no pointer type", id);
-    uint32_t pointee = pt[3];
     IdInfo *v = &s->ids[id];
-
-    if (sc == SpvStorageClassInput) {
-        if (stage != STAGE_VERTEX || v->builtin)
-            return 0;
-        if (v->location < 0) {
-            uint32_t top, twc;
-            const uint32_t *t = def_of(s, pointee, &top, &twc);
-            if (t && top == SpvOpTypeStruct)
-                return 0; /* builtin-only input block */
-            return scan_error(s, "vertex input %%%u has no Location", id);
-        }
-        uint32_t n = location_count(s, pointee, 0);
-        for (uint32_t i = 0; i < n; i++) {
-            uint32_t loc = (uint32_t)v->location + i;
-            if (loc >= 32)
-                return scan_error(s, "vertex input location %u out of range", loc);
-            sh->input_locations |= 1u << loc;
-        }
+    if (stage != STAGE_VERTEX || v->builtin)
         return 0;
+    if (v->location < 0) {
+        uint32_t top, twc;
+        const uint32_t *t = def_of(s, pointee, &top, &twc);
+        if (t && top == SpvOpTypeStruct)
+            return 0; /* builtin-only input block */
+        return scan_error(s, "vertex input %%%u has no Location", id);
     }
-    if (sc == SpvStorageClassPushConstant)
-        return scan_error(s, "push constants are not supported (nothing supplies them)");
-    if (sc != SpvStorageClassUniform && sc != SpvStorageClassUniformConstant &&
-        sc != SpvStorageClassStorageBuffer)
-        return 0;
+    uint32_t n = location_count(s, pointee, 0);
+    for (uint32_t i = 0; i < n; i++) {
+        uint32_t loc = (uint32_t)v->location + i;
+        if (loc >= 32)
+            return scan_error(s, "vertex input location %u out of range", loc);
+        sh->input_locations |= 1u << loc;
+    }
+    return 0;
+}
 
+static int scan_uniform_block(Scan *s, uint32_t pointee, ShaderBinding *b)
+{
+    uint64_t extent;
+    if (type_extent(s, pointee, 0, 0, 0, &extent))
+        return -1;
+    if (extent == 0 || extent > (1u << 30))
+        return scan_error(s, "uniform block at binding %u has implausible size %llu", b->binding,
+                          (unsigned long long)extent);
+    b->kind = DESC_UNIFORM;
+    b->block_size = (uint32_t)extent;
+    return 0;
+}
+
+/* t: the OpTypeSampledImage a UniformConstant variable points to. */
+static int scan_sampler(Scan *s, const uint32_t *t, ShaderBinding *b)
+{
+    uint32_t iop, iwc;
+    const uint32_t *img = def_of(s, t[2], &iop, &iwc);
+    if (!img || iop != SpvOpTypeImage || iwc < 9)
+        return scan_error(s, "sampler at binding %u has no image type", b->binding);
+    uint32_t sop, swc;
+    const uint32_t *sampled = def_of(s, img[2], &sop, &swc);
+    if (!sampled || sop != SpvOpTypeFloat)
+        return scan_error(s, "sampler at binding %u is not a float sampler", b->binding);
+    if (img[5] != 0 || img[6] != 0)
+        return scan_error(s, "sampler at binding %u is arrayed or multisampled; not supported", b->binding);
+    if (img[3] == SpvDim2D)
+        b->kind = DESC_SAMPLER_2D;
+    else if (img[3] == SpvDimCube)
+        b->kind = DESC_SAMPLER_CUBE;
+    else
+        return scan_error(s, "sampler at binding %u has dimensionality %u; only 2D and Cube are supported",
+                          b->binding, img[3]);
+    return 0;
+}
+
+static int add_binding(Scan *s, Shader *sh, ShaderBinding b)
+{
+    for (uint32_t i = 0; i < sh->binding_count; i++)
+        if (sh->bindings[i].binding == b.binding)
+            return scan_error(s, "binding %u declared twice", b.binding);
+    if (sh->binding_count == MAX_BINDINGS)
+        return scan_error(s, "more than %d bindings", MAX_BINDINGS);
+    sh->bindings[sh->binding_count++] = b;
+    return 0;
+}
+
+/* A Uniform, UniformConstant or StorageBuffer variable: a descriptor. */
+static int scan_resource(Scan *s, Shader *sh, uint32_t id, uint32_t sc, uint32_t pointee)
+{
+    const IdInfo *v = &s->ids[id];
     if (v->binding < 0 || v->set < 0)
         return scan_error(s, "resource %%%u lacks a DescriptorSet/Binding decoration", id);
     if (v->set != 0)
@@ -452,154 +516,187 @@ static int scan_variable(Scan *s, Shader *sh, ShaderStage stage, const uint32_t 
         return scan_error(s, "binding %d is an array of descriptors; not supported", v->binding);
 
     ShaderBinding b = {.binding = (uint32_t)v->binding};
-    if (sc == SpvStorageClassUniform && top == SpvOpTypeStruct && s->ids[pointee].block) {
-        uint64_t extent;
-        if (type_extent(s, pointee, 0, 0, 0, &extent))
-            return -1;
-        if (extent == 0 || extent > (1u << 30))
-            return scan_error(s, "uniform block at binding %d has implausible size %llu", v->binding,
-                              (unsigned long long)extent);
-        b.kind = DESC_UNIFORM;
-        b.block_size = (uint32_t)extent;
-    } else if (sc == SpvStorageClassUniformConstant && top == SpvOpTypeSampledImage && twc >= 3) {
-        uint32_t iop, iwc;
-        const uint32_t *img = def_of(s, t[2], &iop, &iwc);
-        if (!img || iop != SpvOpTypeImage || iwc < 9)
-            return scan_error(s, "sampler at binding %d has no image type", v->binding);
-        uint32_t sop, swc;
-        const uint32_t *sampled = def_of(s, img[2], &sop, &swc);
-        if (!sampled || sop != SpvOpTypeFloat)
-            return scan_error(s, "sampler at binding %d is not a float sampler", v->binding);
-        if (img[5] != 0 || img[6] != 0)
-            return scan_error(s, "sampler at binding %d is arrayed or multisampled; not supported",
-                              v->binding);
-        if (img[3] == SpvDim2D)
-            b.kind = DESC_SAMPLER_2D;
-        else if (img[3] == SpvDimCube)
-            b.kind = DESC_SAMPLER_CUBE;
-        else
-            return scan_error(s, "sampler at binding %d has dimensionality %u; only 2D and Cube are supported",
-                              v->binding, img[3]);
-    } else {
-        return scan_error(s, "binding %d is not a uniform block or combined image sampler; not supported",
-                          v->binding);
+    int r;
+    if (sc == SpvStorageClassUniform && top == SpvOpTypeStruct && s->ids[pointee].block)
+        r = scan_uniform_block(s, pointee, &b);
+    else if (sc == SpvStorageClassUniformConstant && top == SpvOpTypeSampledImage && twc >= 3)
+        r = scan_sampler(s, t, &b);
+    else
+        r = scan_error(s, "binding %d is not a uniform block or combined image sampler; not supported",
+                       v->binding);
+    return r ? r : add_binding(s, sh, b);
+}
+
+static int scan_variable(Scan *s, Shader *sh, ShaderStage stage, const uint32_t *p)
+{
+    uint32_t ptr = p[1], id = p[2], sc = p[3];
+    uint32_t op, wc;
+    const uint32_t *pt = def_of(s, ptr, &op, &wc);
+    if (!pt || op != SpvOpTypePointer || wc < 4)
+        return scan_error(s, "variable %%%u has no pointer type", id);
+    uint32_t pointee = pt[3];
+
+    if (sc == SpvStorageClassInput)
+        return scan_input_variable(s, sh, stage, id, pointee);
+    if (sc == SpvStorageClassPushConstant)
+        return scan_error(s, "push constants are not supported (nothing supplies them)");
+    if (sc != SpvStorageClassUniform && sc != SpvStorageClassUniformConstant &&
+        sc != SpvStorageClassStorageBuffer)
+        return 0;
+    return scan_resource(s, sh, id, sc, pointee);
+}
+
+/* Function nesting seen by pass 1: the cheap tell of a truncated module. */
+typedef struct {
+    int in_function, functions;
+    uint32_t last_op;
+} FunctionTrack;
+
+static int track_function(Scan *s, FunctionTrack *ft, uint32_t op, size_t i)
+{
+    ft->last_op = op;
+    if (op == SpvOpFunction) {
+        if (ft->in_function)
+            return scan_error(s, "OpFunction inside a function at word %zu", i);
+        ft->in_function = 1;
+        ft->functions++;
+    } else if (op == SpvOpFunctionEnd) {
+        if (!ft->in_function)
+            return scan_error(s, "OpFunctionEnd outside a function at word %zu", i);
+        ft->in_function = 0;
     }
-    for (uint32_t i = 0; i < sh->binding_count; i++)
-        if (sh->bindings[i].binding == b.binding)
-            return scan_error(s, "binding %u declared twice", b.binding);
-    if (sh->binding_count == MAX_BINDINGS)
-        return scan_error(s, "more than %d bindings", MAX_BINDINGS);
-    sh->bindings[sh->binding_count++] = b;
+    return 0;
+}
+
+static int scan_entry_point(Scan *s, Shader *sh, ShaderStage stage, const uint32_t *p, uint32_t wc,
+                            int *found_entry)
+{
+    if (wc < 4)
+        return scan_error(s, "short OpEntryPoint");
+    if (p[1] == (uint32_t)stage && !*found_entry) {
+        size_t max = (size_t)(wc - 3) * 4;
+        const char *name = (const char *)(p + 3);
+        size_t len = strnlen(name, max);
+        if (len == max || len >= sizeof sh->entry)
+            return scan_error(s, "unterminated or overlong entry point name");
+        memcpy(sh->entry, name, len + 1);
+        *found_entry = 1;
+    }
+    return 0;
+}
+
+static int scan_decorate(Scan *s, const uint32_t *p, uint32_t wc)
+{
+    if (wc < 3 || p[1] >= s->bound)
+        return scan_error(s, "bad OpDecorate");
+    if ((p[2] == SpvDecorationBinding || p[2] == SpvDecorationDescriptorSet ||
+         p[2] == SpvDecorationLocation || p[2] == SpvDecorationArrayStride) &&
+        wc < 4)
+        return scan_error(s, "short OpDecorate");
+    IdInfo *info = &s->ids[p[1]];
+    switch (p[2]) {
+    case SpvDecorationBinding: info->binding = (int32_t)(p[3] & 0x7fffffff); break;
+    case SpvDecorationDescriptorSet: info->set = (int32_t)(p[3] & 0x7fffffff); break;
+    case SpvDecorationLocation: info->location = (int32_t)(p[3] & 0x7fffffff); break;
+    case SpvDecorationArrayStride: info->array_stride = p[3]; break;
+    case SpvDecorationBuiltIn: info->builtin = 1; break;
+    case SpvDecorationBlock: info->block = 1; break;
+    case SpvDecorationBufferBlock: info->buffer_block = 1; break;
+    default: break;
+    }
+    return 0;
+}
+
+static int scan_member_decorate(Scan *s, const uint32_t *p, uint32_t wc)
+{
+    if (wc < 4 || p[1] >= s->bound)
+        return scan_error(s, "bad OpMemberDecorate");
+    if (p[3] != SpvDecorationOffset && p[3] != SpvDecorationMatrixStride && p[3] != SpvDecorationRowMajor)
+        return 0;
+    if (p[3] != SpvDecorationRowMajor && wc < 5)
+        return scan_error(s, "short OpMemberDecorate");
+    MemberInfo *m = member_info(s, p[1], p[2], 1);
+    if (!m)
+        return scan_error(s, "out of memory");
+    if (p[3] == SpvDecorationOffset) {
+        m->offset = p[4];
+        m->has_offset = 1;
+    } else if (p[3] == SpvDecorationMatrixStride) {
+        m->matrix_stride = p[4];
+    } else {
+        m->row_major = 1;
+    }
+    return 0;
+}
+
+/* Remembers where the types, constants and variables that later lookups
+ * need are defined; other instructions are skipped. */
+static int record_definition(Scan *s, uint32_t op, const uint32_t *p, uint32_t wc, size_t i)
+{
+    switch (op) {
+    case SpvOpTypeBool: case SpvOpTypeInt: case SpvOpTypeFloat: case SpvOpTypeVector:
+    case SpvOpTypeMatrix: case SpvOpTypeImage: case SpvOpTypeSampler:
+    case SpvOpTypeSampledImage: case SpvOpTypeArray: case SpvOpTypeRuntimeArray:
+    case SpvOpTypeStruct: case SpvOpTypePointer:
+        if (wc < 2 || p[1] == 0 || p[1] >= s->bound)
+            return scan_error(s, "type id out of range at word %zu", i);
+        s->ids[p[1]].def = (uint32_t)i;
+        return 0;
+    case SpvOpConstant: case SpvOpSpecConstant: case SpvOpVariable:
+        if (wc < 3 || p[2] == 0 || p[2] >= s->bound || (op == SpvOpVariable && wc < 4))
+            return scan_error(s, "result id out of range at word %zu", i);
+        s->ids[p[2]].def = (uint32_t)i;
+        return 0;
+    default:
+        return 0;
+    }
+}
+
+static int scan_instruction(Scan *s, Shader *sh, ShaderStage stage, const uint32_t *p, size_t i,
+                            int *found_entry)
+{
+    uint32_t wc = p[0] >> 16, op = p[0] & 0xffff;
+    switch (op) {
+    case SpvOpEntryPoint: return scan_entry_point(s, sh, stage, p, wc, found_entry);
+    case SpvOpDecorate: return scan_decorate(s, p, wc);
+    case SpvOpMemberDecorate: return scan_member_decorate(s, p, wc);
+    default: return record_definition(s, op, p, wc, i);
+    }
+}
+
+/* Pass 1: decorations and definitions, so pass 2 can resolve forward refs. */
+static int scan_definitions(Scan *s, Shader *sh, ShaderStage stage)
+{
+    const uint32_t *w = sh->words;
+    size_t n = sh->word_count;
+    int found_entry = 0;
+    FunctionTrack ft = {0};
+    for (size_t i = 5; i < n;) {
+        uint32_t wc = w[i] >> 16, op = w[i] & 0xffff;
+        if (wc == 0 || wc > n - i)
+            return scan_error(s, "instruction at word %zu overruns the module", i);
+        if (track_function(s, &ft, op, i) || scan_instruction(s, sh, stage, w + i, i, &found_entry))
+            return -1;
+        i += wc;
+    }
+    /* A cut-off module usually still parses instruction by instruction;
+     * an unterminated function is the cheap tell. */
+    if (ft.functions == 0 || ft.in_function || ft.last_op != SpvOpFunctionEnd)
+        return scan_error(s, "module is truncated or has no complete function");
+    if (!found_entry)
+        return scan_error(s, "no %s entry point (wrong stage?)",
+                          stage == STAGE_VERTEX ? "vertex" : "fragment");
     return 0;
 }
 
 static int scan_module(Scan *s, Shader *sh, ShaderStage stage)
 {
-    const uint32_t *w = sh->words;
-    size_t n = sh->word_count;
-    int found_entry = 0, in_function = 0, functions = 0;
-    uint32_t last_op = 0;
-
-    /* Pass 1: decorations and definitions, so pass 2 can resolve forward refs. */
-    for (size_t i = 5; i < n;) {
-        uint32_t wc = w[i] >> 16, op = w[i] & 0xffff;
-        if (wc == 0 || wc > n - i)
-            return scan_error(s, "instruction at word %zu overruns the module", i);
-        const uint32_t *p = w + i;
-        last_op = op;
-        switch (op) {
-        case SpvOpFunction:
-            if (in_function)
-                return scan_error(s, "OpFunction inside a function at word %zu", i);
-            in_function = 1;
-            functions++;
-            break;
-        case SpvOpFunctionEnd:
-            if (!in_function)
-                return scan_error(s, "OpFunctionEnd outside a function at word %zu", i);
-            in_function = 0;
-            break;
-        case SpvOpEntryPoint:
-            if (wc < 4)
-                return scan_error(s, "short OpEntryPoint");
-            if (p[1] == (uint32_t)stage && !found_entry) {
-                size_t max = (size_t)(wc - 3) * 4;
-                const char *name = (const char *)(p + 3);
-                size_t len = strnlen(name, max);
-                if (len == max || len >= sizeof sh->entry)
-                    return scan_error(s, "unterminated or overlong entry point name");
-                memcpy(sh->entry, name, len + 1);
-                found_entry = 1;
-            }
-            break;
-        case SpvOpDecorate:
-            if (wc < 3 || p[1] >= s->bound)
-                return scan_error(s, "bad OpDecorate");
-            if ((p[2] == SpvDecorationBinding || p[2] == SpvDecorationDescriptorSet ||
-                 p[2] == SpvDecorationLocation || p[2] == SpvDecorationArrayStride) &&
-                wc < 4)
-                return scan_error(s, "short OpDecorate");
-            switch (p[2]) {
-            case SpvDecorationBinding: s->ids[p[1]].binding = (int32_t)(p[3] & 0x7fffffff); break;
-            case SpvDecorationDescriptorSet: s->ids[p[1]].set = (int32_t)(p[3] & 0x7fffffff); break;
-            case SpvDecorationLocation: s->ids[p[1]].location = (int32_t)(p[3] & 0x7fffffff); break;
-            case SpvDecorationArrayStride: s->ids[p[1]].array_stride = p[3]; break;
-            case SpvDecorationBuiltIn: s->ids[p[1]].builtin = 1; break;
-            case SpvDecorationBlock: s->ids[p[1]].block = 1; break;
-            case SpvDecorationBufferBlock: s->ids[p[1]].buffer_block = 1; break;
-            default: break;
-            }
-            break;
-        case SpvOpMemberDecorate: {
-            if (wc < 4 || p[1] >= s->bound)
-                return scan_error(s, "bad OpMemberDecorate");
-            if (p[3] != SpvDecorationOffset && p[3] != SpvDecorationMatrixStride &&
-                p[3] != SpvDecorationRowMajor)
-                break;
-            if (p[3] != SpvDecorationRowMajor && wc < 5)
-                return scan_error(s, "short OpMemberDecorate");
-            MemberInfo *m = member_info(s, p[1], p[2], 1);
-            if (!m)
-                return scan_error(s, "out of memory");
-            if (p[3] == SpvDecorationOffset) {
-                m->offset = p[4];
-                m->has_offset = 1;
-            } else if (p[3] == SpvDecorationMatrixStride) {
-                m->matrix_stride = p[4];
-            } else {
-                m->row_major = 1;
-            }
-            break;
-        }
-        case SpvOpTypeBool: case SpvOpTypeInt: case SpvOpTypeFloat: case SpvOpTypeVector:
-        case SpvOpTypeMatrix: case SpvOpTypeImage: case SpvOpTypeSampler:
-        case SpvOpTypeSampledImage: case SpvOpTypeArray: case SpvOpTypeRuntimeArray:
-        case SpvOpTypeStruct: case SpvOpTypePointer:
-            if (wc < 2 || p[1] == 0 || p[1] >= s->bound)
-                return scan_error(s, "type id out of range at word %zu", i);
-            s->ids[p[1]].def = (uint32_t)i;
-            break;
-        case SpvOpConstant: case SpvOpSpecConstant: case SpvOpVariable:
-            if (wc < 3 || p[2] == 0 || p[2] >= s->bound || (op == SpvOpVariable && wc < 4))
-                return scan_error(s, "result id out of range at word %zu", i);
-            s->ids[p[2]].def = (uint32_t)i;
-            break;
-        default:
-            break;
-        }
-        i += wc;
-    }
-    /* A cut-off module usually still parses instruction by instruction;
-     * an unterminated function is the cheap tell. */
-    if (functions == 0 || in_function || last_op != SpvOpFunctionEnd)
-        return scan_error(s, "module is truncated or has no complete function");
-    if (!found_entry)
-        return scan_error(s, "no %s entry point (wrong stage?)",
-                          stage == STAGE_VERTEX ? "vertex" : "fragment");
-
+    if (scan_definitions(s, sh, stage))
+        return -1;
     /* Pass 2: global variables. Function-local ones have storage class
      * Function and are skipped by scan_variable. */
-    for (size_t i = 5; i < n; i += w[i] >> 16)
+    const uint32_t *w = sh->words;
+    for (size_t i = 5; i < sh->word_count; i += w[i] >> 16)
         if ((w[i] & 0xffff) == SpvOpVariable && scan_variable(s, sh, stage, w + i))
             return -1;
     return 0;
@@ -672,11 +769,11 @@ static void check_uniform_size(App *app, const Blob *blob, const Shader *sh, con
                  blob->path, blob->size, sh->path, d->block_size, d->binding);
 }
 
-static void resolve_bindings(App *app)
+/* Everything the options supply, in the order messages report it. */
+static uint32_t collect_supplied(App *app, Supplied *sup)
 {
     Inputs *in = &app->in;
     const Options *o = &app->opt;
-    Supplied sup[MAX_BINDINGS + 3];
     uint32_t n = 0;
     if (o->vs_uniforms_path)
         sup[n++] = (Supplied){0, DESC_UNIFORM, SRC_VS_UNIFORMS, 0, o->vs_uniforms_path, &in->vs_uniforms};
@@ -689,36 +786,47 @@ static void resolve_bindings(App *app)
     if (in->have_shadow)
         sup[n++] = (Supplied){(uint32_t)o->shadow_binding, DESC_SAMPLER_2D, SRC_SHADOW, 0,
                               "--shadow-binding", NULL};
+    return n;
+}
 
+static void check_no_duplicates(App *app, const Supplied *sup, uint32_t n)
+{
     for (uint32_t i = 0; i < n; i++)
         for (uint32_t j = 0; j < i; j++)
             if (sup[i].binding == sup[j].binding)
                 app_fail(app, EXIT_INPUT, "%s: binding %u is already supplied by %s", sup[i].what,
                          sup[i].binding, sup[j].what);
+}
 
-    for (uint32_t i = 0; i < n; i++) {
-        const ShaderBinding *dv = find_declared(&in->vert, sup[i].binding);
-        const ShaderBinding *df = find_declared(&in->frag, sup[i].binding);
-        if (!dv && !df)
-            app_fail(app, EXIT_INPUT, "%s: supplies binding %u, but neither %s nor %s declares it",
-                     sup[i].what, sup[i].binding, in->vert.path, in->frag.path);
-        const Shader *shs[2] = {&in->vert, &in->frag};
-        const ShaderBinding *ds[2] = {dv, df};
-        for (int k = 0; k < 2; k++) {
-            if (!ds[k])
-                continue;
-            if (ds[k]->kind != sup[i].kind)
-                app_fail(app, EXIT_INPUT, "%s: supplies %s at binding %u, but %s declares %s there",
-                         sup[i].what, desc_kind_name(sup[i].kind), sup[i].binding, shs[k]->path,
-                         desc_kind_name(ds[k]->kind));
-            check_uniform_size(app, sup[i].blob, shs[k], ds[k]);
-        }
-        in->bindings[in->binding_count++] = (ResolvedBinding){
-            .binding = sup[i].binding, .kind = sup[i].kind, .in_vertex = dv != NULL,
-            .in_fragment = df != NULL, .source = sup[i].source, .texture = sup[i].texture};
-    }
-
+/* One supplied binding must be declared by a stage, with the same kind
+ * there; it becomes a ResolvedBinding of the main pass. */
+static void resolve_supplied(App *app, const Supplied *sup)
+{
+    Inputs *in = &app->in;
+    const ShaderBinding *dv = find_declared(&in->vert, sup->binding);
+    const ShaderBinding *df = find_declared(&in->frag, sup->binding);
+    if (!dv && !df)
+        app_fail(app, EXIT_INPUT, "%s: supplies binding %u, but neither %s nor %s declares it",
+                 sup->what, sup->binding, in->vert.path, in->frag.path);
     const Shader *shs[2] = {&in->vert, &in->frag};
+    const ShaderBinding *ds[2] = {dv, df};
+    for (int k = 0; k < 2; k++) {
+        if (!ds[k])
+            continue;
+        if (ds[k]->kind != sup->kind)
+            app_fail(app, EXIT_INPUT, "%s: supplies %s at binding %u, but %s declares %s there",
+                     sup->what, desc_kind_name(sup->kind), sup->binding, shs[k]->path,
+                     desc_kind_name(ds[k]->kind));
+        check_uniform_size(app, sup->blob, shs[k], ds[k]);
+    }
+    in->bindings[in->binding_count++] = (ResolvedBinding){
+        .binding = sup->binding, .kind = sup->kind, .in_vertex = dv != NULL,
+        .in_fragment = df != NULL, .source = sup->source, .texture = sup->texture};
+}
+
+static void check_declared_are_supplied(App *app, const Supplied *sup, uint32_t n)
+{
+    const Shader *shs[2] = {&app->in.vert, &app->in.frag};
     for (int k = 0; k < 2; k++)
         for (uint32_t i = 0; i < shs[k]->binding_count; i++) {
             const ShaderBinding *d = &shs[k]->bindings[i];
@@ -731,23 +839,37 @@ static void resolve_bindings(App *app)
                          "(binding 0: --vs-uniforms, 1: --fs-uniforms, others: --texture/--shadow-binding)",
                          shs[k]->path, desc_kind_name(d->kind), d->binding);
         }
+}
 
-    if (in->have_shadow) {
-        const Shader *sv = &in->shadow_vert;
-        for (uint32_t i = 0; i < sv->binding_count; i++) {
-            const ShaderBinding *d = &sv->bindings[i];
-            if (d->binding != 0 || d->kind != DESC_UNIFORM)
-                app_fail(app, EXIT_INPUT, "%s: declares %s at binding %u; the shadow pass only supplies "
-                         "a uniform block at binding 0", sv->path, desc_kind_name(d->kind), d->binding);
-            if (!o->shadow_uniforms_path)
-                app_fail(app, EXIT_INPUT, "%s: declares a uniform block at binding 0, but no "
-                         "--shadow-uniforms was given", sv->path);
-            check_uniform_size(app, &in->shadow_uniforms, sv, d);
-        }
-        if (o->shadow_uniforms_path && !find_declared(sv, 0))
-            app_fail(app, EXIT_INPUT, "%s: supplies binding 0, but %s declares no uniform block",
-                     o->shadow_uniforms_path, sv->path);
+static void check_shadow_bindings(App *app)
+{
+    const Options *o = &app->opt;
+    const Shader *sv = &app->in.shadow_vert;
+    for (uint32_t i = 0; i < sv->binding_count; i++) {
+        const ShaderBinding *d = &sv->bindings[i];
+        if (d->binding != 0 || d->kind != DESC_UNIFORM)
+            app_fail(app, EXIT_INPUT, "%s: declares %s at binding %u; the shadow pass only supplies "
+                     "a uniform block at binding 0", sv->path, desc_kind_name(d->kind), d->binding);
+        if (!o->shadow_uniforms_path)
+            app_fail(app, EXIT_INPUT, "%s: declares a uniform block at binding 0, but no "
+                     "--shadow-uniforms was given", sv->path);
+        check_uniform_size(app, &app->in.shadow_uniforms, sv, d);
     }
+    if (o->shadow_uniforms_path && !find_declared(sv, 0))
+        app_fail(app, EXIT_INPUT, "%s: supplies binding 0, but %s declares no uniform block",
+                 o->shadow_uniforms_path, sv->path);
+}
+
+static void resolve_bindings(App *app)
+{
+    Supplied sup[MAX_BINDINGS + 3];
+    uint32_t n = collect_supplied(app, sup);
+    check_no_duplicates(app, sup, n);
+    for (uint32_t i = 0; i < n; i++)
+        resolve_supplied(app, &sup[i]);
+    check_declared_are_supplied(app, sup, n);
+    if (app->in.have_shadow)
+        check_shadow_bindings(app);
 }
 
 void inputs_load(App *app)
