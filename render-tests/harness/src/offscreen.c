@@ -256,12 +256,42 @@ static VkShaderModule shader_module(App *app, const Shader *sh)
     return m;
 }
 
-static void create_render_pass(App *app, Pass *pass, int with_color)
+static VkAttachmentDescription depth_attachment(VkAttachmentStoreOp store, VkImageLayout final_layout)
 {
-    VkAttachmentDescription attachments[2];
-    uint32_t n = 0;
-    if (with_color)
-        attachments[n++] = (VkAttachmentDescription){
+    return (VkAttachmentDescription){
+        .format = DEPTH_FORMAT,
+        .samples = VK_SAMPLE_COUNT_1_BIT,
+        .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
+        .storeOp = store,
+        .stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE,
+        .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
+        .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
+        .finalLayout = final_layout,
+    };
+}
+
+#define FRAGMENT_TESTS (VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT)
+
+static void create_render_pass(App *app, Pass *pass, const VkAttachmentDescription *attachments, uint32_t n,
+                               const VkSubpassDescription *subpass, const VkSubpassDependency deps[2])
+{
+    VkRenderPassCreateInfo info = {
+        .sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO,
+        .attachmentCount = n,
+        .pAttachments = attachments,
+        .subpassCount = 1,
+        .pSubpasses = subpass,
+        .dependencyCount = 2,
+        .pDependencies = deps,
+    };
+    VK_CHECK(app, vkCreateRenderPass(app->vk.device, &info, NULL, &pass->render_pass));
+}
+
+/* Colour + depth; the colour target ends in TRANSFER_SRC for the readback. */
+static void create_main_render_pass(App *app, Pass *pass)
+{
+    VkAttachmentDescription attachments[2] = {
+        {
             .format = COLOR_FORMAT,
             .samples = VK_SAMPLE_COUNT_1_BIT,
             .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
@@ -270,85 +300,79 @@ static void create_render_pass(App *app, Pass *pass, int with_color)
             .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
             .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
             .finalLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
-        };
-    attachments[n++] = (VkAttachmentDescription){
-        .format = DEPTH_FORMAT,
-        .samples = VK_SAMPLE_COUNT_1_BIT,
-        .loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR,
-        /* The shadow map is read afterwards; the main depth buffer is not. */
-        .storeOp = with_color ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE,
-        .stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE,
-        .stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE,
-        .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED,
-        .finalLayout = with_color ? VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL
-                                  : VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+        },
+        /* The main depth buffer is not read afterwards. */
+        depth_attachment(VK_ATTACHMENT_STORE_OP_DONT_CARE, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL),
     };
     VkAttachmentReference color_ref = {0, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL};
-    VkAttachmentReference depth_ref = {with_color ? 1u : 0u, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    VkAttachmentReference depth_ref = {1, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
     VkSubpassDescription subpass = {
         .pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS,
-        .colorAttachmentCount = with_color ? 1 : 0,
-        .pColorAttachments = with_color ? &color_ref : NULL,
+        .colorAttachmentCount = 1,
+        .pColorAttachments = &color_ref,
         .pDepthStencilAttachment = &depth_ref,
     };
-    const VkPipelineStageFlags tests =
-        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-    VkSubpassDependency deps[2];
-    if (with_color) {
+    VkSubpassDependency deps[2] = {
         /* Previous frame's attachment writes and readback copy must finish
          * before this frame clears the attachments again. */
-        deps[0] = (VkSubpassDependency){
+        {
             .srcSubpass = VK_SUBPASS_EXTERNAL,
             .dstSubpass = 0,
-            .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | tests | VK_PIPELINE_STAGE_TRANSFER_BIT,
-            .dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | tests,
+            .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | FRAGMENT_TESTS |
+                            VK_PIPELINE_STAGE_TRANSFER_BIT,
+            .dstStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT | FRAGMENT_TESTS,
             .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
             .dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_COLOR_ATTACHMENT_READ_BIT |
                              VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
                              VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-        };
+        },
         /* Makes the colour result available to the readback copy. */
-        deps[1] = (VkSubpassDependency){
+        {
             .srcSubpass = 0,
             .dstSubpass = VK_SUBPASS_EXTERNAL,
             .srcStageMask = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
             .dstStageMask = VK_PIPELINE_STAGE_TRANSFER_BIT,
             .srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT,
             .dstAccessMask = VK_ACCESS_TRANSFER_READ_BIT,
-        };
-    } else {
+        },
+    };
+    create_render_pass(app, pass, attachments, 2, &subpass, deps);
+}
+
+/* Depth only; the shadow map ends in SHADER_READ_ONLY for the main pass. */
+static void create_shadow_render_pass(App *app, Pass *pass)
+{
+    VkAttachmentDescription attachment =
+        depth_attachment(VK_ATTACHMENT_STORE_OP_STORE, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL);
+    VkAttachmentReference depth_ref = {0, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL};
+    VkSubpassDescription subpass = {
+        .pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS,
+        .pDepthStencilAttachment = &depth_ref,
+    };
+    VkSubpassDependency deps[2] = {
         /* The previous frame's main pass sampled the shadow map: wait for
          * those reads before clearing it. */
-        deps[0] = (VkSubpassDependency){
+        {
             .srcSubpass = VK_SUBPASS_EXTERNAL,
             .dstSubpass = 0,
             .srcStageMask = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
-            .dstStageMask = tests,
+            .dstStageMask = FRAGMENT_TESTS,
             .srcAccessMask = 0,
             .dstAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
                              VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-        };
+        },
         /* Depth writes become visible to the main pass's fragment shader;
          * the layout change to SHADER_READ_ONLY happens inside this scope. */
-        deps[1] = (VkSubpassDependency){
+        {
             .srcSubpass = 0,
             .dstSubpass = VK_SUBPASS_EXTERNAL,
-            .srcStageMask = tests,
+            .srcStageMask = FRAGMENT_TESTS,
             .dstStageMask = VK_PIPELINE_STAGE_FRAGMENT_SHADER_BIT,
             .srcAccessMask = VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
             .dstAccessMask = VK_ACCESS_SHADER_READ_BIT,
-        };
-    }
-    VkRenderPassCreateInfo info = {
-        .sType = VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO,
-        .attachmentCount = n,
-        .pAttachments = attachments,
-        .subpassCount = 1,
-        .pSubpasses = &subpass,
-        .dependencyCount = 2,
-        .pDependencies = deps,
+        },
     };
-    VK_CHECK(app, vkCreateRenderPass(app->vk.device, &info, NULL, &pass->render_pass));
+    create_render_pass(app, pass, &attachment, 1, &subpass, deps);
 }
 
 static void create_framebuffer(App *app, Pass *pass, const VkImageView *views, uint32_t count)
@@ -383,67 +407,100 @@ static void create_set_layout(App *app, Pass *pass, const VkDescriptorSetLayoutB
     VK_CHECK(app, vkCreatePipelineLayout(app->vk.device, &info, NULL, &pass->pipeline_layout));
 }
 
-static void create_pipeline(App *app, Pass *pass, const Shader *vert, const Shader *frag)
+/* Every fixed-function state of a pipeline, kept together because the
+ * create infos point at each other. */
+typedef struct {
+    VkVertexInputAttributeDescription attrs[VERTEX_ATTRIBUTES];
+    VkVertexInputBindingDescription binding;
+    VkPipelineVertexInputStateCreateInfo vertex_input;
+    VkPipelineInputAssemblyStateCreateInfo assembly;
+    VkViewport viewport;
+    VkRect2D scissor;
+    VkPipelineViewportStateCreateInfo viewport_state;
+    VkPipelineRasterizationStateCreateInfo raster;
+    VkPipelineMultisampleStateCreateInfo multisample;
+    VkPipelineDepthStencilStateCreateInfo depth;
+    VkPipelineColorBlendAttachmentState blend_attachment;
+    VkPipelineColorBlendStateCreateInfo blend;
+} PipelineState;
+
+static void init_vertex_input(PipelineState *st, const Shader *vert)
 {
     static const VkFormat formats[VERTEX_ATTRIBUTES] = {
         VK_FORMAT_R32G32B32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT,
         VK_FORMAT_R32G32_SFLOAT};
     static const uint32_t offsets[VERTEX_ATTRIBUTES] = {0, 12, 24, 40};
-    VkVertexInputAttributeDescription attrs[VERTEX_ATTRIBUTES];
     uint32_t attr_count = 0;
     /* Only what the shader consumes, so that partial shaders validate cleanly. */
     for (uint32_t loc = 0; loc < VERTEX_ATTRIBUTES; loc++)
         if (vert->input_locations & (1u << loc))
-            attrs[attr_count++] = (VkVertexInputAttributeDescription){loc, 0, formats[loc], offsets[loc]};
-    VkVertexInputBindingDescription binding = {0, VERTEX_STRIDE, VK_VERTEX_INPUT_RATE_VERTEX};
-    VkPipelineVertexInputStateCreateInfo vertex_input = {
+            st->attrs[attr_count++] = (VkVertexInputAttributeDescription){loc, 0, formats[loc], offsets[loc]};
+    st->binding = (VkVertexInputBindingDescription){0, VERTEX_STRIDE, VK_VERTEX_INPUT_RATE_VERTEX};
+    st->vertex_input = (VkPipelineVertexInputStateCreateInfo){
         .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
         .vertexBindingDescriptionCount = attr_count ? 1 : 0,
-        .pVertexBindingDescriptions = &binding,
+        .pVertexBindingDescriptions = &st->binding,
         .vertexAttributeDescriptionCount = attr_count,
-        .pVertexAttributeDescriptions = attrs,
+        .pVertexAttributeDescriptions = st->attrs,
     };
-    VkPipelineInputAssemblyStateCreateInfo assembly = {
+    st->assembly = (VkPipelineInputAssemblyStateCreateInfo){
         .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
         .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST,
     };
+}
+
+static void init_raster_state(PipelineState *st, const Pass *pass)
+{
     /* Positive height: Vulkan's y-down convention; the caller's projection
      * matrix does the flip. */
-    VkViewport viewport = {0, 0, (float)pass->width, (float)pass->height, 0.0f, 1.0f};
-    VkRect2D scissor = {{0, 0}, {pass->width, pass->height}};
-    VkPipelineViewportStateCreateInfo viewport_state = {
+    st->viewport = (VkViewport){0, 0, (float)pass->width, (float)pass->height, 0.0f, 1.0f};
+    st->scissor = (VkRect2D){{0, 0}, {pass->width, pass->height}};
+    st->viewport_state = (VkPipelineViewportStateCreateInfo){
         .sType = VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO,
         .viewportCount = 1,
-        .pViewports = &viewport,
+        .pViewports = &st->viewport,
         .scissorCount = 1,
-        .pScissors = &scissor,
+        .pScissors = &st->scissor,
     };
-    VkPipelineRasterizationStateCreateInfo raster = {
+    st->raster = (VkPipelineRasterizationStateCreateInfo){
         .sType = VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO,
         .polygonMode = VK_POLYGON_MODE_FILL,
         .cullMode = VK_CULL_MODE_NONE,
         .frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE,
         .lineWidth = 1.0f,
     };
-    VkPipelineMultisampleStateCreateInfo multisample = {
+    st->multisample = (VkPipelineMultisampleStateCreateInfo){
         .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
         .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT,
     };
-    VkPipelineDepthStencilStateCreateInfo depth = {
+}
+
+static void init_output_state(PipelineState *st)
+{
+    st->depth = (VkPipelineDepthStencilStateCreateInfo){
         .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
         .depthTestEnable = VK_TRUE,
         .depthWriteEnable = VK_TRUE,
         .depthCompareOp = VK_COMPARE_OP_LESS,
     };
-    VkPipelineColorBlendAttachmentState blend_attachment = {
+    st->blend_attachment = (VkPipelineColorBlendAttachmentState){
         .colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                           VK_COLOR_COMPONENT_A_BIT,
     };
-    VkPipelineColorBlendStateCreateInfo blend = {
+    st->blend = (VkPipelineColorBlendStateCreateInfo){
         .sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
         .attachmentCount = 1,
-        .pAttachments = &blend_attachment,
+        .pAttachments = &st->blend_attachment,
     };
+}
+
+/* frag NULL: a depth-only pipeline (the shadow pass). */
+static void create_pipeline(App *app, Pass *pass, const Shader *vert, const Shader *frag)
+{
+    PipelineState st;
+    init_vertex_input(&st, vert);
+    init_raster_state(&st, pass);
+    init_output_state(&st);
     VkPipelineShaderStageCreateInfo stages[2] = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
          .stage = VK_SHADER_STAGE_VERTEX_BIT,
@@ -458,13 +515,13 @@ static void create_pipeline(App *app, Pass *pass, const Shader *vert, const Shad
         .sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
         .stageCount = frag ? 2 : 1,
         .pStages = stages,
-        .pVertexInputState = &vertex_input,
-        .pInputAssemblyState = &assembly,
-        .pViewportState = &viewport_state,
-        .pRasterizationState = &raster,
-        .pMultisampleState = &multisample,
-        .pDepthStencilState = &depth,
-        .pColorBlendState = frag ? &blend : NULL, /* depth-only pass has no colour attachment */
+        .pVertexInputState = &st.vertex_input,
+        .pInputAssemblyState = &st.assembly,
+        .pViewportState = &st.viewport_state,
+        .pRasterizationState = &st.raster,
+        .pMultisampleState = &st.multisample,
+        .pDepthStencilState = &st.depth,
+        .pColorBlendState = frag ? &st.blend : NULL, /* depth-only pass has no colour attachment */
         .layout = pass->pipeline_layout,
         .renderPass = pass->render_pass,
         .subpass = 0,
@@ -474,22 +531,32 @@ static void create_pipeline(App *app, Pass *pass, const Shader *vert, const Shad
 
 /* ---------------------------------------------------------- descriptors */
 
-static void create_descriptors(App *app)
+static VkDescriptorType descriptor_type(DescKind kind)
+{
+    return kind == DESC_UNIFORM ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+}
+
+/* Descriptor counts by type, for sizing the pool. */
+typedef struct {
+    uint32_t uniforms, samplers;
+} DescriptorCounts;
+
+/* The main pass's set layout, and the shadow pass's (empty if the shadow
+ * vertex shader declares no uniform block). */
+static DescriptorCounts create_set_layouts(App *app)
 {
     Offscreen *off = &app->off;
-    Inputs *in = &app->in;
-    VkDevice dev = app->vk.device;
-
+    const Inputs *in = &app->in;
     VkDescriptorSetLayoutBinding bindings[MAX_BINDINGS];
-    uint32_t uniforms = 0, samplers = 0;
+    DescriptorCounts counts = {0, 0};
     for (uint32_t i = 0; i < in->binding_count; i++) {
         const ResolvedBinding *b = &in->bindings[i];
         int uniform = b->kind == DESC_UNIFORM;
-        uniforms += uniform;
-        samplers += !uniform;
+        counts.uniforms += uniform;
+        counts.samplers += !uniform;
         bindings[i] = (VkDescriptorSetLayoutBinding){
             .binding = b->binding,
-            .descriptorType = uniform ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
+            .descriptorType = descriptor_type(b->kind),
             .descriptorCount = 1,
             .stageFlags = (b->in_vertex ? VK_SHADER_STAGE_VERTEX_BIT : 0) |
                           (b->in_fragment ? VK_SHADER_STAGE_FRAGMENT_BIT : 0),
@@ -497,21 +564,26 @@ static void create_descriptors(App *app)
     }
     create_set_layout(app, &off->main, bindings, in->binding_count);
 
-    int shadow_ubo = in->have_shadow && in->shadow_uniforms.data;
     if (in->have_shadow) {
+        int shadow_ubo = in->shadow_uniforms.data != NULL;
         VkDescriptorSetLayoutBinding b = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, NULL};
         create_set_layout(app, &off->shadow_pass, &b, shadow_ubo ? 1 : 0);
-        uniforms += shadow_ubo;
+        counts.uniforms += shadow_ubo;
     }
-    if (uniforms + samplers == 0)
-        return;
+    return counts;
+}
 
+/* One pool for both passes; a set for each pass that has a layout. */
+static void allocate_sets(App *app, DescriptorCounts counts)
+{
+    Offscreen *off = &app->off;
+    VkDevice dev = app->vk.device;
     VkDescriptorPoolSize sizes[2];
     uint32_t size_count = 0;
-    if (uniforms)
-        sizes[size_count++] = (VkDescriptorPoolSize){VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniforms};
-    if (samplers)
-        sizes[size_count++] = (VkDescriptorPoolSize){VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, samplers};
+    if (counts.uniforms)
+        sizes[size_count++] = (VkDescriptorPoolSize){VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, counts.uniforms};
+    if (counts.samplers)
+        sizes[size_count++] = (VkDescriptorPoolSize){VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, counts.samplers};
     VkDescriptorPoolCreateInfo pool_info = {
         .sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
         .maxSets = 2,
@@ -532,7 +604,13 @@ static void create_descriptors(App *app)
         };
         VK_CHECK(app, vkAllocateDescriptorSets(dev, &alloc, &passes[p]->set));
     }
+}
 
+/* Points every descriptor at its buffer or image. */
+static void write_descriptors(App *app)
+{
+    Offscreen *off = &app->off;
+    const Inputs *in = &app->in;
     VkWriteDescriptorSet writes[MAX_BINDINGS + 1];
     VkDescriptorBufferInfo buffer_infos[MAX_BINDINGS + 1];
     VkDescriptorImageInfo image_infos[MAX_BINDINGS];
@@ -544,7 +622,7 @@ static void create_descriptors(App *app)
             .dstSet = off->main.set,
             .dstBinding = b->binding,
             .descriptorCount = 1,
-            .descriptorType = bindings[i].descriptorType,
+            .descriptorType = descriptor_type(b->kind),
         };
         if (b->kind == DESC_UNIFORM) {
             Buffer *ubo = b->source == SRC_VS_UNIFORMS ? &off->vs_ubo : &off->fs_ubo;
@@ -560,7 +638,7 @@ static void create_descriptors(App *app)
         }
         w++;
     }
-    if (shadow_ubo) {
+    if (in->have_shadow && in->shadow_uniforms.data) {
         buffer_infos[w] = (VkDescriptorBufferInfo){off->shadow_ubo.buffer, 0, off->shadow_ubo.size};
         writes[w] = (VkWriteDescriptorSet){
             .sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
@@ -572,7 +650,16 @@ static void create_descriptors(App *app)
         };
         w++;
     }
-    vkUpdateDescriptorSets(dev, w, writes, 0, NULL);
+    vkUpdateDescriptorSets(app->vk.device, w, writes, 0, NULL);
+}
+
+static void create_descriptors(App *app)
+{
+    DescriptorCounts counts = create_set_layouts(app);
+    if (counts.uniforms + counts.samplers == 0)
+        return;
+    allocate_sets(app, counts);
+    write_descriptors(app);
 }
 
 /* ------------------------------------------------------- frame commands */
@@ -634,27 +721,26 @@ static void record_frame(App *app)
 
 /* ------------------------------------------------------------- public */
 
-void offscreen_create(App *app)
+static void require_formats(App *app)
 {
-    Offscreen *off = &app->off;
-    Inputs *in = &app->in;
-    const Options *o = &app->opt;
-    VkDevice dev = app->vk.device;
-
-    check_limits(app);
     require_format(app, COLOR_FORMAT, VK_FORMAT_FEATURE_COLOR_ATTACHMENT_BIT | VK_FORMAT_FEATURE_TRANSFER_SRC_BIT,
                    "the R32G32B32A32_SFLOAT colour target");
     require_format(app, DEPTH_FORMAT, VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT, "the D32_SFLOAT depth buffer");
-    if (in->texture_count)
+    if (app->in.texture_count)
         require_format(app, COLOR_FORMAT,
                        VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT |
                            VK_FORMAT_FEATURE_TRANSFER_DST_BIT,
                        "linearly filtered R32G32B32A32_SFLOAT textures");
-    if (in->have_shadow)
+    if (app->in.have_shadow)
         require_format(app, DEPTH_FORMAT,
                        VK_FORMAT_FEATURE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_FORMAT_FEATURE_SAMPLED_IMAGE_BIT,
                        "a sampled D32_SFLOAT shadow map");
+}
 
+static void upload_inputs(App *app)
+{
+    Offscreen *off = &app->off;
+    const Inputs *in = &app->in;
     const Mesh *mesh = &in->mesh;
     upload_buffer(app, &off->vertices, mesh->vertices, (size_t)mesh->vertex_count * VERTEX_STRIDE,
                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
@@ -670,39 +756,55 @@ void offscreen_create(App *app)
                       VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);
     for (uint32_t i = 0; i < in->texture_count; i++)
         upload_texture(app, &in->textures[i], &off->textures[i]);
+}
 
+/* Colour and depth targets, and the shadow map when there is a pre-pass. */
+static void create_targets(App *app)
+{
+    Offscreen *off = &app->off;
+    const Options *o = &app->opt;
     image_create(app, &off->color, COLOR_FORMAT, o->width, o->height, 1,
                  VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT, 0);
     image_create(app, &off->depth, DEPTH_FORMAT, o->width, o->height, 1, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                  VK_IMAGE_ASPECT_DEPTH_BIT, 0);
-    if (in->have_shadow) {
+    if (app->in.have_shadow) {
         image_create(app, &off->shadow, DEPTH_FORMAT, o->shadow_size, o->shadow_size, 1,
                      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                      VK_IMAGE_ASPECT_DEPTH_BIT, 0);
         /* Depth values are compared in the shader, never blended. */
         sampler_create(app, &off->shadow, VK_FILTER_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE);
     }
+}
 
-    create_descriptors(app);
-
-    off->main.width = o->width;
-    off->main.height = o->height;
+static void create_passes(App *app)
+{
+    Offscreen *off = &app->off;
+    const Inputs *in = &app->in;
+    off->main.width = app->opt.width;
+    off->main.height = app->opt.height;
     off->main.vert = shader_module(app, &in->vert);
     off->main.frag = shader_module(app, &in->frag);
-    create_render_pass(app, &off->main, 1);
+    create_main_render_pass(app, &off->main);
     VkImageView views[2] = {off->color.view, off->depth.view};
     create_framebuffer(app, &off->main, views, 2);
     create_pipeline(app, &off->main, &in->vert, &in->frag);
 
     if (in->have_shadow) {
         Pass *sp = &off->shadow_pass;
-        sp->width = sp->height = o->shadow_size;
+        sp->width = sp->height = app->opt.shadow_size;
         sp->vert = shader_module(app, &in->shadow_vert);
-        create_render_pass(app, sp, 0);
+        create_shadow_render_pass(app, sp);
         create_framebuffer(app, sp, &off->shadow.view, 1);
         create_pipeline(app, sp, &in->shadow_vert, NULL);
     }
+}
 
+/* Timestamp queries (when the queue has them), the frame fence, the
+ * recorded frame and room for the per-frame timings. */
+static void create_frame_state(App *app)
+{
+    Offscreen *off = &app->off;
+    VkDevice dev = app->vk.device;
     if (app->vk.timestamp_valid_bits > 0) {
         VkQueryPoolCreateInfo info = {
             .sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
@@ -715,10 +817,21 @@ void offscreen_create(App *app)
     VK_CHECK(app, vkCreateFence(dev, &fence_info, NULL, &off->fence));
     record_frame(app);
 
-    off->cpu_ms = calloc(o->frames, sizeof *off->cpu_ms);
-    off->gpu_ms = calloc(o->frames, sizeof *off->gpu_ms);
+    off->cpu_ms = calloc(app->opt.frames, sizeof *off->cpu_ms);
+    off->gpu_ms = calloc(app->opt.frames, sizeof *off->gpu_ms);
     if (!off->cpu_ms || !off->gpu_ms)
-        app_fail(app, EXIT_VULKAN, "out of memory for %u frame timings", o->frames);
+        app_fail(app, EXIT_VULKAN, "out of memory for %u frame timings", app->opt.frames);
+}
+
+void offscreen_create(App *app)
+{
+    check_limits(app);
+    require_formats(app);
+    upload_inputs(app);
+    create_targets(app);
+    create_descriptors(app);
+    create_passes(app);
+    create_frame_state(app);
 }
 
 static double now_ms(void)
