@@ -87,26 +87,62 @@ static int has_device_extension(VkPhysicalDevice pd, const char *name)
     return found;
 }
 
+/* Instance layers and extensions: the preview's surface extensions, plus
+ * the validation layer and debug utils under --validation. */
+typedef struct {
+    const char *layers[1];
+    const char *extensions[17];
+    uint32_t layer_count, extension_count;
+} InstanceNames;
+
+static void instance_names(App *app, InstanceNames *names)
+{
+    VkCtx *vk = &app->vk;
+    names->layer_count = names->extension_count = 0;
+    for (uint32_t i = 0; i < vk->instance_extension_count && i < 16; i++)
+        names->extensions[names->extension_count++] = vk->instance_extensions[i];
+    if (!app->opt.validation)
+        return;
+    if (!has_layer(VALIDATION_LAYER))
+        app_fail(app, EXIT_MISSING, "--validation: layer %s is not installed "
+                 "(apt-get install vulkan-validationlayers)", VALIDATION_LAYER);
+    if (!has_instance_extension(NULL, VK_EXT_DEBUG_UTILS_EXTENSION_NAME) &&
+        !has_instance_extension(VALIDATION_LAYER, VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
+        app_fail(app, EXIT_MISSING, "--validation: instance extension %s is not available",
+                 VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
+    names->layers[names->layer_count++] = VALIDATION_LAYER;
+    names->extensions[names->extension_count++] = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
+}
+
+static VkDebugUtilsMessengerCreateInfoEXT messenger_create_info(VkCtx *vk)
+{
+    return (VkDebugUtilsMessengerCreateInfoEXT){
+        .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
+        .messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
+                           VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
+        .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                       VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
+                       VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
+        .pfnUserCallback = on_debug_message,
+        .pUserData = vk,
+    };
+}
+
+static void create_messenger(App *app, const VkDebugUtilsMessengerCreateInfoEXT *info)
+{
+    VkCtx *vk = &app->vk;
+    PFN_vkCreateDebugUtilsMessengerEXT create =
+        (PFN_vkCreateDebugUtilsMessengerEXT)vkGetInstanceProcAddr(vk->instance, "vkCreateDebugUtilsMessengerEXT");
+    if (!create)
+        app_fail(app, EXIT_MISSING, "--validation: vkCreateDebugUtilsMessengerEXT unavailable");
+    VK_CHECK(app, create(vk->instance, info, NULL, &vk->messenger));
+}
+
 static void create_instance(App *app)
 {
     VkCtx *vk = &app->vk;
-    const char *layers[1];
-    const char *extensions[17];
-    uint32_t layer_count = 0, extension_count = 0;
-    for (uint32_t i = 0; i < vk->instance_extension_count && i < 16; i++)
-        extensions[extension_count++] = vk->instance_extensions[i];
-    if (app->opt.validation) {
-        if (!has_layer(VALIDATION_LAYER))
-            app_fail(app, EXIT_MISSING, "--validation: layer %s is not installed "
-                     "(apt-get install vulkan-validationlayers)", VALIDATION_LAYER);
-        if (!has_instance_extension(NULL, VK_EXT_DEBUG_UTILS_EXTENSION_NAME) &&
-            !has_instance_extension(VALIDATION_LAYER, VK_EXT_DEBUG_UTILS_EXTENSION_NAME))
-            app_fail(app, EXIT_MISSING, "--validation: instance extension %s is not available",
-                     VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
-        layers[layer_count++] = VALIDATION_LAYER;
-        extensions[extension_count++] = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
-    }
-
+    InstanceNames names;
+    instance_names(app, &names);
     VkApplicationInfo app_info = {
         .sType = VK_STRUCTURE_TYPE_APPLICATION_INFO,
         .pApplicationName = "weaver-render",
@@ -117,24 +153,15 @@ static void create_instance(App *app)
     };
     /* Chained into the instance so that messages from vkCreateInstance and
      * vkDestroyInstance themselves are counted too. */
-    VkDebugUtilsMessengerCreateInfoEXT messenger_info = {
-        .sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT,
-        .messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT |
-                           VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT,
-        .messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                       VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                       VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT,
-        .pfnUserCallback = on_debug_message,
-        .pUserData = vk,
-    };
+    VkDebugUtilsMessengerCreateInfoEXT messenger_info = messenger_create_info(vk);
     VkInstanceCreateInfo info = {
         .sType = VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO,
         .pNext = app->opt.validation ? &messenger_info : NULL,
         .pApplicationInfo = &app_info,
-        .enabledLayerCount = layer_count,
-        .ppEnabledLayerNames = layers,
-        .enabledExtensionCount = extension_count,
-        .ppEnabledExtensionNames = extensions,
+        .enabledLayerCount = names.layer_count,
+        .ppEnabledLayerNames = names.layers,
+        .enabledExtensionCount = names.extension_count,
+        .ppEnabledExtensionNames = names.extensions,
     };
     VkResult r = vkCreateInstance(&info, NULL, &vk->instance);
     if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_LAYER_NOT_PRESENT ||
@@ -145,15 +172,8 @@ static void create_instance(App *app)
         vk->instance = VK_NULL_HANDLE;
         vk_fail(app, __FILE__, __LINE__, "vkCreateInstance", r);
     }
-
-    if (app->opt.validation) {
-        PFN_vkCreateDebugUtilsMessengerEXT create =
-            (PFN_vkCreateDebugUtilsMessengerEXT)vkGetInstanceProcAddr(vk->instance,
-                                                                      "vkCreateDebugUtilsMessengerEXT");
-        if (!create)
-            app_fail(app, EXIT_MISSING, "--validation: vkCreateDebugUtilsMessengerEXT unavailable");
-        VK_CHECK(app, create(vk->instance, &messenger_info, NULL, &vk->messenger));
-    }
+    if (app->opt.validation)
+        create_messenger(app, &messenger_info);
 }
 
 static int is_lavapipe(const VkPhysicalDeviceProperties *p)
@@ -161,7 +181,23 @@ static int is_lavapipe(const VkPhysicalDeviceProperties *p)
     return p->deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU || strstr(p->deviceName, "llvmpipe") != NULL;
 }
 
-static void pick_device(App *app)
+/* Index of the device --device asks for among the n enumerated, or -1. */
+static int choose_device(App *app, const VkPhysicalDevice *devices, uint32_t n)
+{
+    if (app->opt.device == DEVICE_ANY)
+        return 0;
+    if (app->opt.device == DEVICE_INDEX)
+        return app->opt.device_index < n ? (int)app->opt.device_index : -1;
+    for (uint32_t i = 0; i < n; i++) {
+        VkPhysicalDeviceProperties p;
+        vkGetPhysicalDeviceProperties(devices[i], &p);
+        if (is_lavapipe(&p))
+            return (int)i;
+    }
+    return -1;
+}
+
+static void select_physical_device(App *app)
 {
     VkCtx *vk = &app->vk;
     uint32_t n = 0;
@@ -177,20 +213,7 @@ static void pick_device(App *app)
         free(devices);
         vk_fail(app, __FILE__, __LINE__, "vkEnumeratePhysicalDevices", r);
     }
-    int chosen = -1;
-    if (app->opt.device == DEVICE_ANY) {
-        chosen = 0;
-    } else if (app->opt.device == DEVICE_INDEX) {
-        if (app->opt.device_index < n)
-            chosen = (int)app->opt.device_index;
-    } else {
-        for (uint32_t i = 0; i < n && chosen < 0; i++) {
-            VkPhysicalDeviceProperties p;
-            vkGetPhysicalDeviceProperties(devices[i], &p);
-            if (is_lavapipe(&p))
-                chosen = (int)i;
-        }
-    }
+    int chosen = choose_device(app, devices, n);
     if (chosen >= 0)
         vk->physical = devices[chosen];
     free(devices);
@@ -202,7 +225,11 @@ static void pick_device(App *app)
         app_fail(app, EXIT_MISSING, "no lavapipe (llvmpipe / CPU) device among %u device(s); install "
                  "mesa-vulkan-drivers, set VK_DRIVER_FILES, or pass --device any", n);
     }
+}
 
+static void read_device_properties(App *app)
+{
+    VkCtx *vk = &app->vk;
     vkGetPhysicalDeviceProperties(vk->physical, &vk->props);
     vkGetPhysicalDeviceMemoryProperties(vk->physical, &vk->memory);
     if (vk->props.apiVersion < VK_API_VERSION_1_1)
@@ -217,7 +244,11 @@ static void pick_device(App *app)
         vkGetPhysicalDeviceProperties2(vk->physical, &p2);
         snprintf(vk->driver_info, sizeof vk->driver_info, "%s %s", driver.driverName, driver.driverInfo);
     }
+}
 
+static void select_queue_family(App *app)
+{
+    VkCtx *vk = &app->vk;
     uint32_t qn = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(vk->physical, &qn, NULL);
     VkQueueFamilyProperties *families = calloc(qn ? qn : 1, sizeof *families);
@@ -234,6 +265,13 @@ static void pick_device(App *app)
     if (family < 0)
         app_fail(app, EXIT_MISSING, "device %s has no graphics queue", vk->props.deviceName);
     vk->queue_family = (uint32_t)family;
+}
+
+static void pick_device(App *app)
+{
+    select_physical_device(app);
+    read_device_properties(app);
+    select_queue_family(app);
 }
 
 void vk_context_create(App *app)
