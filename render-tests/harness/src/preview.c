@@ -114,16 +114,12 @@ static void record_blit(App *app, uint32_t i)
     VK_CHECK(app, vkEndCommandBuffer(cmd));
 }
 
-static void create_swapchain(App *app)
+/* The first surface format the device can blit into; the colour target
+ * must be able to be the blit's source. */
+static VkSurfaceFormatKHR choose_surface_format(App *app)
 {
-    Preview *p = app->preview;
     VkPhysicalDevice pd = app->vk.physical;
     VkSurfaceKHR surface = app->vk.surface;
-    VkSurfaceCapabilitiesKHR caps;
-    VK_CHECK(app, vkGetPhysicalDeviceSurfaceCapabilitiesKHR(pd, surface, &caps));
-    if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT))
-        app_fail(app, EXIT_MISSING, "--window: swapchain images cannot be blit targets");
-
     uint32_t nf = 0;
     VK_CHECK(app, vkGetPhysicalDeviceSurfaceFormatsKHR(pd, surface, &nf, NULL));
     VkSurfaceFormatKHR formats[64];
@@ -147,21 +143,37 @@ static void create_swapchain(App *app)
     vkGetPhysicalDeviceFormatProperties(pd, VK_FORMAT_R32G32B32A32_SFLOAT, &src);
     if (!(src.optimalTilingFeatures & VK_FORMAT_FEATURE_BLIT_SRC_BIT))
         app_fail(app, EXIT_MISSING, "--window: R32G32B32A32_SFLOAT cannot be a blit source on this device");
+    return chosen;
+}
 
-    p->format = chosen.format;
-    p->extent = caps.currentExtent;
-    if (p->extent.width == UINT32_MAX) {
+static VkExtent2D swapchain_extent(const Preview *p, const VkSurfaceCapabilitiesKHR *caps)
+{
+    VkExtent2D extent = caps->currentExtent;
+    if (extent.width == UINT32_MAX) {
         int w, h;
         glfwGetFramebufferSize(p->window, &w, &h);
-        p->extent.width = (uint32_t)(w > 0 ? w : 1);
-        p->extent.height = (uint32_t)(h > 0 ? h : 1);
+        extent.width = (uint32_t)(w > 0 ? w : 1);
+        extent.height = (uint32_t)(h > 0 ? h : 1);
     }
+    return extent;
+}
+
+static void create_swapchain(App *app)
+{
+    Preview *p = app->preview;
+    VkSurfaceCapabilitiesKHR caps;
+    VK_CHECK(app, vkGetPhysicalDeviceSurfaceCapabilitiesKHR(app->vk.physical, app->vk.surface, &caps));
+    if (!(caps.supportedUsageFlags & VK_IMAGE_USAGE_TRANSFER_DST_BIT))
+        app_fail(app, EXIT_MISSING, "--window: swapchain images cannot be blit targets");
+    VkSurfaceFormatKHR chosen = choose_surface_format(app);
+    p->format = chosen.format;
+    p->extent = swapchain_extent(p, &caps);
     uint32_t count = caps.minImageCount + 1;
     if (caps.maxImageCount && count > caps.maxImageCount)
         count = caps.maxImageCount;
     VkSwapchainCreateInfoKHR info = {
         .sType = VK_STRUCTURE_TYPE_SWAPCHAIN_CREATE_INFO_KHR,
-        .surface = surface,
+        .surface = app->vk.surface,
         .minImageCount = count,
         .imageFormat = chosen.format,
         .imageColorSpace = chosen.colorSpace,
@@ -187,7 +199,14 @@ static void create_swapchain(App *app)
         record_blit(app, i);
 }
 
-void preview_run(App *app)
+static void recreate_swapchain(App *app)
+{
+    VK_CHECK(app, vkDeviceWaitIdle(app->vk.device));
+    destroy_swapchain_objects(app);
+    create_swapchain(app);
+}
+
+static void create_sync_objects(App *app)
 {
     Preview *p = app->preview;
     VkDevice dev = app->vk.device;
@@ -197,56 +216,66 @@ void preview_run(App *app)
         VK_CHECK(app, vkCreateSemaphore(dev, &si, NULL, &p->rendered[i]));
     VkFenceCreateInfo fi = {.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
     VK_CHECK(app, vkCreateFence(dev, &fi, NULL, &p->fence));
-    create_swapchain(app);
+}
 
+/* Renders the offscreen frame, blits it onto swapchain image `index` and
+ * presents it; returns vkQueuePresentKHR's result. */
+static VkResult render_and_present(App *app, uint32_t index)
+{
+    Preview *p = app->preview;
+    VkDevice dev = app->vk.device;
+    VkCommandBuffer cmds[2] = {app->off.frame_cmd, p->blit[index]};
+    VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
+    VkSubmitInfo submit = {
+        .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
+        .waitSemaphoreCount = 1,
+        .pWaitSemaphores = &p->acquired,
+        .pWaitDstStageMask = &wait_stage,
+        .commandBufferCount = 2,
+        .pCommandBuffers = cmds,
+        .signalSemaphoreCount = 1,
+        .pSignalSemaphores = &p->rendered[index],
+    };
+    VK_CHECK(app, vkQueueSubmit(app->vk.queue, 1, &submit, p->fence));
+    VkPresentInfoKHR present = {
+        .sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR,
+        .waitSemaphoreCount = 1,
+        .pWaitSemaphores = &p->rendered[index],
+        .swapchainCount = 1,
+        .pSwapchains = &p->swapchain,
+        .pImageIndices = &index,
+    };
+    VkResult r = vkQueuePresentKHR(app->vk.queue, &present);
+    /* One frame in flight keeps the shared frame command buffer and the
+     * acquire semaphore safe to reuse. */
+    VK_CHECK(app, vkWaitForFences(dev, 1, &p->fence, VK_TRUE, UINT64_MAX));
+    VK_CHECK(app, vkResetFences(dev, 1, &p->fence));
+    app->off.frames_done++;
+    return r;
+}
+
+void preview_run(App *app)
+{
+    Preview *p = app->preview;
+    create_sync_objects(app);
+    create_swapchain(app);
     /* At least one frame, so the image written afterwards is a real one. */
     do {
         glfwPollEvents();
         uint32_t index;
-        VkResult r = vkAcquireNextImageKHR(dev, p->swapchain, UINT64_MAX, p->acquired, VK_NULL_HANDLE, &index);
+        VkResult r = vkAcquireNextImageKHR(app->vk.device, p->swapchain, UINT64_MAX, p->acquired, VK_NULL_HANDLE,
+                                           &index);
         if (r == VK_ERROR_OUT_OF_DATE_KHR) {
-            VK_CHECK(app, vkDeviceWaitIdle(dev));
-            destroy_swapchain_objects(app);
-            create_swapchain(app);
+            recreate_swapchain(app);
             continue;
         }
         if (r != VK_SUCCESS && r != VK_SUBOPTIMAL_KHR)
             vk_fail(app, __FILE__, __LINE__, "vkAcquireNextImageKHR", r);
-
-        VkCommandBuffer cmds[2] = {app->off.frame_cmd, p->blit[index]};
-        VkPipelineStageFlags wait_stage = VK_PIPELINE_STAGE_TRANSFER_BIT;
-        VkSubmitInfo submit = {
-            .sType = VK_STRUCTURE_TYPE_SUBMIT_INFO,
-            .waitSemaphoreCount = 1,
-            .pWaitSemaphores = &p->acquired,
-            .pWaitDstStageMask = &wait_stage,
-            .commandBufferCount = 2,
-            .pCommandBuffers = cmds,
-            .signalSemaphoreCount = 1,
-            .pSignalSemaphores = &p->rendered[index],
-        };
-        VK_CHECK(app, vkQueueSubmit(app->vk.queue, 1, &submit, p->fence));
-        VkPresentInfoKHR present = {
-            .sType = VK_STRUCTURE_TYPE_PRESENT_INFO_KHR,
-            .waitSemaphoreCount = 1,
-            .pWaitSemaphores = &p->rendered[index],
-            .swapchainCount = 1,
-            .pSwapchains = &p->swapchain,
-            .pImageIndices = &index,
-        };
-        r = vkQueuePresentKHR(app->vk.queue, &present);
-        /* One frame in flight keeps the shared frame command buffer and the
-         * acquire semaphore safe to reuse. */
-        VK_CHECK(app, vkWaitForFences(dev, 1, &p->fence, VK_TRUE, UINT64_MAX));
-        VK_CHECK(app, vkResetFences(dev, 1, &p->fence));
-        app->off.frames_done++;
-        if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR) {
-            VK_CHECK(app, vkDeviceWaitIdle(dev));
-            destroy_swapchain_objects(app);
-            create_swapchain(app);
-        } else if (r != VK_SUCCESS) {
+        r = render_and_present(app, index);
+        if (r == VK_ERROR_OUT_OF_DATE_KHR || r == VK_SUBOPTIMAL_KHR)
+            recreate_swapchain(app);
+        else if (r != VK_SUCCESS)
             vk_fail(app, __FILE__, __LINE__, "vkQueuePresentKHR", r);
-        }
     } while (!glfwWindowShouldClose(p->window) && !(app->opt.frames_given && app->off.frames_done >= app->opt.frames));
 }
 
