@@ -25,6 +25,19 @@ target_compile_definitions(weaver-render PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(weaver-render PRIVATE -Wall -Wextra -Werror)
 target_link_libraries(weaver-render PRIVATE Vulkan::Vulkan m)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for tests/sanitize.sh: any
+# report aborts the run (no recovery), so a test can only pass clean.
+option(WEAVER_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(WEAVER_SANITIZE)
+  set(WEAVER_SANITIZE_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_compile_options(weaver-render PRIVATE ${WEAVER_SANITIZE_FLAGS})
+  target_link_options(weaver-render PRIVATE ${WEAVER_SANITIZE_FLAGS})
+  # Keeps the driver and layers mapped until exit so that LeakSanitizer can
+  # attribute their leaks (see the file, and tests/lsan.supp).
+  target_sources(weaver-render PRIVATE src/sanitize_keep_loaded.c)
+  message(STATUS "weaver-render: AddressSanitizer and UndefinedBehaviorSanitizer enabled")
+endif()
+
 # SPIRV-Tools validates modules before they reach the driver: lavapipe
 # crashes on some malformed SPIR-V, and "never crash on bad input" matters
 # more than a lean link. Without it only the built-in structural scan runs.

@@ -18,22 +18,35 @@ foreach(shader ${SHADERS})
 endforeach()
 add_custom_target(test_shaders ALL DEPENDS ${SPV_FILES})
 
-# Test cases live in harness_test.py; each runs as its own CTest test.
-execute_process(
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/harness_test.py --list
-  OUTPUT_VARIABLE CASES OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/harness_test.py)
-string(REPLACE "\n" ";" CASES "${CASES}")
-
 set(LVP_ICD /usr/share/vulkan/icd.d/lvp_icd.x86_64.json)
-foreach(case ${CASES})
-  add_test(NAME ${case}
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/harness_test.py
-                   --bin $<TARGET_FILE:weaver-render> --spv ${SPV_DIR}
-                   --work ${CMAKE_CURRENT_BINARY_DIR}/work ${case})
-  # Forces Mesa's lavapipe whatever else is installed (both loader spellings).
-  set_tests_properties(${case} PROPERTIES
-    ENVIRONMENT "VK_DRIVER_FILES=${LVP_ICD};VK_ICD_FILENAMES=${LVP_ICD}"
-    TIMEOUT 120
-    SKIP_RETURN_CODE 77)
+# Forces Mesa's lavapipe whatever else is installed (both loader spellings).
+set(TEST_ENV "VK_DRIVER_FILES=${LVP_ICD}" "VK_ICD_FILENAMES=${LVP_ICD}")
+if(WEAVER_SANITIZE)
+  # Any sanitizer report ends the run with exit code 86, which no test
+  # accepts (1 would pass for "bad input"); the scripts also fail on any
+  # sanitizer text in stderr. LeakSanitizer runs as part of ASan at exit.
+  list(APPEND TEST_ENV
+       "ASAN_OPTIONS=halt_on_error=1:exitcode=86:detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1:check_initialization_order=1"
+       "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:exitcode=86")
+endif()
+
+# Test cases live in the scripts; each runs as its own CTest test.
+foreach(script harness_test.py)
+  execute_process(
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} --list
+    OUTPUT_VARIABLE CASES OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${script})
+  string(REPLACE "\n" ";" CASES "${CASES}")
+  foreach(case ${CASES})
+    # The binary is this build folder's own, so build/ and build-sanitize/
+    # each test what they built.
+    add_test(NAME ${case}
+             COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+                     --bin $<TARGET_FILE:weaver-render> --spv ${SPV_DIR}
+                     --work ${CMAKE_CURRENT_BINARY_DIR}/work ${case})
+    set_tests_properties(${case} PROPERTIES
+      ENVIRONMENT "${TEST_ENV}"
+      TIMEOUT 120
+      SKIP_RETURN_CODE 77)
+  endforeach()
 endforeach()

@@ -41,6 +41,11 @@ def check(cond, msg):
         raise Failure(msg)
 
 
+# Text AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer print
+# for a report; any occurrence fails a case even if the exit code matched.
+SANITIZER_REPORT = re.compile(r"(AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|runtime error:)")
+
+
 # ------------------------------------------------------------ file writers
 
 def vertex(pos, normal=(0.0, 0.0, 1.0), tangent=(1.0, 0.0, 0.0, 1.0), uv=(0.0, 0.0)):
@@ -140,6 +145,7 @@ class Ctx:
         out, err = p.stdout.decode(errors="replace"), p.stderr.decode(errors="replace")
         desc = "command: %s\nstdout:\n%s\nstderr:\n%s" % (" ".join(cmd), out, err)
         check(p.returncode >= 0, "killed by signal %d\n%s" % (-p.returncode, desc))
+        check(not SANITIZER_REPORT.search(err), "sanitizer report\n" + desc)
         check(p.returncode == rc, "exit code %d, expected %d\n%s" % (p.returncode, rc, desc))
         if message is not None:
             check(re.search(message, err), "stderr lacks /%s/\n%s" % (message, desc))
@@ -481,6 +487,8 @@ def fuzz_inputs_no_crash(ctx):
         cmd = [ctx.binary] + args
         p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=100)
         check(p.returncode >= 0, "signal %d on iteration %d: %s" % (-p.returncode, n, p.stderr.decode(errors="replace")))
+        check(not SANITIZER_REPORT.search(p.stderr.decode(errors="replace")),
+              "sanitizer report on iteration %d: %s" % (n, p.stderr.decode(errors="replace")))
         allowed = spirv_rc if which == 2 else (0, 1)
         check(p.returncode in allowed, "exit %d on iteration %d: %s" % (p.returncode, n, p.stderr.decode(errors="replace")))
         key = (("mesh", "texture", "spirv")[which], p.returncode)
@@ -504,12 +512,14 @@ def window_preview(ctx):
                        stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=100)
     err = p.stderr.decode(errors="replace")
     check(p.returncode == 0, "window run exit %d: %s" % (p.returncode, err))
+    check(not SANITIZER_REPORT.search(err), "sanitizer report in the window run: " + err)
     ctx.run(base[:-1] + ["--out", ctx.path("h.img")])
     with open(ctx.path("w.img"), "rb") as a, open(ctx.path("h.img"), "rb") as b:
         check(a.read() == b.read(), "window and headless images differ")
 
 
-def main():
+def main(cases=CASES):
+    """Command line shared with fuzz_test.py, which passes its own cases."""
     ap = argparse.ArgumentParser()
     ap.add_argument("--list", action="store_true")
     ap.add_argument("--bin")
@@ -518,15 +528,15 @@ def main():
     ap.add_argument("cases", nargs="*")
     a = ap.parse_args()
     if a.list:
-        print("\n".join(CASES))
+        print("\n".join(cases))
         return 0
     failed = skipped = 0
-    for name in a.cases or list(CASES):
+    for name in a.cases or list(cases):
         work = os.path.join(a.work, name)
         shutil.rmtree(work, ignore_errors=True)
         os.makedirs(work)
         try:
-            CASES[name](Ctx(os.path.abspath(a.bin), a.spv, work))
+            cases[name](Ctx(os.path.abspath(a.bin), a.spv, work))
             print("PASS", name)
         except Skip as e:
             print("SKIP %s: %s" % (name, e))
