@@ -55,12 +55,14 @@ void app_destroy(App *app)
 
 /* ------------------------------------------------------------ parsing */
 
+/* Decimal digits only: strtoull alone would also take leading white space,
+ * a sign, and " -1" as 2^64 - 1. */
 static uint32_t parse_u32(App *app, const char *opt, const char *s, uint32_t min, uint32_t max)
 {
     char *end;
     errno = 0;
     unsigned long long v = strtoull(s, &end, 10);
-    if (errno || end == s || *end || s[0] == '-' || s[0] == '+' || v < min || v > max)
+    if (errno || end == s || *end || !(s[0] >= '0' && s[0] <= '9') || v < min || v > max)
         app_fail(app, EXIT_USAGE, "%s: expected an integer in [%u, %u], got \"%s\"", opt, min, max, s);
     return (uint32_t)v;
 }
