@@ -145,6 +145,17 @@ static void load_mesh(App *app, const char *path, Mesh *mesh)
                      mesh->indices[i], vc);
 }
 
+/* a * b, or UINT64_MAX if that does not fit. */
+static uint64_t mul_saturated(uint64_t a, uint64_t b)
+{
+    return b != 0 && a > UINT64_MAX / b ? UINT64_MAX : a * b;
+}
+
+static uint64_t add_saturated(uint64_t a, uint64_t b)
+{
+    return a > UINT64_MAX - b ? UINT64_MAX : a + b;
+}
+
 static void load_texture(App *app, const TextureArg *arg, Texture *tex)
 {
     size_t size;
@@ -155,7 +166,9 @@ static void load_texture(App *app, const TextureArg *arg, Texture *tex)
                  size < 8 ? "shorter than the magic" : "wrong magic, expected \"WVTEX1\\0\\0\"");
     }
     uint32_t w = le32(data + 8), h = le32(data + 12), layers = le32(data + 16);
-    uint64_t expected = 20 + (uint64_t)w * h * layers * 16;
+    /* Saturating: 2^31 x 2^31 texels of 16 bytes would otherwise wrap
+     * around to 0 and match a header-only file. No file is UINT64_MAX long. */
+    uint64_t expected = add_saturated(20, mul_saturated(mul_saturated((uint64_t)w * h, layers), 16));
     char problem[160] = "";
     if (w == 0 || h == 0)
         snprintf(problem, sizeof problem, "zero width or height");
@@ -164,6 +177,9 @@ static void load_texture(App *app, const TextureArg *arg, Texture *tex)
                  arg->cube ? "cube" : "2d", arg->cube ? 6u : 1u, layers);
     else if (arg->cube && w != h)
         snprintf(problem, sizeof problem, "cube faces must be square, file has %ux%u", w, h);
+    else if (expected == UINT64_MAX)
+        snprintf(problem, sizeof problem, "size mismatch: header %ux%ux%u needs more than 2^64 bytes, file has %zu",
+                 w, h, layers, size);
     else if (size != expected)
         snprintf(problem, sizeof problem, "size mismatch: header %ux%ux%u needs %llu bytes, file has %zu",
                  w, h, layers, (unsigned long long)expected, size);
