@@ -210,6 +210,28 @@ static void load_blob(App *app, const char *path, Blob *blob)
         app_fail(app, EXIT_INPUT, "%s: uniform file is empty", path);
 }
 
+#ifdef WEAVER_HAVE_SPIRV_TOOLS
+/* Copies the first line of src, writing each byte outside printable ASCII
+ * as \xNN: spirv-val quotes names from the module, and a hostile module's
+ * bytes must not break the one-line message or reach the terminal raw. */
+static void first_line_printable(char *dst, size_t dst_len, const char *src)
+{
+    size_t n = 0;
+    for (const unsigned char *p = (const unsigned char *)src; *p && *p != '\n'; p++) {
+        int printable = *p >= 0x20 && *p < 0x7f;
+        size_t len = printable ? 1 : 4;
+        if (n + len >= dst_len)
+            break;
+        if (printable)
+            dst[n] = (char)*p;
+        else
+            snprintf(dst + n, 5, "\\x%02x", *p);
+        n += len;
+    }
+    dst[n] = 0;
+}
+#endif
+
 static void load_shader(App *app, const char *path, ShaderStage stage, Shader *sh)
 {
     size_t size;
@@ -226,12 +248,8 @@ static void load_shader(App *app, const char *path, ShaderStage stage, Shader *s
     spv_context ctx = spvContextCreate(SPV_ENV_VULKAN_1_1);
     spv_diagnostic diag = NULL;
     spv_result_t r = ctx ? spvValidateBinary(ctx, sh->words, sh->word_count, &diag) : SPV_ERROR_INTERNAL;
-    if (r != SPV_SUCCESS) {
-        snprintf(err, sizeof err, "%s", diag && diag->error ? diag->error : "rejected by spirv-val");
-        char *nl = strchr(err, '\n');
-        if (nl)
-            *nl = 0;
-    }
+    if (r != SPV_SUCCESS)
+        first_line_printable(err, sizeof err, diag && diag->error ? diag->error : "rejected by spirv-val");
     spvDiagnosticDestroy(diag);
     spvContextDestroy(ctx);
     if (r != SPV_SUCCESS)
