@@ -273,9 +273,15 @@ typedef struct {
     uint8_t builtin, block, buffer_block;
 } IdInfo;
 
+/* Pass 1 appends one of these per OpMemberDecorate it keeps (order: its
+ * position); merge_member_decorations then sorts them and folds each
+ * struct member's decorations into one, for lookups by binary search.
+ * Appending and sorting keeps a module with millions of member
+ * decorations linear-logarithmic instead of quadratic. */
 typedef struct {
     uint32_t type, member, offset, matrix_stride;
-    uint8_t has_offset, row_major;
+    uint8_t has_offset, has_matrix_stride, row_major;
+    size_t order;
 } MemberInfo;
 
 typedef struct {
@@ -311,13 +317,8 @@ static const uint32_t *def_of(const Scan *s, uint32_t id, uint32_t *op, uint32_t
     return p;
 }
 
-static MemberInfo *member_info(Scan *s, uint32_t type, uint32_t member, int create)
+static MemberInfo *append_member_decoration(Scan *s, uint32_t type, uint32_t member)
 {
-    for (size_t i = 0; i < s->member_count; i++)
-        if (s->members[i].type == type && s->members[i].member == member)
-            return &s->members[i];
-    if (!create)
-        return NULL;
     if (s->member_count == s->member_cap) {
         size_t cap = s->member_cap ? s->member_cap * 2 : 64;
         MemberInfo *m = realloc(s->members, cap * sizeof *m);
@@ -326,11 +327,68 @@ static MemberInfo *member_info(Scan *s, uint32_t type, uint32_t member, int crea
         s->members = m;
         s->member_cap = cap;
     }
-    MemberInfo *m = &s->members[s->member_count++];
+    MemberInfo *m = &s->members[s->member_count];
     memset(m, 0, sizeof *m);
     m->type = type;
     m->member = member;
+    m->order = s->member_count++;
     return m;
+}
+
+static int compare_member_key(const void *a, const void *b)
+{
+    const MemberInfo *x = a, *y = b;
+    if (x->type != y->type)
+        return x->type < y->type ? -1 : 1;
+    if (x->member != y->member)
+        return x->member < y->member ? -1 : 1;
+    return 0;
+}
+
+static int compare_member_order(const void *a, const void *b)
+{
+    int key = compare_member_key(a, b);
+    if (key)
+        return key;
+    const MemberInfo *x = a, *y = b;
+    return (x->order > y->order) - (x->order < y->order);
+}
+
+/* Sorts by (struct, member, position) and folds each member's decorations
+ * into its first record, later ones overriding earlier ones. */
+static void merge_member_decorations(Scan *s)
+{
+    if (s->member_count == 0)
+        return;
+    qsort(s->members, s->member_count, sizeof *s->members, compare_member_order);
+    size_t kept = 0;
+    for (size_t i = 0; i < s->member_count; i++) {
+        const MemberInfo *m = &s->members[i];
+        if (kept == 0 || compare_member_key(&s->members[kept - 1], m) != 0) {
+            s->members[kept++] = *m;
+            continue;
+        }
+        MemberInfo *into = &s->members[kept - 1];
+        if (m->has_offset) {
+            into->offset = m->offset;
+            into->has_offset = 1;
+        }
+        if (m->has_matrix_stride) {
+            into->matrix_stride = m->matrix_stride;
+            into->has_matrix_stride = 1;
+        }
+        into->row_major |= m->row_major;
+    }
+    s->member_count = kept;
+}
+
+/* After merge_member_decorations: the member's decorations, or NULL. */
+static const MemberInfo *member_info(const Scan *s, uint32_t type, uint32_t member)
+{
+    if (s->member_count == 0)
+        return NULL;
+    MemberInfo key = {.type = type, .member = member};
+    return bsearch(&key, s->members, s->member_count, sizeof *s->members, compare_member_key);
 }
 
 static int constant_u32(Scan *s, uint32_t id, uint32_t *value)
@@ -407,7 +465,7 @@ static int struct_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, i
 {
     uint64_t extent = 0;
     for (uint32_t m = 0; m + 2 < wc; m++) {
-        MemberInfo *mi = member_info(s, id, m, 0);
+        const MemberInfo *mi = member_info(s, id, m);
         if (!mi || !mi->has_offset)
             return scan_error(s, "struct %%%u member %u has no Offset", id, m);
         uint64_t sz;
@@ -649,7 +707,7 @@ static int scan_member_decorate(Scan *s, const uint32_t *p, uint32_t wc)
         return 0;
     if (p[3] != SpvDecorationRowMajor && wc < 5)
         return scan_error(s, "short OpMemberDecorate");
-    MemberInfo *m = member_info(s, p[1], p[2], 1);
+    MemberInfo *m = append_member_decoration(s, p[1], p[2]);
     if (!m)
         return scan_error(s, "out of memory");
     if (p[3] == SpvDecorationOffset) {
@@ -657,6 +715,7 @@ static int scan_member_decorate(Scan *s, const uint32_t *p, uint32_t wc)
         m->has_offset = 1;
     } else if (p[3] == SpvDecorationMatrixStride) {
         m->matrix_stride = p[4];
+        m->has_matrix_stride = 1;
     } else {
         m->row_major = 1;
     }
@@ -727,6 +786,7 @@ static int scan_module(Scan *s, Shader *sh, ShaderStage stage)
 {
     if (scan_definitions(s, sh, stage))
         return -1;
+    merge_member_decorations(s);
     /* Pass 2: global variables. Function-local ones have storage class
      * Function and are skipped by scan_variable. */
     const uint32_t *w = sh->words;
