@@ -419,7 +419,7 @@ static int vector_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, i
         return scan_error(s, "bad vector type %%%u", id);
     if (type_extent(s, p[2], 0, 0, depth + 1, &comp))
         return -1;
-    *out = comp * p[3];
+    *out = mul_saturated(comp, p[3]);
     return 0;
 }
 
@@ -437,9 +437,9 @@ static int matrix_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, u
         return -1;
     uint32_t cols = p[3], rows = col[3];
     if (row_major)
-        *out = (uint64_t)(rows - 1) * matrix_stride + cols * comp;
+        *out = add_saturated((uint64_t)(rows - 1) * matrix_stride, mul_saturated(cols, comp));
     else
-        *out = (uint64_t)(cols - 1) * matrix_stride + rows * comp;
+        *out = add_saturated((uint64_t)(cols - 1) * matrix_stride, mul_saturated(rows, comp));
     return 0;
 }
 
@@ -457,7 +457,7 @@ static int array_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, ui
         return scan_error(s, "array %%%u without length or ArrayStride", id);
     if (type_extent(s, p[2], matrix_stride, row_major, depth + 1, &elem))
         return -1;
-    *out = (uint64_t)(len - 1) * stride + elem;
+    *out = add_saturated((uint64_t)(len - 1) * stride, elem);
     return 0;
 }
 
@@ -471,8 +471,8 @@ static int struct_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, i
         uint64_t sz;
         if (type_extent(s, p[2 + m], mi->matrix_stride, mi->row_major, depth + 1, &sz))
             return -1;
-        if (mi->offset + sz > extent)
-            extent = mi->offset + sz;
+        if (add_saturated(mi->offset, sz) > extent)
+            extent = add_saturated(mi->offset, sz);
     }
     *out = extent;
     return 0;
@@ -480,7 +480,9 @@ static int struct_extent(Scan *s, uint32_t id, const uint32_t *p, uint32_t wc, i
 
 /* The number of bytes a shader can read from a value of this type, i.e.
  * from its first byte to its last, with std140/std430 strides taken from the
- * module's own decorations rather than re-derived. */
+ * module's own decorations rather than re-derived. Sums and products
+ * saturate at UINT64_MAX: nested arrays with huge lengths and strides must
+ * not wrap around to a small size that a short uniform file satisfies. */
 static int type_extent(Scan *s, uint32_t id, uint32_t matrix_stride, int row_major, int depth,
                        uint64_t *out)
 {
