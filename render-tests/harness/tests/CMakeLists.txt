@@ -2,7 +2,7 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter)
 
 set(SHADERS quad.vert const.frag tex.vert tex2d.frag cube.frag ubo.vert ubo.frag
-            shadow.vert shadowmain.vert shadowmain.frag)
+            shadow.vert shadowmain.vert shadowmain.frag nested.frag)
 set(SPV_DIR ${CMAKE_CURRENT_BINARY_DIR}/spv)
 set(SPV_FILES)
 foreach(shader ${SHADERS})
@@ -31,7 +31,9 @@ if(WEAVER_SANITIZE)
 endif()
 
 # Test cases live in the scripts; each runs as its own CTest test.
-foreach(script harness_test.py)
+# harness_test.py: rendering and malformed-input cases; fuzz_test.py: the
+# mutation fuzz of every input and its regression cases.
+foreach(script harness_test.py fuzz_test.py)
   execute_process(
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script} --list
     OUTPUT_VARIABLE CASES OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
@@ -44,9 +46,16 @@ foreach(script harness_test.py)
              COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
                      --bin $<TARGET_FILE:weaver-render> --spv ${SPV_DIR}
                      --work ${CMAKE_CURRENT_BINARY_DIR}/work ${case})
+    # The fuzz cases run a thousand mutants each, several times slower
+    # under the sanitizers.
+    if(script STREQUAL "fuzz_test.py")
+      set(timeout 300)
+    else()
+      set(timeout 120)
+    endif()
     set_tests_properties(${case} PROPERTIES
       ENVIRONMENT "${TEST_ENV}"
-      TIMEOUT 120
+      TIMEOUT ${timeout}
       SKIP_RETURN_CODE 77)
   endforeach()
 endforeach()
