@@ -33,8 +33,9 @@ import struct
 import subprocess
 import sys
 
-import harness_test as ht
-from harness_test import check
+sys.dont_write_bytecode = True  # importing harness_test must not leave __pycache__/ in the source tree
+import harness_test as ht  # noqa: E402
+from harness_test import check  # noqa: E402
 
 CASES = {}
 
