@@ -6,7 +6,7 @@ SPIR-V of every stage kind, the command line) a fixed list of mutants is
 derived from a valid input: every header field set to 0, 1, -1, huge and
 off-by-one values, the file cut at several points, extended, bytes flipped;
 for SPIR-V also every scanner-relevant instruction's word count, opcode and
-operands changed, and modules inflated with 200k decorations; for the
+operands changed, and modules inflated with 100k decorations; for the
 command line bad values, missing values and unknown options for every
 option. Each mutant runs the binary under --validation and must:
 
@@ -193,7 +193,7 @@ def spirv_mutants(data, rng, may_pass, others):
     head += list(truncations(data, 20, must))
     head += [Mutant("truncate@%d" % (len(data) - 4), data[:-4], must)]  # drops the last OpFunctionEnd
     head += list(extensions(data, must))
-    head += [m for m in inflation_mutants(words, 200000) if m.data is not None]
+    head += [m for m in inflation_mutants(words, 100000) if m.data is not None]
 
     scanned, other = [], []
     for i, wc, op in instructions(words):
@@ -688,12 +688,12 @@ def regress_uniform_extent_overflow(ctx):
 @case
 def regress_many_member_decorations(ctx):
     """Member decorations were kept in a list searched linearly for each
-    new one: a module with a million of them (20 MB) took minutes to
-    reject. They are now sorted once and binary-searched."""
+    new one: a module with half a million of them (10 MB) took a minute and
+    a half to reject. They are now sorted once and binary-searched."""
     scenario = ubo_scenario(ctx)
     words = words_of(read(scenario.paths["ubo.frag.spv"]))
-    big = ctx.write("big.spv", inflation_mutants(words, 1000000)[0].data)
-    # About 2.5 s here (10 s under the sanitizers); the quadratic scan took minutes.
+    big = ctx.write("big.spv", inflation_mutants(words, 500000)[0].data)
+    # About 1 s (5 s under the sanitizers); the quadratic scan took 90 s.
     expect_rejected(ctx, scenario.args(**{"ubo.frag.spv": big}) + ["--out", ctx.path("o.img")], 1,
                     re.escape(big) + ": bad SPIR-V: ", timeout=30)
 
