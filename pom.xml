@@ -25,6 +25,12 @@
     <jqwik.version>1.9.1</jqwik.version>
     <picocli.version>4.7.6</picocli.version>
     <jmh.version>1.37</jmh.version>
+    <elk.version>0.12.1</elk.version>
+    <!-- ELK's layered algorithm needs Xtend's runtime library without declaring it; ELK 0.12.1
+         is built with Xtext 2.36.0. -->
+    <xtext.version>2.36.0</xtext.version>
+    <!-- ELK asks for guava [15.0,); pinned so builds are repeatable and work offline. -->
+    <guava.version>33.8.0-jre</guava.version>
   </properties>
 
   <dependencyManagement>
@@ -54,6 +60,26 @@
         <groupId>info.picocli</groupId>
         <artifactId>picocli</artifactId>
         <version>${picocli.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.eclipse.elk</groupId>
+        <artifactId>org.eclipse.elk.core</artifactId>
+        <version>${elk.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.eclipse.elk</groupId>
+        <artifactId>org.eclipse.elk.alg.layered</artifactId>
+        <version>${elk.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.eclipse.xtext</groupId>
+        <artifactId>org.eclipse.xtext.xbase.lib</artifactId>
+        <version>${xtext.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.google.guava</groupId>
+        <artifactId>guava</artifactId>
+        <version>${guava.version}</version>
       </dependency>
       <dependency>
         <groupId>org.junit</groupId>
