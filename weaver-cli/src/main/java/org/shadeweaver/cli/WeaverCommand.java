@@ -10,7 +10,7 @@ import picocli.CommandLine.Spec;
 @Command(name = "weaver", mixinStandardHelpOptions = true, version = "weaver 0.1.0",
     description = "Weaves abstract shade trees of GLSL atoms into shaders.",
     subcommands = {WeaveCommand.class, CheckCommand.class, AtomsCommand.class, RenderCommand.class,
-        GoldenCommand.class},
+        GoldenCommand.class, DiagramCommand.class},
     exitCodeListHeading = "%nExit codes:%n",
     exitCodeList = {"0:success", "1:bad input (diagnostics on stderr)", "2:bad usage",
         "3:internal error (a weaver bug; glslang rejecting woven output is one)",

@@ -1,0 +1,76 @@
+package org.shadeweaver.cli;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import org.shadeweaver.WeaveRequest;
+import org.shadeweaver.WeaveResult;
+import org.shadeweaver.Weaver;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.diagram.TreeDiagram;
+import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.source.SourceFile;
+import org.shadeweaver.tree.ShadeTree;
+import org.shadeweaver.tree.TreeParser;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+import picocli.CommandLine.ParentCommand;
+
+/** {@code weaver diagram TREE -o FILE}: draws the tree, its features and, asked, its coercions. */
+@Command(name = "diagram", mixinStandardHelpOptions = true,
+    description = "Draw TREE as SVG: its nodes laid out by the Eclipse Layout Kernel, its features"
+        + " outlined as in the AST paper's editor.")
+final class DiagramCommand implements Callable<Integer> {
+  @ParentCommand WeaverCommand parent;
+  @Mixin Options options;
+
+  @Parameters(paramLabel = "TREE", description = "The tree file.")
+  Path tree;
+
+  @Option(names = {"-o", "--output"}, paramLabel = "FILE", required = true,
+      description = "Write the diagram here.")
+  Path output;
+
+  @Option(names = "--woven",
+      description = "Draw the woven stage beside the tree: every inserted coercion, dimmed, with"
+          + " its types, its cost and the nodes it feeds.")
+  boolean woven;
+
+  @Option(names = "--html",
+      description = "Write one HTML page: the diagram and a table of the nodes and their links.")
+  boolean html;
+
+  @Override
+  public Integer call() {
+    AtomLibrary library = options.loadOrReport(parent.err);
+    if (library == null) return Main.BAD_INPUT;
+    WeaveResult result = new Weaver(library).weave(WeaveRequest.of(tree));
+    Options.print(result.diagnostics(), parent.err);
+    if (!result.succeeded()) {
+      Options.summary(result.diagnostics(), parent.err);
+      return Main.BAD_INPUT;
+    }
+    // The tree as written (the weave above read and checked it the same way): its nodes, arrows
+    // and features are what the diagram draws.
+    Diagnostics again = new Diagnostics();
+    SourceFile source = SourceFile.read(tree, again);
+    ShadeTree parsed = source == null ? null : new TreeParser(again).parse(source);
+    if (parsed == null || again.hasErrors()) {
+      Options.print(again.list(), parent.err);
+      return Main.BAD_INPUT;
+    }
+    TreeDiagram diagram = TreeDiagram.of(parsed, result.program());
+    TreeDiagram.View view = woven ? TreeDiagram.View.WOVEN : TreeDiagram.View.ABSTRACT;
+    try {
+      Files.writeString(output, html ? diagram.html(view) : diagram.svg(view), StandardCharsets.UTF_8);
+    } catch (IOException e) {
+      parent.err.println("weaver: error: cannot write: " + e.getMessage());
+      return Main.BAD_INPUT;
+    }
+    return Main.OK;
+  }
+}
