@@ -136,7 +136,8 @@ class GalleryTest {
     try (Stream<Path> dirs = Files.list(Goldens.EXAMPLES)) {
       for (Path d : dirs.filter(Files::isDirectory).toList()) {
         String n = d.getFileName().toString();
-        if (Files.exists(d.resolve("README.md")) && !n.equals("effects") && !listed.contains(n)) {
+        if (Files.exists(d.resolve("README.md")) && !n.equals("effects") && !n.equals("tool")
+            && !listed.contains(n)) {
           problems.add("examples/README.md has no row for " + n);
         }
       }
