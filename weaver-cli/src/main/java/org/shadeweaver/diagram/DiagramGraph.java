@@ -26,18 +26,22 @@ record DiagramGraph(List<Box> boxes, List<Link> links, List<String> features) {
     features = List.copyOf(features);
   }
 
-  /** How a box or link is drawn: a tree node, an inserted coercion, a global feeding one. */
+  /**
+   * How a box or link is drawn: a tree node, an inserted coercion, a global feeding one, or the
+   * terminal that writes the stage output.
+   */
   enum Style {
     ATOM,
     COERCION,
-    GLOBAL
+    GLOBAL,
+    TERMINAL
   }
 
   /**
    * One box.
    *
-   * @param key unique within the graph: {@code n:} and the tree id, {@code c:} and the woven id,
-   *     or {@code g:} and a global's name
+   * @param key unique within the graph: {@code n:} and the tree id, {@code c:} or {@code t:} and
+   *     the woven id (a coercion, the terminal), or {@code g:} and a global's name
    * @param lines its text, the first line the title
    * @param features indices into {@link DiagramGraph#features()}, ascending
    */
@@ -70,9 +74,9 @@ record DiagramGraph(List<Box> boxes, List<Link> links, List<String> features) {
   }
 
   /**
-   * The woven stage: the tree's nodes, every coercion node, and every global a coercion reads;
-   * a link for each input that reads another node's output (or a coerced global), labelled with
-   * the param, the value and its type. The terminal is left out: it only writes the output.
+   * The woven stage: the tree's nodes, every coercion node, every global a coercion reads, and
+   * the terminal that writes the stage output; a link for each input that reads another node's
+   * output (or a coerced global), labelled with the param, the value and its type.
    */
   static DiagramGraph ofProgram(ShadeTree tree, WovenProgram program) {
     List<String> features = featureNames(tree);
@@ -84,6 +88,10 @@ record DiagramGraph(List<Box> boxes, List<Link> links, List<String> features) {
       if (n.role() == WovenNode.Role.COERCION) {
         keys.put(n.id(), "c:" + n.id());
         boxes.put("c:" + n.id(), coercionBox(n));
+      }
+      if (n.role() == WovenNode.Role.TERMINAL) {
+        keys.put(n.id(), "t:" + n.id());
+        boxes.put("t:" + n.id(), terminalBox(n));
       }
     }
     Map<String, Link> links = new LinkedHashMap<>();
@@ -174,6 +182,13 @@ record DiagramGraph(List<Box> boxes, List<Link> links, List<String> features) {
         List.of(n.atomName(), c.from() + " -> " + c.to(), "cost " + c.cost()), Style.COERCION,
         List.of(), "coercion " + n.atomName() + " #" + n.id() + ": " + c.from() + " -> " + c.to()
             + " (cost " + c.cost() + ")");
+  }
+
+  private static Box terminalBox(WovenNode n) {
+    List<String> lines = new ArrayList<>(List.of("output"));
+    for (WovenNode.Input in : n.inputs()) lines.add(in.param() + " : " + in.type());
+    return new Box("t:" + n.id(), lines, Style.TERMINAL, List.of(),
+        "the terminal: writes the stage output");
   }
 
   private static Box globalBox(WovenProgram program, WovenNode.Input in) {

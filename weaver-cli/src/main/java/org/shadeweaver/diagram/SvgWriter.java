@@ -8,7 +8,8 @@ import java.util.List;
  * features with their colours and offsets. Tree nodes are drawn solid; inserted coercions, the
  * globals they read and the links they make are dimmed, like the weaver's glue in the paper's
  * figures. Every element that a reader (or a test) looks for carries a class and a data
- * attribute: {@code node}, {@code coercion}, {@code global}, {@code link}, {@code feature-outline}.
+ * attribute: {@code node}, {@code coercion}, {@code global}, {@code terminal}, {@code link},
+ * {@code feature-outline}.
  */
 final class SvgWriter {
   /** A titled panel; {@code prefix} keeps its mask ids apart from another panel's. */
@@ -21,6 +22,8 @@ final class SvgWriter {
 
   private static final String INK = "#1d2a44";
   private static final String DIM = "#8a8f99";
+  private static final String WOVEN_LEGEND =
+      "inserted by the weaver: coercion (from -> to type, cost), the global it reads, the output";
 
   private SvgWriter() {}
 
@@ -33,6 +36,7 @@ final class SvgWriter {
     }
     width += PANEL_GAP * (panels.size() - 1);
     List<String> features = panels.get(0).layout().graph().features();
+    width = Math.max(width, legendWidth(features, panels.size() > 1));
     int legendTop = MARGIN + TITLE_HEIGHT + height + 8;
     int legendRows = features.size() + (panels.size() > 1 ? 1 : 0);
     int total = legendTop + legendRows * LEGEND_ROW + MARGIN;
@@ -95,6 +99,7 @@ final class SvgWriter {
       case ATOM -> "node";
       case COERCION -> "coercion";
       case GLOBAL -> "global";
+      case TERMINAL -> "terminal";
     };
     boolean solid = box.style() == DiagramGraph.Style.ATOM;
     svg.append("<g class=\"").append(kind).append("\" data-key=\"").append(Xml.escape(box.key()))
@@ -102,7 +107,8 @@ final class SvgWriter {
         .append(Xml.escape(box.tooltip())).append("</title>\n");
     svg.append("<rect x=\"").append(b.x()).append("\" y=\"").append(b.y()).append("\" width=\"")
         .append(b.width()).append("\" height=\"").append(b.height()).append("\" rx=\"")
-        .append(box.style() == DiagramGraph.Style.GLOBAL ? b.height() / 2 : FeatureOutlines.RADIUS)
+        .append(box.style() == DiagramGraph.Style.GLOBAL || box.style() == DiagramGraph.Style.TERMINAL
+            ? b.height() / 2 : FeatureOutlines.RADIUS)
         .append("\" fill=\"").append(solid ? "#f3f6fc" : "#f4f4f4").append("\" stroke=\"")
         .append(solid ? INK : DIM).append("\" stroke-width=\"1.5\"")
         .append(solid ? "" : " stroke-dasharray=\"4 3\"").append("/>\n");
@@ -126,8 +132,8 @@ final class SvgWriter {
           .append(" fill=\"none\" stroke=\"").append(FeatureOutlines.color(f))
           .append("\" stroke-width=\"").append(FeatureOutlines.RING).append("\"/>\n");
       svg.append("<text class=\"legend-feature\" x=\"38\" y=\"").append(y + 12).append("\" fill=\"")
-          .append(INK).append("\">feature ").append(Xml.escape(features.get(f)))
-          .append(" (outline ").append(FeatureOutlines.offset(f)).append(" px out)</text>\n");
+          .append(INK).append("\">").append(Xml.escape(featureLegend(features, f)))
+          .append("</text>\n");
     }
     if (woven) {
       int y = features.size() * LEGEND_ROW;
@@ -135,9 +141,22 @@ final class SvgWriter {
           .append(" fill=\"#f4f4f4\" stroke=\"").append(DIM)
           .append("\" stroke-dasharray=\"4 3\" opacity=\"0.75\"/>\n");
       svg.append("<text x=\"38\" y=\"").append(y + 12).append("\" fill=\"").append(INK)
-          .append("\">inserted by the weaver: coercion (from -&gt; to type, cost) or the global it reads</text>\n");
+          .append("\">").append(Xml.escape(WOVEN_LEGEND)).append("</text>\n");
     }
     svg.append("</g>\n");
+  }
+
+  private static String featureLegend(List<String> features, int f) {
+    return "feature " + features.get(f) + " (outline " + FeatureOutlines.offset(f) + " px out)";
+  }
+
+  /** Wide enough for the longest legend line. */
+  private static int legendWidth(List<String> features, boolean woven) {
+    int longest = woven ? WOVEN_LEGEND.length() : 0;
+    for (int f = 0; f < features.size(); f++) {
+      longest = Math.max(longest, featureLegend(features, f).length());
+    }
+    return MARGIN + 38 + (int) Math.ceil(longest * ElkLayouter.CHAR_WIDTH) + MARGIN;
   }
 
   private static void marker(StringBuilder svg, String id, String color) {

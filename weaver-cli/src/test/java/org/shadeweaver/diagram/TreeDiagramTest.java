@@ -119,6 +119,12 @@ class TreeDiagramTest {
             && l.getAttribute("data-to").equals(to)), c.label() + " -> " + to);
       }
     }
+    // The terminal that writes the pixel colour, fed by the output node.
+    WovenNode terminal = glass.result().program().nodes().stream()
+        .filter(n -> n.role() == WovenNode.Role.TERMINAL).findFirst().orElseThrow();
+    assertEquals(1, byClass(svg, "g", "terminal").size());
+    assertTrue(links.stream().anyMatch(l -> l.getAttribute("data-from").equals("n:sum")
+        && l.getAttribute("data-to").equals("t:" + terminal.id())), "sum -> terminal");
     // Both panels: the woven one (left) and the abstract one (right), each with every tree node.
     assertEquals(2 * glass.tree().nodes().size(), byClass(svg, "g", "node").size());
   }
