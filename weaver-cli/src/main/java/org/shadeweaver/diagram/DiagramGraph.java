@@ -9,9 +9,9 @@ import org.shadeweaver.tree.Endpoint;
 import org.shadeweaver.tree.Feature;
 import org.shadeweaver.tree.ShadeTree;
 import org.shadeweaver.tree.TreeNode;
-import org.shadeweaver.weave.WovenGlobal;
-import org.shadeweaver.weave.WovenNode;
-import org.shadeweaver.weave.WovenProgram;
+import org.shadeweaver.program.WovenGlobal;
+import org.shadeweaver.program.WovenNode;
+import org.shadeweaver.program.WovenProgram;
 
 /**
  * What one panel of a diagram shows, before layout: boxes with their text, the links between

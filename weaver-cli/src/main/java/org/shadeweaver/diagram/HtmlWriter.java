@@ -4,8 +4,8 @@ import java.util.HashMap;
 import java.util.Map;
 import org.shadeweaver.tree.ShadeTree;
 import org.shadeweaver.tree.TreeNode;
-import org.shadeweaver.weave.WovenNode;
-import org.shadeweaver.weave.WovenProgram;
+import org.shadeweaver.program.WovenNode;
+import org.shadeweaver.program.WovenProgram;
 
 /**
  * One self-contained page: the diagram as inline SVG, then a table of the woven nodes in

@@ -3,8 +3,8 @@ package org.shadeweaver.diagram;
 import java.util.ArrayList;
 import java.util.List;
 import org.shadeweaver.tree.ShadeTree;
-import org.shadeweaver.weave.WovenNode;
-import org.shadeweaver.weave.WovenProgram;
+import org.shadeweaver.program.WovenNode;
+import org.shadeweaver.program.WovenProgram;
 
 /**
  * A picture of what the weaver did and why: the abstract tree laid out by the Eclipse Layout

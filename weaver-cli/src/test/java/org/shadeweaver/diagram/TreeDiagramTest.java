@@ -24,7 +24,7 @@ import org.shadeweaver.source.SourceFile;
 import org.shadeweaver.tree.ShadeTree;
 import org.shadeweaver.tree.TreeNode;
 import org.shadeweaver.tree.TreeParser;
-import org.shadeweaver.weave.WovenNode;
+import org.shadeweaver.program.WovenNode;
 import org.w3c.dom.Document;
 import org.w3c.dom.Element;
 import org.w3c.dom.NodeList;
