@@ -92,14 +92,17 @@ public final class Weaver {
     List<TreeNode> sorted = TopologicalSorter.sort(tree, outputId, diagnostics);
     if (diagnostics.hasErrors()) return failed(diagnostics);
 
-    StageWeaver stages = new StageWeaver(library, search(request));
+    StageWeaver stages = new StageWeaver(library, search(request, Stage.FRAGMENT),
+        search(request, Stage.VERTEX));
     StageSpec unplanned = FragmentStage.spec(tree, sorted, library, terminal, request.variants(),
         request.renormalizeVaryings(), Map.of());
-    SpaceInference inference = new SpaceInference(library, search(request), request.spaces(),
+    SpaceInference inference = new SpaceInference(library, search(request, Stage.FRAGMENT),
+        search(request, Stage.VERTEX), request.spaces(),
         request.costOrder(), unplanned.readType(), request.variants());
     SpaceInference.Plan plan = inference.plan(unplanned.nodes(), unplanned.arrows());
     if (forcedSpaces != null) plan = plan.withSpaces(forcedSpaces);
-    Woven chosen = weaveStages(stages, unplanned, plan.spaces(), plan, request, diagnostics);
+    Woven chosen = weaveStages(stages, inference, unplanned, plan.spaces(), plan, request,
+        diagnostics);
     if (chosen == null) return failed(diagnostics);
     SpaceChoice choice = choice(stages, unplanned, plan, chosen, inference, request);
 
@@ -119,11 +122,14 @@ public final class Weaver {
    * vertex stage is woven even when only the fragment is asked for, when spaces were chosen,
    * since its cost is part of the choice; its errors count only when it was asked for.
    */
-  private Woven weaveStages(StageWeaver stages, StageSpec unplanned, Map<String, String> spaces,
+  private Woven weaveStages(StageWeaver stages, SpaceInference inference, StageSpec unplanned,
+      Map<String, String> spaces,
       SpaceInference.Plan plan, WeaveRequest request, Diagnostics diagnostics) {
     StageSpec bound = unplanned.withBindings(plan.bindings(unplanned.nodes(), spaces))
         .withHoistedUniforms(!spaces.isEmpty());
-    PerVertexSplit split = PerVertexSplit.of(bound, plan.perVertex(), library, request.variants());
+    PerVertexSplit split = PerVertexSplit.of(bound, plan.perVertex(),
+        inference.conversions(unplanned.nodes(), unplanned.arrows(), spaces, plan.perVertex()),
+        library, request.variants());
     WovenProgram fragment = stages.weave(split.fragment(), names(request), diagnostics);
     if (fragment == null) return null;
     if (!request.vertexStage() && spaces.isEmpty()) return new Woven(fragment, null);
@@ -144,7 +150,7 @@ public final class Weaver {
     if (plan.spaces().isEmpty()) return SpaceChoice.fixed(cost);
     Cost runnerUpCost = null;
     if (plan.runnerUp() != null) {
-      Woven other = weaveStages(stages, unplanned, plan.runnerUp(), plan,
+      Woven other = weaveStages(stages, inference, unplanned, plan.runnerUp(), plan,
           request.withVertexStage(false), new Diagnostics());
       if (other != null) runnerUpCost = ProgramCost.of(other.fragment, other.vertex);
     }
@@ -171,11 +177,18 @@ public final class Weaver {
     return locations;
   }
 
-  private CoercionSearch search(WeaveRequest request) {
+  /**
+   * The coercion search of one stage. A coercion reads only what its stage has: the fragment
+   * stage's never read mesh attributes, the vertex stage's never read varyings, and the vertex
+   * stage prefers a coercion's {@code @vertex-stage} variant (a tangent frame from the mesh
+   * attributes instead of the interpolated varyings).
+   */
+  private CoercionSearch search(WeaveRequest request, Stage stage) {
     SpaceModel spaces = request.spaces();
-    return searches.computeIfAbsent(List.of(request.order(), request.variants(), spaces),
-        k -> new CoercionSearch(library.coercions(request.variants()), request.order(),
-            CostModel.declared(), CoercionSearch.MAX_DEPTH, spaces::keepsLength));
+    return searches.computeIfAbsent(List.of(request.order(), request.variants(), spaces, stage),
+        k -> new CoercionSearch(VertexStage.coercions(library, request.variants(), stage),
+            request.order(), CostModel.declared(), CoercionSearch.MAX_DEPTH,
+            spaces::keepsLength));
   }
 
   private static NameAllocator names(WeaveRequest request) {

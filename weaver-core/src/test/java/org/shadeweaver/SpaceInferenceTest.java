@@ -80,6 +80,25 @@ class SpaceInferenceTest {
   }
 
   @Test
+  void bumpMappingLightsInTangentSpaceWithLAndVTakenThereBeforeInterpolation() throws IOException {
+    String tree = Files.readString(Path.of("../examples/space-free/bump-mapping/bump-mapping.tree"));
+    WeaveResult r = new Weaver(STANDARD).weave(WeaveRequest.of("b.tree", tree)
+        .withProfile(Profile.VULKAN).withVertexStage(true)
+        .withSpaces(new SpaceModel(Set.of("T2O", "O2W", "W2E"))));
+    assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
+    assertEquals("T", r.spaces().spaces().get("diffuse"));
+    assertEquals("T", r.spaces().spaces().get("specular"));
+    assertEquals("O", r.spaces().spaces().get("light"));
+    String vertex = r.vertex().glsl();
+    assertTrue(vertex.contains("out VEC3_T_VEC toLight_light_t;"), vertex);
+    assertTrue(vertex.contains("coercion DirectionObjectToTangent@vertex-stage"), vertex);
+    assertTrue(r.glsl().contains("in VEC3_T_VEC toEye_view_t;"), r.glsl());
+    // Without an orthonormal frame declared, tangent space has the wrong metric: object space.
+    SpaceChoice rigidOnly = weave("b.tree", tree, Set.of("O2W", "W2E")).spaces();
+    assertEquals("O", rigidOnly.spaces().get("diffuse"));
+  }
+
+  @Test
   void aUnitNormalStaysUnitThroughAUnitaryTransformOnly() {
     String tree = "node d = FreeLambert\nnode n = NormalMap\nn -> d\n";
     // Tangent-space normal into world space: renormalized unless T2O and O2W are unitary.

@@ -20,6 +20,7 @@ import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.tree.Arrow;
 import org.shadeweaver.types.SemanticType;
 import org.shadeweaver.program.Frequency;
+import org.shadeweaver.weave.InputMatcher;
 import org.shadeweaver.weave.StageSpec;
 import org.shadeweaver.weave.VertexStage;
 
@@ -45,15 +46,18 @@ public final class SpaceInference {
 
   private final AtomLibrary library;
   private final CoercionSearch search;
+  private final CoercionSearch vertexSearch;
   private final SpaceModel spaces;
   private final CostOrder order;
   private final Function<Global, SemanticType> readType;
   private final List<String> variants;
 
-  public SpaceInference(AtomLibrary library, CoercionSearch search, SpaceModel spaces,
-      CostOrder order, Function<Global, SemanticType> readType, List<String> variants) {
+  public SpaceInference(AtomLibrary library, CoercionSearch search, CoercionSearch vertexSearch,
+      SpaceModel spaces, CostOrder order, Function<Global, SemanticType> readType,
+      List<String> variants) {
     this.library = library;
     this.search = search;
+    this.vertexSearch = vertexSearch;
     this.spaces = spaces;
     this.order = order;
     this.readType = readType;
@@ -236,10 +240,10 @@ public final class SpaceInference {
         Cost[] table = new Cost[theirs.size() * mine.size()];
         for (int a = 0; a < theirs.size(); a++) {
           SemanticType from = source.type.bind(bind(source.parent.atom(), theirs.get(a)));
-          if (interpolated) from = library.types().afterInterpolation(from);
           for (int b = 0; b < mine.size(); b++) {
-            table[a * mine.size() + b] = pathCost(from, p.type().bind(bind(n.atom(), mine.get(b))),
-                at);
+            SemanticType target = p.type().bind(bind(n.atom(), mine.get(b)));
+            table[a * mine.size() + b] = interpolated
+                ? interpolatedCost(from, target, mine.get(b)).cost() : pathCost(from, target, at);
           }
         }
         factors.add(new Factor(List.of(q, x), table));
@@ -315,6 +319,54 @@ public final class SpaceInference {
   }
 
   /**
+   * How a per-vertex result reaches a per-pixel input: either interpolated as it is and coerced
+   * per pixel, or first taken to the input's space in the vertex stage (a linear map, so
+   * interpolation keeps it exact) and only renormalized per pixel, whichever costs less.
+   *
+   * @param convert the space to convert to in the vertex stage, or null to coerce per pixel
+   */
+  public record Arrival(Cost cost, String convert) {}
+
+  /** The cheaper {@link Arrival} of a per-vertex value of type {@code from} at {@code target}. */
+  private Arrival interpolatedCost(SemanticType from, SemanticType target, String space) {
+    Cost perPixel = pathCost(library.types().afterInterpolation(from), target, Frequency.PIXEL);
+    String fromSpace = from.code("basis");
+    if (fromSpace == null || fromSpace.equals(space)) return new Arrival(perPixel, null);
+    SemanticType there = from.with("basis", space);
+    Cost converted = Elimination.add(pathCost(from, there, Frequency.VERTEX),
+        pathCost(library.types().afterInterpolation(there), target, Frequency.PIXEL));
+    return Elimination.better(converted, perPixel, order) ? new Arrival(converted, space)
+        : new Arrival(perPixel, null);
+  }
+
+  /**
+   * For the chosen spaces: each per-vertex node's results to take to another space in the vertex
+   * stage before interpolation (tree id to spaces), where that is what the cost chose.
+   */
+  public Map<String, Set<String>> conversions(List<StageSpec.StageNode> nodes,
+      List<Arrow> allArrows, Map<String, String> chosen, Set<String> perVertex) {
+    Arrows arrows = new Arrows(allArrows);
+    Map<String, StageSpec.StageNode> byId = new HashMap<>();
+    for (StageSpec.StageNode n : nodes) byId.put(n.treeNode().id(), n);
+    Map<String, Set<String>> out = new LinkedHashMap<>();
+    for (StageSpec.StageNode n : nodes) {
+      String space = chosen.get(n.treeNode().id());
+      if (space == null || perVertex.contains(n.treeNode().id())) continue;
+      for (Port p : n.atom().params()) {
+        if (!p.type().hasVariables()) continue;
+        Source source = source(n, p, byId, arrows);
+        if (source == null || source.parent == null) continue;
+        String parent = source.parent.treeNode().id();
+        if (!perVertex.contains(parent) || !chosen.containsKey(parent)) continue;
+        SemanticType from = source.type.bind(bind(source.parent.atom(), chosen.get(parent)));
+        Arrival a = interpolatedCost(from, p.type().bind(bind(n.atom(), space)), space);
+        if (a.convert() != null) out.computeIfAbsent(parent, k -> new TreeSet<>()).add(a.convert());
+      }
+    }
+    return out;
+  }
+
+  /**
    * The cost of bringing a fixed source (parent output or default global) to {@code target}, for
    * a node that runs per vertex ({@code vertex}) or per pixel.
    */
@@ -325,7 +377,7 @@ public final class SpaceInference {
       return freeVaryingCost(g, target, space, vertex);
     }
     // Work on a uniform alone is hoisted to the host, once per model.
-    if (g.kind() == GlobalKind.UNIFORM) return pathCost(g.type(), target, Frequency.MODEL);
+    if (g.kind() == GlobalKind.UNIFORM) return uniformCost(g, target, vertex);
     if (vertex) return pathCost(g.type(), target, Frequency.VERTEX);
     return pathCost(readType.apply(g), target, Frequency.PIXEL);
   }
@@ -358,7 +410,8 @@ public final class SpaceInference {
       Global attribute = provider.global(p.defaultGlobal());
       if (attribute == null) attribute = library.global(p.defaultGlobal());
       if (attribute == null) return null;
-      Optional<CoercionPath> path = search.find(attribute.type(), p.type().bind(bind(provider, space)));
+      Optional<CoercionPath> path =
+          vertexSearch.find(attribute.type(), p.type().bind(bind(provider, space)));
       if (path.isEmpty()) return null;
       vertex = vertex.plus(Cost.at(Frequency.VERTEX, beyondPosition(attribute, path.get())));
     }
@@ -371,7 +424,8 @@ public final class SpaceInference {
     int shared = 0;
     if (position != null && !position.params().isEmpty()
         && attribute.name().equals(position.params().get(0).defaultGlobal())) {
-      Optional<CoercionPath> clip = search.find(attribute.type(), position.params().get(0).type());
+      Optional<CoercionPath> clip =
+          vertexSearch.find(attribute.type(), position.params().get(0).type());
       if (clip.isPresent()) {
         List<CoercionPath.Step> a = path.steps();
         List<CoercionPath.Step> b = clip.get().steps();
@@ -458,10 +512,27 @@ public final class SpaceInference {
     return table;
   }
 
-  /** The cost of the best coercion path at one frequency; null when there is none. */
+  /**
+   * The cost of the best coercion path at one frequency, found by that stage's search (the
+   * vertex stage's coercions read attributes, the fragment stage's varyings); null when there is
+   * none.
+   */
   private Cost pathCost(SemanticType from, SemanticType to, Frequency frequency) {
-    Optional<CoercionPath> path = search.find(from, to);
+    CoercionSearch s = frequency == Frequency.VERTEX ? vertexSearch : search;
+    Optional<CoercionPath> path = s.find(from, to);
     return path.map(p -> Cost.at(frequency, p.cost())).orElse(null);
+  }
+
+  /**
+   * A uniform's coercions run once per model on the host when they read no other global that
+   * varies (a tangent frame does); otherwise where the node runs.
+   */
+  private Cost uniformCost(Global g, SemanticType target, boolean vertex) {
+    Frequency at = vertex ? Frequency.VERTEX : Frequency.PIXEL;
+    Optional<CoercionPath> path = (vertex ? vertexSearch : search).find(g.type(), target);
+    if (path.isEmpty()) return null;
+    return Cost.at(InputMatcher.isHostComputable(path.get()) ? Frequency.MODEL : at,
+        path.get().cost());
   }
 
   /** The unitary transforms the chosen spaces rely on, for the shader's header. */

@@ -30,7 +30,7 @@ import org.shadeweaver.types.SemanticType;
  * new uniform is introduced, so matching always succeeds. Inserted coercions become nodes whose
  * products stay available to later inputs.
  */
-final class InputMatcher {
+public final class InputMatcher {
   private final AtomLibrary library;
   private final CoercionSearch search;
   private final NameAllocator names;
@@ -144,7 +144,8 @@ final class InputMatcher {
       Value gv = globalValue(g, false);
       Choice viaDefault = candidates(gv, target, null, false, 0, 0);
       if (viaDefault != null && hoistUniforms && g.kind() == GlobalKind.UNIFORM
-          && !viaDefault.path.steps().isEmpty() && viaDefault.value.source() == null) {
+          && !viaDefault.path.steps().isEmpty() && viaDefault.value.source() == null
+          && isHostComputable(viaDefault.path)) {
         viaDefault = hoisted(g, viaDefault.path);
       }
       if (viaDefault != null) {
@@ -264,6 +265,14 @@ final class InputMatcher {
     }
     return new Choice(existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0,
         0);
+  }
+
+  /** True when no step of the path reads a global that varies over the mesh (a tangent frame). */
+  public static boolean isHostComputable(CoercionPath path) {
+    for (CoercionPath.Step s : path.steps()) {
+      for (Global g : s.coercion().globals()) if (g.kind() != GlobalKind.UNIFORM) return false;
+    }
+    return true;
   }
 
   /** {@code lightPos_w} in object space is {@code lightPos_o}; otherwise a suffix is added. */

@@ -2,6 +2,7 @@ package org.shadeweaver.weave;
 
 import java.util.ArrayList;
 import java.util.HashMap;
+import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
@@ -44,9 +45,13 @@ public record PerVertexSplit(StageSpec fragment, List<StageSpec.StageNode> verte
     return new PerVertexSplit(fragment, List.of(), List.of(), Set.of());
   }
 
-  /** Moves the nodes of {@code moved} (tree ids) of a fragment spec whose variables are bound. */
-  public static PerVertexSplit of(StageSpec fragment, Set<String> moved, AtomLibrary library,
-      List<String> variants) {
+  /**
+   * Moves the nodes of {@code moved} (tree ids) of a fragment spec whose variables are bound.
+   * {@code conversions} names, per moved node, the spaces its results are also taken to in the
+   * vertex stage before interpolation (for consumers there), each in a varying of its own.
+   */
+  public static PerVertexSplit of(StageSpec fragment, Set<String> moved,
+      Map<String, Set<String>> conversions, AtomLibrary library, List<String> variants) {
     if (moved.isEmpty()) return none(fragment);
     List<StageSpec.StageNode> fragmentNodes = new ArrayList<>();
     List<StageSpec.StageNode> vertexNodes = new ArrayList<>();
@@ -58,13 +63,25 @@ public record PerVertexSplit(StageSpec fragment, List<StageSpec.StageNode> verte
         continue;
       }
       Map<String, String> writes = new HashMap<>();
-      for (Port r : n.atom().returns()) writes.put(r.name(), varyingName(r, n));
-      varyings.addAll(writes.values());
+      for (Port r : n.atom().returns()) writes.put(r.name(), varyingName(r, n, null));
       addProviders(n, library, variants, vertexNodes, vertexArrows);
       vertexNodes.add(new StageSpec.StageNode(n.treeNode(), n.atom(), n.features(), n.bindings(),
           writes));
-      fragmentNodes.add(StageSpec.StageNode.of(n.treeNode(), reader(n, writes), n.features(),
-          Map.of()));
+      List<Conversion> converted = new ArrayList<>();
+      for (String space : conversions.getOrDefault(n.treeNode().id(), Set.of())) {
+        for (Port r : n.atom().returns()) {
+          if (!r.type().hasVariables()) continue;
+          Conversion c = new Conversion(r, space, r.name() + "_" + lower(space),
+              varyingName(r, n, space));
+          converted.add(c);
+          addConverter(n, c, vertexNodes, vertexArrows);
+        }
+      }
+      Map<String, String> read = new LinkedHashMap<>(writes);
+      for (Conversion c : converted) read.put(c.port(), c.varying());
+      varyings.addAll(read.values());
+      fragmentNodes.add(StageSpec.StageNode.of(n.treeNode(), reader(n, read, converted),
+          n.features(), Map.of()));
     }
     for (Arrow a : fragment.arrows()) {
       if (moved.contains(a.from().node()) && moved.contains(a.to().node())) vertexArrows.add(a);
@@ -101,19 +118,62 @@ public record PerVertexSplit(StageSpec fragment, List<StageSpec.StageNode> verte
     }
   }
 
-  /** The varying a moved node's return travels in: port and node id, as an identifier. */
-  private static String varyingName(Port r, StageSpec.StageNode n) {
-    return r.name() + "_" + n.treeNode().id().replaceAll("[^A-Za-z0-9]", "_");
+  /** A moved node's return, also taken to another space in the vertex stage. */
+  private record Conversion(Port ret, String space, String port, String varying) {}
+
+  /**
+   * A vertex-stage node that reads the moved node's return in another space (the matcher adds
+   * the coercion) and writes it to its own varying.
+   */
+  private static void addConverter(StageSpec.StageNode n, Conversion c,
+      List<StageSpec.StageNode> out, List<Arrow> arrows) {
+    Port r = c.ret();
+    SemanticType there = r.type().bind(n.bindings()).with("basis", c.space());
+    Position at = n.treeNode().position();
+    Atom a = n.atom();
+    Atom converter = new Atom(a.name(), org.shadeweaver.atoms.Stage.VERTEX,
+        List.of(new Port("value", there, null, r.doc(), r.position())),
+        List.of(new Port(c.port(), there, null, r.doc(), r.position())), List.of(), List.of(),
+        List.of(), -1, Set.of(), false, false,
+        List.of("Taken to " + c.space() + " space per vertex, before interpolation."),
+        Operation.INDEPENDENT, c.port() + " = value;", a.position(), null);
+    String id = n.treeNode().id() + "." + lower(c.space());
+    out.add(new StageSpec.StageNode(new TreeNode(id, a.name(), at), converter, List.of(), Map.of(),
+        Map.of(c.port(), c.varying())));
+    arrows.add(new Arrow(new Endpoint(n.treeNode().id(), r.name(), at),
+        new Endpoint(id, "value", at)));
   }
 
-  /** The fragment stage's stand-in: the same returns, each read from its varying. */
-  private static Atom reader(StageSpec.StageNode n, Map<String, String> writes) {
+  private static String lower(String space) {
+    return space.toLowerCase(java.util.Locale.ROOT);
+  }
+
+  /** The varying a moved node's return travels in: port, node id and space, as an identifier. */
+  private static String varyingName(Port r, StageSpec.StageNode n, String space) {
+    return r.name() + "_" + n.treeNode().id().replaceAll("[^A-Za-z0-9]", "_")
+        + (space == null ? "" : "_" + lower(space));
+  }
+
+  /**
+   * The fragment stage's stand-in: the same returns, each read from its varying, and a return
+   * for each conversion (the value in another space), so consumers there take that one.
+   */
+  private static Atom reader(StageSpec.StageNode n, Map<String, String> writes,
+      List<Conversion> converted) {
     Atom a = n.atom();
     List<Port> returns = new ArrayList<>();
     List<Global> globals = new ArrayList<>();
     StringBuilder body = new StringBuilder();
-    for (Port r : a.returns()) {
-      SemanticType t = r.type().bind(n.bindings());
+    List<Port> all = new ArrayList<>(a.returns());
+    Map<String, SemanticType> types = new HashMap<>();
+    for (Port r : a.returns()) types.put(r.name(), r.type().bind(n.bindings()));
+    for (Conversion c : converted) {
+      SemanticType there = types.get(c.ret().name()).with("basis", c.space());
+      all.add(new Port(c.port(), there, null, c.ret().doc(), c.ret().position()));
+      types.put(c.port(), there);
+    }
+    for (Port r : all) {
+      SemanticType t = types.get(r.name());
       String varying = writes.get(r.name());
       returns.add(new Port(r.name(), t, null, r.doc(), r.position()));
       globals.add(new Global(varying, GlobalKind.VARYING, t, r.doc() + " (per vertex)",

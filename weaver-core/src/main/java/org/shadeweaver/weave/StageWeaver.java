@@ -4,6 +4,7 @@ import org.shadeweaver.program.WovenProgram;
 import java.util.ArrayList;
 import java.util.List;
 import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.source.Diagnostics;
 
@@ -15,11 +16,15 @@ import org.shadeweaver.source.Diagnostics;
  */
 public final class StageWeaver {
   private final AtomLibrary library;
-  private final CoercionSearch search;
+  private final CoercionSearch fragmentSearch;
+  private final CoercionSearch vertexSearch;
 
-  public StageWeaver(AtomLibrary library, CoercionSearch search) {
+  /** A weaver of stages with each stage's coercion search. */
+  public StageWeaver(AtomLibrary library, CoercionSearch fragmentSearch,
+      CoercionSearch vertexSearch) {
     this.library = library;
-    this.search = search;
+    this.fragmentSearch = fragmentSearch;
+    this.vertexSearch = vertexSearch;
   }
 
   /** The woven stage, or null after reporting errors. */
@@ -29,6 +34,7 @@ public final class StageWeaver {
     for (int i = 0; i < spec.nodes().size(); i++) {
       spec.nodes().get(i).writes().forEach(nodes.get(i)::writeGlobal);
     }
+    CoercionSearch search = spec.stage() == Stage.VERTEX ? vertexSearch : fragmentSearch;
     InputMatcher matcher = new InputMatcher(library, search, names, spec.readType(),
         spec.hoistUniforms(), diagnostics);
     InputMatcher.Matched matched = matcher.match(spec.arrows(), nodes, nodes.size() + 1);

@@ -30,6 +30,8 @@ import org.shadeweaver.types.SemanticType;
 public final class VertexStage {
   /** The vertex atom whose return feeds gl_Position. */
   public static final String POSITION_ATOM = "VertexPosition";
+  /** The variant a coercion has for the vertex stage, when its usual body reads varyings. */
+  public static final String VARIANT = "vertex-stage";
 
   private VertexStage() {}
 
@@ -76,6 +78,23 @@ public final class VertexStage {
           "the mesh layout has no attribute '" + g.name() + "' (it has "
           + String.join(", ", new TreeSet<>(Profile.MESH_ATTRIBUTES.keySet())) + ")");
     }
+  }
+
+  /**
+   * The coercions a stage may use, with the given variants: none that reads a global its stage
+   * lacks (attributes in the fragment stage, varyings in the vertex stage); in the vertex stage,
+   * each coercion's {@link #VARIANT} variant where it has one.
+   */
+  public static List<Atom> coercions(AtomLibrary library, List<String> variants, Stage stage) {
+    List<String> asked = new ArrayList<>();
+    if (stage == Stage.VERTEX) asked.add(VARIANT);
+    asked.addAll(variants);
+    GlobalKind lacking = stage == Stage.VERTEX ? GlobalKind.VARYING : GlobalKind.ATTRIBUTE;
+    List<Atom> out = new ArrayList<>();
+    for (Atom c : library.coercions(asked)) {
+      if (c.globals().stream().noneMatch(g -> g.kind() == lacking)) out.add(c);
+    }
+    return out;
   }
 
   /**
