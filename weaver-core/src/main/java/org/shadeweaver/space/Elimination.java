@@ -83,6 +83,28 @@ final class Elimination {
     return new Result(assignment, total, true);
   }
 
+  /** The same sum with every variable's one-variable factors added into one. */
+  static List<Factor> mergeUnary(int[] sizes, List<Factor> factors) {
+    Cost[][] unary = new Cost[sizes.length][];
+    List<Factor> out = new ArrayList<>();
+    for (Factor f : factors) {
+      if (f.scope().size() != 1) {
+        out.add(f);
+        continue;
+      }
+      int v = f.scope().get(0);
+      if (unary[v] == null) {
+        unary[v] = f.table().clone();
+      } else {
+        for (int i = 0; i < sizes[v]; i++) unary[v][i] = add(unary[v][i], f.table()[i]);
+      }
+    }
+    for (int v = 0; v < sizes.length; v++) {
+      if (unary[v] != null) out.add(new Factor(List.of(v), unary[v]));
+    }
+    return out;
+  }
+
   /** The factor over {@code rest} left by minimizing out {@code x}, and the argmin as a factor. */
   private static Factor[] eliminate(int x, List<Integer> rest, List<Factor> touching, int[] sizes,
       CostOrder order, int[] assignment) {

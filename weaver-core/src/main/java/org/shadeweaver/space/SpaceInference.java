@@ -129,6 +129,7 @@ public final class SpaceInference {
     for (Map<Integer, Function<String, Cost>> users : shared.values()) {
       addSharedFactor(users, domains, factors);
     }
+    factors = Elimination.mergeUnary(sizes, factors);
     Elimination.Result best = Elimination.minimize(sizes, factors, order);
     if (best.cost() == null) return Plan.NONE;
     Map<String, String> chosen = assignment(variable, domains, best.assignment());
@@ -239,9 +240,9 @@ public final class SpaceInference {
         List<String> theirs = domains.get(q);
         Cost[] table = new Cost[theirs.size() * mine.size()];
         for (int a = 0; a < theirs.size(); a++) {
-          SemanticType from = source.type.bind(bind(source.parent.atom(), theirs.get(a)));
+          SemanticType from = inSpace(source.type, theirs.get(a));
           for (int b = 0; b < mine.size(); b++) {
-            SemanticType target = p.type().bind(bind(n.atom(), mine.get(b)));
+            SemanticType target = inSpace(p.type(), mine.get(b));
             table[a * mine.size() + b] = interpolated
                 ? interpolatedCost(from, target, mine.get(b)).cost() : pathCost(from, target, at);
           }
@@ -250,7 +251,7 @@ public final class SpaceInference {
       } else {
         Cost[] table = new Cost[mine.size()];
         for (int b = 0; b < mine.size(); b++) {
-          table[b] = sourceCost(source, p.type().bind(bind(n.atom(), mine.get(b))), mine.get(b),
+          table[b] = sourceCost(source, inSpace(p.type(), mine.get(b)), mine.get(b),
               vertex);
         }
         factors.add(new Factor(List.of(x), table));
@@ -329,12 +330,13 @@ public final class SpaceInference {
 
   /** The cheaper {@link Arrival} of a per-vertex value of type {@code from} at {@code target}. */
   private Arrival interpolatedCost(SemanticType from, SemanticType target, String space) {
-    Cost perPixel = pathCost(library.types().afterInterpolation(from), target, Frequency.PIXEL);
+    Cost perPixel = pathCost(interpolated(from), target, Frequency.PIXEL);
     String fromSpace = from.code("basis");
     if (fromSpace == null || fromSpace.equals(space)) return new Arrival(perPixel, null);
-    SemanticType there = from.with("basis", space);
+    SemanticType there = typeCache.computeIfAbsent(List.of(from, space, "basis"),
+        k -> from.with("basis", space));
     Cost converted = Elimination.add(pathCost(from, there, Frequency.VERTEX),
-        pathCost(library.types().afterInterpolation(there), target, Frequency.PIXEL));
+        pathCost(interpolated(there), target, Frequency.PIXEL));
     return Elimination.better(converted, perPixel, order) ? new Arrival(converted, space)
         : new Arrival(perPixel, null);
   }
@@ -358,8 +360,8 @@ public final class SpaceInference {
         if (source == null || source.parent == null) continue;
         String parent = source.parent.treeNode().id();
         if (!perVertex.contains(parent) || !chosen.containsKey(parent)) continue;
-        SemanticType from = source.type.bind(bind(source.parent.atom(), chosen.get(parent)));
-        Arrival a = interpolatedCost(from, p.type().bind(bind(n.atom(), space)), space);
+        SemanticType from = inSpace(source.type, chosen.get(parent));
+        Arrival a = interpolatedCost(from, inSpace(p.type(), space), space);
         if (a.convert() != null) out.computeIfAbsent(parent, k -> new TreeSet<>()).add(a.convert());
       }
     }
@@ -393,7 +395,7 @@ public final class SpaceInference {
     SemanticType written = (ret != null ? ret.type() : g.type()).bind(bind(provider, space));
     if (providerCost(g, space) == null) return null;
     if (vertexNode) return pathCost(written, target, Frequency.VERTEX);
-    return pathCost(library.types().afterInterpolation(written), target, Frequency.PIXEL);
+    return pathCost(interpolated(written), target, Frequency.PIXEL);
   }
 
   /**
@@ -411,7 +413,7 @@ public final class SpaceInference {
       if (attribute == null) attribute = library.global(p.defaultGlobal());
       if (attribute == null) return null;
       Optional<CoercionPath> path =
-          vertexSearch.find(attribute.type(), p.type().bind(bind(provider, space)));
+          vertexSearch.find(attribute.type(), inSpace(p.type(), space));
       if (path.isEmpty()) return null;
       vertex = vertex.plus(Cost.at(Frequency.VERTEX, beyondPosition(attribute, path.get())));
     }
@@ -504,8 +506,8 @@ public final class SpaceInference {
         java.util.Arrays.fill(table, Cost.ZERO);
       }
       for (int b = 0; b < mine.size(); b++) {
-        SemanticType from = bestOut.type().bind(bind(n.atom(), mine.get(b)));
-        if (vertex) from = library.types().afterInterpolation(from);
+        SemanticType from = inSpace(bestOut.type(), mine.get(b));
+        if (vertex) from = interpolated(from);
         table[b] = Elimination.add(table[b], pathCost(from, bestIn.type(), Frequency.PIXEL));
       }
     }
@@ -533,6 +535,23 @@ public final class SpaceInference {
     if (path.isEmpty()) return null;
     return Cost.at(InputMatcher.isHostComputable(path.get()) ? Frequency.MODEL : at,
         path.get().cost());
+  }
+
+  /** Types in a space, and after interpolation: made once (a type is costly to build). */
+  private final Map<List<Object>, SemanticType> typeCache = new HashMap<>();
+
+  /** {@code type} with its basis variables bound to {@code space}. */
+  private SemanticType inSpace(SemanticType type, String space) {
+    if (!type.hasVariables()) return type;
+    return typeCache.computeIfAbsent(List.of(type, space), k -> {
+      Map<String, String> b = new HashMap<>();
+      for (String slot : type.slots()) if (slot != null && slot.startsWith("$")) b.put(slot, space);
+      return type.bind(b);
+    });
+  }
+
+  private SemanticType interpolated(SemanticType type) {
+    return typeCache.computeIfAbsent(List.of(type), k -> library.types().afterInterpolation(type));
   }
 
   /** The unitary transforms the chosen spaces rely on, for the shader's header. */
