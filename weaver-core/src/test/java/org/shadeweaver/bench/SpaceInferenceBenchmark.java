@@ -1,5 +1,7 @@
 package org.shadeweaver.bench;
 
+import java.util.List;
+import java.util.Map;
 import java.util.Set;
 import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
@@ -17,12 +19,29 @@ import org.shadeweaver.SpaceFreeTrees;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.atoms.Stage;
+import org.shadeweaver.search.CoercionSearch;
+import org.shadeweaver.search.CostModel;
+import org.shadeweaver.search.SearchOrder;
+import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.source.SourceFile;
+import org.shadeweaver.space.CostOrder;
+import org.shadeweaver.space.SpaceInference;
 import org.shadeweaver.space.SpaceModel;
+import org.shadeweaver.tree.ShadeTree;
+import org.shadeweaver.tree.TreeChecker;
+import org.shadeweaver.tree.TreeNode;
+import org.shadeweaver.tree.TreeParser;
+import org.shadeweaver.weave.FragmentStage;
+import org.shadeweaver.weave.StageSpec;
+import org.shadeweaver.weave.TopologicalSorter;
+import org.shadeweaver.weave.VertexStage;
 
 /**
- * Weave time in-process of synthetic space-free trees of 10 to 10,000 space-free nodes, space
- * inference (variable elimination over the whole tree) and both stages included, with a rigid
- * model and view declared. Run by {@code scripts/bench}.
+ * Synthetic space-free trees of 10 to 10,000 space-free nodes with a rigid model and view
+ * declared: {@code search} times space inference alone (building the factors and variable
+ * elimination), {@code spaceFree} the whole weave of both stages. Run by {@code scripts/bench}.
  */
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
@@ -36,12 +55,36 @@ public class SpaceInferenceBenchmark {
 
   private Weaver weaver;
   private WeaveRequest request;
+  private SpaceInference inference;
+  private StageSpec spec;
 
   @Setup
   public void setUp() {
-    weaver = new Weaver(AtomLibrary.standard().library());
-    request = WeaveRequest.of("space-free.tree", SpaceFreeTrees.generate(7, nodes))
-        .withVertexStage(true).withSpaces(new SpaceModel(Set.of("O2W", "W2E")));
+    AtomLibrary library = AtomLibrary.standard().library();
+    weaver = new Weaver(library);
+    String text = SpaceFreeTrees.generate(7, nodes);
+    SpaceModel rigid = new SpaceModel(Set.of("O2W", "W2E"));
+    request = WeaveRequest.of("space-free.tree", text).withVertexStage(true).withSpaces(rigid);
+    Diagnostics diagnostics = new Diagnostics();
+    ShadeTree tree = new TreeParser(diagnostics).parse(new SourceFile("space-free.tree", text));
+    List<TreeNode> sorted = TopologicalSorter.sort(tree,
+        TreeChecker.checkStructure(tree, diagnostics), diagnostics);
+    Atom terminal = StageSpec.terminal("terminal", Stage.FRAGMENT, "color",
+        library.types().parse("VEC4_RGB"), "");
+    spec = FragmentStage.spec(tree, sorted, library, terminal, List.of(), true, Map.of());
+    inference = new SpaceInference(library, search(library, rigid, Stage.FRAGMENT),
+        search(library, rigid, Stage.VERTEX), rigid, CostOrder.LEXICOGRAPHIC, spec.readType(),
+        List.of());
+  }
+
+  private static CoercionSearch search(AtomLibrary library, SpaceModel spaces, Stage stage) {
+    return new CoercionSearch(VertexStage.coercions(library, List.of(), stage), SearchOrder.PAPER,
+        CostModel.declared(), CoercionSearch.MAX_DEPTH, spaces::keepsLength);
+  }
+
+  @Benchmark
+  public SpaceInference.Plan search() {
+    return inference.plan(spec.nodes(), spec.arrows());
   }
 
   @Benchmark
