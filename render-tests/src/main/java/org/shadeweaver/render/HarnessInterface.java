@@ -1,0 +1,682 @@
+package org.shadeweaver.render;
+
+import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Set;
+import org.shadeweaver.emit.Profile;
+
+/**
+ * The interface between this module and the C harness {@code weaver-render}, written once: the
+ * vertex layout, the descriptor bindings, the binary file headers (mesh, texture, output image),
+ * the timings file, the lines the harness prints for its caller, and its exit codes. Where
+ * weaver-core already fixes a fact (the descriptor set, the uniform block and sampler bindings,
+ * the mesh attributes' locations: {@link Profile}) it is read from there.
+ *
+ * <p>The Java writers and readers ({@link Mesh}, {@link MeshBuilder}, {@link Texture},
+ * {@link RenderedImage}, {@link RenderInputs}, {@link RenderJob}, {@link HandWrittenStage},
+ * {@link WeaverRender}) take the facts from here; {@link #cHeader} generates {@link #HEADER}, which
+ * the harness's C sources include, and {@link #json} generates {@link #JSON}, which the harness's
+ * Python tests and {@code scripts/bench-report} read. Both files are checked in;
+ * {@code HarnessInterfaceTest} fails while either differs from this description and rewrites them
+ * with {@code -Dweaver.update=true} ({@link #REGENERATE}), as does {@link #main} with
+ * {@code --write}.
+ *
+ * <p>Every number in the files is little endian; floats are IEEE 754 binary32, counts and sizes
+ * unsigned 32-bit.
+ */
+public final class HarnessInterface {
+  private HarnessInterface() {}
+
+  /** The generated C header, from the repository root. */
+  public static final Path HEADER = Path.of("render-tests/harness/src/harness_interface.h");
+  /** The generated JSON the scripts read, from the repository root. */
+  public static final Path JSON = Path.of("render-tests/harness/harness_interface.json");
+  /** The command that rewrites both generated files. */
+  public static final String REGENERATE = "mvn -B -o -q -pl atoms,weaver-core,render-tests -am test"
+      + " -Dtest=HarnessInterfaceTest -Dsurefire.failIfNoSpecifiedTests=false"
+      + " -Dweaver.update=true";
+
+  /** Bytes of a float. */
+  public static final int FLOAT_BYTES = 4;
+  /** Bytes of a u32: a header field, an index. */
+  public static final int U32_BYTES = 4;
+
+  // ------------------------------------------------------------------------------ vertex layout
+
+  /**
+   * The mesh's vertex attributes, in location order, interleaved in one vertex buffer of floats.
+   * The attribute global and its location are weaver-core's {@link Profile#MESH_ATTRIBUTES}.
+   */
+  public enum Attribute {
+    POSITION("position", "aPosition", 3, "position"),
+    NORMAL("normal", "aNormal", 3, "unit normal"),
+    TANGENT("tangent", "aTangent", 4, "unit tangent, handedness in w"),
+    TEXCOORD("texcoord", "aTexCoord", 2, "texture coordinate");
+
+    private final String key;
+    private final String global;
+    private final int components;
+    private final String meaning;
+
+    Attribute(String key, String global, int components, String meaning) {
+      this.key = key;
+      this.global = global;
+      this.components = components;
+      this.meaning = meaning;
+    }
+
+    /** Its name in the JSON and in messages. */
+    public String key() {
+      return key;
+    }
+
+    /** The woven shader's attribute global. */
+    public String global() {
+      return global;
+    }
+
+    public int location() {
+      return Profile.MESH_ATTRIBUTES.get(global);
+    }
+
+    /** Floats it takes. */
+    public int components() {
+      return components;
+    }
+
+    /** Floats before it in a vertex. */
+    public int offset() {
+      int o = 0;
+      for (Attribute a : values()) {
+        if (a == this) return o;
+        o += a.components;
+      }
+      throw new AssertionError();
+    }
+
+    public int byteOffset() {
+      return offset() * FLOAT_BYTES;
+    }
+
+    /** {@code vec3} and so on: what a vertex shader declares at its location. */
+    public String glslType() {
+      return "vec" + components;
+    }
+
+    /** The Vulkan vertex attribute format. */
+    public String vulkanFormat() {
+      StringBuilder f = new StringBuilder("VK_FORMAT_");
+      for (int i = 0; i < components; i++) f.append("RGBA".charAt(i)).append(8 * FLOAT_BYTES);
+      return f.append("_SFLOAT").toString();
+    }
+
+    public String meaning() {
+      return meaning;
+    }
+
+    /** The attribute at {@code location}, or null. */
+    public static Attribute at(int location) {
+      for (Attribute a : values()) if (a.location() == location) return a;
+      return null;
+    }
+  }
+
+  /** Floats per vertex. */
+  public static final int VERTEX_FLOATS = vertexFloats();
+  /** Bytes per vertex. */
+  public static final int VERTEX_STRIDE = VERTEX_FLOATS * FLOAT_BYTES;
+  /** Bytes per index (u32, a triangle list). */
+  public static final int INDEX_BYTES = U32_BYTES;
+
+  private static int vertexFloats() {
+    Set<String> globals = new HashSet<>();
+    int floats = 0;
+    for (Attribute a : Attribute.values()) {
+      Integer location = Profile.MESH_ATTRIBUTES.get(a.global);
+      if (location == null || location != a.ordinal()) {
+        throw new IllegalStateException("the harness's attribute " + a.global + " is at location "
+            + a.ordinal() + ", weaver-core's Profile.MESH_ATTRIBUTES says " + location);
+      }
+      globals.add(a.global);
+      floats += a.components;
+    }
+    if (!globals.equals(Profile.MESH_ATTRIBUTES.keySet())) {
+      throw new IllegalStateException("Profile.MESH_ATTRIBUTES " + Profile.MESH_ATTRIBUTES
+          + " has attributes the harness's vertex layout lacks");
+    }
+    return floats;
+  }
+
+  // ----------------------------------------------------------------------------------- bindings
+
+  /** The descriptor set of every resource. */
+  public static final int DESCRIPTOR_SET = Profile.DESCRIPTOR_SET;
+  /** The vertex stage's uniform block, the bytes of {@code --vs-uniforms}. */
+  public static final int VERTEX_UNIFORMS_BINDING = Profile.VERTEX_BLOCK_BINDING;
+  /** The fragment stage's uniform block, the bytes of {@code --fs-uniforms}. */
+  public static final int FRAGMENT_UNIFORMS_BINDING = Profile.FRAGMENT_BLOCK_BINDING;
+  /**
+   * Samplers are bound from here up (the weaver's and a hand-written pair's convention; the
+   * harness takes a sampler at any binding the uniform blocks leave free).
+   */
+  public static final int FIRST_SAMPLER_BINDING = Profile.FIRST_SAMPLER_BINDING;
+  /** The shadow pre-pass's uniform block ({@code --shadow-uniforms}), in that pass's own set. */
+  public static final int SHADOW_UNIFORMS_BINDING = 0;
+
+  // -------------------------------------------------------------------------------------- files
+
+  /**
+   * A binary file's header: an 8-byte magic (ASCII, NUL padded), then u32 fields.
+   *
+   * @param key its name in the JSON and the C macros
+   * @param payload what follows the header, in words
+   */
+  public record Header(String key, String magic, List<String> fields, String payload) {
+    public Header {
+      fields = List.copyOf(fields);
+    }
+
+    public byte[] magicBytes() {
+      return magic.getBytes(StandardCharsets.US_ASCII);
+    }
+
+    public int headerBytes() {
+      return magic.length() + U32_BYTES * fields.size();
+    }
+
+    /** The byte offset of {@code field}. */
+    public int offset(String field) {
+      int i = fields.indexOf(field);
+      if (i < 0) throw new IllegalArgumentException(key + " has no field " + field);
+      return magic.length() + U32_BYTES * i;
+    }
+
+    /** The magic without its NUL padding, {@code WVMESH1}: what messages call the format. */
+    public String label() {
+      return magic.replace("\0", "");
+    }
+
+    /** The magic as messages quote it: a NUL written {@code \0}. */
+    public String magicText() {
+      return magic.replace("\0", "\\0");
+    }
+
+    /**
+     * A little-endian buffer of the header and {@code payloadBytes} more, the header written
+     * (one value per field) and the position after it.
+     */
+    public ByteBuffer start(int payloadBytes, int... values) {
+      if (values.length != fields.size()) {
+        throw new IllegalArgumentException(key + " has " + fields.size() + " fields");
+      }
+      ByteBuffer b = ByteBuffer.allocate(headerBytes() + payloadBytes).order(ByteOrder.LITTLE_ENDIAN);
+      b.put(magicBytes());
+      for (int v : values) b.putInt(v);
+      return b;
+    }
+
+    /** True when {@code bytes} hold the whole header and start with the magic. */
+    public boolean matches(byte[] bytes) {
+      return bytes.length >= headerBytes()
+          && new String(bytes, 0, magic.length(), StandardCharsets.US_ASCII).equals(magic);
+    }
+
+    /** The unsigned value of {@code field} in {@code bytes}. */
+    public long field(byte[] bytes, String field) {
+      return Integer.toUnsignedLong(ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN)
+          .getInt(offset(field)));
+    }
+  }
+
+  /** Bytes of an RGBA float texel: a texture's texels and the output image's pixels. */
+  public static final int TEXEL_BYTES = 4 * FLOAT_BYTES;
+  /** The Vulkan format of those texels (textures and the colour target). */
+  public static final String TEXEL_FORMAT = "VK_FORMAT_R32G32B32A32_SFLOAT";
+  /** Layers of a 2D texture and of a cube map (+X, -X, +Y, -Y, +Z, -Z). */
+  public static final int TEXTURE_LAYERS_2D = 1;
+  public static final int TEXTURE_LAYERS_CUBE = 6;
+
+  /** The mesh ({@code --mesh}). */
+  public static final Header MESH = new Header("mesh", "WVMESH1\0",
+      List.of("vertexCount", "indexCount"),
+      "vertexCount vertices of VERTEX_STRIDE bytes, then indexCount u32 indices (a triangle list)");
+  /** A texture ({@code --texture}). */
+  public static final Header TEXTURE = new Header("texture", "WVTEX1\0\0",
+      List.of("width", "height", "layers"),
+      "width*height*layers RGBA float texels, layer by layer, rows top to bottom");
+  /** The output image ({@code --out}). */
+  public static final Header IMAGE = new Header("image", "WVIMG1\0\0", List.of("width", "height"),
+      "width*height RGBA float pixels, rows top to bottom");
+
+  /** The binary file headers. */
+  public static List<Header> headers() {
+    return List.of(MESH, TEXTURE, IMAGE);
+  }
+
+  /**
+   * The timings file ({@code --timings}): a line {@code FRAME N CPU MS GPU MS} per frame (GPU
+   * {@code noGpu} when the device has no timestamps), then {@code MEDIAN MS}; {@code decimals}
+   * digits after the point.
+   */
+  public record Timings(String frame, String cpu, String gpu, String noGpu, String median,
+      int decimals) {
+    /** The median line's start. */
+    public String medianPrefix() {
+      return median + " ";
+    }
+  }
+
+  public static final Timings TIMINGS = new Timings("frame", "cpu_ms", "gpu_ms", "-1",
+      "median_cpu_ms", 6);
+
+  // ------------------------------------------------------------------------- output and exits
+
+  /** The lines weaver-render prints on stdout for its caller, each a prefix and a value. */
+  public enum OutputLine {
+    DEVICE("device: ", "the device, its driver and API versions"),
+    DRIVER_INFO("driver-info: ", "the driver's own description, when it gives one"),
+    NONFINITE("nonfinite: ", "how many floats of the image are NaN or infinite");
+
+    private final String prefix;
+    private final String meaning;
+
+    OutputLine(String prefix, String meaning) {
+      this.prefix = prefix;
+      this.meaning = meaning;
+    }
+
+    public String prefix() {
+      return prefix;
+    }
+
+    /** The value of this line in {@code output}, or "" when there is none. */
+    public String in(String output) {
+      for (String l : output.split("\n")) if (l.startsWith(prefix)) return l.substring(prefix.length()).strip();
+      return "";
+    }
+  }
+
+  /** weaver-render's exit codes. */
+  public enum ExitCode {
+    OK(0, "ok"),
+    INPUT(1, "bad input"),
+    USAGE(2, "bad usage"),
+    VULKAN(3, "Vulkan failure"),
+    MISSING(4, "missing layer/driver"),
+    VALIDATION(5, "validation messages");
+
+    private final int code;
+    private final String meaning;
+
+    ExitCode(int code, String meaning) {
+      this.code = code;
+      this.meaning = meaning;
+    }
+
+    public int code() {
+      return code;
+    }
+
+    public String meaning() {
+      return meaning;
+    }
+  }
+
+  // ---------------------------------------------------------------------------------- generated
+
+  private static final String GENERATED = "GENERATED from render-tests/src/main/java/org/"
+      + "shadeweaver/render/HarnessInterface.java: do not edit.";
+
+  /** The C header the harness includes ({@link #HEADER}). */
+  public static String cHeader() {
+    StringBuilder h = new StringBuilder();
+    h.append("""
+        /* The harness interface: the vertex layout, the descriptor bindings, the
+         * file headers, the timings file, the stdout lines and the exit codes that
+         * weaver-render shares with the Java side (org.shadeweaver.render) and the
+         * Python scripts (which read ../harness_interface.json). Every number in
+         * the files is little endian.
+         *
+        """);
+    h.append(" * ").append(GENERATED).append("\n");
+    h.append(" * Change the description there and regenerate with\n");
+    h.append(" *   ").append(REGENERATE).append("\n");
+    h.append(" * (HarnessInterfaceTest fails while this file is stale). */\n");
+    h.append("#ifndef WEAVER_HARNESS_INTERFACE_H\n#define WEAVER_HARNESS_INTERFACE_H\n\n");
+
+    section(h, "vertex layout");
+    h.append("/* One interleaved vertex buffer of floats, by location:\n");
+    for (Attribute a : Attribute.values()) {
+      h.append(String.format(Locale.ROOT, " *   %d %-10s %s bytes %2d-%2d  %s\n", a.location(),
+          a.global(), a.glslType(), a.byteOffset(), a.byteOffset() + a.components() * FLOAT_BYTES - 1,
+          a.meaning()));
+    }
+    h.setLength(h.length() - 1);
+    h.append(" */\n");
+    define(h, "VERTEX_FLOATS", VERTEX_FLOATS);
+    define(h, "VERTEX_STRIDE", VERTEX_STRIDE, "bytes");
+    define(h, "VERTEX_ATTRIBUTES", Attribute.values().length);
+    List<String> offsets = new ArrayList<>();
+    List<String> formats = new ArrayList<>();
+    for (Attribute a : Attribute.values()) {
+      offsets.add(Integer.toString(a.byteOffset()));
+      formats.add(a.vulkanFormat());
+    }
+    h.append("/* By location; the formats need <vulkan/vulkan.h>. */\n");
+    h.append("#define VERTEX_ATTRIBUTE_OFFSETS {").append(String.join(", ", offsets)).append("}\n");
+    h.append("#define VERTEX_ATTRIBUTE_FORMATS \\\n    {").append(String.join(", ", formats))
+        .append("}\n");
+    define(h, "INDEX_BYTES", INDEX_BYTES, "u32, a triangle list");
+    h.append('\n');
+
+    section(h, "bindings");
+    define(h, "DESCRIPTOR_SET", DESCRIPTOR_SET, "of every resource");
+    define(h, "VS_UNIFORMS_BINDING", VERTEX_UNIFORMS_BINDING, "--vs-uniforms");
+    define(h, "FS_UNIFORMS_BINDING", FRAGMENT_UNIFORMS_BINDING, "--fs-uniforms");
+    define(h, "FIRST_SAMPLER_BINDING", FIRST_SAMPLER_BINDING,
+        "the weaver's samplers; any free binding works");
+    define(h, "SHADOW_UNIFORMS_BINDING", SHADOW_UNIFORMS_BINDING,
+        "--shadow-uniforms, in the shadow pass's set");
+    h.append('\n');
+
+    section(h, "files");
+    for (Header f : headers()) {
+      String p = f.key().toUpperCase(Locale.ROOT);
+      h.append("/* ").append(f.key()).append(": \"").append(f.magicText()).append('"');
+      for (String field : f.fields()) h.append(", u32 ").append(field);
+      h.append(";\n * then ").append(f.payload()).append(". */\n");
+      h.append("#define ").append(p).append("_MAGIC ").append(cString(f.magic())).append('\n');
+      define(h, p + "_MAGIC_BYTES", f.magic().length());
+      h.append("#define ").append(p).append("_MAGIC_TEXT ")
+          .append(cString('"' + f.magicText() + '"')).append(" /* as messages quote it */\n");
+      for (String field : f.fields()) define(h, p + "_" + snake(field) + "_OFFSET", f.offset(field));
+      define(h, p + "_HEADER_BYTES", f.headerBytes());
+    }
+    define(h, "TEXEL_BYTES", TEXEL_BYTES, "RGBA float: texture texels and image pixels");
+    h.append("#define TEXEL_FORMAT ").append(TEXEL_FORMAT).append('\n');
+    define(h, "TEXTURE_LAYERS_2D", TEXTURE_LAYERS_2D);
+    define(h, "TEXTURE_LAYERS_CUBE", TEXTURE_LAYERS_CUBE, "+X, -X, +Y, -Y, +Z, -Z");
+    h.append("/* --vs-uniforms, --fs-uniforms, --shadow-uniforms: the std140 block's bytes, no"
+        + " header. */\n");
+    h.append('\n');
+
+    section(h, "timings file");
+    String number = "%." + TIMINGS.decimals() + "f";
+    String frame = TIMINGS.frame() + " %u " + TIMINGS.cpu() + " " + number + " " + TIMINGS.gpu() + " ";
+    h.append("#define TIMINGS_FRAME_LINE ").append(cString(frame + number + "\n")).append('\n');
+    h.append("#define TIMINGS_FRAME_LINE_NO_GPU ").append(cString(frame + TIMINGS.noGpu() + "\n"))
+        .append('\n');
+    h.append("#define TIMINGS_MEDIAN_LINE ").append(cString(TIMINGS.medianPrefix() + number + "\n"))
+        .append('\n');
+    h.append('\n');
+
+    section(h, "stdout lines");
+    for (OutputLine l : OutputLine.values()) {
+      h.append("#define OUTPUT_").append(l.name()).append(' ').append(cString(l.prefix()))
+          .append(" /* ").append(l.meaning).append(" */\n");
+    }
+    h.append('\n');
+
+    section(h, "exit codes");
+    h.append("enum {\n");
+    for (ExitCode e : ExitCode.values()) {
+      h.append("    EXIT_").append(e.name()).append(" = ").append(e.code()).append(", /* ")
+          .append(e.meaning()).append(" */\n");
+    }
+    h.append("};\n");
+    h.append("/* The usage text's list of them. */\n#define EXIT_CODES_TEXT");
+    for (String line : exitCodesText()) h.append(" \\\n    ").append(cString(line + "\n"));
+    h.append("\n\n#endif\n");
+    return h.toString();
+  }
+
+  /** The usage text's lines listing the exit codes, wrapped at 90 columns. */
+  static List<String> exitCodesText() {
+    String first = "exit codes: ";
+    List<String> lines = new ArrayList<>();
+    StringBuilder line = new StringBuilder(first);
+    ExitCode[] codes = ExitCode.values();
+    for (int i = 0; i < codes.length; i++) {
+      String item = codes[i].code() + " " + codes[i].meaning() + (i + 1 < codes.length ? "," : "");
+      if (line.length() > first.length() && line.length() + 1 + item.length() > 90) {
+        lines.add(line.toString());
+        line = new StringBuilder(" ".repeat(first.length()));
+      } else if (line.length() > first.length()) {
+        line.append(' ');
+      }
+      line.append(item);
+    }
+    lines.add(line.toString());
+    return lines;
+  }
+
+  private static void section(StringBuilder h, String name) {
+    h.append("/* ").append("-".repeat(Math.max(3, 70 - name.length()))).append(' ').append(name)
+        .append(" */\n");
+  }
+
+  private static void define(StringBuilder h, String name, int value) {
+    h.append("#define ").append(name).append(' ').append(value).append('\n');
+  }
+
+  private static void define(StringBuilder h, String name, int value, String comment) {
+    h.append("#define ").append(name).append(' ').append(value).append(" /* ").append(comment)
+        .append(" */\n");
+  }
+
+  /** vertexCount to VERTEX_COUNT. */
+  private static String snake(String camel) {
+    return camel.replaceAll("([a-z])([A-Z])", "$1_$2").toUpperCase(Locale.ROOT);
+  }
+
+  /** A C string literal of {@code s} (printable ASCII, NUL, newline). */
+  static String cString(String s) {
+    StringBuilder b = new StringBuilder("\"");
+    for (int i = 0; i < s.length(); i++) {
+      char c = s.charAt(i);
+      boolean octalNext = i + 1 < s.length() && s.charAt(i + 1) >= '0' && s.charAt(i + 1) <= '7';
+      switch (c) {
+        case '\0' -> b.append(octalNext ? "\\000" : "\\0");
+        case '\n' -> b.append("\\n");
+        case '"' -> b.append("\\\"");
+        case '\\' -> b.append("\\\\");
+        default -> {
+          if (c < 0x20 || c > 0x7e) throw new IllegalArgumentException("not printable: " + s);
+          b.append(c);
+        }
+      }
+    }
+    return b.append('"').toString();
+  }
+
+  /** The JSON the Python scripts read ({@link #JSON}). */
+  public static String json() {
+    StringBuilder j = new StringBuilder("{\n");
+    j.append("  \"generated\": ").append(jsonString(GENERATED + " Regenerate with: " + REGENERATE))
+        .append(",\n");
+    j.append("  \"byte_order\": \"little\",\n");
+    j.append("  \"vertex\": {\n");
+    j.append("    \"floats\": ").append(VERTEX_FLOATS).append(",\n");
+    j.append("    \"stride\": ").append(VERTEX_STRIDE).append(",\n");
+    j.append("    \"index_bytes\": ").append(INDEX_BYTES).append(",\n");
+    j.append("    \"attributes\": [\n");
+    Attribute[] attributes = Attribute.values();
+    for (int i = 0; i < attributes.length; i++) {
+      Attribute a = attributes[i];
+      j.append("      {\"name\": ").append(jsonString(a.key())).append(", \"global\": ")
+          .append(jsonString(a.global())).append(", \"location\": ").append(a.location())
+          .append(", \"components\": ").append(a.components()).append(", \"offset\": ")
+          .append(a.byteOffset()).append(", \"glsl_type\": ").append(jsonString(a.glslType()))
+          .append(", \"format\": ").append(jsonString(a.vulkanFormat())).append('}')
+          .append(i + 1 < attributes.length ? ",\n" : "\n");
+    }
+    j.append("    ]\n  },\n");
+    j.append("  \"bindings\": {\"descriptor_set\": ").append(DESCRIPTOR_SET)
+        .append(", \"vertex_uniforms\": ").append(VERTEX_UNIFORMS_BINDING)
+        .append(", \"fragment_uniforms\": ").append(FRAGMENT_UNIFORMS_BINDING)
+        .append(", \"first_sampler\": ").append(FIRST_SAMPLER_BINDING)
+        .append(", \"shadow_uniforms\": ").append(SHADOW_UNIFORMS_BINDING).append("},\n");
+    j.append("  \"files\": {\n");
+    for (Header f : headers()) {
+      j.append("    ").append(jsonString(f.key())).append(": {\"magic\": ")
+          .append(jsonString(f.magic())).append(", \"header_bytes\": ").append(f.headerBytes())
+          .append(", \"fields\": [");
+      for (int i = 0; i < f.fields().size(); i++) {
+        String field = f.fields().get(i);
+        j.append(i > 0 ? ", " : "").append("{\"name\": ").append(jsonString(field))
+            .append(", \"offset\": ").append(f.offset(field)).append('}');
+      }
+      j.append("],\n      \"payload\": ").append(jsonString(f.payload()));
+      if (f == MESH) {
+        j.append(", \"vertex_bytes\": ").append(VERTEX_STRIDE).append(", \"index_bytes\": ")
+            .append(INDEX_BYTES);
+      } else if (f == TEXTURE) {
+        j.append(", \"texel_bytes\": ").append(TEXEL_BYTES).append(", \"layers_2d\": ")
+            .append(TEXTURE_LAYERS_2D).append(", \"layers_cube\": ").append(TEXTURE_LAYERS_CUBE);
+      } else {
+        j.append(", \"pixel_bytes\": ").append(TEXEL_BYTES);
+      }
+      j.append("},\n");
+    }
+    j.append("    \"uniforms\": {\"magic\": null, \"header_bytes\": 0, \"payload\": ")
+        .append(jsonString("the std140 uniform block's bytes")).append("},\n");
+    j.append("    \"timings\": {\"frame\": ").append(jsonString(TIMINGS.frame()))
+        .append(", \"cpu\": ").append(jsonString(TIMINGS.cpu()))
+        .append(", \"gpu\": ").append(jsonString(TIMINGS.gpu()))
+        .append(", \"no_gpu\": ").append(jsonString(TIMINGS.noGpu()))
+        .append(", \"median\": ").append(jsonString(TIMINGS.median()))
+        .append(", \"decimals\": ").append(TIMINGS.decimals()).append("}\n");
+    j.append("  },\n");
+    j.append("  \"output_lines\": {");
+    OutputLine[] lines = OutputLine.values();
+    for (int i = 0; i < lines.length; i++) {
+      j.append(i > 0 ? ", " : "").append(jsonString(lines[i].name().toLowerCase(Locale.ROOT)))
+          .append(": ").append(jsonString(lines[i].prefix()));
+    }
+    j.append("},\n");
+    j.append("  \"exit_codes\": {");
+    ExitCode[] codes = ExitCode.values();
+    for (int i = 0; i < codes.length; i++) {
+      j.append(i > 0 ? ", " : "").append(jsonString(codes[i].name().toLowerCase(Locale.ROOT)))
+          .append(": ").append(codes[i].code());
+    }
+    j.append("}\n}\n");
+    return j.toString();
+  }
+
+  private static String jsonString(String s) {
+    StringBuilder b = new StringBuilder("\"");
+    for (char c : s.toCharArray()) {
+      switch (c) {
+        case '"' -> b.append("\\\"");
+        case '\\' -> b.append("\\\\");
+        case '\n' -> b.append("\\n");
+        default -> {
+          if (c < 0x20 || c > 0x7e) {
+            b.append(String.format(Locale.ROOT, "\\u%04x", (int) c));
+          } else {
+            b.append(c);
+          }
+        }
+      }
+    }
+    return b.append('"').toString();
+  }
+
+  /** Each generated file (from the repository root) and what it must hold. */
+  public static List<Generated> generated() {
+    return List.of(new Generated(HEADER, cHeader()), new Generated(JSON, json()));
+  }
+
+  /** A generated file and its content. */
+  public record Generated(Path file, String content) {
+    /** Null when {@code file} under {@code root} holds the content, else a diff to make it so. */
+    public String staleness(Path root) throws IOException {
+      Path f = root.resolve(file);
+      String current = Files.exists(f) ? Files.readString(f, StandardCharsets.UTF_8) : "";
+      return current.equals(content) ? null : diff(file.toString(), current, content);
+    }
+
+    public void write(Path root) throws IOException {
+      Files.writeString(root.resolve(file), content, StandardCharsets.UTF_8);
+    }
+  }
+
+  /**
+   * A line diff from {@code was} to {@code want} ({@code -} lines to remove, {@code +} lines to
+   * add, two lines of context), by the longest common subsequence.
+   */
+  static String diff(String name, String was, String want) {
+    String[] a = was.split("\n", -1);
+    String[] b = want.split("\n", -1);
+    int[][] lcs = new int[a.length + 1][b.length + 1];
+    for (int i = a.length - 1; i >= 0; i--) {
+      for (int k = b.length - 1; k >= 0; k--) {
+        lcs[i][k] = a[i].equals(b[k]) ? lcs[i + 1][k + 1] + 1
+            : Math.max(lcs[i + 1][k], lcs[i][k + 1]);
+      }
+    }
+    List<String> ops = new ArrayList<>();
+    int i = 0;
+    int k = 0;
+    while (i < a.length || k < b.length) {
+      if (i < a.length && k < b.length && a[i].equals(b[k])) {
+        ops.add("  " + a[i++]);
+        k++;
+      } else if (i < a.length && (k == b.length || lcs[i + 1][k] >= lcs[i][k + 1])) {
+        ops.add("- " + a[i++]);
+      } else {
+        ops.add("+ " + b[k++]);
+      }
+    }
+    StringBuilder out = new StringBuilder("--- " + name + " (checked in)\n+++ " + name
+        + " (generated)\n");
+    int lastShown = -1;
+    for (int n = 0; n < ops.size(); n++) {
+      boolean near = false;
+      for (int d = -2; d <= 2 && !near; d++) {
+        int m = n + d;
+        near = m >= 0 && m < ops.size() && !ops.get(m).startsWith("  ");
+      }
+      if (!near) continue;
+      if (lastShown >= 0 && n > lastShown + 1) out.append("...\n");
+      out.append(ops.get(n)).append('\n');
+      lastShown = n;
+    }
+    return out.toString();
+  }
+
+  /**
+   * {@code --write [ROOT]} rewrites the generated files under the repository root (default: the
+   * working directory); {@code --check [ROOT]} prints a diff and exits 1 when either is stale.
+   */
+  public static void main(String[] args) throws IOException {
+    if (args.length < 1 || args.length > 2 || !Set.of("--write", "--check").contains(args[0])) {
+      System.err.println("usage: HarnessInterface --write|--check [REPOSITORY_ROOT]");
+      System.exit(2);
+    }
+    Path root = Path.of(args.length == 2 ? args[1] : "");
+    boolean stale = false;
+    for (Generated g : generated()) {
+      if (args[0].equals("--write")) {
+        g.write(root);
+        System.out.println("wrote " + root.resolve(g.file()));
+      } else {
+        String diff = g.staleness(root);
+        if (diff != null) {
+          System.out.print(diff);
+          stale = true;
+        }
+      }
+    }
+    if (stale) System.exit(1);
+  }
+}
