@@ -3,18 +3,10 @@
 #ifndef WEAVER_APP_H
 #define WEAVER_APP_H
 
+#include "harness_interface.h" /* EXIT_OK, EXIT_INPUT, ... */
 #include "inputs.h"
 #include "vk_context.h"
 #include "offscreen.h"
-
-enum {
-    EXIT_OK = 0,
-    EXIT_INPUT = 1,
-    EXIT_USAGE = 2,
-    EXIT_VULKAN = 3,
-    EXIT_MISSING = 4,
-    EXIT_VALIDATION = 5,
-};
 
 typedef enum { DEVICE_LAVAPIPE, DEVICE_ANY, DEVICE_INDEX } DeviceChoice;
 

@@ -106,13 +106,13 @@ static void load_mesh(App *app, const char *path, Mesh *mesh)
 {
     size_t size;
     uint8_t *data = read_whole_file(app, path, "mesh", &size);
-    if (size < 16 || memcmp(data, "WVMESH1\0", 8) != 0) {
+    if (size < MESH_HEADER_BYTES || memcmp(data, MESH_MAGIC, MESH_MAGIC_BYTES) != 0) {
         free(data);
         app_fail(app, EXIT_INPUT, "%s: not a mesh file (%s)", path,
-                 size < 8 ? "shorter than the magic" : "wrong magic, expected \"WVMESH1\\0\"");
+                 size < MESH_MAGIC_BYTES ? "shorter than the magic" : "wrong magic, expected " MESH_MAGIC_TEXT);
     }
-    uint32_t vc = le32(data + 8), ic = le32(data + 12);
-    uint64_t expected = 16 + (uint64_t)vc * VERTEX_STRIDE + (uint64_t)ic * 4;
+    uint32_t vc = le32(data + MESH_VERTEX_COUNT_OFFSET), ic = le32(data + MESH_INDEX_COUNT_OFFSET);
+    uint64_t expected = MESH_HEADER_BYTES + (uint64_t)vc * VERTEX_STRIDE + (uint64_t)ic * INDEX_BYTES;
     const char *problem = NULL;
     if (vc == 0 || ic == 0)
         problem = "mesh has no vertices or no indices";
@@ -130,13 +130,13 @@ static void load_mesh(App *app, const char *path, Mesh *mesh)
     mesh->vertex_count = vc;
     mesh->index_count = ic;
     mesh->vertices = malloc((size_t)vc * VERTEX_STRIDE);
-    mesh->indices = malloc((size_t)ic * 4);
+    mesh->indices = malloc((size_t)ic * INDEX_BYTES);
     if (!mesh->vertices || !mesh->indices) {
         free(data);
         app_fail(app, EXIT_INPUT, "%s: mesh too large to load", path);
     }
-    memcpy(mesh->vertices, data + 16, (size_t)vc * VERTEX_STRIDE);
-    memcpy(mesh->indices, data + 16 + (size_t)vc * VERTEX_STRIDE, (size_t)ic * 4);
+    memcpy(mesh->vertices, data + MESH_HEADER_BYTES, (size_t)vc * VERTEX_STRIDE);
+    memcpy(mesh->indices, data + MESH_HEADER_BYTES + (size_t)vc * VERTEX_STRIDE, (size_t)ic * INDEX_BYTES);
     free(data);
     /* An out-of-range index is undefined behaviour on the device; reject it here. */
     for (uint32_t i = 0; i < ic; i++)
@@ -160,21 +160,24 @@ static void load_texture(App *app, const TextureArg *arg, Texture *tex)
 {
     size_t size;
     uint8_t *data = read_whole_file(app, arg->path, "texture", &size);
-    if (size < 20 || memcmp(data, "WVTEX1\0\0", 8) != 0) {
+    if (size < TEXTURE_HEADER_BYTES || memcmp(data, TEXTURE_MAGIC, TEXTURE_MAGIC_BYTES) != 0) {
         free(data);
         app_fail(app, EXIT_INPUT, "%s: not a texture file (%s)", arg->path,
-                 size < 8 ? "shorter than the magic" : "wrong magic, expected \"WVTEX1\\0\\0\"");
+                 size < TEXTURE_MAGIC_BYTES ? "shorter than the magic" : "wrong magic, expected " TEXTURE_MAGIC_TEXT);
     }
-    uint32_t w = le32(data + 8), h = le32(data + 12), layers = le32(data + 16);
+    uint32_t w = le32(data + TEXTURE_WIDTH_OFFSET), h = le32(data + TEXTURE_HEIGHT_OFFSET),
+             layers = le32(data + TEXTURE_LAYERS_OFFSET);
     /* Saturating: 2^31 x 2^31 texels of 16 bytes would otherwise wrap
      * around to 0 and match a header-only file. No file is UINT64_MAX long. */
-    uint64_t expected = add_saturated(20, mul_saturated(mul_saturated((uint64_t)w * h, layers), 16));
+    uint64_t expected = add_saturated(TEXTURE_HEADER_BYTES,
+                                      mul_saturated(mul_saturated((uint64_t)w * h, layers), TEXEL_BYTES));
+    uint32_t want_layers = arg->cube ? TEXTURE_LAYERS_CUBE : TEXTURE_LAYERS_2D;
     char problem[160] = "";
     if (w == 0 || h == 0)
         snprintf(problem, sizeof problem, "zero width or height");
-    else if (layers != (arg->cube ? 6u : 1u))
+    else if (layers != want_layers)
         snprintf(problem, sizeof problem, "%s texture needs %u layer(s), file has %u",
-                 arg->cube ? "cube" : "2d", arg->cube ? 6u : 1u, layers);
+                 arg->cube ? "cube" : "2d", want_layers, layers);
     else if (arg->cube && w != h)
         snprintf(problem, sizeof problem, "cube faces must be square, file has %ux%u", w, h);
     else if (expected == UINT64_MAX)
@@ -193,12 +196,12 @@ static void load_texture(App *app, const TextureArg *arg, Texture *tex)
     tex->width = w;
     tex->height = h;
     tex->layers = layers;
-    tex->texels = malloc(size - 20);
+    tex->texels = malloc(size - TEXTURE_HEADER_BYTES);
     if (!tex->texels) {
         free(data);
         app_fail(app, EXIT_INPUT, "%s: texture too large to load", arg->path);
     }
-    memcpy(tex->texels, data + 20, size - 20);
+    memcpy(tex->texels, data + TEXTURE_HEADER_BYTES, size - TEXTURE_HEADER_BYTES);
     free(data);
 }
 
@@ -598,9 +601,9 @@ static int scan_resource(Scan *s, Shader *sh, uint32_t id, uint32_t sc, uint32_t
     const IdInfo *v = &s->ids[id];
     if (v->binding < 0 || v->set < 0)
         return scan_error(s, "resource %%%u lacks a DescriptorSet/Binding decoration", id);
-    if (v->set != 0)
-        return scan_error(s, "binding %d is in descriptor set %d; only set 0 is supported", v->binding,
-                          v->set);
+    if (v->set != DESCRIPTOR_SET)
+        return scan_error(s, "binding %d is in descriptor set %d; only set %d is supported", v->binding,
+                          v->set, DESCRIPTOR_SET);
 
     uint32_t top, twc;
     const uint32_t *t = def_of(s, pointee, &top, &twc);
@@ -872,9 +875,11 @@ static uint32_t collect_supplied(App *app, Supplied *sup)
     const Options *o = &app->opt;
     uint32_t n = 0;
     if (o->vs_uniforms_path)
-        sup[n++] = (Supplied){0, DESC_UNIFORM, SRC_VS_UNIFORMS, 0, o->vs_uniforms_path, &in->vs_uniforms};
+        sup[n++] = (Supplied){VS_UNIFORMS_BINDING, DESC_UNIFORM, SRC_VS_UNIFORMS, 0, o->vs_uniforms_path,
+                              &in->vs_uniforms};
     if (o->fs_uniforms_path)
-        sup[n++] = (Supplied){1, DESC_UNIFORM, SRC_FS_UNIFORMS, 0, o->fs_uniforms_path, &in->fs_uniforms};
+        sup[n++] = (Supplied){FS_UNIFORMS_BINDING, DESC_UNIFORM, SRC_FS_UNIFORMS, 0, o->fs_uniforms_path,
+                              &in->fs_uniforms};
     for (uint32_t i = 0; i < in->texture_count; i++)
         sup[n++] = (Supplied){in->textures[i].binding,
                               in->textures[i].cube ? DESC_SAMPLER_CUBE : DESC_SAMPLER_2D, SRC_TEXTURE, i,
@@ -932,8 +937,9 @@ static void check_declared_are_supplied(App *app, const Supplied *sup, uint32_t 
             if (j == n)
                 app_fail(app, EXIT_INPUT,
                          "%s: declares %s at binding %u, but no input supplies it "
-                         "(binding 0: --vs-uniforms, 1: --fs-uniforms, others: --texture/--shadow-binding)",
-                         shs[k]->path, desc_kind_name(d->kind), d->binding);
+                         "(binding %d: --vs-uniforms, %d: --fs-uniforms, others: --texture/--shadow-binding)",
+                         shs[k]->path, desc_kind_name(d->kind), d->binding, VS_UNIFORMS_BINDING,
+                         FS_UNIFORMS_BINDING);
         }
 }
 
@@ -943,17 +949,18 @@ static void check_shadow_bindings(App *app)
     const Shader *sv = &app->in.shadow_vert;
     for (uint32_t i = 0; i < sv->binding_count; i++) {
         const ShaderBinding *d = &sv->bindings[i];
-        if (d->binding != 0 || d->kind != DESC_UNIFORM)
+        if (d->binding != SHADOW_UNIFORMS_BINDING || d->kind != DESC_UNIFORM)
             app_fail(app, EXIT_INPUT, "%s: declares %s at binding %u; the shadow pass only supplies "
-                     "a uniform block at binding 0", sv->path, desc_kind_name(d->kind), d->binding);
+                     "a uniform block at binding %d", sv->path, desc_kind_name(d->kind), d->binding,
+                     SHADOW_UNIFORMS_BINDING);
         if (!o->shadow_uniforms_path)
-            app_fail(app, EXIT_INPUT, "%s: declares a uniform block at binding 0, but no "
-                     "--shadow-uniforms was given", sv->path);
+            app_fail(app, EXIT_INPUT, "%s: declares a uniform block at binding %d, but no "
+                     "--shadow-uniforms was given", sv->path, SHADOW_UNIFORMS_BINDING);
         check_uniform_size(app, &app->in.shadow_uniforms, sv, d);
     }
-    if (o->shadow_uniforms_path && !find_declared(sv, 0))
-        app_fail(app, EXIT_INPUT, "%s: supplies binding 0, but %s declares no uniform block",
-                 o->shadow_uniforms_path, sv->path);
+    if (o->shadow_uniforms_path && !find_declared(sv, SHADOW_UNIFORMS_BINDING))
+        app_fail(app, EXIT_INPUT, "%s: supplies binding %d, but %s declares no uniform block",
+                 o->shadow_uniforms_path, SHADOW_UNIFORMS_BINDING, sv->path);
 }
 
 static void resolve_bindings(App *app)

@@ -6,13 +6,12 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "harness_interface.h" /* VERTEX_FLOATS, VERTEX_STRIDE, VERTEX_ATTRIBUTES, file headers */
+
 struct App;
 
 #define MAX_TEXTURES 16
 #define MAX_BINDINGS 32
-#define VERTEX_FLOATS 12 /* pos3 normal3 tangent4 uv2 = 48 bytes */
-#define VERTEX_STRIDE (VERTEX_FLOATS * 4)
-#define VERTEX_ATTRIBUTES 4
 
 typedef struct {
     uint32_t binding;

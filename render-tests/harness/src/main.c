@@ -22,8 +22,7 @@ static const char usage_text[] =
 #ifdef WEAVER_HAVE_PREVIEW
     "                     [--window]\n"
 #endif
-    "exit codes: 0 ok, 1 bad input, 2 bad usage, 3 Vulkan failure, 4 missing layer/driver,\n"
-    "            5 validation messages\n";
+    EXIT_CODES_TEXT;
 
 _Noreturn void app_fail(App *app, int code, const char *fmt, ...)
 {
@@ -250,9 +249,9 @@ int main(int argc, char **argv)
 
     char description[512];
     vk_describe_device(&app.vk, description, sizeof description);
-    printf("device: %s\n", description);
+    printf(OUTPUT_DEVICE "%s\n", description);
     if (app.vk.driver_info[0])
-        printf("driver-info: %s\n", app.vk.driver_info);
+        printf(OUTPUT_DRIVER_INFO "%s\n", app.vk.driver_info);
 
     offscreen_create(&app);
 #ifdef WEAVER_HAVE_PREVIEW
@@ -263,7 +262,7 @@ int main(int argc, char **argv)
         offscreen_run_frames(&app);
     float *pixels = readback_color(&app);
     size_t count = (size_t)app.opt.width * app.opt.height * 4;
-    printf("nonfinite: %zu\n", count_nonfinite(pixels, count));
+    printf(OUTPUT_NONFINITE "%zu\n", count_nonfinite(pixels, count));
     write_image(&app, app.opt.out_path, pixels, app.opt.width, app.opt.height);
     free(pixels);
     if (app.opt.timings_path && !app.opt.window)

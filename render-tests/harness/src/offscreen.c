@@ -4,7 +4,7 @@
 #include <string.h>
 #include <time.h>
 
-#define COLOR_FORMAT VK_FORMAT_R32G32B32A32_SFLOAT
+#define COLOR_FORMAT TEXEL_FORMAT /* the output image's pixels and the textures' texels */
 #define DEPTH_FORMAT VK_FORMAT_D32_SFLOAT
 
 /* ------------------------------------------------------------- helpers */
@@ -192,7 +192,7 @@ static void check_limits(App *app)
 
 static void upload_texture(App *app, const Texture *t, Image *img)
 {
-    VkDeviceSize bytes = (VkDeviceSize)t->width * t->height * t->layers * 16;
+    VkDeviceSize bytes = (VkDeviceSize)t->width * t->height * t->layers * TEXEL_BYTES;
     image_create(app, img, COLOR_FORMAT, t->width, t->height, t->layers,
                  VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, VK_IMAGE_ASPECT_COLOR_BIT, t->cube);
     sampler_create(app, img, VK_FILTER_LINEAR,
@@ -426,10 +426,8 @@ typedef struct {
 
 static void init_vertex_input(PipelineState *st, const Shader *vert)
 {
-    static const VkFormat formats[VERTEX_ATTRIBUTES] = {
-        VK_FORMAT_R32G32B32_SFLOAT, VK_FORMAT_R32G32B32_SFLOAT, VK_FORMAT_R32G32B32A32_SFLOAT,
-        VK_FORMAT_R32G32_SFLOAT};
-    static const uint32_t offsets[VERTEX_ATTRIBUTES] = {0, 12, 24, 40};
+    static const VkFormat formats[VERTEX_ATTRIBUTES] = VERTEX_ATTRIBUTE_FORMATS;
+    static const uint32_t offsets[VERTEX_ATTRIBUTES] = VERTEX_ATTRIBUTE_OFFSETS;
     uint32_t attr_count = 0;
     /* Only what the shader consumes, so that partial shaders validate cleanly. */
     for (uint32_t loc = 0; loc < VERTEX_ATTRIBUTES; loc++)
@@ -566,7 +564,8 @@ static DescriptorCounts create_set_layouts(App *app)
 
     if (in->have_shadow) {
         int shadow_ubo = in->shadow_uniforms.data != NULL;
-        VkDescriptorSetLayoutBinding b = {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT, NULL};
+        VkDescriptorSetLayoutBinding b = {SHADOW_UNIFORMS_BINDING, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+                                          VK_SHADER_STAGE_VERTEX_BIT, NULL};
         create_set_layout(app, &off->shadow_pass, &b, shadow_ubo ? 1 : 0);
         counts.uniforms += shadow_ubo;
     }
@@ -643,7 +642,7 @@ static void write_descriptors(App *app)
         writes[w] = (VkWriteDescriptorSet){
             .sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET,
             .dstSet = off->shadow_pass.set,
-            .dstBinding = 0,
+            .dstBinding = SHADOW_UNIFORMS_BINDING,
             .descriptorCount = 1,
             .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
             .pBufferInfo = &buffer_infos[w],
@@ -678,8 +677,8 @@ static void record_pass(VkCommandBuffer cmd, const Offscreen *off, const Pass *p
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass->pipeline);
     if (pass->set)
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass->pipeline_layout, 0, 1, &pass->set, 0,
-                                NULL);
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass->pipeline_layout, DESCRIPTOR_SET, 1,
+                                &pass->set, 0, NULL);
     VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &off->vertices.buffer, &offset);
     vkCmdBindIndexBuffer(cmd, off->indices.buffer, 0, VK_INDEX_TYPE_UINT32);
@@ -744,7 +743,8 @@ static void upload_inputs(App *app)
     const Mesh *mesh = &in->mesh;
     upload_buffer(app, &off->vertices, mesh->vertices, (size_t)mesh->vertex_count * VERTEX_STRIDE,
                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
-    upload_buffer(app, &off->indices, mesh->indices, (size_t)mesh->index_count * 4, VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
+    upload_buffer(app, &off->indices, mesh->indices, (size_t)mesh->index_count * INDEX_BYTES,
+                  VK_BUFFER_USAGE_INDEX_BUFFER_BIT);
     if (in->vs_uniforms.data)
         upload_buffer(app, &off->vs_ubo, in->vs_uniforms.data, in->vs_uniforms.size,
                       VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT);

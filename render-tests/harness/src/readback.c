@@ -12,7 +12,7 @@ float *readback_color(App *app)
 {
     Offscreen *off = &app->off;
     uint32_t w = app->opt.width, h = app->opt.height;
-    VkDeviceSize bytes = (VkDeviceSize)w * h * 16;
+    VkDeviceSize bytes = (VkDeviceSize)w * h * TEXEL_BYTES;
     /* Copying to a buffer rather than mapping a linear image sidesteps
      * rowPitch: bufferRowLength = 0 means rows are packed back to back. */
     buffer_create(app, &off->readback, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
@@ -63,10 +63,10 @@ static void put_le32(uint8_t *p, uint32_t v)
 
 void write_image(App *app, const char *path, const float *pixels, uint32_t width, uint32_t height)
 {
-    uint8_t header[16];
-    memcpy(header, "WVIMG1\0\0", 8);
-    put_le32(header + 8, width);
-    put_le32(header + 12, height);
+    uint8_t header[IMAGE_HEADER_BYTES];
+    memcpy(header, IMAGE_MAGIC, IMAGE_MAGIC_BYTES);
+    put_le32(header + IMAGE_WIDTH_OFFSET, width);
+    put_le32(header + IMAGE_HEIGHT_OFFSET, height);
     FILE *f = fopen(path, "wb");
     if (!f)
         app_fail(app, EXIT_INPUT, "%s: cannot write image: %s", path, strerror(errno));
@@ -91,9 +91,9 @@ void write_timings(App *app, const char *path, const double *cpu_ms, const doubl
         app_fail(app, EXIT_INPUT, "%s: cannot write timings: %s", path, strerror(errno));
     for (uint32_t i = 0; i < frames; i++) {
         if (gpu_ms[i] < 0)
-            fprintf(f, "frame %u cpu_ms %.6f gpu_ms -1\n", i, cpu_ms[i]);
+            fprintf(f, TIMINGS_FRAME_LINE_NO_GPU, i, cpu_ms[i]);
         else
-            fprintf(f, "frame %u cpu_ms %.6f gpu_ms %.6f\n", i, cpu_ms[i], gpu_ms[i]);
+            fprintf(f, TIMINGS_FRAME_LINE, i, cpu_ms[i], gpu_ms[i]);
     }
     double *sorted = malloc((frames ? frames : 1) * sizeof *sorted);
     if (!sorted) {
@@ -106,7 +106,7 @@ void write_timings(App *app, const char *path, const double *cpu_ms, const doubl
                     : frames % 2 ? sorted[frames / 2]
                                  : 0.5 * (sorted[frames / 2 - 1] + sorted[frames / 2]);
     free(sorted);
-    fprintf(f, "median_cpu_ms %.6f\n", median);
+    fprintf(f, TIMINGS_MEDIAN_LINE, median);
     if (fclose(f) != 0)
         app_fail(app, EXIT_INPUT, "%s: write error: %s", path, strerror(errno));
 }
