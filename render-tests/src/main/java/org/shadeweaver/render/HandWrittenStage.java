@@ -48,9 +48,6 @@ public final class HandWrittenStage {
       Map.entry("8b59", "bvec4"), Map.entry("8b5a", "mat2"), Map.entry("8b5b", "mat3"),
       Map.entry("8b5c", "mat4"), Map.entry("8b5e", "sampler2D"), Map.entry("8b60", "samplerCube"));
 
-  /** The harness's vertex inputs by location. */
-  private static final List<String> ATTRIBUTES = List.of("vec3", "vec3", "vec4", "vec2");
-
   private static final Pattern ENTRY = Pattern.compile(
       "^(\\S+): offset (-?\\d+), type ([0-9a-fA-F]+), size (\\d+), index -?\\d+, binding (-?\\d+)");
 
@@ -207,7 +204,8 @@ public final class HandWrittenStage {
               m.group(4), m.group(5)});
         }
       }
-      int expected = stage == Stage.VERTEX ? 0 : 1;
+      int expected = stage == Stage.VERTEX ? HarnessInterface.VERTEX_UNIFORMS_BINDING
+          : HarnessInterface.FRAGMENT_UNIFORMS_BINDING;
       if (blocks.size() > 1) {
         error(declaration(source, blocks.keySet().toArray(new String[0])[1]), "the harness feeds"
             + " one uniform block per stage; this stage declares " + String.join(", ", blocks.keySet()));
@@ -216,7 +214,8 @@ public final class HandWrittenStage {
         int binding = Integer.parseInt(e.getValue()[3]);
         if (binding != expected) {
           error(declaration(source, e.getKey()), "the " + stageName() + " stage's uniform block must"
-              + " be at binding " + expected + " (set 0), not " + binding);
+              + " be at binding " + expected + " (set " + HarnessInterface.DESCRIPTOR_SET
+              + "), not " + binding);
         }
         blockSize = Integer.parseInt(e.getValue()[2]);
       }
@@ -243,9 +242,12 @@ public final class HandWrittenStage {
         return;
       }
       boolean sampler = glsl.startsWith("sampler");
-      if (sampler && binding < 2) {
-        error(at, "sampler '" + name + "' must be at binding 2 or above (0 and 1 are the uniform"
-            + " blocks), not " + binding);
+      if (sampler && binding < HarnessInterface.FIRST_SAMPLER_BINDING) {
+        error(at, "sampler '" + name + "' must be at binding "
+            + HarnessInterface.FIRST_SAMPLER_BINDING + " or above ("
+            + HarnessInterface.VERTEX_UNIFORMS_BINDING + " and "
+            + HarnessInterface.FRAGMENT_UNIFORMS_BINDING + " are the uniform blocks), not "
+            + binding);
         return;
       }
       String semantic = semanticType(name, glsl, at);
@@ -291,13 +293,13 @@ public final class HandWrittenStage {
       if (stage == Stage.VERTEX) {
         for (SpirvInterface.Variable v : io.inputs()) {
           Position at = declaration(source, v.name());
-          if (v.location() >= ATTRIBUTES.size()) {
+          HarnessInterface.Attribute attribute = HarnessInterface.Attribute.at(v.location());
+          if (attribute == null) {
             error(at, "vertex input '" + v.name() + "' is at location " + v.location() + "; the"
-                + " harness's mesh has locations 0 to 3 (aPosition vec3, aNormal vec3, aTangent"
-                + " vec4, aTexCoord vec2)");
+                + " harness's mesh has " + meshLocations());
           } else if (!v.glslType().matches("float|vec[234]")) {
             error(at, "vertex input '" + v.name() + "' is a " + v.glslType() + "; the harness's"
-                + " location " + v.location() + " is a " + ATTRIBUTES.get(v.location()));
+                + " location " + v.location() + " is a " + attribute.glslType());
           } else {
             variables.add(new ShaderVariable(v.name(), ShaderVariable.Role.ATTRIBUTE,
                 bare(v.glslType()), v.glslType(), List.of(), -1, v.location(), -1, false));
@@ -322,6 +324,17 @@ public final class HandWrittenStage {
         variables.add(new ShaderVariable(color.name(), ShaderVariable.Role.OUTPUT, "VEC4_RGB",
             "vec4", List.of(), -1, 0, -1, false));
       }
+    }
+
+    /** "locations 0 to 3 (aPosition vec3, ...)". */
+    private static String meshLocations() {
+      HarnessInterface.Attribute[] all = HarnessInterface.Attribute.values();
+      StringBuilder s = new StringBuilder("locations " + all[0].location() + " to "
+          + all[all.length - 1].location() + " (");
+      for (HarnessInterface.Attribute a : all) {
+        s.append(a.ordinal() > 0 ? ", " : "").append(a.global()).append(' ').append(a.glslType());
+      }
+      return s.append(')').toString();
     }
 
     private String stageName() {

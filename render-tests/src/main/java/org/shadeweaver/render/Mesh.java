@@ -2,13 +2,13 @@ package org.shadeweaver.render;
 
 import java.io.IOException;
 import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
 /**
- * An indexed triangle mesh in the harness's vertex layout: per vertex 12 floats, position (3),
- * unit normal (3), unit tangent (3) with handedness {@code w} (1), texture coordinate (2).
+ * An indexed triangle mesh in the harness's vertex layout ({@link HarnessInterface.Attribute}):
+ * per vertex 12 floats, position (3), unit normal (3), unit tangent (3) with handedness {@code w}
+ * (1), texture coordinate (2).
  *
  * <p>Conventions: triangles are counter-clockwise seen from the side the normals point to (the
  * outside); texture coordinates have v up the picture (OpenGL's, so {@code v = 0} is the bottom
@@ -18,7 +18,7 @@ import java.nio.file.Path;
  */
 public record Mesh(float[] vertices, int[] indices) {
   /** Floats per vertex. */
-  public static final int STRIDE = 12;
+  public static final int STRIDE = HarnessInterface.VERTEX_FLOATS;
 
   public Mesh {
     if (vertices.length % STRIDE != 0 || indices.length % 3 != 0) {
@@ -37,34 +37,37 @@ public record Mesh(float[] vertices, int[] indices) {
   }
 
   public double[] position(int i) {
-    return slice(i, 0, 3);
+    return attribute(i, HarnessInterface.Attribute.POSITION);
   }
 
   public double[] normal(int i) {
-    return slice(i, 3, 3);
+    return attribute(i, HarnessInterface.Attribute.NORMAL);
   }
 
   /** The tangent with handedness in the fourth component. */
   public double[] tangent(int i) {
-    return slice(i, 6, 4);
+    return attribute(i, HarnessInterface.Attribute.TANGENT);
   }
 
   public double[] texcoord(int i) {
-    return slice(i, 10, 2);
+    return attribute(i, HarnessInterface.Attribute.TEXCOORD);
   }
 
-  private double[] slice(int vertex, int from, int n) {
-    double[] out = new double[n];
-    for (int k = 0; k < n; k++) out[k] = vertices[vertex * STRIDE + from + k];
+  /** Vertex {@code vertex}'s value of {@code a}. */
+  public double[] attribute(int vertex, HarnessInterface.Attribute a) {
+    double[] out = new double[a.components()];
+    int from = vertex * STRIDE + a.offset();
+    for (int k = 0; k < out.length; k++) out[k] = vertices[from + k];
     return out;
   }
 
-  /** The WVMESH1 bytes: magic, vertex count, index count, vertices, indices, little endian. */
+  /**
+   * The mesh file's bytes ({@link HarnessInterface#MESH}): magic, vertex count, index count,
+   * vertices, indices, little endian.
+   */
   public byte[] toBytes() {
-    ByteBuffer b = ByteBuffer.allocate(16 + vertices.length * 4 + indices.length * 4)
-        .order(ByteOrder.LITTLE_ENDIAN);
-    b.put("WVMESH1\0".getBytes(java.nio.charset.StandardCharsets.US_ASCII));
-    b.putInt(vertexCount()).putInt(indices.length);
+    ByteBuffer b = HarnessInterface.MESH.start(vertices.length * HarnessInterface.FLOAT_BYTES
+        + indices.length * HarnessInterface.INDEX_BYTES, vertexCount(), indices.length);
     for (float f : vertices) b.putFloat(f);
     for (int i : indices) b.putInt(i);
     return b.array();

@@ -191,16 +191,19 @@ public final class MeshBuilder {
     int[] tri = Arrays.copyOf(indices, indexCount);
     double[] tangents = TangentFrames.compute(positions, normals, uvs, tri);
     float[] v = new float[vertexCount * Mesh.STRIDE];
-    for (int i = 0; i < vertexCount; i++) {
-      int o = i * Mesh.STRIDE;
-      for (int k = 0; k < 3; k++) {
-        v[o + k] = (float) positions[i * 3 + k];
-        v[o + 3 + k] = (float) normals[i * 3 + k];
-      }
-      for (int k = 0; k < 4; k++) v[o + 6 + k] = (float) tangents[i * 4 + k];
-      v[o + 10] = (float) uvs[i * 2];
-      v[o + 11] = (float) uvs[i * 2 + 1];
-    }
+    put(v, HarnessInterface.Attribute.POSITION, positions);
+    put(v, HarnessInterface.Attribute.NORMAL, normals);
+    put(v, HarnessInterface.Attribute.TANGENT, tangents);
+    put(v, HarnessInterface.Attribute.TEXCOORD, uvs);
     return new Mesh(v, tri);
+  }
+
+  /** Writes {@code values} ({@code a.components()} a vertex) into the vertices' slots of {@code a}. */
+  private static void put(float[] vertices, HarnessInterface.Attribute a, double[] values) {
+    int n = a.components();
+    int offset = a.offset();
+    for (int i = 0; i < values.length / n; i++) {
+      for (int k = 0; k < n; k++) vertices[i * Mesh.STRIDE + offset + k] = (float) values[i * n + k];
+    }
   }
 }

@@ -24,26 +24,28 @@ import org.shadeweaver.validate.GlslangValidator;
  * {@link #prepare}; the caller compiles the two shaders to SPIR-V and passes their paths to
  * {@link #arguments}.
  *
- * <p>Written: {@code mesh.bin} (WVMESH1); {@code vs.bin} and {@code fs.bin}, each stage's std140
- * uniform block (only for a stage with uniforms; binding 0 and 1); one {@code tex-B-NAME.tex}
- * (WVTEX1) per sampler binding B of either stage; and with a {@code shadow} statement whose
- * sampler a shader reads, {@code shadow.vert.spv} (compiled from {@link #SHADOW_VERTEX_GLSL} with
- * glslangValidator) and {@code shadow.bin} (its block: {@code matLightO2C}). A sampler the scene
- * does not give is bound to a 1x1 texture, a flat normal (0.5, 0.5, 1, 1) when its name contains
- * "normal", else white, with a warning.
+ * <p>Written ({@link HarnessInterface} has the formats and bindings): {@code mesh.bin} (WVMESH1);
+ * {@code vs.bin} and {@code fs.bin}, each stage's std140 uniform block (only for a stage with
+ * uniforms; binding 0 and 1); one {@code tex-B-NAME.tex} (WVTEX1) per sampler binding B of either
+ * stage; and with a {@code shadow} statement whose sampler a shader reads,
+ * {@code shadow.vert.spv} (compiled from {@link #SHADOW_VERTEX_GLSL} with glslangValidator) and
+ * {@code shadow.bin} (its block: {@code matLightO2C}). A sampler the scene does not give is bound
+ * to a 1x1 texture, a flat normal (0.5, 0.5, 1, 1) when its name contains "normal", else white,
+ * with a warning.
  */
 public final class RenderInputs {
   /** The depth-only vertex shader of the shadow pre-pass: the mesh seen by the projector. */
   public static final String SHADOW_VERTEX_GLSL = """
       #version 450
-      layout(std140, set = 0, binding = 0) uniform ShadowBlock {
+      layout(std140, set = %d, binding = %d) uniform ShadowBlock {
         mat4 matLightO2C;
       };
-      layout(location = 0) in vec3 position;
+      layout(location = %d) in %s position;
       void main(void) {
         gl_Position = matLightO2C * vec4(position, 1.0);
       }
-      """;
+      """.formatted(HarnessInterface.DESCRIPTOR_SET, HarnessInterface.SHADOW_UNIFORMS_BINDING,
+      HarnessInterface.Attribute.POSITION.location(), HarnessInterface.Attribute.POSITION.glslType());
 
   /** One texture the harness binds. */
   public record BoundTexture(int binding, boolean cube, Path file) {}

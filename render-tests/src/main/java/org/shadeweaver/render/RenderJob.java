@@ -179,7 +179,9 @@ public final class RenderJob {
     return out;
   }
 
-  private static final Pattern FRAME = Pattern.compile("frame \\d+ cpu_ms ([0-9.eE+-]+)");
+  private static final Pattern FRAME = Pattern.compile(
+      Pattern.quote(HarnessInterface.TIMINGS.frame()) + " \\d+ "
+      + Pattern.quote(HarnessInterface.TIMINGS.cpu()) + " ([0-9.eE+-]+)");
 
   private static Frame run(RenderInputs inputs, Path vert, Path frag, Path image, Options options,
       Diagnostics diagnostics) throws IOException {
@@ -200,20 +202,18 @@ public final class RenderJob {
           "weaver-render failed (exit " + r.exitCode() + "):\n" + r.output().strip());
       return null;
     }
-    String device = line(r.output(), "device: ");
-    String driver = line(r.output(), "driver-info: ");
+    String device = HarnessInterface.OutputLine.DEVICE.in(r.output());
+    String driver = HarnessInterface.OutputLine.DRIVER_INFO.in(r.output());
     List<Double> frames = new ArrayList<>();
     double median = Double.NaN;
+    String medianPrefix = HarnessInterface.TIMINGS.medianPrefix();
     for (String l : Files.readAllLines(timings)) {
       Matcher m = FRAME.matcher(l);
       if (m.find()) frames.add(Double.parseDouble(m.group(1)));
-      if (l.startsWith("median_cpu_ms ")) median = Double.parseDouble(l.substring(14).trim());
+      if (l.startsWith(medianPrefix)) {
+        median = Double.parseDouble(l.substring(medianPrefix.length()).trim());
+      }
     }
     return new Frame(RenderedImage.read(image), device, driver, frames, median);
-  }
-
-  private static String line(String output, String prefix) {
-    for (String l : output.split("\n")) if (l.startsWith(prefix)) return l.substring(prefix.length()).strip();
-    return "";
   }
 }

@@ -4,16 +4,15 @@ import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import javax.imageio.ImageIO;
 
 /**
- * A float RGBA image as the harness writes it (WVIMG1: magic, width, height, then rows top to
- * bottom of linear RGBA float32, little endian), and its PNG encoding: each channel clamped to
- * [0, 1] (NaN to 0) and the colour channels encoded with the sRGB transfer function
- * ({@link Srgb}), alpha kept linear, 8 bits a channel, rounded to nearest.
+ * A float RGBA image as the harness writes it ({@link HarnessInterface#IMAGE}: magic, width,
+ * height, then rows top to bottom of linear RGBA float32, little endian), and its PNG encoding:
+ * each channel clamped to [0, 1] (NaN to 0) and the colour channels encoded with the sRGB transfer
+ * function ({@link Srgb}), alpha kept linear, 8 bits a channel, rounded to nearest.
  */
 public record RenderedImage(int width, int height, float[] rgba) {
   public RenderedImage {
@@ -22,22 +21,23 @@ public record RenderedImage(int width, int height, float[] rgba) {
     }
   }
 
-  /** Reads a WVIMG1 file; IOException naming what is wrong with it. */
+  /** Reads an image file; IOException naming what is wrong with it. */
   public static RenderedImage read(Path file) throws IOException {
+    HarnessInterface.Header format = HarnessInterface.IMAGE;
     byte[] bytes = Files.readAllBytes(file);
-    if (bytes.length < 16 || !new String(bytes, 0, 8, StandardCharsets.US_ASCII)
-        .equals("WVIMG1\0\0")) {
-      throw new IOException(file + ": not a WVIMG1 image");
+    if (!format.matches(bytes)) {
+      throw new IOException(file + ": not a " + format.label() + " image");
     }
-    ByteBuffer b = ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN);
-    long w = Integer.toUnsignedLong(b.getInt(8));
-    long h = Integer.toUnsignedLong(b.getInt(12));
-    if (w == 0 || h == 0 || 16 + w * h * 16 != bytes.length) {
-      throw new IOException(file + ": a " + w + "x" + h + " image needs " + (16 + w * h * 16)
+    long w = format.field(bytes, "width");
+    long h = format.field(bytes, "height");
+    long size = format.headerBytes() + w * h * HarnessInterface.TEXEL_BYTES;
+    if (w == 0 || h == 0 || size != bytes.length) {
+      throw new IOException(file + ": a " + w + "x" + h + " image needs " + size
           + " bytes, the file has " + bytes.length);
     }
+    ByteBuffer b = ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN);
     float[] rgba = new float[(int) (w * h * 4)];
-    b.position(16);
+    b.position(format.headerBytes());
     b.asFloatBuffer().get(rgba);
     return new RenderedImage((int) w, (int) h, rgba);
   }

@@ -2,23 +2,26 @@ package org.shadeweaver.render;
 
 import java.io.IOException;
 import java.nio.ByteBuffer;
-import java.nio.ByteOrder;
 import java.nio.file.Files;
 import java.nio.file.Path;
 
 /**
- * A float RGBA texture in the harness's WVTEX1 layout: {@code layers} images (1 for 2D, 6 for a
- * cube map in the order +X, -X, +Y, -Y, +Z, -Z), each {@code height} rows of {@code width}
- * texels. Row 0 is sampled at {@code v = 0} (2D) or {@code t = 0} (cube face, Vulkan's face
- * coordinates, see {@link CubeFaces}). 2D pictures keep OpenGL's convention, v up: row 0 is the
- * bottom row of a picture, so PNG files are stored bottom row first.
+ * A float RGBA texture in the harness's texture layout ({@link HarnessInterface#TEXTURE}):
+ * {@code layers} images (1 for 2D, 6 for a cube map in the order +X, -X, +Y, -Y, +Z, -Z), each
+ * {@code height} rows of {@code width} texels. Row 0 is sampled at {@code v = 0} (2D) or
+ * {@code t = 0} (cube face, Vulkan's face coordinates, see {@link CubeFaces}). 2D pictures keep
+ * OpenGL's convention, v up: row 0 is the bottom row of a picture, so PNG files are stored bottom
+ * row first.
  */
 public record Texture(int width, int height, int layers, float[] rgba) {
   public Texture {
-    if (width < 1 || height < 1 || (layers != 1 && layers != 6)) {
+    if (width < 1 || height < 1 || (layers != HarnessInterface.TEXTURE_LAYERS_2D
+        && layers != HarnessInterface.TEXTURE_LAYERS_CUBE)) {
       throw new IllegalArgumentException("bad texture size");
     }
-    if (layers == 6 && width != height) throw new IllegalArgumentException("non-square cube face");
+    if (layers == HarnessInterface.TEXTURE_LAYERS_CUBE && width != height) {
+      throw new IllegalArgumentException("non-square cube face");
+    }
     if (rgba.length != width * height * layers * 4) {
       throw new IllegalArgumentException("texel array does not match the size");
     }
@@ -30,13 +33,14 @@ public record Texture(int width, int height, int layers, float[] rgba) {
 
   /** A 1x1 texture (6 faces when {@code cube}) of one colour. */
   public static Texture solid(boolean cube, double r, double g, double b, double a) {
-    Texture t = blank(1, 1, cube ? 6 : 1);
+    Texture t = blank(1, 1, cube ? HarnessInterface.TEXTURE_LAYERS_CUBE
+        : HarnessInterface.TEXTURE_LAYERS_2D);
     for (int layer = 0; layer < t.layers; layer++) t.set(layer, 0, 0, r, g, b, a);
     return t;
   }
 
   public boolean isCube() {
-    return layers == 6;
+    return layers == HarnessInterface.TEXTURE_LAYERS_CUBE;
   }
 
   /** The texel at column {@code x}, row {@code y} of {@code layer}, as 4 floats. */
@@ -58,11 +62,10 @@ public record Texture(int width, int height, int layers, float[] rgba) {
     return ((layer * height + y) * width + x) * 4;
   }
 
-  /** The WVTEX1 bytes, little endian. */
+  /** The texture file's bytes ({@link HarnessInterface#TEXTURE}), little endian. */
   public byte[] toBytes() {
-    ByteBuffer b = ByteBuffer.allocate(20 + rgba.length * 4).order(ByteOrder.LITTLE_ENDIAN);
-    b.put("WVTEX1\0\0".getBytes(java.nio.charset.StandardCharsets.US_ASCII));
-    b.putInt(width).putInt(height).putInt(layers);
+    ByteBuffer b = HarnessInterface.TEXTURE.start(rgba.length * HarnessInterface.FLOAT_BYTES,
+        width, height, layers);
     for (float f : rgba) b.putFloat(f);
     return b.array();
   }

@@ -21,7 +21,7 @@ public final class WeaverRender {
   /** What a run printed and how it ended; {@code exitCode} -1 when it timed out. */
   public record Result(int exitCode, String output) {
     public boolean ok() {
-      return exitCode == 0;
+      return exitCode == HarnessInterface.ExitCode.OK.code();
     }
   }
 

@@ -3,7 +3,6 @@ package org.shadeweaver.rendertests.hardcases;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -15,6 +14,9 @@ import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.Port;
+import org.shadeweaver.render.HarnessInterface;
+import org.shadeweaver.render.HarnessInterface.Attribute;
+import org.shadeweaver.render.Mesh;
 import org.shadeweaver.render.RenderJob;
 import org.shadeweaver.render.RenderedImage;
 import org.shadeweaver.render.Texture;
@@ -35,11 +37,11 @@ final class Sweep {
 
   static final String VERTEX = """
       #version 450
-      layout(location = 0) in vec3 position;
+      layout(location = %d) in %s position;
       void main(void) {
         gl_Position = vec4(position, 1.0);
       }
-      """;
+      """.formatted(Attribute.POSITION.location(), Attribute.POSITION.glslType());
 
   private Sweep() {}
 
@@ -80,11 +82,13 @@ final class Sweep {
     s.append("#define texture2D texture\n#define textureCube texture\n");
     s.append("#define VARIANT ").append(variant).append('\n');
     for (int i = 0; i < c.inputVectors(); i++) {
-      s.append("layout(set = 0, binding = ").append(2 + i).append(") uniform sampler2D inputTex")
+      s.append("layout(set = ").append(HarnessInterface.DESCRIPTOR_SET).append(", binding = ")
+          .append(HarnessInterface.FIRST_SAMPLER_BINDING + i).append(") uniform sampler2D inputTex")
           .append(i).append(";\n");
     }
     for (SweepCase.Sampler t : c.samplers()) {
-      s.append("layout(set = 0, binding = ").append(t.binding()).append(") uniform ")
+      s.append("layout(set = ").append(HarnessInterface.DESCRIPTOR_SET).append(", binding = ")
+          .append(t.binding()).append(") uniform ")
           .append(t.texture().isCube() ? "samplerCube " : "sampler2D ").append(t.name()).append(";\n");
     }
     s.append("layout(location = 0) out vec4 fragColor;\n\n");
@@ -138,7 +142,7 @@ final class Sweep {
       for (int p = 0; p < w * h; p++) System.arraycopy(inputs[p], i * 4, texels, p * 4, 4);
       Path file = work.resolve("input" + i + ".tex");
       new Texture(w, h, 1, texels).write(file);
-      args.addAll(List.of("--texture", (2 + i) + ":2d:" + file));
+      args.addAll(List.of("--texture", (HarnessInterface.FIRST_SAMPLER_BINDING + i) + ":2d:" + file));
     }
     for (SweepCase.Sampler t : c.samplers()) {
       Path file = work.resolve("tex-" + t.name() + ".tex");
@@ -181,20 +185,22 @@ final class Sweep {
     return b.toString();
   }
 
-  /** Two triangles covering clip space, in the harness's WVMESH1 layout. */
+  /** Two triangles covering clip space, as a harness mesh. */
   static void writeQuad(Path file) throws IOException {
     float[][] p = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-    int[] idx = {0, 1, 2, 0, 2, 3};
-    ByteBuffer b = ByteBuffer.allocate(16 + 4 * 48 + idx.length * 4).order(ByteOrder.LITTLE_ENDIAN);
-    b.put("WVMESH1\0".getBytes(StandardCharsets.US_ASCII)).putInt(4).putInt(idx.length);
-    for (float[] v : p) {
-      b.putFloat(v[0]).putFloat(v[1]).putFloat(0);   // position (clip space)
-      b.putFloat(0).putFloat(0).putFloat(1);         // normal
-      b.putFloat(1).putFloat(0).putFloat(0).putFloat(1); // tangent
-      b.putFloat(0).putFloat(0);                     // uv
+    float[] v = new float[p.length * Mesh.STRIDE];
+    for (int i = 0; i < p.length; i++) {
+      put(v, i, Attribute.POSITION, p[i][0], p[i][1], 0); // clip space
+      put(v, i, Attribute.NORMAL, 0, 0, 1);
+      put(v, i, Attribute.TANGENT, 1, 0, 0, 1);
+      put(v, i, Attribute.TEXCOORD, 0, 0);
     }
-    for (int i : idx) b.putInt(i);
-    Files.write(file, b.array());
+    new Mesh(v, new int[] {0, 1, 2, 0, 2, 3}).write(file);
+  }
+
+  private static void put(float[] vertices, int vertex, Attribute a, float... values) {
+    if (values.length != a.components()) throw new IllegalArgumentException(a + ": " + values.length);
+    System.arraycopy(values, 0, vertices, vertex * Mesh.STRIDE + a.offset(), values.length);
   }
 
   /**
