@@ -51,7 +51,7 @@ JOBS = int(os.environ.get("FUZZ_JOBS", str(os.cpu_count() or 1)))
 
 ERROR_LINE = "weaver-render: error: "
 U32_MAX = 0xFFFFFFFF
-VERTEX_BYTES = 48  # pos3 normal3 tangent4 uv2, f32
+VERTEX_BYTES = ht.VERTEX_BYTES  # from ../harness_interface.json, as are the file headers (ht.MESH, ...)
 
 
 class Mutant:
@@ -112,13 +112,15 @@ def byte_flips(data, rng, count, lo, hi, allowed):
         yield Mutant("flip@%d^%#04x" % (pos, x), data[:pos] + bytes([data[pos] ^ x]) + data[pos + 1:], allowed)
 
 
-def common_mutants(data, header, fields, rng, payload_allowed, flips=12):
+def common_mutants(data, fmt, rng, payload_allowed, flips=12):
     """Header fields, magic, cuts and extensions (all must be rejected:
-    exit 1), then flips in the payload, which may still be valid."""
+    exit 1), then flips in the payload, which may still be valid.
+    fmt: the file's ht.FileFormat."""
     must = {1}
-    out = list(field_mutants(data, fields, must))
+    header, last = fmt.header_bytes, len(fmt.magic) - 1
+    out = list(field_mutants(data, fmt.fields, must))
     out += [Mutant("magic[0]^0x01", bytes([data[0] ^ 1]) + data[1:], must),
-            Mutant("magic[7]^0x40", data[:7] + bytes([data[7] ^ 0x40]) + data[8:], must),
+            Mutant("magic[%d]^0x40" % last, data[:last] + bytes([data[last] ^ 0x40]) + data[last + 1:], must),
             Mutant("empty", b"", must)]
     out += list(truncations(data, header, must))
     out += list(extensions(data, must))
@@ -249,14 +251,14 @@ def judge(rc, out, err, allowed, named=None, message=None, early=False):
     if rc == 0:
         if err:
             return "exit 0 with stderr output"
-        if "nonfinite: " not in out and "usage:" not in out and "weaver-render " not in out:
+        if ht.OUTPUT["nonfinite"] not in out and "usage:" not in out and "weaver-render " not in out:
             return "exit 0 without the result lines"
     elif rc == 1:
         if len(lines) != 1 or not lines[0].startswith(ERROR_LINE):
             return "exit 1 without exactly one \"%s...\" line" % ERROR_LINE
         if named is not None and named not in lines[0]:
             return "exit 1 message does not name %s" % named
-        if early and "device: " in out:
+        if early and ht.OUTPUT["device"] in out:
             return "rejected only after the Vulkan device was created, not by the input checks"
     elif rc == 2:
         if len(lines) < 2 or not lines[0].startswith(ERROR_LINE) or not lines[1].startswith("usage: "):
@@ -395,8 +397,8 @@ def fuzz_mesh(ctx):
     rng = random.Random(SEED)
     v, i = ht.quad(0.5)
     data = ht.mesh_bytes(v, i)
-    index_at = 16 + len(v) * VERTEX_BYTES
-    mutants = common_mutants(data, 16, [("vertexCount", 8), ("indexCount", 12)], rng, {0, 1}, flips=16)
+    index_at = ht.MESH.header_bytes + len(v) * VERTEX_BYTES
+    mutants = common_mutants(data, ht.MESH, rng, {0, 1}, flips=16)
     mutants += [
         Mutant("index=vertexCount", with_u32(data, index_at, len(v)), {1}),
         Mutant("last index=-1", with_u32(data, len(data) - 4, U32_MAX), {1}),
@@ -404,21 +406,21 @@ def fuzz_mesh(ctx):
         Mutant("0 indices, sizes consistent", ht.mesh_bytes(v, []), {1}),
         Mutant("0 vertices, sizes consistent", ht.mesh_bytes([], i), {1}),
         Mutant("one extra unused vertex", ht.mesh_bytes(v + v[:1], i), {0}),
-        Mutant("huge counts, header only", data[:8] + struct.pack("<II", U32_MAX, 0xFFFFFFFC), {1}),
+        Mutant("huge counts, header only", ht.MESH.header(U32_MAX, 0xFFFFFFFC), {1}),
     ]
     fuzz(ctx, scenario, "mesh.bin", mutants)
 
 
 def texture_mutants(data, rng):
-    fields = [("width", 8), ("height", 12), ("layers", 16)]
-    mutants = common_mutants(data, 20, fields, rng, {0})
+    tex = ht.TEXTURE
+    mutants = common_mutants(data, tex, rng, {0})
     # All three sizes at once: products that overflow 64 bits must not
     # wrap around to the file's real size.
     for w, h, layers in ((0x80000000, 0x80000000, 1), (0x40000000, 0x40000000, 6), (U32_MAX, U32_MAX, 1),
                          (U32_MAX, U32_MAX, 6), (0x40000000, 0x40000000, 0x40000000)):
-        header = data[:8] + struct.pack("<III", w, h, layers)
+        header = tex.header(w, h, layers)
         mutants.append(Mutant("%#x x %#x x %#x, header only" % (w, h, layers), header, {1}))
-        mutants.append(Mutant("%#x x %#x x %#x, full payload" % (w, h, layers), header + data[20:], {1}))
+        mutants.append(Mutant("%#x x %#x x %#x, full payload" % (w, h, layers), header + data[tex.header_bytes:], {1}))
     return mutants
 
 
@@ -428,8 +430,9 @@ def fuzz_texture_2d(ctx):
     check_scenario(ctx, scenario)
     data = ht.tex_bytes(8, 8, 1, ht.quadrant_texel)
     mutants = texture_mutants(data, random.Random(SEED))
-    mutants += [Mutant("16x4, sizes consistent", data[:8] + struct.pack("<III", 16, 4, 1) + data[20:], {0}),
-                Mutant("2 layers, sizes consistent", data[:8] + struct.pack("<III", 8, 4, 2) + data[20:], {1})]
+    payload = data[ht.TEXTURE.header_bytes:]
+    mutants += [Mutant("16x4, sizes consistent", ht.TEXTURE.header(16, 4, 1) + payload, {0}),
+                Mutant("2 layers, sizes consistent", ht.TEXTURE.header(8, 4, 2) + payload, {1})]
     fuzz(ctx, scenario, "2d.tex", mutants)
 
 
@@ -439,8 +442,9 @@ def fuzz_texture_cube(ctx):
     check_scenario(ctx, scenario)
     data = ht.tex_bytes(4, 4, 6, lambda layer, x, y: ht.FACES[layer])
     mutants = texture_mutants(data, random.Random(SEED))
-    mutants += [Mutant("8x2 faces, sizes consistent", data[:8] + struct.pack("<III", 8, 2, 6) + data[20:], {1}),
-                Mutant("1 layer, sizes consistent", data[:8] + struct.pack("<III", 8, 12, 1) + data[20:], {1})]
+    payload = data[ht.TEXTURE.header_bytes:]
+    mutants += [Mutant("8x2 faces, sizes consistent", ht.TEXTURE.header(8, 2, 6) + payload, {1}),
+                Mutant("1 layer, sizes consistent", ht.TEXTURE.header(8, 12, 1) + payload, {1})]
     fuzz(ctx, scenario, "cube.tex", mutants)
 
 
@@ -633,7 +637,7 @@ def regress_texture_size_overflow(ctx):
     for name, kind, frag, binding, (w, h, layers) in (
             ("wrap2d.tex", "2d", "tex2d.frag", 2, (0x80000000, 0x80000000, 1)),
             ("wrapcube.tex", "cube", "cube.frag", 3, (0x40000000, 0x40000000, 6))):
-        tex = ctx.write(name, b"WVTEX1\0\0" + struct.pack("<III", w, h, layers))
+        tex = ctx.write(name, ht.TEXTURE.header(w, h, layers))
         args = ["--vert", ctx.shader("tex.vert"), "--frag", ctx.shader(frag),
                 "--mesh", quad_scenario(ctx).paths["mesh.bin"], "--out", ctx.path("o.img"),
                 "--texture", "%d:%s:%s" % (binding, kind, tex)]

@@ -9,6 +9,7 @@ and checks exit code, messages and output pixels.
   harness_test.py --bin weaver-render --spv SPV_DIR --work WORK_DIR CASE...
 """
 import argparse
+import json
 import os
 import random
 import re
@@ -46,10 +47,61 @@ def check(cond, msg):
 SANITIZER_REPORT = re.compile(r"(AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer|runtime error:)")
 
 
+# ------------------------------------------------------- harness interface
+
+# The vertex layout, bindings, file headers, timings file and output lines,
+# generated from render-tests/src/main/java/org/shadeweaver/render/
+# HarnessInterface.java (as is src/harness_interface.h, which the C includes).
+INTERFACE_JSON = os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, "harness_interface.json")
+with open(INTERFACE_JSON) as _f:
+    INTERFACE = json.load(_f)
+
+
+class FileFormat:
+    """A binary file header of harness_interface.json: a magic, then u32 fields."""
+
+    def __init__(self, spec):
+        self.magic = spec["magic"].encode("ascii")
+        self.header_bytes = spec["header_bytes"]
+        self.fields = [(f["name"], f["offset"]) for f in spec["fields"]]  # (name, byte offset)
+        self.spec = spec
+
+    def header(self, *values):
+        """The header with one value per field."""
+        assert len(values) == len(self.fields), "%d fields" % len(self.fields)
+        return self.magic + struct.pack("<%dI" % len(values), *values)
+
+    def values(self, data):
+        return struct.unpack_from("<%dI" % len(self.fields), data, len(self.magic))
+
+    def wrong_magic(self, version):
+        """The magic with another version character (WVMESH1 -> WVMESH2)."""
+        name = self.magic.rstrip(b"\0")
+        return name[:-1] + version.encode("ascii") + self.magic[len(name):]
+
+
+MESH = FileFormat(INTERFACE["files"]["mesh"])
+TEXTURE = FileFormat(INTERFACE["files"]["texture"])
+IMAGE = FileFormat(INTERFACE["files"]["image"])
+VERTEX_FLOATS = INTERFACE["vertex"]["floats"]
+VERTEX_BYTES = INTERFACE["vertex"]["stride"]
+TEXEL_BYTES = TEXTURE.spec["texel_bytes"]
+PIXEL_BYTES = IMAGE.spec["pixel_bytes"]
+TIMINGS = INTERFACE["files"]["timings"]
+OUTPUT = INTERFACE["output_lines"]  # stdout line prefixes: "device: ", ...
+
+
 # ------------------------------------------------------------ file writers
 
 def vertex(pos, normal=(0.0, 0.0, 1.0), tangent=(1.0, 0.0, 0.0, 1.0), uv=(0.0, 0.0)):
-    return list(pos) + list(normal) + list(tangent) + list(uv)
+    """One vertex's floats, each attribute at its place in the harness's layout."""
+    values = {"position": pos, "normal": normal, "tangent": tangent, "texcoord": uv}
+    out = [0.0] * VERTEX_FLOATS
+    for a in INTERFACE["vertex"]["attributes"]:
+        v, at = list(values[a["name"]]), a["offset"] * VERTEX_FLOATS // VERTEX_BYTES
+        assert len(v) == a["components"], a["name"]
+        out[at:at + len(v)] = v
+    return out
 
 
 def quad(z, x0=-1.0, y0=-1.0, x1=1.0, y1=1.0, base=0, **attrs):
@@ -62,19 +114,17 @@ def quad(z, x0=-1.0, y0=-1.0, x1=1.0, y1=1.0, base=0, **attrs):
 
 
 def mesh_bytes(verts, indices):
-    out = bytearray(b"WVMESH1\0")
-    out += struct.pack("<II", len(verts), len(indices))
+    out = bytearray(MESH.header(len(verts), len(indices)))
     for v in verts:
-        assert len(v) == 12
-        out += struct.pack("<12f", *v)
+        assert len(v) == VERTEX_FLOATS
+        out += struct.pack("<%df" % VERTEX_FLOATS, *v)
     out += struct.pack("<%dI" % len(indices), *indices)
     return bytes(out)
 
 
 def tex_bytes(width, height, layers, texel):
     """texel(layer, x, y) -> (r, g, b, a); rows top to bottom."""
-    out = bytearray(b"WVTEX1\0\0")
-    out += struct.pack("<III", width, height, layers)
+    out = bytearray(TEXTURE.header(width, height, layers))
     for layer in range(layers):
         for y in range(height):
             for x in range(width):
@@ -101,16 +151,18 @@ IDENTITY = mat4_cols([(1, 0, 0, 0), (0, 1, 0, 0), (0, 0, 1, 0), (0, 0, 0, 1)])
 def read_image(path):
     with open(path, "rb") as f:
         data = f.read()
-    check(len(data) >= 16, "image shorter than its header")
-    check(data[:8] == b"WVIMG1\0\0", "bad image magic %r" % data[:8])
-    w, h = struct.unpack_from("<II", data, 8)
-    check(len(data) == 16 + w * h * 16, "image is %d bytes, header says %dx%d" % (len(data), w, h))
+    check(len(data) >= IMAGE.header_bytes, "image shorter than its header")
+    magic = data[:len(IMAGE.magic)]
+    check(magic == IMAGE.magic, "bad image magic %r" % magic)
+    w, h = IMAGE.values(data)
+    check(len(data) == IMAGE.header_bytes + w * h * PIXEL_BYTES,
+          "image is %d bytes, header says %dx%d" % (len(data), w, h))
     return w, h, data
 
 
 def pixel(img, x, y):
     w, h, data = img
-    return struct.unpack_from("<4f", data, 16 + (y * w + x) * 16)
+    return struct.unpack_from("<4f", data, IMAGE.header_bytes + (y * w + x) * PIXEL_BYTES)
 
 
 def expect_pixel(img, x, y, want, tol=0.0):
@@ -150,9 +202,9 @@ class Ctx:
         if message is not None:
             check(re.search(message, err), "stderr lacks /%s/\n%s" % (message, desc))
         if rc == 0:
-            check(re.search(r"^device: .+ \(driver \d+\.\d+\.\d+, api \d+\.\d+\.\d+\)$", out, re.M),
-                  "no device line\n" + desc)
-            check("nonfinite: 0\n" in out, "non-finite pixels or no count\n" + desc)
+            check(re.search("^" + re.escape(OUTPUT["device"]) + r".+ \(driver \d+\.\d+\.\d+, api \d+\.\d+\.\d+\)$",
+                            out, re.M), "no device line\n" + desc)
+            check(OUTPUT["nonfinite"] + "0\n" in out, "non-finite pixels or no count\n" + desc)
             check(err == "", "unexpected stderr\n" + desc)
         elif rc in (1, 2):
             check(err.startswith("weaver-render: error: "), "message not in the standard form\n" + desc)
@@ -189,7 +241,7 @@ def image_header(ctx):
     img = ctx.render("quad.vert", "const.frag", v, i, ["--width", "37", "--height", "19"])
     w, h, data = img
     check((w, h) == (37, 19), "header says %dx%d" % (w, h))
-    check(data[8:16] == struct.pack("<II", 37, 19), "header fields")
+    check(data[:IMAGE.header_bytes] == IMAGE.header(37, 19), "header fields")
     expect_pixel(img, 0, 0, CONST)
     expect_pixel(img, 17, 18, CONST)
     expect_pixel(img, 36, 0, (0, 0, 0, 1))  # default clear colour
@@ -294,11 +346,14 @@ def frames_timings(ctx):
         lines = f.read().splitlines()
     check(len(lines) == 6, "expected 6 lines, got %r" % lines)
     cpu = []
+    number = r"(\d+\.\d{%d})" % TIMINGS["decimals"]
     for n, line in enumerate(lines[:5]):
-        m = re.fullmatch(r"frame (\d+) cpu_ms (\d+\.\d+) gpu_ms (-1|\d+\.\d+)", line)
+        m = re.fullmatch(r"%s (\d+) %s %s %s (%s|%s)" % (
+            re.escape(TIMINGS["frame"]), re.escape(TIMINGS["cpu"]), number, re.escape(TIMINGS["gpu"]),
+            re.escape(TIMINGS["no_gpu"]), number), line)
         check(m and int(m.group(1)) == n, "bad timing line %r" % line)
         cpu.append(float(m.group(2)))
-    m = re.fullmatch(r"median_cpu_ms (\d+\.\d+)", lines[5])
+    m = re.fullmatch(re.escape(TIMINGS["median"]) + " " + number, lines[5])
     check(m, "bad median line %r" % lines[5])
     check(abs(float(m.group(1)) - sorted(cpu)[2]) < 1e-5, "median %s of %s" % (m.group(1), cpu))
 
@@ -349,9 +404,9 @@ def err_truncated_mesh(ctx):
 @case
 def err_wrong_magic(ctx):
     v, i = quad(0.5)
-    mesh = ctx.write("magic.bin", b"WVMESH2\0" + mesh_bytes(v, i)[8:])
+    mesh = ctx.write("magic.bin", MESH.wrong_magic("2") + mesh_bytes(v, i)[len(MESH.magic):])
     ctx.run(basic_args(ctx, mesh=mesh), rc=1, message=re.escape(mesh) + ": not a mesh file")
-    tex = ctx.write("magic.tex", b"WVTEX9\0\0" + tex_bytes(8, 8, 1, quadrant_texel)[8:])
+    tex = ctx.write("magic.tex", TEXTURE.wrong_magic("9") + tex_bytes(8, 8, 1, quadrant_texel)[len(TEXTURE.magic):])
     ctx.run(basic_args(ctx, vert="tex.vert", frag="tex2d.frag") + ["--texture", "2:2d:" + tex], rc=1,
             message=re.escape(tex) + ": not a texture file")
 
@@ -359,7 +414,7 @@ def err_wrong_magic(ctx):
 @case
 def err_texture_size_mismatch(ctx):
     data = tex_bytes(8, 8, 1, quadrant_texel)
-    tex = ctx.write("big.tex", data[:8] + struct.pack("<III", 8, 9, 1) + data[20:])
+    tex = ctx.write("big.tex", TEXTURE.header(8, 9, 1) + data[TEXTURE.header_bytes:])
     ctx.run(basic_args(ctx, vert="tex.vert", frag="tex2d.frag") + ["--texture", "2:2d:" + tex], rc=1,
             message=re.escape(tex) + ": size mismatch")
     cube = ctx.write("layers.tex", tex_bytes(4, 4, 1, quadrant_texel))
