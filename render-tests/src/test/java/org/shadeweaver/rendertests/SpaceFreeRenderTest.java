@@ -38,7 +38,9 @@ import org.shadeweaver.space.SpaceModel;
  * transforms and spaces inferred by our compiler precisely match those used in the hand-written
  * examples"). For every {@code examples/space-free/NAME} with {@code NAME.tree},
  * {@code scene.scene} (a rigid model declaring {@code unitary O2W,W2E}) and
- * {@code expert.vert} + {@code expert.frag} (object space, as an expert lights a rigid model):
+ * {@code expert.vert} + {@code expert.frag} (object space, as an expert lights a rigid model;
+ * an example that also declares {@code T2O} lights in tangent space: see
+ * {@link SpaceFreeBumpRenderTest}):
  *
  * <ol>
  *   <li>the spaces inferred with the scene's declaration are the expert's, object space for
@@ -76,7 +78,7 @@ class SpaceFreeRenderTest {
         Path vert = d.resolve("expert.vert");
         Path frag = d.resolve("expert.frag");
         if (!Files.exists(tree) || !Files.exists(scene) || !Files.exists(vert)
-            || !Files.exists(frag)) {
+            || !Files.exists(frag) || declaresTangentFrames(scene)) {
           continue;
         }
         out.add(DynamicContainer.dynamicContainer(n, List.of(
@@ -91,6 +93,15 @@ class SpaceFreeRenderTest {
     }
     assertEquals(2, out.size(), "lambert and blinn-phong");
     return out.stream();
+  }
+
+  /**
+   * An example that also declares its tangent frames orthonormal ({@code T2O}: bump mapping) is
+   * expected to light in tangent space, not object space: {@link SpaceFreeBumpRenderTest}.
+   */
+  static boolean declaresTangentFrames(Path scene) throws IOException {
+    return Files.readAllLines(scene).stream()
+        .anyMatch(l -> l.strip().startsWith("unitary") && l.contains("T2O"));
   }
 
   /** (a) With the scene's unitary O2W,W2E: object space everywhere; with nothing: eye space. */
