@@ -62,13 +62,19 @@ public record PerVertexSplit(StageSpec fragment, List<StageSpec.StageNode> verte
         fragmentNodes.add(n);
         continue;
       }
+      Set<String> spaces = conversions.getOrDefault(n.treeNode().id(), Set.of());
       Map<String, String> writes = new HashMap<>();
-      for (Port r : n.atom().returns()) writes.put(r.name(), varyingName(r, n, null));
+      if (readInItsOwnSpace(n, spaces, fragment)) {
+        for (Port r : n.atom().returns()) writes.put(r.name(), varyingName(r, n, null));
+      } else {
+        // Every consumer takes a converted copy: the results stay locals of the vertex stage.
+        for (Port r : n.atom().returns()) if (!r.type().hasVariables()) writes.put(r.name(), varyingName(r, n, null));
+      }
       addProviders(n, library, variants, vertexNodes, vertexArrows);
       vertexNodes.add(new StageSpec.StageNode(n.treeNode(), n.atom(), n.features(), n.bindings(),
           writes));
       List<Conversion> converted = new ArrayList<>();
-      for (String space : conversions.getOrDefault(n.treeNode().id(), Set.of())) {
+      for (String space : spaces) {
         for (Port r : n.atom().returns()) {
           if (!r.type().hasVariables()) continue;
           Conversion c = new Conversion(r, space, r.name() + "_" + lower(space),
@@ -116,6 +122,24 @@ public record PerVertexSplit(StageSpec fragment, List<StageSpec.StageNode> verte
       arrows.add(new Arrow(new Endpoint(id, g.name(), at),
           new Endpoint(n.treeNode().id(), p.name(), at)));
     }
+  }
+
+  /**
+   * True when some consumer of the moved node reads its results in the node's own space: a
+   * fixed-space node, or a space-free one in a space it is not converted to.
+   */
+  private static boolean readInItsOwnSpace(StageSpec.StageNode n, Set<String> converted,
+      StageSpec fragment) {
+    if (converted.isEmpty()) return true;
+    Map<String, StageSpec.StageNode> byId = new HashMap<>();
+    for (StageSpec.StageNode m : fragment.nodes()) byId.put(m.treeNode().id(), m);
+    for (Arrow a : fragment.arrows()) {
+      if (!a.from().node().equals(n.treeNode().id())) continue;
+      StageSpec.StageNode m = byId.get(a.to().node());
+      if (m == null || m.bindings().isEmpty()) return true;
+      if (!converted.containsAll(m.bindings().values())) return true;
+    }
+    return false;
   }
 
   /** A moved node's return, also taken to another space in the vertex stage. */
@@ -175,6 +199,7 @@ public record PerVertexSplit(StageSpec fragment, List<StageSpec.StageNode> verte
     for (Port r : all) {
       SemanticType t = types.get(r.name());
       String varying = writes.get(r.name());
+      if (varying == null) continue;
       returns.add(new Port(r.name(), t, null, r.doc(), r.position()));
       globals.add(new Global(varying, GlobalKind.VARYING, t, r.doc() + " (per vertex)",
           r.position()));
