@@ -17,20 +17,49 @@ public record Diagnostic(
     return severity == Severity.ERROR;
   }
 
-  /** The first line alone: {@code path:line:col: error[CODE]: message}. */
+  /**
+   * The first line alone: {@code path:line:col: error[CODE]: message}. Control characters in
+   * the message (user text such as a name) are shown as {@code ?}, so a diagnostic cannot move a
+   * terminal's cursor or start a line of its own.
+   */
   public String headline() {
-    return position + ": " + severity.label() + "[" + code.code() + "]: " + message;
+    return position + ": " + severity.label() + "[" + code.code() + "]: " + printable(message, true);
   }
 
-  /** The headline, then the quoted source line and a caret when the position has a line. */
+  /**
+   * The headline, then the quoted source line and a caret when the position has a line. A long
+   * line is quoted around the column only ({@link Limits#MAX_QUOTED_LINE} characters, cuts
+   * marked {@code ...}), so one diagnostic stays short whatever the line.
+   */
   public String format() {
     StringBuilder out = new StringBuilder(headline());
     if (position.line() > 0 && !sourceLine.isEmpty()) {
-      String shown = sourceLine.replace('\t', ' ');
-      out.append('\n').append("    ").append(shown).append('\n').append("    ");
+      String shown = printable(sourceLine.replace('\t', ' '), false);
       int caret = Math.max(1, Math.min(position.column(), shown.length() + 1));
+      if (shown.length() > Limits.MAX_QUOTED_LINE) {
+        int start = Math.max(0, Math.min(caret - 1 - Limits.MAX_QUOTED_LINE / 2,
+            shown.length() - Limits.MAX_QUOTED_LINE));
+        int end = Math.min(shown.length(), start + Limits.MAX_QUOTED_LINE);
+        String head = start > 0 ? "..." : "";
+        shown = head + shown.substring(start, end) + (end < shown.length() ? "..." : "");
+        caret = caret - start + head.length();
+      }
+      out.append('\n').append("    ").append(shown).append('\n').append("    ");
       out.append(" ".repeat(caret - 1)).append('^');
     }
     return out.toString();
+  }
+
+  /** {@code text} with control characters as {@code ?}; line feeds stay when {@code lines}. */
+  static String printable(String text, boolean lines) {
+    StringBuilder out = null;
+    for (int i = 0; i < text.length(); i++) {
+      char c = text.charAt(i);
+      boolean bad = (c < 0x20 && c != '\t' && !(lines && c == '\n')) || c == 0x7F || (c >= 0x80 && c < 0xA0)
+          || c == '\u2028' || c == '\u2029';
+      if (bad && out == null) out = new StringBuilder(text.substring(0, i));
+      if (out != null) out.append(bad ? '?' : c);
+    }
+    return out == null ? text : out.toString();
   }
 }

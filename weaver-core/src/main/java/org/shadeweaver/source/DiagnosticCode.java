@@ -2,7 +2,9 @@ package org.shadeweaver.source;
 
 /**
  * Every diagnostic the weaver reports, with a stable code grouped by phase: F files, Y types,
- * A atoms, T trees, W weaving, V validation, S scenes. Codes never change meaning; new ones are appended.
+ * A atoms, T trees, W weaving, V validation, S scenes, L limits, U command-line usage, I the
+ * weaver's own faults. Codes never change meaning; new ones are appended. Each code has a {@link
+ * Category}, which says who must act on its errors; the command line's exit code comes from it.
  */
 public enum DiagnosticCode {
   FILE_UNREADABLE("F001"),
@@ -56,8 +58,8 @@ public enum DiagnosticCode {
   WEAVE_NO_PROVIDER("W006"),
   WEAVE_NO_ATTRIBUTE("W007"),
 
-  VALIDATION_REJECTED("V001"),
-  VALIDATION_TOOL_MISSING("V002"),
+  VALIDATION_REJECTED("V001", Category.INTERNAL),
+  VALIDATION_TOOL_MISSING("V002", Category.TOOL_MISSING),
 
   SCENE_SYNTAX("S001"),
   SCENE_UNKNOWN_STATEMENT("S002"),
@@ -72,15 +74,63 @@ public enum DiagnosticCode {
   SCENE_UNUSED("S011"),
   SCENE_TYPE_MISMATCH("S012"),
   SCENE_WRITE_FAILED("S013"),
-  SCENE_TOOL_MISSING("S014");
+  SCENE_TOOL_MISSING("S014", Category.TOOL_MISSING),
+
+  ATOM_RESERVED_NAME("A016"),
+  ATOM_BAD_NAME("A017"),
+  ATOM_WRONG_STAGE("A018"),
+  ATOM_BAD_UNSCOPED("A019"),
+
+  TREE_UNSAFE_TEXT("T016"),
+  TREE_UNSCOPED_TWICE("T017"),
+  TREE_WRONG_STAGE("T018"),
+  TREE_PINNED_TWICE("T019"),
+  TREE_IMPORT_DENIED("T020"),
+
+  LIMIT_FILE_SIZE("L001"),
+  LIMIT_LINE_LENGTH("L002"),
+  LIMIT_NODES("L003"),
+  LIMIT_ARROWS("L004"),
+  LIMIT_IMPORT_DEPTH("L005"),
+  LIMIT_IMPORTED_FILES("L006"),
+  LIMIT_DIAGNOSTICS("L007"),
+
+  USAGE_OUTPUT_IS_INPUT("U001", Category.BAD_USAGE),
+  USAGE_SAME_OUTPUT("U002", Category.BAD_USAGE),
+  USAGE_CANNOT_WRITE("U003", Category.BAD_USAGE),
+  USAGE_UNKNOWN_VARIANT("U004", Category.BAD_USAGE),
+
+  INTERNAL_ERROR("I001", Category.INTERNAL);
+
+  /**
+   * Who must act on an error: the author of a tree, atom or scene file (bad input), whoever
+   * typed the command (bad usage), the weaver's maintainers (internal: the weaver's own output or
+   * state is wrong), or whoever installs tools (a required external tool is missing).
+   */
+  public enum Category {
+    BAD_INPUT,
+    BAD_USAGE,
+    INTERNAL,
+    TOOL_MISSING
+  }
 
   private final String code;
+  private final Category category;
 
   DiagnosticCode(String code) {
+    this(code, Category.BAD_INPUT);
+  }
+
+  DiagnosticCode(String code, Category category) {
     this.code = code;
+    this.category = category;
   }
 
   public String code() {
     return code;
+  }
+
+  public Category category() {
+    return category;
   }
 }

@@ -7,11 +7,26 @@ import java.util.concurrent.ConcurrentHashMap;
 
 /**
  * Collects diagnostics across phases instead of throwing, so a user sees every problem in one run.
- * Knows the source files by path so it can quote the offending line.
+ * Knows the source files by path so it can quote the offending line. Keeps at most {@link
+ * Limits#MAX_DIAGNOSTICS}; the rest are counted, and {@link #list()} ends with one diagnostic
+ * saying how many were left out, positioned at the first of them.
  */
 public final class Diagnostics {
   private final List<Diagnostic> list = new ArrayList<>();
   private final Map<String, SourceFile> sources = new ConcurrentHashMap<>();
+  private final int limit;
+  private int hiddenErrors;
+  private int hiddenWarnings;
+  private Position firstHidden;
+
+  public Diagnostics() {
+    this(Limits.MAX_DIAGNOSTICS);
+  }
+
+  /** Diagnostics that keep at most {@code limit} (at least 1). */
+  public Diagnostics(int limit) {
+    this.limit = Math.max(1, limit);
+  }
 
   /** Registers a file so diagnostics positioned in it can quote its lines. */
   public void register(SourceFile file) {
@@ -27,27 +42,47 @@ public final class Diagnostics {
   }
 
   public void add(Severity severity, DiagnosticCode code, Position position, String message) {
+    if (full(severity, position)) return;
     SourceFile file = sources.get(position.path());
     String line = file == null ? "" : file.line(position.line());
     list.add(new Diagnostic(severity, code, position, message, line));
   }
 
   public void addAll(List<Diagnostic> diagnostics) {
-    list.addAll(diagnostics);
+    for (Diagnostic d : diagnostics) {
+      if (!full(d.severity(), d.position())) list.add(d);
+    }
+  }
+
+  /** Counts a diagnostic instead of keeping it once the limit is reached. */
+  private boolean full(Severity severity, Position position) {
+    if (list.size() < limit) return false;
+    if (firstHidden == null) firstHidden = position;
+    if (severity == Severity.ERROR) hiddenErrors++; else hiddenWarnings++;
+    return true;
   }
 
   public boolean hasErrors() {
+    if (hiddenErrors > 0) return true;
     for (Diagnostic d : list) if (d.isError()) return true;
     return false;
   }
 
+  /** Every error reported, kept or not. */
   public int errorCount() {
-    int n = 0;
+    int n = hiddenErrors;
     for (Diagnostic d : list) if (d.isError()) n++;
     return n;
   }
 
+  /** The diagnostics kept, then, when some were left out, one that counts them. */
   public List<Diagnostic> list() {
-    return List.copyOf(list);
+    if (firstHidden == null) return List.copyOf(list);
+    List<Diagnostic> out = new ArrayList<>(list);
+    out.add(new Diagnostic(hiddenErrors > 0 ? Severity.ERROR : Severity.WARNING,
+        DiagnosticCode.LIMIT_DIAGNOSTICS, firstHidden, (hiddenErrors + hiddenWarnings)
+        + " more diagnostics not shown (" + hiddenErrors + " errors, " + hiddenWarnings
+        + " warnings), from here on; at most " + limit + " are reported a run", ""));
+    return List.copyOf(out);
   }
 }

@@ -14,6 +14,7 @@ public record Position(String path, int line, int column) {
 
   @Override
   public String toString() {
-    return line == 0 ? path : path + ":" + line + ":" + column;
+    String shown = Diagnostic.printable(path, false);
+    return line == 0 ? shown : shown + ":" + line + ":" + column;
   }
 }

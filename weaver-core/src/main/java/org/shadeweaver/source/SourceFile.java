@@ -1,6 +1,7 @@
 package org.shadeweaver.source;
 
 import java.io.IOException;
+import java.io.InputStream;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
@@ -10,7 +11,11 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 
-/** The text of one input file, with its lines, so diagnostics can quote the offending line. */
+/**
+ * The text of one input file, with its lines, so diagnostics can quote the offending line. Lines
+ * end at a line feed, a carriage return followed by a line feed, or a carriage return alone, as
+ * in editors and in glslang: a carriage return can never hide inside a line.
+ */
 public final class SourceFile {
   private final String path;
   private final String text;
@@ -23,14 +28,16 @@ public final class SourceFile {
   }
 
   /**
-   * Reads a file as UTF-8. Returns null and reports a diagnostic when it cannot be read or is not
-   * text (a NUL byte or malformed UTF-8), so garbage never reaches a parser.
+   * Reads a file as UTF-8. Returns null and reports a diagnostic when it cannot be read, is
+   * larger than {@link Limits#MAX_FILE_BYTES} (found before more than that is read, so a huge or
+   * endless file costs nothing) or is not text (a NUL byte or malformed UTF-8), so garbage never
+   * reaches a parser.
    */
   public static SourceFile read(Path file, Diagnostics diagnostics) {
     String shown = file.toString();
     byte[] bytes;
-    try {
-      bytes = Files.readAllBytes(file);
+    try (InputStream in = Files.newInputStream(file)) {
+      bytes = in.readNBytes(Limits.MAX_FILE_BYTES + 1);
     } catch (IOException e) {
       diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(shown, 1, 1),
           "cannot read file: " + describe(e));
@@ -39,8 +46,16 @@ public final class SourceFile {
     return fromBytes(shown, bytes, diagnostics);
   }
 
-  /** Decodes bytes as UTF-8 text, reporting binary content as an error. */
+  /**
+   * Decodes bytes as UTF-8 text, reporting binary content, and more than {@link
+   * Limits#MAX_FILE_BYTES} bytes, as an error.
+   */
   public static SourceFile fromBytes(String path, byte[] bytes, Diagnostics diagnostics) {
+    if (bytes.length > Limits.MAX_FILE_BYTES) {
+      diagnostics.error(DiagnosticCode.LIMIT_FILE_SIZE, new Position(path, 1, 1), "file is larger"
+          + " than the limit of " + Limits.MAX_FILE_BYTES + " bytes (16 MiB); nothing of it is read");
+      return null;
+    }
     for (int i = 0; i < bytes.length; i++) {
       if (bytes[i] == 0) {
         diagnostics.error(DiagnosticCode.FILE_NOT_TEXT, new Position(path, 1, 1),
@@ -74,14 +89,29 @@ public final class SourceFile {
     int start = 0;
     for (int i = 0; i < text.length(); i++) {
       char c = text.charAt(i);
-      if (c == '\n') {
-        int end = i > start && text.charAt(i - 1) == '\r' ? i - 1 : i;
-        result.add(text.substring(start, end));
+      if (c == '\n' || c == '\r') {
+        result.add(text.substring(start, i));
+        if (c == '\r' && i + 1 < text.length() && text.charAt(i + 1) == '\n') i++;
         start = i + 1;
       }
     }
     if (start < text.length()) result.add(text.substring(start));
     return List.copyOf(result);
+  }
+
+  /**
+   * Reports, and returns false for, text longer than {@link Limits#MAX_FILE_BYTES} characters or
+   * with a line longer than {@link Limits#MAX_LINE_LENGTH}: a parser calls this first and reads
+   * nothing of such a file. (Text read with {@link #read} was bounded already; text given in
+   * memory is bounded here.)
+   */
+  public boolean withinLimits(Diagnostics diagnostics) {
+    if (text.length() > Limits.MAX_FILE_BYTES) {
+      diagnostics.error(DiagnosticCode.LIMIT_FILE_SIZE, at(1, 1), "text is longer than the limit"
+          + " of " + Limits.MAX_FILE_BYTES + " characters; nothing of it is read");
+      return false;
+    }
+    return Limits.checkLines(this, diagnostics);
   }
 
   public String path() {
