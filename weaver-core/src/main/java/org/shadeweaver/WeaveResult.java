@@ -3,6 +3,9 @@ package org.shadeweaver;
 import java.util.List;
 import org.shadeweaver.emit.ShaderInterface;
 import org.shadeweaver.source.Diagnostic;
+import org.shadeweaver.source.DiagnosticCode;
+import org.shadeweaver.source.Position;
+import org.shadeweaver.source.Severity;
 import org.shadeweaver.weave.WovenProgram;
 
 /**
@@ -18,8 +21,19 @@ public record WeaveResult(String glsl, ShaderInterface shaderInterface, WovenPro
   /** A woven vertex stage: its GLSL, interface and program. */
   public record Stage(String glsl, ShaderInterface shaderInterface, WovenProgram program) {}
 
+  /**
+   * A result without GLSL always says why: should a phase fail without reporting an error (a
+   * weaver bug), an internal error is added, so a failed weave is never silent.
+   */
   public WeaveResult {
     diagnostics = List.copyOf(diagnostics);
+    if (glsl == null && diagnostics.stream().noneMatch(Diagnostic::isError)) {
+      List<Diagnostic> all = new java.util.ArrayList<>(diagnostics);
+      all.add(new Diagnostic(Severity.ERROR, DiagnosticCode.INTERNAL_ERROR,
+          Position.synthetic("weaver"), "weaving stopped without reporting why; this is a weaver"
+          + " bug, please report it with the tree and atoms", ""));
+      diagnostics = List.copyOf(all);
+    }
   }
 
   public boolean succeeded() {

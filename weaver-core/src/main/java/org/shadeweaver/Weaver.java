@@ -79,7 +79,7 @@ public final class Weaver {
       SourceFile source = request.treeSource() != null ? request.treeSource()
           : SourceFile.read(request.treeFile(), diagnostics);
       if (source == null) return failed(diagnostics);
-      tree = new TreeParser(diagnostics).parse(source);
+      tree = new TreeParser(diagnostics, request.imports()).parse(source);
     }
     String outputId = TreeChecker.checkStructure(tree, diagnostics);
     TreeChecker.checkAtoms(tree, library, diagnostics);

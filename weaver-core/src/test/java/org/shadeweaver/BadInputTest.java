@@ -52,7 +52,8 @@ class BadInputTest {
 
   static List<Path> inputs() throws IOException {
     try (Stream<Path> files = Files.list(FOLDER)) {
-      return files.filter(p -> !p.getFileName().toString().equals("expectations.txt")).sorted().toList();
+      return files.filter(p -> !p.getFileName().toString().equals("expectations.txt"))
+          .filter(Files::isRegularFile).sorted().toList();
     }
   }
 

@@ -1,26 +1,40 @@
 package org.shadeweaver.tree;
 
 import java.util.ArrayList;
+import java.util.Collections;
 import java.util.HashMap;
 import java.util.HashSet;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
 import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Port;
+import org.shadeweaver.atoms.Stage;
+import org.shadeweaver.source.CommentText;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.source.Limits;
+import org.shadeweaver.source.Position;
 
 /**
- * Checks a tree against itself (every arrow, feature and output names a declared node; one output)
- * and against the atom library (every atom exists, every pinned port is a port of its atom).
+ * Checks a tree against itself (every arrow, feature and output names a declared node; no cycle;
+ * one output; a param pinned once; names that can be written into comments; sizes within {@link
+ * Limits}) and against the atom library (every atom exists and is a fragment atom, every pinned
+ * port is a port of its atom, an {@code @unscoped} atom is used once).
  */
 public final class TreeChecker {
+  /** Above this many candidates, an unknown name gets no "did you mean" (it would cost too much). */
+  private static final int MAX_SUGGESTION_CANDIDATES = 2_000;
+
   private TreeChecker() {}
 
   /** Checks names within the tree; returns the output node id, or null when there is none. */
   public static String checkStructure(ShadeTree tree, Diagnostics diagnostics) {
+    Position top = new Position(tree.path() == null ? "<tree>" : tree.path(), 1, 1);
+    checkText(tree, top, diagnostics);
+    if (!withinLimits(tree, top, diagnostics)) return null;
     Map<String, TreeNode> byId = new HashMap<>();
     for (TreeNode n : tree.nodes()) {
       TreeNode before = byId.putIfAbsent(n.id(), n);
@@ -38,13 +52,14 @@ public final class TreeChecker {
       }
     }
     for (Feature f : tree.features()) for (Endpoint e : f.nodes()) known(e, byId, diagnostics);
+    checkPins(tree, diagnostics);
     if (tree.nodes().isEmpty()) {
       if (!diagnostics.hasErrors()) {
-        diagnostics.error(DiagnosticCode.TREE_EMPTY, new org.shadeweaver.source.Position(tree.path(), 1, 1),
-            "the tree declares no nodes");
+        diagnostics.error(DiagnosticCode.TREE_EMPTY, top, "the tree declares no nodes");
       }
       return null;
     }
+    boolean cycle = reportCycle(tree, diagnostics);
     if (tree.output() != null) {
       return known(tree.output(), byId, diagnostics) ? tree.output().node() : null;
     }
@@ -54,15 +69,163 @@ public final class TreeChecker {
     for (TreeNode n : tree.nodes()) if (!hasOutgoing.contains(n.id())) sinks.add(n);
     if (sinks.size() == 1) return sinks.get(0).id();
     if (sinks.isEmpty()) {
-      // Every node has an outgoing arrow: there is a cycle, which the sorter reports.
+      // Every node has an outgoing arrow, so the arrows make a cycle, reported above.
+      if (!cycle && !diagnostics.hasErrors()) {
+        diagnostics.error(DiagnosticCode.TREE_NO_OUTPUT, tree.nodes().get(0).position(), "every node"
+            + " has an outgoing arrow; say which is the shader's color with 'output ID'");
+      }
       return null;
     }
     List<String> names = new ArrayList<>();
-    for (TreeNode s : sinks) names.add("'" + s.id() + "'");
+    for (TreeNode s : sinks.subList(0, Math.min(sinks.size(), 20))) names.add("'" + s.id() + "'");
+    if (sinks.size() > 20) names.add("and " + (sinks.size() - 20) + " more");
     diagnostics.error(DiagnosticCode.TREE_NO_OUTPUT, sinks.get(1).position(), "several nodes have"
         + " no outgoing arrow (" + String.join(", ", names) + "); say which is the shader's color"
         + " with 'output ID'");
     return null;
+  }
+
+  /**
+   * Reports text that would break out of the comments it is written into (a line break or other
+   * control character in the path, the shader, feature, node or atom names).
+   */
+  private static void checkText(ShadeTree tree, Position top, Diagnostics diagnostics) {
+    boolean badPath = !safe(tree.path());
+    if (badPath) unsafe("the tree's file name", tree.path(), top, diagnostics);
+    if (!safe(tree.name()) && !(badPath && tree.path().contains(tree.name()))) {
+      unsafe("the shader name", tree.name(), top, diagnostics);
+    }
+    for (Feature f : tree.features()) {
+      if (!safe(f.name())) unsafe("feature name", f.name(), position(f.position(), top), diagnostics);
+    }
+    for (TreeNode n : tree.nodes()) {
+      if (!safe(n.id())) unsafe("node id", n.id(), n.position(), diagnostics);
+      if (!safe(n.atom())) unsafe("atom name", n.atom(), n.position(), diagnostics);
+    }
+  }
+
+  private static boolean safe(String text) {
+    if (text == null) return true;
+    for (int i = 0; i < text.length(); i++) if (CommentText.breaksComment(text.charAt(i))) return false;
+    return true;
+  }
+
+  private static Position position(Position p, Position fallback) {
+    return p == null ? fallback : p;
+  }
+
+  private static void unsafe(String what, String text, Position at, Diagnostics diagnostics) {
+    diagnostics.error(DiagnosticCode.TREE_UNSAFE_TEXT, at, what + " '" + CommentText.escape(text)
+        + "' holds a line break or another control character; it is written into comments of the"
+        + " woven shader, where that would end the comment");
+  }
+
+  /** Sizes of a tree built in code (a parsed one stopped at them already). */
+  private static boolean withinLimits(ShadeTree tree, Position top, Diagnostics diagnostics) {
+    if (tree.nodes().size() > Limits.MAX_NODES) {
+      diagnostics.error(DiagnosticCode.LIMIT_NODES, top, "the tree has " + tree.nodes().size()
+          + " nodes; the limit is " + Limits.MAX_NODES);
+      return false;
+    }
+    long links = tree.arrows().size();
+    for (Feature f : tree.features()) links += f.nodes().size();
+    if (links > Limits.MAX_ARROWS) {
+      diagnostics.error(DiagnosticCode.LIMIT_ARROWS, top, "the tree has " + links + " arrows and"
+          + " feature members; the limit is " + Limits.MAX_ARROWS);
+      return false;
+    }
+    return true;
+  }
+
+  /** A param reads one value: a second arrow pinned to the same port is an error, not ignored. */
+  private static void checkPins(ShadeTree tree, Diagnostics diagnostics) {
+    Map<String, Arrow> pinned = new HashMap<>();
+    for (Arrow a : tree.arrows()) {
+      if (a.to().port() == null) continue;
+      Arrow before = pinned.putIfAbsent(a.to().node() + "\n" + a.to().port(), a);
+      if (before != null) {
+        diagnostics.error(DiagnosticCode.TREE_PINNED_TWICE, a.to().position(), "param '"
+            + a.to().port() + "' of node '" + a.to().node() + "' is already pinned to '"
+            + before.from() + "' at " + before.to().position() + "; a param reads one value");
+      }
+    }
+  }
+
+  /**
+   * Finds a cycle with Kahn's algorithm (arrows to self are reported apart) and reports the first,
+   * walked back from the first node declared in it; true when there is one.
+   */
+  private static boolean reportCycle(ShadeTree tree, Diagnostics diagnostics) {
+    List<TreeNode> nodes = tree.nodes();
+    Map<String, Integer> index = new HashMap<>();
+    for (int i = 0; i < nodes.size(); i++) index.putIfAbsent(nodes.get(i).id(), i);
+    List<List<Integer>> children = new ArrayList<>();
+    List<List<Integer>> parents = new ArrayList<>();
+    for (int i = 0; i < nodes.size(); i++) {
+      children.add(new ArrayList<>());
+      parents.add(new ArrayList<>());
+    }
+    int[] indegree = new int[nodes.size()];
+    for (Arrow a : tree.arrows()) {
+      Integer from = index.get(a.from().node());
+      Integer to = index.get(a.to().node());
+      if (from == null || to == null || from.equals(to)) continue;
+      children.get(from).add(to);
+      parents.get(to).add(from);
+      indegree[to]++;
+    }
+    List<Integer> ready = new ArrayList<>();
+    for (int i = 0; i < nodes.size(); i++) if (indegree[i] == 0) ready.add(i);
+    int sorted = 0;
+    while (!ready.isEmpty()) {
+      int n = ready.remove(ready.size() - 1);
+      sorted++;
+      for (int c : children.get(n)) if (--indegree[c] == 0) ready.add(c);
+    }
+    if (sorted == nodes.size()) return false;
+    int start = -1;
+    for (int i = 0; i < nodes.size() && start < 0; i++) if (indegree[i] > 0) start = i;
+    List<Integer> path = new ArrayList<>();
+    Map<Integer, Integer> seen = new HashMap<>();
+    int n = start;
+    while (!seen.containsKey(n)) {
+      seen.put(n, path.size());
+      path.add(n);
+      int next = -1;
+      for (int p : parents.get(n)) {
+        if (indegree[p] > 0) {
+          next = p;
+          break;
+        }
+      }
+      n = next;
+    }
+    List<Integer> cycle = new ArrayList<>(path.subList(seen.get(n), path.size()));
+    Collections.reverse(cycle);
+    // Start the message at the node declared first, so it reads in the file's order.
+    Collections.rotate(cycle, -cycle.indexOf(Collections.min(cycle)));
+    StringBuilder text = new StringBuilder();
+    int shown = 0;
+    for (int c : cycle) {
+      if (shown++ == 50) {
+        text.append("... (").append(cycle.size() - 50).append(" more) -> ");
+        break;
+      }
+      text.append("'").append(nodes.get(c).id()).append("' -> ");
+    }
+    text.append("'").append(nodes.get(cycle.get(0)).id()).append("'");
+    Set<Integer> members = new HashSet<>(cycle);
+    Position at = nodes.get(start).position();
+    for (Arrow a : tree.arrows()) {
+      Integer from = index.get(a.from().node());
+      Integer to = index.get(a.to().node());
+      if (from != null && to != null && members.contains(from) && members.contains(to)) {
+        at = a.from().position();
+        break;
+      }
+    }
+    diagnostics.error(DiagnosticCode.TREE_CYCLE, at, "the arrows make a cycle: " + text);
+    return true;
   }
 
   private static boolean known(Endpoint e, Map<String, TreeNode> byId, Diagnostics diagnostics) {
@@ -72,18 +235,40 @@ public final class TreeChecker {
     return false;
   }
 
-  /** Checks atoms and pinned ports against the library. */
+  /**
+   * Checks atoms and pinned ports against the library: every atom exists and belongs to the
+   * fragment stage (a tree is the fragment stage), and an {@code @unscoped} atom, whose locals
+   * live in main's scope, is used by one node only.
+   */
   public static void checkAtoms(ShadeTree tree, AtomLibrary library, Diagnostics diagnostics) {
     Map<String, Atom> atomOf = new HashMap<>();
-    Set<String> names = new HashSet<>();
-    for (Atom a : library.atoms()) names.add(a.name());
+    Set<String> names = null;
+    Map<String, TreeNode> unscoped = new HashMap<>();
     for (TreeNode n : tree.nodes()) {
       Atom atom = library.atom(n.atom());
       if (atom == null) {
+        if (names == null) {
+          names = new HashSet<>();
+          for (Atom a : library.atoms()) names.add(a.name());
+        }
         diagnostics.error(DiagnosticCode.TREE_UNKNOWN_ATOM, n.position(), "node '" + n.id()
             + "' uses unknown atom '" + n.atom() + "'" + suggestion(n.atom(), names));
-      } else {
-        atomOf.putIfAbsent(n.id(), atom);
+        continue;
+      }
+      atomOf.putIfAbsent(n.id(), atom);
+      if (atom.stage() != Stage.FRAGMENT) {
+        diagnostics.error(DiagnosticCode.TREE_WRONG_STAGE, n.position(), "node '" + n.id() + "' uses '"
+            + atom.name() + "', a " + atom.stage().name().toLowerCase(Locale.ROOT) + "-stage atom; a"
+            + " tree is woven as the fragment stage (the weaver adds the vertex stage itself)");
+      }
+      if (atom.unscoped()) {
+        TreeNode first = unscoped.putIfAbsent(atom.name(), n);
+        if (first != null) {
+          diagnostics.error(DiagnosticCode.TREE_UNSCOPED_TWICE, n.position(), "node '" + n.id()
+              + "' uses '" + atom.name() + "', which node '" + first.id() + "' (" + first.position()
+              + ") uses already; it is @unscoped, so its locals live in main's scope and a second"
+              + " use would declare them twice");
+        }
       }
     }
     for (Arrow a : tree.arrows()) {
@@ -105,10 +290,12 @@ public final class TreeChecker {
   }
 
   private static String suggestion(String name, Set<String> known) {
+    if (known.size() > MAX_SUGGESTION_CANDIDATES || name.length() > 64) return "";
     String best = null;
     int bestDistance = Integer.MAX_VALUE;
     for (String k : known) {
-      int d = distance(name.toLowerCase(java.util.Locale.ROOT), k.toLowerCase(java.util.Locale.ROOT));
+      if (k.length() > 64) continue;
+      int d = distance(name.toLowerCase(Locale.ROOT), k.toLowerCase(Locale.ROOT));
       if (d < bestDistance || (d == bestDistance && best != null && k.compareTo(best) < 0)) {
         bestDistance = d;
         best = k;

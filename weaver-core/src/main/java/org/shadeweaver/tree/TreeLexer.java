@@ -1,86 +1,126 @@
 package org.shadeweaver.tree;
 
-import java.util.ArrayList;
+import java.util.ArrayDeque;
+import java.util.Deque;
 import java.util.List;
+import org.shadeweaver.source.CommentText;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
 import org.shadeweaver.source.SourceFile;
 
-/** Splits a tree file into tokens; {@code #} starts a comment, newlines end statements. */
+/**
+ * Splits a tree file into tokens; {@code #} starts a comment, newlines end statements. Lines are
+ * lexed as the parser reaches them, so memory holds one line's tokens, whatever the file's size.
+ * A string ends on its line and holds no control character: its text is written into comments of
+ * the woven shader, where a line break would end the comment.
+ */
 final class TreeLexer {
   enum Kind { IDENT, STRING, ARROW, DOT, LBRACE, RBRACE, EQUALS, NEWLINE, EOF, BAD }
 
   record Token(Kind kind, String text, Position position) {}
 
-  static List<Token> lex(SourceFile file, Diagnostics diagnostics) {
-    List<Token> tokens = new ArrayList<>();
-    List<String> lines = file.lines();
-    for (int n = 1; n <= lines.size(); n++) {
-      String line = lines.get(n - 1);
-      int i = 0;
-      while (i < line.length()) {
-        char c = line.charAt(i);
-        Position at = file.at(n, i + 1);
-        if (c == '#') break;
-        if (Character.isWhitespace(c)) {
-          i++;
-        } else if (Character.isLetter(c) || c == '_') {
-          int start = i;
-          while (i < line.length() && (Character.isLetterOrDigit(line.charAt(i)) || line.charAt(i) == '_')) i++;
-          tokens.add(new Token(Kind.IDENT, line.substring(start, i), at));
-        } else if (c == '"') {
-          StringBuilder text = new StringBuilder();
-          int j = i + 1;
-          boolean closed = false;
-          while (j < line.length()) {
-            char d = line.charAt(j);
-            if (d == '\\' && j + 1 < line.length()) {
-              text.append(line.charAt(j + 1));
-              j += 2;
-            } else if (d == '"') {
-              closed = true;
-              j++;
-              break;
-            } else {
-              text.append(d);
-              j++;
-            }
-          }
-          if (!closed) {
-            diagnostics.error(DiagnosticCode.TREE_UNTERMINATED_STRING, at,
-                "unterminated string: a string ends with '\"' on the same line");
-            tokens.add(new Token(Kind.BAD, line.substring(i), at));
-            break;
-          }
-          tokens.add(new Token(Kind.STRING, text.toString(), at));
-          i = j;
-        } else if (c == '-' && i + 1 < line.length() && line.charAt(i + 1) == '>') {
-          tokens.add(new Token(Kind.ARROW, "->", at));
-          i += 2;
-        } else if (c == '.') {
-          tokens.add(new Token(Kind.DOT, ".", at));
-          i++;
-        } else if (c == '{') {
-          tokens.add(new Token(Kind.LBRACE, "{", at));
-          i++;
-        } else if (c == '}') {
-          tokens.add(new Token(Kind.RBRACE, "}", at));
-          i++;
-        } else if (c == '=') {
-          tokens.add(new Token(Kind.EQUALS, "=", at));
-          i++;
-        } else {
-          int start = i;
-          while (i < line.length() && !Character.isWhitespace(line.charAt(i))) i++;
-          tokens.add(new Token(Kind.BAD, line.substring(start, i), at));
-        }
-      }
-      tokens.add(new Token(Kind.NEWLINE, "\n", file.at(n, line.length() + 1)));
-    }
-    tokens.add(new Token(Kind.EOF, "", file.at(Math.max(1, lines.size()), 1)));
-    return tokens;
+  private final SourceFile file;
+  private final Diagnostics diagnostics;
+  private final List<String> lines;
+  private final Deque<Token> pending = new ArrayDeque<>();
+  private int lineNumber;
+
+  TreeLexer(SourceFile file, Diagnostics diagnostics) {
+    this.file = file;
+    this.diagnostics = diagnostics;
+    this.lines = file.lines();
   }
 
-  private TreeLexer() {}
+  /** The token {@code ahead} places from the next one (0 or 1); EOF for ever at the end. */
+  Token peek(int ahead) {
+    while (pending.size() <= ahead) {
+      if (lineNumber >= lines.size()) {
+        if (pending.isEmpty() || pending.peekLast().kind() != Kind.EOF) {
+          pending.add(new Token(Kind.EOF, "", file.at(Math.max(1, lines.size()), 1)));
+        }
+        if (pending.size() <= ahead) return pending.peekLast();
+      } else {
+        lexLine(++lineNumber);
+      }
+    }
+    return ahead == 0 ? pending.peekFirst() : pending.stream().skip(ahead).findFirst().orElseThrow();
+  }
+
+  /** Consumes the next token. */
+  void advance() {
+    peek(0);
+    if (pending.peekFirst().kind() != Kind.EOF) pending.removeFirst();
+  }
+
+  private void lexLine(int n) {
+    String line = lines.get(n - 1);
+    int i = 0;
+    while (i < line.length()) {
+      char c = line.charAt(i);
+      Position at = file.at(n, i + 1);
+      if (c == '#') break;
+      if (Character.isWhitespace(c)) {
+        i++;
+      } else if (Character.isLetter(c) || c == '_') {
+        int start = i;
+        while (i < line.length() && (Character.isLetterOrDigit(line.charAt(i)) || line.charAt(i) == '_')) i++;
+        pending.add(new Token(Kind.IDENT, line.substring(start, i), at));
+      } else if (c == '"') {
+        int end = string(line, i, n, at);
+        if (end < 0) break;
+        i = end;
+      } else if (c == '-' && i + 1 < line.length() && line.charAt(i + 1) == '>') {
+        pending.add(new Token(Kind.ARROW, "->", at));
+        i += 2;
+      } else if (c == '.' || c == '{' || c == '}' || c == '=') {
+        Kind kind = c == '.' ? Kind.DOT : c == '{' ? Kind.LBRACE : c == '}' ? Kind.RBRACE : Kind.EQUALS;
+        pending.add(new Token(kind, String.valueOf(c), at));
+        i++;
+      } else {
+        int start = i;
+        while (i < line.length() && !Character.isWhitespace(line.charAt(i))) i++;
+        pending.add(new Token(Kind.BAD, line.substring(start, i), at));
+      }
+    }
+    pending.add(new Token(Kind.NEWLINE, "\n", file.at(n, line.length() + 1)));
+  }
+
+  /**
+   * Lexes the string opening at {@code i}; returns the index after it, or -1 when it is not
+   * closed on the line (reported; the rest of the line is one bad token). A string holding a
+   * control character is reported at that character and becomes a bad token, which the parser
+   * does not report again.
+   */
+  private int string(String line, int i, int n, Position at) {
+    StringBuilder text = new StringBuilder();
+    int j = i + 1;
+    int control = -1;
+    while (j < line.length()) {
+      char d = line.charAt(j);
+      if (CommentText.breaksComment(d) && control < 0) control = j;
+      if (d == '\\' && j + 1 < line.length()) {
+        if (CommentText.breaksComment(line.charAt(j + 1)) && control < 0) control = j + 1;
+        text.append(line.charAt(j + 1));
+        j += 2;
+      } else if (d == '"') {
+        if (control >= 0) {
+          diagnostics.error(DiagnosticCode.TREE_UNSAFE_TEXT, file.at(n, control + 1), String.format(
+              "a string cannot hold the control character U+%04X: its text is written into comments"
+              + " of the woven shader", (int) line.charAt(control)));
+          pending.add(new Token(Kind.BAD, line.substring(i, j + 1), at));
+        } else {
+          pending.add(new Token(Kind.STRING, text.toString(), at));
+        }
+        return j + 1;
+      } else {
+        text.append(d);
+        j++;
+      }
+    }
+    diagnostics.error(DiagnosticCode.TREE_UNTERMINATED_STRING, at,
+        "unterminated string: a string ends with '\"' on the same line");
+    pending.add(new Token(Kind.BAD, line.substring(i), at));
+    return -1;
+  }
 }

@@ -1,13 +1,18 @@
 package org.shadeweaver.tree;
 
+import java.io.IOException;
 import java.nio.file.Files;
+import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashMap;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.source.Limits;
 import org.shadeweaver.source.Position;
 import org.shadeweaver.source.SourceFile;
 import org.shadeweaver.tree.TreeLexer.Kind;
@@ -27,17 +32,32 @@ import org.shadeweaver.tree.TreeLexer.Token;
  * </pre>
  *
  * A bad statement is reported and skipped to the end of its line, so every error shows at once.
- * Imports resolve relative to the importing file; an imported file's shader and output
- * statements are ignored.
+ * Imports are found by an {@link ImportPolicy} (by default relative to the importing file); an
+ * imported file's shader and output statements are ignored. Each imported file is read and parsed
+ * once, however often it is imported, and the {@link Limits} on sizes, nesting and file counts
+ * are checked before the work they bound.
  */
 public final class TreeParser {
   private final Diagnostics diagnostics;
+  private final ImportPolicy policy;
   private final List<Path> importing = new ArrayList<>();
-  private List<Token> tokens;
-  private int next;
+  /** Every imported file parsed so far, by absolute path: its tree, ids unprefixed. */
+  private final Map<Path, ShadeTree> parsed = new HashMap<>();
+  private long bytesRead;
+  /** Nodes, and arrows with feature members, built so far in all files of this parse. */
+  private int nodesBuilt;
+  private int linksBuilt;
+  private boolean nodesReported;
+  private boolean linksReported;
+  private TreeLexer tokens;
 
   public TreeParser(Diagnostics diagnostics) {
+    this(diagnostics, ImportPolicy.relative());
+  }
+
+  public TreeParser(Diagnostics diagnostics, ImportPolicy policy) {
     this.diagnostics = diagnostics;
+    this.policy = policy == null ? ImportPolicy.relative() : policy;
   }
 
   /** An endpoint as written: dotted names, resolved once every node (imports too) is known. */
@@ -62,26 +82,26 @@ public final class TreeParser {
 
   /** The parsed tree (possibly partial: check diagnostics for errors). */
   public ShadeTree parse(SourceFile file) {
-    Path self = Path.of(file.path()).toAbsolutePath().normalize();
-    importing.add(self);
+    Path self = absolute(file.path());
+    if (self != null) importing.add(self);
+    bytesRead = file.text().length();
     try {
       return parseFile(file);
     } finally {
-      importing.remove(importing.size() - 1);
+      if (self != null) importing.remove(importing.size() - 1);
     }
   }
 
   private ShadeTree parseFile(SourceFile file) {
     diagnostics.register(file);
-    List<Token> saved = tokens;
-    int savedNext = next;
-    tokens = TreeLexer.lex(file, diagnostics);
-    next = 0;
     Declared d = new Declared();
+    if (!file.withinLimits(diagnostics)) return resolve(file, d);
+    TreeLexer saved = tokens;
+    tokens = new TreeLexer(file, diagnostics);
     boolean any = false;
     while (peek().kind() != Kind.EOF) {
       if (peek().kind() == Kind.NEWLINE) {
-        next++;
+        tokens.advance();
         continue;
       }
       any = true;
@@ -93,11 +113,10 @@ public final class TreeParser {
           diagnostics.error(DiagnosticCode.TREE_SYNTAX, e.token.position(), "expected " + e.expected
               + ", found " + describe(e.token));
         }
-        while (peek().kind() != Kind.NEWLINE && peek().kind() != Kind.EOF) next++;
+        while (peek().kind() != Kind.NEWLINE && peek().kind() != Kind.EOF) tokens.advance();
       }
     }
     tokens = saved;
-    next = savedNext;
     if (!any) {
       diagnostics.error(DiagnosticCode.TREE_EMPTY, file.at(1, 1), file.text().isBlank()
           ? "empty tree file" : "tree file has no statements");
@@ -108,7 +127,7 @@ public final class TreeParser {
   private void statement(SourceFile file, Declared d) {
     Token first = peek();
     if (isKeyword(first, "shader")) {
-      next++;
+      tokens.advance();
       String text = expect(Kind.STRING, "a quoted shader name").text();
       if (d.name != null) {
         diagnostics.error(DiagnosticCode.TREE_DUPLICATE_STATEMENT, first.position(),
@@ -117,17 +136,17 @@ public final class TreeParser {
       d.name = text;
       d.namePosition = first.position();
     } else if (isKeyword(first, "node")) {
-      next++;
+      tokens.advance();
       Token id = expect(Kind.IDENT, "a node id");
       expect(Kind.EQUALS, "'='");
       Token atom = peek();
       if (atom.kind() != Kind.IDENT && atom.kind() != Kind.STRING) {
         throw new Syntax(atom, "an atom name (quote names such as \"+\" or \"1-x\")");
       }
-      next++;
+      tokens.advance();
       declare(d, new TreeNode(id.text(), atom.text(), id.position()));
     } else if (isKeyword(first, "feature")) {
-      next++;
+      tokens.advance();
       Token featureName = expect(Kind.STRING, "a quoted feature name");
       skipNewlines();
       expect(Kind.LBRACE, "'{'");
@@ -136,17 +155,18 @@ public final class TreeParser {
         skipNewlines();
         Token t = peek();
         if (t.kind() == Kind.RBRACE) {
-          next++;
+          tokens.advance();
           break;
         }
         if (t.kind() == Kind.EOF) throw new Syntax(t, "'}' to close feature '" + featureName.text() + "'");
-        members.add(written("a node id or '}'"));
+        Written member = written("a node id or '}'");
+        if (countLinks(1, member.position())) members.add(member);
       }
       d.featureNames.add(featureName.text());
       d.featurePositions.add(first.position());
       d.featureMembers.add(members);
     } else if (isKeyword(first, "output")) {
-      next++;
+      tokens.advance();
       Written id = written("a node id");
       if (d.output != null) {
         diagnostics.error(DiagnosticCode.TREE_DUPLICATE_STATEMENT, first.position(),
@@ -154,7 +174,7 @@ public final class TreeParser {
       }
       d.output = id;
     } else if (isKeyword(first, "import")) {
-      next++;
+      tokens.advance();
       Token path = expect(Kind.STRING, "a quoted file name");
       Token as = expect(Kind.IDENT, "'as'");
       if (!as.text().equals("as")) throw new Syntax(as, "'as'");
@@ -162,7 +182,7 @@ public final class TreeParser {
       endOfStatement();
       importTree(file, d, path, prefix);
     } else if (isKeyword(first, "merge")) {
-      next++;
+      tokens.advance();
       List<Written> merged = new ArrayList<>();
       merged.add(written("a node id"));
       while (peek().kind() == Kind.IDENT) merged.add(written("a node id"));
@@ -172,24 +192,55 @@ public final class TreeParser {
       List<Written> chain = new ArrayList<>();
       chain.add(written("a node id"));
       while (peek().kind() == Kind.ARROW) {
-        next++;
+        tokens.advance();
         chain.add(written("a node id"));
       }
       if (chain.size() < 2) throw new Syntax(peek(), "'->'");
-      d.chains.add(chain);
+      if (countLinks(chain.size() - 1, first.position())) d.chains.add(chain);
     } else {
       throw new Syntax(first, "a statement (shader, node, feature, output, import, merge or an arrow chain)");
     }
   }
 
   private void declare(Declared d, TreeNode node) {
-    TreeNode before = d.byId.putIfAbsent(node.id(), node);
+    TreeNode before = d.byId.get(node.id());
     if (before != null) {
       diagnostics.error(DiagnosticCode.TREE_DUPLICATE_NODE, node.position(), "node '" + node.id()
           + "' is already declared at " + before.position());
-    } else {
+    } else if (countNodes(1, node.position())) {
+      d.byId.put(node.id(), node);
       d.nodes.add(node);
     }
+  }
+
+  /** Counts nodes about to be built; false (reported once) past {@link Limits#MAX_NODES}. */
+  private boolean countNodes(int n, Position at) {
+    if (nodesBuilt + (long) n <= Limits.MAX_NODES) {
+      nodesBuilt += n;
+      return true;
+    }
+    if (!nodesReported) {
+      nodesReported = true;
+      diagnostics.error(DiagnosticCode.LIMIT_NODES, at, "this makes more than " + Limits.MAX_NODES
+          + " nodes (the limit, counting every node of every tree file read for this tree, an"
+          + " imported file's nodes again for each import of it); the rest are left out");
+    }
+    return false;
+  }
+
+  /** Counts arrows and feature members about to be built, as {@link #countNodes} does nodes. */
+  private boolean countLinks(int n, Position at) {
+    if (linksBuilt + (long) n <= Limits.MAX_ARROWS) {
+      linksBuilt += n;
+      return true;
+    }
+    if (!linksReported) {
+      linksReported = true;
+      diagnostics.error(DiagnosticCode.LIMIT_ARROWS, at, "this makes more than " + Limits.MAX_ARROWS
+          + " arrows and feature members (the limit, counting every tree file read for this tree, an"
+          + " imported file's again for each import of it); the rest are left out");
+    }
+    return false;
   }
 
   private void importTree(SourceFile file, Declared d, Token pathToken, Token prefix) {
@@ -200,8 +251,56 @@ public final class TreeParser {
           + prefix.text() + "' is already used by the import at " + known);
       return;
     }
-    Path base = Path.of(file.path()).getParent();
-    Path target = base == null ? Path.of(pathToken.text()) : base.resolve(pathToken.text());
+    ShadeTree tree = imported(file, pathToken);
+    if (tree == null) return;
+    int links = tree.arrows().size();
+    for (Feature f : tree.features()) links += f.nodes().size();
+    if (!countNodes(tree.nodes().size(), at) || !countLinks(links, at)) return;
+    String p = prefix.text() + ".";
+    for (TreeNode n : tree.nodes()) {
+      TreeNode node = new TreeNode(p + n.id(), n.atom(), n.position());
+      TreeNode before = d.byId.putIfAbsent(node.id(), node);
+      if (before != null) {
+        diagnostics.error(DiagnosticCode.TREE_DUPLICATE_NODE, node.position(), "node '" + node.id()
+            + "' is already declared at " + before.position());
+      } else {
+        d.nodes.add(node);
+      }
+    }
+    for (Arrow a : tree.arrows()) d.importedArrows.add(new Arrow(prefixed(p, a.from()), prefixed(p, a.to())));
+    for (Feature f : tree.features()) {
+      List<Endpoint> members = new ArrayList<>();
+      for (Endpoint e : f.nodes()) members.add(prefixed(p, e));
+      d.importedFeatures.add(new Feature(f.name(), members, f.position()));
+    }
+  }
+
+  /**
+   * The tree of the file an import names, parsed now or earlier; null after reporting why there
+   * is none (refused by the policy, missing, a cycle, nested too deep, too many files or bytes).
+   */
+  private ShadeTree imported(SourceFile file, Token pathToken) {
+    Position at = pathToken.position();
+    String name = pathToken.text();
+    if (!name.endsWith(".tree")) {
+      diagnostics.error(DiagnosticCode.TREE_IMPORT_DENIED, at, "cannot import '" + name + "': only"
+          + " tree files (*.tree) are imported");
+      return null;
+    }
+    Path importer;
+    try {
+      importer = Path.of(file.path());
+    } catch (InvalidPathException e) {
+      diagnostics.error(DiagnosticCode.TREE_IMPORT_MISSING, at, "cannot import '" + name + "': the"
+          + " importing tree has no file name to resolve it against");
+      return null;
+    }
+    ImportPolicy.Resolution r = policy.resolve(importer, name);
+    if (r.file() == null) {
+      diagnostics.error(r.refusal(), at, "cannot import '" + name + "': " + r.reason());
+      return null;
+    }
+    Path target = r.file();
     Path absolute = target.toAbsolutePath().normalize();
     int loop = importing.indexOf(absolute);
     if (loop >= 0) {
@@ -209,29 +308,55 @@ public final class TreeParser {
       for (Path p : importing.subList(loop, importing.size())) chain.add(p.getFileName().toString());
       chain.add(absolute.getFileName().toString());
       diagnostics.error(DiagnosticCode.TREE_IMPORT_CYCLE, at, "import cycle: " + String.join(" -> ", chain));
-      return;
+      return null;
     }
-    if (!Files.isRegularFile(target)) {
-      diagnostics.error(DiagnosticCode.TREE_IMPORT_MISSING, at, "cannot import '" + pathToken.text()
-          + "': no such file (" + target + ")");
-      return;
+    ShadeTree done = parsed.get(absolute);
+    if (done != null) return done;
+    if (importing.size() > Limits.MAX_IMPORT_DEPTH) {
+      diagnostics.error(DiagnosticCode.LIMIT_IMPORT_DEPTH, at, "cannot import '" + name + "': imports"
+          + " are nested more than " + Limits.MAX_IMPORT_DEPTH + " deep (the limit)");
+      return null;
     }
-    SourceFile imported = SourceFile.read(target, diagnostics);
-    if (imported == null) return;
+    if (parsed.size() >= Limits.MAX_IMPORTED_FILES) {
+      diagnostics.error(DiagnosticCode.LIMIT_IMPORTED_FILES, at, "cannot import '" + name + "': the"
+          + " tree already imports " + Limits.MAX_IMPORTED_FILES + " files (the limit)");
+      return null;
+    }
+    if (!fitsInBudget(target, name, at)) return null;
+    SourceFile source = SourceFile.read(target, diagnostics);
+    if (source == null) return null;
+    bytesRead += source.text().length();
     importing.add(absolute);
     ShadeTree tree;
     try {
-      tree = parseFile(imported);
+      tree = parseFile(source);
     } finally {
       importing.remove(importing.size() - 1);
     }
-    String p = prefix.text() + ".";
-    for (TreeNode n : tree.nodes()) declare(d, new TreeNode(p + n.id(), n.atom(), n.position()));
-    for (Arrow a : tree.arrows()) d.importedArrows.add(new Arrow(prefixed(p, a.from()), prefixed(p, a.to())));
-    for (Feature f : tree.features()) {
-      List<Endpoint> members = new ArrayList<>();
-      for (Endpoint e : f.nodes()) members.add(prefixed(p, e));
-      d.importedFeatures.add(new Feature(f.name(), members, f.position()));
+    parsed.put(absolute, tree);
+    return tree;
+  }
+
+  /** True when reading {@code target} keeps this parse's text within {@link Limits#MAX_FILE_BYTES}. */
+  private boolean fitsInBudget(Path target, String name, Position at) {
+    long size;
+    try {
+      size = Files.size(target);
+    } catch (IOException e) {
+      return true; // SourceFile.read reports it.
+    }
+    if (bytesRead + size <= Limits.MAX_FILE_BYTES) return true;
+    diagnostics.error(DiagnosticCode.LIMIT_FILE_SIZE, at, "cannot import '" + name + "': the tree"
+        + " and its imports would hold more than " + Limits.MAX_FILE_BYTES + " bytes (16 MiB, the"
+        + " limit for all of them together)");
+    return false;
+  }
+
+  private static Path absolute(String path) {
+    try {
+      return Path.of(path).toAbsolutePath().normalize();
+    } catch (InvalidPathException e) {
+      return null;
     }
   }
 
@@ -260,8 +385,7 @@ public final class TreeParser {
     Endpoint output = d.output == null ? null : nodeOnly(d.output, d);
     ShadeTree tree = new ShadeTree(d.name == null ? baseName(file.path()) : d.name, file.path(),
         d.nodes, arrows, features, output);
-    for (List<Written> m : d.merges) tree = merge(tree, m, d);
-    return tree;
+    return d.merges.isEmpty() ? tree : merge(tree, d);
   }
 
   private void checkChainPins(List<Endpoint> chain, Declared d) {
@@ -274,14 +398,15 @@ public final class TreeParser {
   }
 
   private static Endpoint endpoint(Written w, Declared d) {
-    for (int k = w.names().size(); k >= 1; k--) {
-      String id = String.join(".", w.names().subList(0, k));
-      if (d.byId.containsKey(id) && w.names().size() - k <= 1) {
-        return new Endpoint(id, k < w.names().size() ? w.names().get(k) : null, w.position());
+    List<String> n = w.names();
+    // The node is all the names, or all but the last, which is then its port.
+    for (int k = n.size(); k >= Math.max(1, n.size() - 1); k--) {
+      String id = String.join(".", n.subList(0, k));
+      if (d.byId.containsKey(id)) {
+        return new Endpoint(id, k < n.size() ? n.get(k) : null, w.position());
       }
     }
     // Unknown: the checker reports the node; a last name stays the port.
-    List<String> n = w.names();
     return n.size() == 1 ? new Endpoint(n.get(0), null, w.position())
         : new Endpoint(String.join(".", n.subList(0, n.size() - 1)), n.get(n.size() - 1), w.position());
   }
@@ -293,56 +418,78 @@ public final class TreeParser {
     return new Endpoint(whole, null, w.position());
   }
 
-  /** One node for several of the same atom: the first keeps its place, the others fold into it. */
-  private ShadeTree merge(ShadeTree tree, List<Written> names, Declared d) {
-    List<Endpoint> ends = new ArrayList<>();
-    for (Written w : names) ends.add(nodeOnly(w, d));
-    TreeNode keep = tree.node(ends.get(0).node());
-    if (keep == null) {
-      diagnostics.error(DiagnosticCode.TREE_UNKNOWN_NODE, ends.get(0).position(), "cannot merge unknown"
-          + " node '" + ends.get(0).node() + "'");
-      return tree;
-    }
-    java.util.Set<String> gone = new java.util.HashSet<>();
-    for (Endpoint e : ends.subList(1, ends.size())) {
-      TreeNode other = tree.node(e.node());
-      if (other == null) {
-        diagnostics.error(DiagnosticCode.TREE_UNKNOWN_NODE, e.position(), "cannot merge unknown node '"
-            + e.node() + "'");
-      } else if (!other.atom().equals(keep.atom())) {
-        diagnostics.error(DiagnosticCode.TREE_MERGE_MISMATCH, e.position(), "cannot merge '" + e.node()
-            + "' (" + other.atom() + ") into '" + keep.id() + "' (" + keep.atom() + "): only nodes of"
-            + " the same atom are one node");
-      } else if (other != keep) {
-        gone.add(other.id());
+  /**
+   * Applies the file's merge statements in order: each folds nodes of the same atom into its
+   * first node, which keeps its place. A node merged away is unknown to later statements. Arrows,
+   * features and the output are rewritten once at the end (duplicates dropped), so many merges
+   * cost no more than one.
+   */
+  private ShadeTree merge(ShadeTree tree, Declared d) {
+    Map<String, TreeNode> alive = new HashMap<>();
+    for (TreeNode n : tree.nodes()) alive.put(n.id(), n);
+    Map<String, String> into = new HashMap<>();
+    for (List<Written> names : d.merges) {
+      List<Endpoint> ends = new ArrayList<>();
+      for (Written w : names) ends.add(nodeOnly(w, d));
+      TreeNode keep = alive.get(ends.get(0).node());
+      if (keep == null) {
+        diagnostics.error(DiagnosticCode.TREE_UNKNOWN_NODE, ends.get(0).position(), "cannot merge unknown"
+            + " node '" + ends.get(0).node() + "'");
+        continue;
+      }
+      Set<String> gone = new HashSet<>();
+      for (Endpoint e : ends.subList(1, ends.size())) {
+        TreeNode other = alive.get(e.node());
+        if (other == null) {
+          diagnostics.error(DiagnosticCode.TREE_UNKNOWN_NODE, e.position(), "cannot merge unknown node '"
+              + e.node() + "'");
+        } else if (!other.atom().equals(keep.atom())) {
+          diagnostics.error(DiagnosticCode.TREE_MERGE_MISMATCH, e.position(), "cannot merge '" + e.node()
+              + "' (" + other.atom() + ") into '" + keep.id() + "' (" + keep.atom() + "): only nodes of"
+              + " the same atom are one node");
+        } else if (other != keep) {
+          gone.add(other.id());
+        }
+      }
+      for (String g : gone) {
+        alive.remove(g);
+        into.put(g, keep.id());
+        d.byId.remove(g);
       }
     }
-    if (gone.isEmpty()) return tree;
+    if (into.isEmpty()) return tree;
     List<TreeNode> nodes = new ArrayList<>();
-    for (TreeNode n : tree.nodes()) if (!gone.contains(n.id())) nodes.add(n);
+    for (TreeNode n : tree.nodes()) if (alive.containsKey(n.id())) nodes.add(n);
     List<Arrow> arrows = new ArrayList<>();
-    java.util.Set<String> seen = new java.util.HashSet<>();
+    Set<String> seen = new HashSet<>();
     for (Arrow a : tree.arrows()) {
-      Arrow r = new Arrow(renamed(a.from(), gone, keep.id()), renamed(a.to(), gone, keep.id()));
+      Arrow r = new Arrow(renamed(a.from(), into), renamed(a.to(), into));
       if (seen.add(r.from() + "->" + r.to())) arrows.add(r);
     }
     List<Feature> features = new ArrayList<>();
     for (Feature f : tree.features()) {
       List<Endpoint> members = new ArrayList<>();
-      java.util.Set<String> in = new java.util.HashSet<>();
+      Set<String> in = new HashSet<>();
       for (Endpoint e : f.nodes()) {
-        Endpoint r = renamed(e, gone, keep.id());
+        Endpoint r = renamed(e, into);
         if (in.add(r.node())) members.add(r);
       }
       features.add(new Feature(f.name(), members, f.position()));
     }
-    Endpoint output = tree.output() == null ? null : renamed(tree.output(), gone, keep.id());
-    for (String g : gone) d.byId.remove(g);
+    Endpoint output = tree.output() == null ? null : renamed(tree.output(), into);
     return new ShadeTree(tree.name(), tree.path(), nodes, arrows, features, output);
   }
 
-  private static Endpoint renamed(Endpoint e, java.util.Set<String> gone, String keep) {
-    return gone.contains(e.node()) ? new Endpoint(keep, e.port(), e.position()) : e;
+  /** The endpoint on the node its node was (perhaps in several steps) merged into. */
+  private static Endpoint renamed(Endpoint e, Map<String, String> into) {
+    String node = e.node();
+    String next = into.get(node);
+    if (next == null) return e;
+    while (next != null) {
+      node = next;
+      next = into.get(node);
+    }
+    return new Endpoint(node, e.port(), e.position());
   }
 
   /** A node id, possibly dotted (an imported node, a port): {@code a}, {@code p.a}, {@code p.a.x}. */
@@ -351,7 +498,7 @@ public final class TreeParser {
     List<String> names = new ArrayList<>();
     names.add(id.text());
     while (peek().kind() == Kind.DOT) {
-      next++;
+      tokens.advance();
       names.add(expect(Kind.IDENT, "a name after '.'").text());
     }
     return new Written(names, id.position());
@@ -367,27 +514,23 @@ public final class TreeParser {
   }
 
   private void skipNewlines() {
-    while (peek().kind() == Kind.NEWLINE) next++;
+    while (peek().kind() == Kind.NEWLINE) tokens.advance();
   }
 
   private Token expect(Kind kind, String what) {
     Token t = peek();
     if (t.kind() != kind) throw new Syntax(t, what);
-    next++;
+    tokens.advance();
     return t;
   }
 
   private Token peek() {
-    return tokens.get(next);
-  }
-
-  private Token peek(int ahead) {
-    return tokens.get(Math.min(next + ahead, tokens.size() - 1));
+    return tokens.peek(0);
   }
 
   /** A statement keyword, unless it starts an arrow chain from a node that has its name. */
   private boolean isKeyword(Token t, String word) {
-    Kind after = peek(1).kind();
+    Kind after = tokens.peek(1).kind();
     return t.kind() == Kind.IDENT && t.text().equals(word) && after != Kind.ARROW && after != Kind.DOT;
   }
 

@@ -1,0 +1,62 @@
+package org.shadeweaver.tree;
+
+import java.nio.file.Path;
+import java.util.List;
+import org.shadeweaver.source.DiagnosticCode;
+
+/**
+ * Where the files named by a tree's {@code import} statements may come from. The default, {@link
+ * #relative()}, is the weaver's behaviour from the start: a name is resolved against the
+ * importing file's folder, and may lead anywhere. {@link #searching} adds folders to look in
+ * (the command line's {@code --include}); {@link #confined} is for a tool that weaves trees it
+ * did not write: every import must lie inside one of the given roots, links followed, and a
+ * refusal never says whether a file outside them exists. Whatever the policy, only {@code .tree}
+ * files are imported, so no other kind of file is parsed as a tree and quoted in diagnostics.
+ */
+public interface ImportPolicy {
+  /**
+   * Finds the file an import statement names: {@code importingFile} is the file holding the
+   * statement, {@code name} the quoted name.
+   */
+  Resolution resolve(Path importingFile, String name);
+
+  /** The file to read, or why there is none: a refusal's code and its message. */
+  record Resolution(Path file, DiagnosticCode refusal, String reason) {
+    public Resolution {
+      if ((file == null) == (refusal == null)) throw new IllegalArgumentException("a file or a refusal");
+    }
+
+    public static Resolution found(Path file) {
+      return new Resolution(file, null, null);
+    }
+
+    /** No such file: {@code reason} says where the weaver looked. */
+    public static Resolution missing(String reason) {
+      return new Resolution(null, DiagnosticCode.TREE_IMPORT_MISSING, reason);
+    }
+
+    /** The policy does not allow the file. */
+    public static Resolution denied(String reason) {
+      return new Resolution(null, DiagnosticCode.TREE_IMPORT_DENIED, reason);
+    }
+  }
+
+  /** Relative to the importing file's folder (an absolute name as it is), anywhere on disk. */
+  static ImportPolicy relative() {
+    return new SearchPath(List.of(), List.of());
+  }
+
+  /** Relative to the importing file's folder, else in each of {@code includes}, in order. */
+  static ImportPolicy searching(List<Path> includes) {
+    return new SearchPath(includes, List.of());
+  }
+
+  /**
+   * As {@link #searching}, but a file is imported only when it lies inside one of {@code roots}
+   * (compared after following links, so a link cannot lead out).
+   */
+  static ImportPolicy confined(List<Path> roots, List<Path> includes) {
+    if (roots.isEmpty()) throw new IllegalArgumentException("confined to no root at all");
+    return new SearchPath(includes, roots);
+  }
+}
