@@ -2,12 +2,15 @@ package org.shadeweaver.atoms;
 
 import java.util.List;
 import java.util.Set;
+import org.shadeweaver.source.CommentText;
 import org.shadeweaver.source.Position;
 
 /**
  * A GLSL snippet with a typed interface. A coercion atom ({@code cost >= 0}) is a typing rule run
  * backwards: one param, one return, a cost, and the axes it {@code @resets}.
  *
+ * @param docs the {@code @doc} lines, each kept as {@link CommentText#escape} makes it: they are
+ *     written into comments of woven shaders
  * @param body the text between the declaration lines, byte for byte
  * @param cost the coercion cost, or -1 for an ordinary atom
  * @param identifiers every variable-position identifier of the body, computed from it (pass
@@ -36,7 +39,7 @@ public record Atom(
     routines = List.copyOf(routines);
     structs = List.copyOf(structs);
     resets = Set.copyOf(resets);
-    docs = List.copyOf(docs);
+    docs = docs.stream().map(CommentText::escape).toList();
     identifiers = java.util.Collections.unmodifiableSet(Identifiers.in(body));
   }
 

@@ -201,9 +201,69 @@ public final class AtomLibrary {
               + p.defaultGlobal() + "' of param '" + p.name() + "' is no declared global");
         }
       }
+      if (atom.stage() == Stage.FRAGMENT) checkFragmentReads(atom, diagnostics);
     }
     for (Routine r : routines.values()) {
       checkUses(r.name(), r.routines(), r.structs(), r.position(), diagnostics);
+    }
+    checkHiddenBuiltins(diagnostics);
+  }
+
+  /**
+   * A fragment atom can read no mesh attribute, neither through a param's default nor in its
+   * body (any global of the library named in a body is declared by the woven shader).
+   */
+  private void checkFragmentReads(Atom atom, Diagnostics diagnostics) {
+    for (Port p : atom.params()) {
+      Global g = p.defaultGlobal() == null ? null : globals.get(p.defaultGlobal());
+      if (g != null && atom.global(g.name()) == null && g.kind() == GlobalKind.ATTRIBUTE) {
+        diagnostics.error(DiagnosticCode.ATOM_WRONG_STAGE, p.position(), "the default of param '"
+            + p.name() + "' of fragment atom '" + atom.name() + "' is the mesh attribute '" + g.name()
+            + "' (" + g.position() + "), which only vertex atoms can read");
+      }
+    }
+    for (String id : atom.bodyLocals()) {
+      Global g = globals.get(id);
+      if (g != null && atom.global(id) == null && g.kind() == GlobalKind.ATTRIBUTE) {
+        diagnostics.error(DiagnosticCode.ATOM_WRONG_STAGE, atom.position(), "the body of fragment atom '"
+            + atom.name() + "' names the mesh attribute '" + id + "' (" + g.position() + "), which"
+            + " only vertex atoms can read");
+      }
+    }
+  }
+
+  /**
+   * A global named like a built-in function hides the function from every body of a woven
+   * shader that declares it (the standard library's {@code tan} does, harmlessly): an error when
+   * any body calls that function. Reported where the library's user wrote something: at the
+   * global, or at the calling atom when the global is the standard library's.
+   */
+  private void checkHiddenBuiltins(Diagnostics diagnostics) {
+    List<Global> builtins = new ArrayList<>();
+    for (Global g : globals.values()) {
+      if (ReservedNames.of(g.name(), types) == ReservedNames.BUILT_IN) builtins.add(g);
+    }
+    if (builtins.isEmpty()) return;
+    Map<String, Position> callers = new LinkedHashMap<>();
+    Map<String, String> callerNames = new LinkedHashMap<>();
+    for (Atom a : atoms.values()) {
+      for (String c : Identifiers.calls(a.body())) {
+        if (callers.putIfAbsent(c, a.position()) == null) callerNames.put(c, "atom '" + a.name() + "'");
+      }
+    }
+    for (Routine r : routines.values()) {
+      for (String c : Identifiers.calls(r.body())) {
+        if (callers.putIfAbsent(c, r.position()) == null) callerNames.put(c, "routine '" + r.name() + "'");
+      }
+    }
+    for (Global g : builtins) {
+      Position call = callers.get(g.name());
+      if (call == null) continue;
+      boolean standard = g.position().path().startsWith("classpath:");
+      diagnostics.error(DiagnosticCode.ATOM_RESERVED_NAME, standard ? call : g.position(), "global '"
+          + g.name() + "' (" + g.position() + ") is named like a GLSL built-in function, which "
+          + callerNames.get(g.name()) + " (" + call + ") calls; in a woven shader the global would"
+          + " hide the function");
     }
   }
 

@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Set;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
+import org.shadeweaver.source.CommentText;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
@@ -44,6 +45,7 @@ public final class AtomParser {
     diagnostics.register(file);
     List<Atom> atoms = new ArrayList<>();
     List<Routine> routines = new ArrayList<>();
+    if (!file.withinLimits(diagnostics)) return new Parsed(atoms, routines);
     Block open = null;
     List<String> lines = file.lines();
     boolean anyDirective = false;
@@ -71,6 +73,7 @@ public final class AtomParser {
             open = null;
           } else {
             open = new Block(word, rest, at);
+            open.checkName(line);
           }
         }
         case "END", "ENDROUTINE", "ENDSTRUCT" -> {
@@ -87,7 +90,8 @@ public final class AtomParser {
             Atom atom = open.toAtom();
             if (atom != null) atoms.add(atom);
           } else {
-            routines.add(open.toRoutine());
+            Routine routine = open.toRoutine();
+            if (routine != null) routines.add(routine);
           }
           open = null;
         }
@@ -135,11 +139,13 @@ public final class AtomParser {
     final List<String> docs = new ArrayList<>();
     final Set<String> resets = new HashSet<>();
     Position costPosition;
+    Position resetsPosition;
     Stage stage = Stage.FRAGMENT;
     int cost = -1;
     boolean multiAspect;
     boolean unscoped;
     boolean broken;
+    boolean badName;
 
     Block(String startWord, String name, Position position) {
       this.startWord = startWord;
@@ -149,6 +155,35 @@ public final class AtomParser {
 
     String endWord() {
       return "END" + startWord.substring(5);
+    }
+
+    /**
+     * An atom's name is written into comments of woven shaders, so it holds no control
+     * character; a routine's or struct's is a GLSL name, checked like a global's.
+     */
+    void checkName(String line) {
+      Position at = new Position(position.path(), position.line(), columnOf(line, name, position.column()));
+      if (startWord.equals("START")) {
+        for (int i = 0; i < name.length(); i++) {
+          if (CommentText.breaksComment(name.charAt(i))) {
+            error(DiagnosticCode.ATOM_BAD_NAME, at, String.format("atom name '%s' holds the control"
+                + " character U+%04X; it is written into comments of woven shaders",
+                CommentText.escape(name), (int) name.charAt(i)));
+            return;
+          }
+        }
+      } else if (!NAME.matcher(name).matches()) {
+        badName = true;
+        error(DiagnosticCode.ATOM_BAD_NAME, at, startWord + " names a GLSL " + (startWord.equals(
+            "STARTROUTINE") ? "function" : "struct") + ": letters, digits and '_', not '" + name + "'");
+      } else {
+        ReservedNames clash = ReservedNames.of(name, types);
+        if (clash != ReservedNames.NONE && clash != ReservedNames.BUILT_IN) {
+          badName = true;
+          error(DiagnosticCode.ATOM_RESERVED_NAME, at, "'" + name + "' cannot name a "
+              + (startWord.equals("STARTROUTINE") ? "routine" : "struct") + ": it is " + clash.describe());
+        }
+      }
     }
 
     void declare(String word, String rest, String line, Position at) {
@@ -209,14 +244,22 @@ public final class AtomParser {
         }
         case "@resets" -> {
           for (String axis : rest.split("[\\s,]+")) if (!axis.isEmpty()) resets.add(axis);
+          if (resetsPosition == null) resetsPosition = at;
         }
-        case "@multi-aspect" -> multiAspect = true;
-        case "@unscoped" -> unscoped = true;
+        case "@multi-aspect" -> multiAspect = noArguments(word, rest, at) || multiAspect;
+        case "@unscoped" -> unscoped = noArguments(word, rest, at) || unscoped;
         case "@doc" -> docs.add(rest);
         default -> error(DiagnosticCode.ATOM_UNKNOWN_DIRECTIVE, at, "unknown declaration '" + word
             + "' (known: @param @return @uniform @varying @attribute @stage @routine @struct"
             + " @coercion @resets @multi-aspect @unscoped @doc)");
       }
+    }
+
+    /** True for a directive that takes nothing after it; reports text that follows it. */
+    private boolean noArguments(String word, String rest, Position at) {
+      if (rest.isEmpty()) return true;
+      error(DiagnosticCode.ATOM_BAD_DECLARATION, at, word + " takes nothing after it, not '" + rest + "'");
+      return false;
     }
 
     private void refuse(String word, Position at) {
@@ -244,6 +287,24 @@ public final class AtomParser {
       int nameColumn = columnOf(line, m.group(1), at.column());
       int typeColumn = columnOf(line, m.group(2), nameColumn);
       Position typeAt = new Position(at.path(), at.line(), typeColumn);
+      if (!separated(rest, m.end(2))) {
+        error(DiagnosticCode.ATOM_BAD_DECLARATION, new Position(at.path(), at.line(),
+            typeColumn + m.group(2).length()), "unexpected '" + rest.charAt(m.end(2)) + "' in the"
+            + " type of '" + m.group(1) + "': a type is letters, digits, '_' and '$', and a doc"
+            + " follows it after a blank");
+        return null;
+      }
+      if (m.group(3) != null && !separated(rest, m.end(3))) {
+        error(DiagnosticCode.ATOM_BAD_DECLARATION, at, "unexpected '" + rest.charAt(m.end(3))
+            + "' after the default '" + m.group(3) + "' of '" + m.group(1) + "': a default is the"
+            + " name of a global, and a doc follows it after a blank");
+        return null;
+      }
+      if (m.group(4).startsWith("=")) {
+        error(DiagnosticCode.ATOM_BAD_DECLARATION, at, "the default of '" + m.group(1) + "' is the"
+            + " name of a global (letters, digits and '_'), not '" + m.group(4).substring(1).trim() + "'");
+        return null;
+      }
       SemanticType type = types.parse(m.group(2), typeAt, diagnostics);
       if (type == null) {
         broken = true;
@@ -271,9 +332,70 @@ public final class AtomParser {
           }
         }
       }
+      String text = String.join("\n", body);
+      checkNames(text);
+      checkStage();
       if (broken) return null;
       return new Atom(name, stage, params, returns, globals, routines, structs, cost, resets,
-          multiAspect, unscoped, docs, String.join("\n", body), position, null);
+          multiAspect, unscoped, docs, text, position, null);
+    }
+
+    /**
+     * Ports and globals against {@link ReservedNames}. A port is renamed in the woven shader, so
+     * a reserved prefix or a profile's name is fine; a keyword or type never is, nor a built-in
+     * the body calls (the call would be renamed too). A global keeps its name: only a built-in
+     * is allowed, when no body calls it (checked by the library, which sees every body).
+     */
+    private void checkNames(String text) {
+      Set<String> calls = null;
+      List<Port> ports = new ArrayList<>(params);
+      ports.addAll(returns);
+      for (Port p : ports) {
+        ReservedNames clash = ReservedNames.of(p.name(), types);
+        if (clash == ReservedNames.BUILT_IN) {
+          if (calls == null) calls = Identifiers.calls(text);
+          if (!calls.contains(p.name())) continue;
+          error(DiagnosticCode.ATOM_RESERVED_NAME, p.position(), "'" + p.name() + "' cannot name a"
+              + " port of '" + name + "': it is a GLSL built-in function the body calls, and renaming"
+              + " the port would rename the call");
+        } else if (clash == ReservedNames.KEYWORD || clash == ReservedNames.TYPE_MACRO) {
+          error(DiagnosticCode.ATOM_RESERVED_NAME, p.position(), "'" + p.name() + "' cannot name a"
+              + " port of '" + name + "': it is " + clash.describe());
+        }
+      }
+      for (Global g : globals) {
+        ReservedNames clash = ReservedNames.of(g.name(), types);
+        if (clash != ReservedNames.NONE && clash != ReservedNames.BUILT_IN) {
+          error(DiagnosticCode.ATOM_RESERVED_NAME, g.position(), "'" + g.name() + "' cannot name a"
+              + " global: it is " + clash.describe() + ", and a global keeps its name in the woven"
+              + " shader");
+        }
+      }
+    }
+
+    /**
+     * A fragment atom reads no mesh attribute; a coercion (inserted any number of times) is never
+     * {@code @unscoped}; {@code @resets} belongs to coercions.
+     */
+    private void checkStage() {
+      if (stage == Stage.FRAGMENT) {
+        for (Global g : globals) {
+          if (g.kind() == GlobalKind.ATTRIBUTE) {
+            error(DiagnosticCode.ATOM_WRONG_STAGE, g.position(), "fragment atom '" + name + "' declares"
+                + " @attribute '" + g.name() + "'; mesh attributes are read by vertex atoms"
+                + " ('@stage vertex') only");
+          }
+        }
+      }
+      if (unscoped && cost >= 0) {
+        error(DiagnosticCode.ATOM_BAD_UNSCOPED, position, "coercion '" + name + "' cannot be"
+            + " @unscoped: a coercion is woven in wherever needed, and its locals would be declared"
+            + " twice in main's scope");
+      }
+      if (!resets.isEmpty() && cost < 0) {
+        error(DiagnosticCode.ATOM_BAD_COERCION, resetsPosition, "'" + name + "' declares @resets, which only a"
+            + " coercion (@coercion cost=N) has");
+      }
     }
 
     private void checkCoercion() {
@@ -296,10 +418,17 @@ public final class AtomParser {
       }
     }
 
+    /** The routine or struct; null when its name is unusable (reported). */
     Routine toRoutine() {
+      if (badName) return null;
       return new Routine(name, startWord.equals("STARTSTRUCT"), String.join("\n", body), routines,
           structs, position);
     }
+  }
+
+  /** True when {@code text} ends at {@code end} or goes on with a blank or {@code =} there. */
+  private static boolean separated(String text, int end) {
+    return end >= text.length() || Character.isWhitespace(text.charAt(end)) || text.charAt(end) == '=';
   }
 
   private static int columnOf(String line, String token, int from) {

@@ -19,6 +19,17 @@ public final class Identifiers {
     return out;
   }
 
+  /** The identifiers of {@code text} in call position: followed, after blanks, by {@code (}. */
+  public static Set<String> calls(String text) {
+    Set<String> out = new LinkedHashSet<>();
+    scan(text, (start, end) -> {
+      int j = end;
+      while (j < text.length() && Character.isWhitespace(text.charAt(j))) j++;
+      if (j < text.length() && text.charAt(j) == '(') out.add(text.substring(start, end));
+    });
+    return out;
+  }
+
   /** {@code text} with each variable-position identifier in {@code renames} replaced. */
   public static String rename(String text, Map<String, String> renames) {
     if (renames.isEmpty()) return text;

@@ -33,17 +33,33 @@ public final class NameAllocator {
   /**
    * A new name from {@code suggestion}: itself if free and {@code keepIfFree}, else the suggestion
    * with the tag appended, then a counter. A suffixed name is never one of {@code avoid} (the
-   * identifiers of the body the name will live in, where it would clash with a local).
+   * identifiers of the body the name will live in, where it would clash with a local). The stem
+   * is first made unreserved ({@link #stem}), so the counter always reaches a free name.
    */
   public String newName(String suggestion, String tag, boolean keepIfFree, Set<String> avoid) {
     if (keepIfFree && isFree(suggestion)) {
       taken.add(suggestion);
       return suggestion;
     }
-    String base = (suggestion.endsWith("_") ? suggestion : suggestion + "_") + tag;
+    String stem = stem(suggestion);
+    String base = (stem.endsWith("_") ? stem : stem + "_") + tag;
     String candidate = base;
-    for (int k = 2; !isFree(candidate) || avoid.contains(candidate); k++) candidate = base + "_" + k;
+    for (int k = 2; !isFree(candidate) || avoid.contains(candidate); k++) {
+      if (k > 1_000_000) throw new IllegalStateException("no free name for '" + suggestion + "'");
+      candidate = base + "_" + k;
+    }
     taken.add(candidate);
     return candidate;
+  }
+
+  /**
+   * {@code suggestion} without what reserves it whatever is appended: runs of {@code _} become one
+   * (no {@code __}), and a stem that would start a {@code gl_} name gets a {@code v} in front
+   * ({@code gl_in} gives {@code vgl_in_3}).
+   */
+  static String stem(String suggestion) {
+    String s = suggestion.replaceAll("_{2,}", "_");
+    if ((s + "_").startsWith("gl_")) s = "v" + s;
+    return s.isEmpty() ? "v" : s;
   }
 }
