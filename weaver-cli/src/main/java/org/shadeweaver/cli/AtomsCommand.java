@@ -22,12 +22,13 @@ final class AtomsCommand implements Callable<Integer> {
 
   @Override
   public Integer call() {
-    AtomLibrary library = options.loadOrReport(parent.err);
-    if (library == null) return Main.BAD_INPUT;
+    Report report = new Report(parent.err);
+    AtomLibrary library = options.load(report);
+    if (library == null) return report.finish();
     if (markdown) {
       parent.out.print(org.shadeweaver.atoms.AtomCatalogue.markdown(library));
       parent.out.flush();
-      return Main.OK;
+      return report.finish();
     }
     for (Atom a : library.atoms()) {
       parent.out.println(a.name() + (a.isCoercion() ? "  (coercion, cost " + a.cost() + ")" : "")
@@ -42,6 +43,6 @@ final class AtomsCommand implements Callable<Integer> {
       }
     }
     parent.out.flush();
-    return Main.OK;
+    return report.finish();
   }
 }

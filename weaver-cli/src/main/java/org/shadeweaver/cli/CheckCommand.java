@@ -1,14 +1,16 @@
 package org.shadeweaver.cli;
 
 import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
-import org.shadeweaver.source.Diagnostic;
+import org.shadeweaver.tree.ImportPolicy;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
+import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.ParentCommand;
 
@@ -22,13 +24,17 @@ final class CheckCommand implements Callable<Integer> {
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
 
+  @Option(names = "--include", paramLabel = "DIR",
+      description = "Also look for imported trees in DIR, after the importing file's folder; repeatable.")
+  List<Path> includes = new ArrayList<>();
+
   @Override
   public Integer call() {
-    AtomLibrary library = options.loadOrReport(parent.err);
-    if (library == null) return Main.BAD_INPUT;
-    List<Diagnostic> all = new Weaver(library).weave(WeaveRequest.of(tree)).diagnostics();
-    Options.print(all, parent.err);
-    Options.summary(all, parent.err);
-    return all.stream().anyMatch(Diagnostic::isError) ? Main.BAD_INPUT : Main.OK;
+    Report report = new Report(parent.err);
+    AtomLibrary library = options.load(report);
+    if (library == null) return report.finish();
+    report.add(new Weaver(library).weave(WeaveRequest.of(tree)
+        .withImports(ImportPolicy.searching(includes))).diagnostics());
+    return report.finish();
   }
 }

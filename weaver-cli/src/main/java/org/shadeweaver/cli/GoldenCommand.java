@@ -36,12 +36,14 @@ final class GoldenCommand implements Callable<Integer> {
 
   @Override
   public Integer call() throws IOException {
-    AtomLibrary library = options.loadOrReport(parent.err);
-    if (library == null) return Main.BAD_INPUT;
+    Report diagnostics = new Report(parent.err);
+    AtomLibrary library = options.load(diagnostics);
+    if (library == null) return diagnostics.finish();
     GoldenRun.Report r = GoldenRun.run(new Weaver(library), dir, update,
         new RenderJob.Options(RenderJob.defaultHarness(), 0, 0, 1, validationLayer), report);
+    // Nothing on stdout unless every image matches: a failing command prints to stderr only.
     for (GoldenRun.Result x : r.results()) {
-      (x.passed() ? parent.out : parent.err).println(x.c().name() + ": " + GoldenRun.summary(x));
+      (r.passed() ? parent.out : parent.err).println(x.c().name() + ": " + GoldenRun.summary(x));
     }
     if (!r.passed()) {
       parent.err.println("rendered with " + r.driver() + "; goldens made with " + r.goldenDriver());

@@ -11,6 +11,7 @@ import picocli.CommandLine;
  *
  * <p>Exit codes: 0 success, 1 bad input, 2 bad usage, 3 internal error (including glslang
  * rejecting woven output: the weaver promises legal code), 4 a required external tool is missing.
+ * {@link Report#exitCode} derives them from the category of each diagnostic's code.
  */
 public final class Main {
   public static final int OK = 0;
@@ -37,12 +38,20 @@ public final class Main {
       e.getCommandLine().usage(err);
       return USAGE;
     });
-    cli.setExecutionExceptionHandler((e, commandLine, parseResult) -> {
-      err.println("internal error: " + e);
-      for (StackTraceElement frame : e.getStackTrace()) err.println("    at " + frame);
-      err.println("This is a bug in the weaver; please report it with the input that caused it.");
-      return INTERNAL;
-    });
-    return cli.execute(args);
+    cli.setExecutionExceptionHandler((e, commandLine, parseResult) -> internalError(e, err));
+    try {
+      return cli.execute(args);
+    } catch (StackOverflowError | OutOfMemoryError e) {
+      return internalError(e, err);
+    }
+  }
+
+  /** An exception (or an exhausted stack or heap) escaped a command: a bug, never bad input. */
+  private static int internalError(Throwable e, PrintStream err) {
+    err.println("weaver: " + e);
+    StackTraceElement[] frames = e.getStackTrace();
+    for (int i = 0; i < Math.min(frames.length, 40); i++) err.println("    at " + frames[i]);
+    err.println(Report.BUG);
+    return INTERNAL;
   }
 }

@@ -4,7 +4,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.shadeweaver.atoms.AtomLibrary;
-import org.shadeweaver.source.Diagnostic;
 import picocli.CommandLine.Option;
 
 /** Options every subcommand shares: where the atoms come from. */
@@ -18,24 +17,12 @@ final class Options {
   boolean noStandardAtoms;
 
   /**
-   * Loads the atoms and prints what loading reported; returns null (after a summary) when there
-   * were errors, so a command returns {@link Main#BAD_INPUT}.
+   * Loads the atoms and reports what loading found; returns null when there were errors, so a
+   * command ends with {@link Report#finish()}.
    */
-  AtomLibrary loadOrReport(java.io.PrintStream err) {
+  AtomLibrary load(Report report) {
     AtomLibrary.Loaded loaded = AtomLibrary.load(atomFolders, !noStandardAtoms);
-    print(loaded.diagnostics(), err);
-    if (!loaded.hasErrors()) return loaded.library();
-    summary(loaded.diagnostics(), err);
-    return null;
-  }
-
-  /** Prints diagnostics, errors and warnings alike, in the order found. */
-  static void print(List<Diagnostic> diagnostics, java.io.PrintStream err) {
-    for (Diagnostic d : diagnostics) err.println(d.format());
-  }
-
-  static void summary(List<Diagnostic> diagnostics, java.io.PrintStream err) {
-    long errors = diagnostics.stream().filter(Diagnostic::isError).count();
-    if (errors > 0) err.println(errors + (errors == 1 ? " error" : " errors"));
+    report.add(loaded.diagnostics());
+    return loaded.hasErrors() ? null : loaded.library();
   }
 }

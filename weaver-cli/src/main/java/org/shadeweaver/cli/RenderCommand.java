@@ -9,8 +9,6 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.render.GoldenImages;
 import org.shadeweaver.render.RenderJob;
 import org.shadeweaver.render.RenderedImage;
-import org.shadeweaver.source.Diagnostic;
-import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
@@ -67,19 +65,20 @@ final class RenderCommand implements Callable<Integer> {
         return Main.USAGE;
       }
     }
-    AtomLibrary library = options.loadOrReport(parent.err);
-    if (library == null) return Main.BAD_INPUT;
+    Report diagnostics = new Report(parent.err);
+    AtomLibrary library = options.load(diagnostics);
+    if (library == null) return diagnostics.finish();
     Diagnostics d = new Diagnostics();
     Path work = Files.createTempDirectory("weaver-render");
     RenderJob.Outcome o = RenderJob.render(new Weaver(library), tree, scene, reference,
         new RenderJob.Options(RenderJob.defaultHarness(), width, height, frames, validationLayer), work, d);
-    Options.print(d.list(), parent.err);
-    if (o == null) {
-      for (Diagnostic x : d.list()) {
-        if (x.code() == DiagnosticCode.VALIDATION_TOOL_MISSING) return Main.TOOL_MISSING;
-      }
-      boolean inputError = d.list().stream().anyMatch(x -> x.isError() && x.code() != DiagnosticCode.VALIDATION_REJECTED);
-      return inputError ? Main.BAD_INPUT : Main.INTERNAL;
+    diagnostics.add(d.list());
+    if (o == null || diagnostics.hasErrors()) return diagnostics.finish();
+    if (o.woven().image().nonFiniteCount() != 0) {
+      parent.err.println("weaver: the woven shader rendered " + o.woven().image().nonFiniteCount()
+          + " non-finite values");
+      parent.err.println(Report.BUG);
+      return Main.INTERNAL;
     }
     o.woven().image().writePng(output, false);
     parent.out.println("device: " + o.woven().device());
@@ -104,7 +103,7 @@ final class RenderCommand implements Callable<Integer> {
           o.woven().medianMillis() / o.reference().medianMillis());
     }
     parent.out.flush();
-    return o.woven().image().nonFiniteCount() == 0 ? Main.OK : Main.INTERNAL;
+    return diagnostics.finish();
   }
 
   private void report(String what, Path png, RenderJob.Frame f) {

@@ -1,17 +1,27 @@
 package org.shadeweaver.cli;
 
-import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.WeaveResult;
 import org.shadeweaver.Weaver;
+import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Routine;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.emit.Profile;
 import org.shadeweaver.search.SearchOrder;
+import org.shadeweaver.source.DiagnosticCode;
+import org.shadeweaver.source.Diagnostics;
+import org.shadeweaver.source.Position;
+import org.shadeweaver.tree.ImportPolicy;
 import org.shadeweaver.validate.GlslangValidator;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.ITypeConverter;
@@ -68,61 +78,150 @@ final class WeaveCommand implements Callable<Integer> {
       description = "With --vertex: write the vertex stage's interface as JSON.")
   Path vertexInterfaceFile;
 
+  @Option(names = "--include", paramLabel = "DIR",
+      description = "Also look for imported trees in DIR, after the importing file's folder; repeatable.")
+  java.util.List<Path> includes = new java.util.ArrayList<>();
+
+  /**
+   * Loads, weaves, validates, then writes: every file first, each checked before any is
+   * written, and the shader on stdout last, so a failing run prints nothing there and no input
+   * is ever overwritten.
+   */
   @Override
   public Integer call() {
-    AtomLibrary library = options.loadOrReport(parent.err);
-    if (library == null) return Main.BAD_INPUT;
+    Report report = new Report(parent.err);
+    List<Output> outputs = outputs();
+    if (!distinct(outputs, report)) return report.finish();
+    AtomLibrary library = options.load(report);
+    if (library == null) return report.finish();
+    if (!knownVariants(library, report)) return report.finish();
+    Set<Path> read = new LinkedHashSet<>();
+    read.add(tree);
+    ImportPolicy searching = ImportPolicy.searching(includes);
+    ImportPolicy recording = (importer, name) -> {
+      ImportPolicy.Resolution r = searching.resolve(importer, name);
+      if (r.file() != null) read.add(r.file());
+      return r;
+    };
     WeaveResult result = new Weaver(library)
         .weave(WeaveRequest.of(tree).withProfile(profile).withOrder(order)
             .withVertexStage(vertexFile != null).withVariants(variants)
-            .withRenormalizedVaryings(!skipRenormalization));
-    Options.print(result.diagnostics(), parent.err);
-    if (!result.succeeded()) {
-      Options.summary(result.diagnostics(), parent.err);
-      return Main.BAD_INPUT;
-    }
+            .withRenormalizedVaryings(!skipRenormalization).withImports(recording));
+    report.add(result.diagnostics());
+    if (!result.succeeded()) return report.finish();
+    for (Atom a : library.atoms()) readFrom(a.position(), read);
+    for (Routine r : library.routines()) readFrom(r.position(), read);
+    if (!overwritesNoInput(outputs, read, report)) return report.finish();
     if (validate) {
-      int code = validate(result.glsl(), Stage.FRAGMENT);
-      if (code == Main.OK && result.vertex() != null) code = validate(result.vertex().glsl(), Stage.VERTEX);
-      if (code != Main.OK) return code;
+      validate(result.glsl(), Stage.FRAGMENT, report);
+      if (result.vertex() != null) validate(result.vertex().glsl(), Stage.VERTEX, report);
+      if (report.hasErrors()) return report.finish();
     }
-    try {
-      if (output == null) {
-        parent.out.print(result.glsl());
-        parent.out.flush();
-      } else {
-        Files.writeString(output, result.glsl(), StandardCharsets.UTF_8);
-      }
-      if (interfaceFile != null) {
-        Files.writeString(interfaceFile, result.shaderInterface().toJson(), StandardCharsets.UTF_8);
-      }
-      if (vertexFile != null) {
-        Files.writeString(vertexFile, result.vertex().glsl(), StandardCharsets.UTF_8);
-      }
-      if (vertexInterfaceFile != null && result.vertex() != null) {
-        Files.writeString(vertexInterfaceFile, result.vertex().shaderInterface().toJson(),
-            StandardCharsets.UTF_8);
-      }
-    } catch (IOException e) {
-      parent.err.println("weaver: error: cannot write: " + e.getMessage());
-      return Main.BAD_INPUT;
+    Map<Path, String> texts = new LinkedHashMap<>();
+    for (Output o : outputs) texts.put(o.path(), o.text(result));
+    if (!FileOutputs.write(texts, report)) return report.finish();
+    if (output == null) {
+      parent.out.print(result.glsl());
+      parent.out.flush();
     }
-    return Main.OK;
+    return report.finish();
   }
 
-  private int validate(String glsl, Stage stage) {
+  /** Adds the file of {@code at} to {@code read}, unless it is on the classpath. */
+  private static void readFrom(Position at, Set<Path> read) {
+    if (!at.path().startsWith("classpath:")) read.add(Path.of(at.path()));
+  }
+
+  /** One file the command writes, and what goes into it. */
+  private record Output(String option, Path path, java.util.function.Function<WeaveResult, String> text) {
+    String text(WeaveResult r) {
+      return text.apply(r);
+    }
+  }
+
+  private List<Output> outputs() {
+    List<Output> out = new ArrayList<>();
+    if (output != null) out.add(new Output("-o", output, WeaveResult::glsl));
+    if (interfaceFile != null) {
+      out.add(new Output("--interface", interfaceFile, r -> r.shaderInterface().toJson()));
+    }
+    if (vertexFile != null) out.add(new Output("--vertex", vertexFile, r -> r.vertex().glsl()));
+    if (vertexInterfaceFile != null && vertexFile != null) {
+      out.add(new Output("--vertex-interface", vertexInterfaceFile,
+          r -> r.vertex().shaderInterface().toJson()));
+    }
+    return out;
+  }
+
+  /** Two outputs into one file, or an output into the tree, are refused before anything is read. */
+  private boolean distinct(List<Output> outputs, Report report) {
+    Diagnostics d = new Diagnostics();
+    for (int i = 0; i < outputs.size(); i++) {
+      Output o = outputs.get(i);
+      if (FileOutputs.same(o.path(), tree)) {
+        d.error(DiagnosticCode.USAGE_OUTPUT_IS_INPUT, new Position(o.path().toString(), 0, 0), o.option()
+            + " would overwrite the tree being woven");
+      }
+      for (Output before : outputs.subList(0, i)) {
+        if (FileOutputs.same(o.path(), before.path())) {
+          d.error(DiagnosticCode.USAGE_SAME_OUTPUT, new Position(o.path().toString(), 0, 0), o.option()
+              + " and " + before.option() + " name the same file");
+        }
+      }
+    }
+    report.add(d.list());
+    return !d.hasErrors();
+  }
+
+  /** No output may replace a file the weave read: an imported tree, an atom file. */
+  private boolean overwritesNoInput(List<Output> outputs, Set<Path> read, Report report) {
+    Diagnostics d = new Diagnostics();
+    for (Output o : outputs) {
+      for (Path input : read) {
+        if (FileOutputs.same(o.path(), input)) {
+          d.error(DiagnosticCode.USAGE_OUTPUT_IS_INPUT, new Position(o.path().toString(), 0, 0), o.option()
+              + " would overwrite " + input + ", which this weave reads");
+          break;
+        }
+      }
+    }
+    report.add(d.list());
+    return !d.hasErrors();
+  }
+
+  /** Every --variant names a variant some loaded atom has ({@code Atom@NAME}). */
+  private boolean knownVariants(AtomLibrary library, Report report) {
+    Set<String> known = new TreeSet<>();
+    for (Atom a : library.atoms()) {
+      int at = a.name().lastIndexOf(AtomLibrary.VARIANT);
+      if (at >= 0) known.add(a.name().substring(at + AtomLibrary.VARIANT.length()));
+    }
+    Diagnostics d = new Diagnostics();
+    for (String v : variants) {
+      if (!known.contains(v)) {
+        d.error(DiagnosticCode.USAGE_UNKNOWN_VARIANT, Position.synthetic("command line"), "--variant '"
+            + v + "' is no variant of the loaded atoms (" + (known.isEmpty() ? "they have none"
+            : "they have " + String.join(", ", known)) + ")");
+      }
+    }
+    report.add(d.list());
+    return !d.hasErrors();
+  }
+
+  private void validate(String glsl, Stage stage, Report report) {
     GlslangValidator.Result check = new GlslangValidator().validate(glsl, profile, stage);
+    Diagnostics d = new Diagnostics();
+    String which = "the woven " + stage.name().toLowerCase(java.util.Locale.ROOT) + " shader";
     if (check.status() == GlslangValidator.Status.TOOL_MISSING) {
-      parent.err.println("weaver: error: " + check.output());
-      return Main.TOOL_MISSING;
+      d.error(DiagnosticCode.VALIDATION_TOOL_MISSING, Position.synthetic("glslangValidator"),
+          "cannot validate " + which + ": " + check.output());
+    } else if (!check.accepted()) {
+      String output = check.output().isEmpty() ? "(glslangValidator printed nothing)" : check.output();
+      d.error(DiagnosticCode.VALIDATION_REJECTED, new Position(tree.toString(), 0, 0),
+          "glslangValidator rejected " + which + " for profile " + profile.name() + ":\n    "
+          + output.replace("\n", "\n    "));
     }
-    if (!check.accepted()) {
-      parent.err.println("internal error: glslangValidator rejected the woven " + stage.name().toLowerCase(java.util.Locale.ROOT)
-          + " shader for profile " + profile.name() + "; this is a weaver bug, please report it with the tree:");
-      parent.err.println(check.output().isEmpty() ? "(glslangValidator printed nothing)" : check.output());
-      return Main.INTERNAL;
-    }
-    return Main.OK;
+    report.add(d.list());
   }
 
   static final class ProfileConverter implements ITypeConverter<Profile> {
