@@ -13,8 +13,19 @@ public final class Limits {
   public static final int MAX_LINE_LENGTH = 10_000;
   /** Nodes in one tree, its imports included (the synthetic benchmark's largest tree has this many). */
   public static final int MAX_NODES = 100_000;
-  /** Arrows in one tree, its imports included; feature members are counted the same way. */
+  /** Arrows in one tree, its imports included. */
   public static final int MAX_ARROWS = 1_000_000;
+  /** Features in one tree, its imports included (a node's comment lists its features). */
+  public static final int MAX_FEATURES = 1_000;
+  /** Feature members in one tree, its imports included. */
+  public static final int MAX_FEATURE_MEMBERS = 100_000;
+  /** Characters of a feature's name, written into the comment of every node of the feature. */
+  public static final int MAX_FEATURE_NAME = 200;
+  /**
+   * Characters of the atom bodies a tree's nodes weave, together, checked before weaving: each
+   * node copies its atom's body (the 100,000-node benchmark tree weaves 15 Mi characters).
+   */
+  public static final int MAX_WOVEN_BODIES = 64 * 1024 * 1024;
   /** Imports nested inside one another, from the tree being woven. */
   public static final int MAX_IMPORT_DEPTH = 32;
   /** Distinct files one tree imports, directly or not; each is read and parsed once. */

@@ -127,11 +127,24 @@ public final class TreeChecker {
           + " nodes; the limit is " + Limits.MAX_NODES);
       return false;
     }
-    long links = tree.arrows().size();
-    for (Feature f : tree.features()) links += f.nodes().size();
-    if (links > Limits.MAX_ARROWS) {
-      diagnostics.error(DiagnosticCode.LIMIT_ARROWS, top, "the tree has " + links + " arrows and"
-          + " feature members; the limit is " + Limits.MAX_ARROWS);
+    if (tree.arrows().size() > Limits.MAX_ARROWS) {
+      diagnostics.error(DiagnosticCode.LIMIT_ARROWS, top, "the tree has " + tree.arrows().size()
+          + " arrows; the limit is " + Limits.MAX_ARROWS);
+      return false;
+    }
+    long members = 0;
+    for (Feature f : tree.features()) {
+      members += f.nodes().size();
+      if (f.name() != null && f.name().length() > Limits.MAX_FEATURE_NAME) {
+        diagnostics.error(DiagnosticCode.LIMIT_FEATURES, position(f.position(), top), "the feature"
+            + " name is " + f.name().length() + " characters long; the limit is " + Limits.MAX_FEATURE_NAME);
+        return false;
+      }
+    }
+    if (tree.features().size() > Limits.MAX_FEATURES || members > Limits.MAX_FEATURE_MEMBERS) {
+      diagnostics.error(DiagnosticCode.LIMIT_FEATURES, top, "the tree has " + tree.features().size()
+          + " features with " + members + " members; the limits are " + Limits.MAX_FEATURES + " and "
+          + Limits.MAX_FEATURE_MEMBERS);
       return false;
     }
     return true;
@@ -274,6 +287,26 @@ public final class TreeChecker {
     for (Arrow a : tree.arrows()) {
       port(a.from(), atomOf.get(a.from().node()), false, diagnostics);
       port(a.to(), atomOf.get(a.to().node()), true, diagnostics);
+    }
+    checkWovenSize(tree, library, diagnostics);
+  }
+
+  /**
+   * Every node copies its atom's body into the shader: the bodies together are bounded before
+   * weaving ({@link Limits#MAX_WOVEN_BODIES}), reported at the node that goes past the limit.
+   */
+  private static void checkWovenSize(ShadeTree tree, AtomLibrary library, Diagnostics diagnostics) {
+    long total = 0;
+    for (TreeNode n : tree.nodes()) {
+      Atom atom = library.atom(n.atom());
+      if (atom == null) continue;
+      total += atom.body().length();
+      if (total > Limits.MAX_WOVEN_BODIES) {
+        diagnostics.error(DiagnosticCode.LIMIT_WOVEN_SIZE, n.position(), "with node '" + n.id()
+            + "' the atom bodies this tree weaves exceed " + Limits.MAX_WOVEN_BODIES + " characters"
+            + " together (the limit; each node copies its atom's body)");
+        return;
+      }
     }
   }
 

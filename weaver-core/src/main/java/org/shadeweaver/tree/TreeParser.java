@@ -44,11 +44,13 @@ public final class TreeParser {
   /** Every imported file parsed so far, by absolute path: its tree, ids unprefixed. */
   private final Map<Path, ShadeTree> parsed = new HashMap<>();
   private long bytesRead;
-  /** Nodes, and arrows with feature members, built so far in all files of this parse. */
-  private int nodesBuilt;
-  private int linksBuilt;
-  private boolean nodesReported;
-  private boolean linksReported;
+  /** Nodes, arrows, features and feature members built so far in all files of this parse. */
+  private final int[] built = new int[4];
+  private final boolean[] reported = new boolean[4];
+  private static final int NODES = 0;
+  private static final int ARROWS = 1;
+  private static final int FEATURES = 2;
+  private static final int MEMBERS = 3;
   private TreeLexer tokens;
 
   public TreeParser(Diagnostics diagnostics) {
@@ -148,6 +150,13 @@ public final class TreeParser {
     } else if (isKeyword(first, "feature")) {
       tokens.advance();
       Token featureName = expect(Kind.STRING, "a quoted feature name");
+      boolean keep = featureName.text().length() <= Limits.MAX_FEATURE_NAME;
+      if (!keep) {
+        diagnostics.error(DiagnosticCode.LIMIT_FEATURES, featureName.position(), "the feature name is "
+            + featureName.text().length() + " characters long; the limit is " + Limits.MAX_FEATURE_NAME
+            + " (it is written into the comment of every node of the feature)");
+      }
+      keep = keep && count(FEATURES, 1, first.position());
       skipNewlines();
       expect(Kind.LBRACE, "'{'");
       List<Written> members = new ArrayList<>();
@@ -160,11 +169,13 @@ public final class TreeParser {
         }
         if (t.kind() == Kind.EOF) throw new Syntax(t, "'}' to close feature '" + featureName.text() + "'");
         Written member = written("a node id or '}'");
-        if (countLinks(1, member.position())) members.add(member);
+        if (keep && count(MEMBERS, 1, member.position())) members.add(member);
       }
-      d.featureNames.add(featureName.text());
-      d.featurePositions.add(first.position());
-      d.featureMembers.add(members);
+      if (keep) {
+        d.featureNames.add(featureName.text());
+        d.featurePositions.add(first.position());
+        d.featureMembers.add(members);
+      }
     } else if (isKeyword(first, "output")) {
       tokens.advance();
       Written id = written("a node id");
@@ -196,7 +207,7 @@ public final class TreeParser {
         chain.add(written("a node id"));
       }
       if (chain.size() < 2) throw new Syntax(peek(), "'->'");
-      if (countLinks(chain.size() - 1, first.position())) d.chains.add(chain);
+      if (count(ARROWS, chain.size() - 1, first.position())) d.chains.add(chain);
     } else {
       throw new Syntax(first, "a statement (shader, node, feature, output, import, merge or an arrow chain)");
     }
@@ -207,41 +218,37 @@ public final class TreeParser {
     if (before != null) {
       diagnostics.error(DiagnosticCode.TREE_DUPLICATE_NODE, node.position(), "node '" + node.id()
           + "' is already declared at " + before.position());
-    } else if (countNodes(1, node.position())) {
+    } else if (count(NODES, 1, node.position())) {
       d.byId.put(node.id(), node);
       d.nodes.add(node);
     }
   }
 
-  /** Counts nodes about to be built; false (reported once) past {@link Limits#MAX_NODES}. */
-  private boolean countNodes(int n, Position at) {
-    if (nodesBuilt + (long) n <= Limits.MAX_NODES) {
-      nodesBuilt += n;
+  /**
+   * Counts nodes, arrows, features or feature members about to be built; false (reported once
+   * for each) past their limit. Every tree file read for this tree counts, and an imported file's
+   * again for each import of it, so repeated imports stop here instead of growing exponentially.
+   */
+  private boolean count(int what, int n, Position at) {
+    int limit = LIMITS[what];
+    if (built[what] + (long) n <= limit) {
+      built[what] += n;
       return true;
     }
-    if (!nodesReported) {
-      nodesReported = true;
-      diagnostics.error(DiagnosticCode.LIMIT_NODES, at, "this makes more than " + Limits.MAX_NODES
-          + " nodes (the limit, counting every node of every tree file read for this tree, an"
-          + " imported file's nodes again for each import of it); the rest are left out");
+    if (!reported[what]) {
+      reported[what] = true;
+      diagnostics.error(CODES[what], at, "this makes more than " + limit + " " + NAMES[what]
+          + " (the limit, counting every tree file read for this tree, an imported file's again for"
+          + " each import of it); the rest are left out");
     }
     return false;
   }
 
-  /** Counts arrows and feature members about to be built, as {@link #countNodes} does nodes. */
-  private boolean countLinks(int n, Position at) {
-    if (linksBuilt + (long) n <= Limits.MAX_ARROWS) {
-      linksBuilt += n;
-      return true;
-    }
-    if (!linksReported) {
-      linksReported = true;
-      diagnostics.error(DiagnosticCode.LIMIT_ARROWS, at, "this makes more than " + Limits.MAX_ARROWS
-          + " arrows and feature members (the limit, counting every tree file read for this tree, an"
-          + " imported file's again for each import of it); the rest are left out");
-    }
-    return false;
-  }
+  private static final int[] LIMITS = {Limits.MAX_NODES, Limits.MAX_ARROWS, Limits.MAX_FEATURES,
+      Limits.MAX_FEATURE_MEMBERS};
+  private static final DiagnosticCode[] CODES = {DiagnosticCode.LIMIT_NODES, DiagnosticCode.LIMIT_ARROWS,
+      DiagnosticCode.LIMIT_FEATURES, DiagnosticCode.LIMIT_FEATURES};
+  private static final String[] NAMES = {"nodes", "arrows", "features", "feature members"};
 
   private void importTree(SourceFile file, Declared d, Token pathToken, Token prefix) {
     Position at = pathToken.position();
@@ -253,9 +260,12 @@ public final class TreeParser {
     }
     ShadeTree tree = imported(file, pathToken);
     if (tree == null) return;
-    int links = tree.arrows().size();
-    for (Feature f : tree.features()) links += f.nodes().size();
-    if (!countNodes(tree.nodes().size(), at) || !countLinks(links, at)) return;
+    int memberCount = 0;
+    for (Feature f : tree.features()) memberCount += f.nodes().size();
+    if (!count(NODES, tree.nodes().size(), at) || !count(ARROWS, tree.arrows().size(), at)
+        || !count(FEATURES, tree.features().size(), at) || !count(MEMBERS, memberCount, at)) {
+      return;
+    }
     String p = prefix.text() + ".";
     for (TreeNode n : tree.nodes()) {
       TreeNode node = new TreeNode(p + n.id(), n.atom(), n.position());

@@ -113,6 +113,41 @@ class TreeLimitsTest {
   }
 
   @Test
+  void featuresStopAtTheirLimits() {
+    StringBuilder text = new StringBuilder("node e = CubeMap\n");
+    for (int i = 0; i <= Limits.MAX_FEATURES; i++) text.append("feature \"f").append(i).append("\" { e }\n");
+    text.append("feature \"").append("n".repeat(Limits.MAX_FEATURE_NAME + 1)).append("\" { e }\n");
+    ShadeTree t = new TreeParser(diagnostics).parse(new SourceFile("features.tree", text.toString()));
+    assertEquals(List.of(DiagnosticCode.LIMIT_FEATURES, DiagnosticCode.LIMIT_FEATURES), errorCodes());
+    assertEquals(Limits.MAX_FEATURES + 2, diagnostics.list().get(0).position().line());
+    assertEquals(Limits.MAX_FEATURES, t.features().size());
+  }
+
+  @Test
+  void featureMembersStopAtTheirLimit() {
+    StringBuilder text = new StringBuilder("node e = CubeMap\nfeature \"f\" {\n");
+    String line = "e ".repeat(1000) + "\n";
+    for (int i = 0; i <= Limits.MAX_FEATURE_MEMBERS / 1000; i++) text.append(line);
+    text.append("}\n");
+    ShadeTree t = new TreeParser(diagnostics).parse(new SourceFile("members.tree", text.toString()));
+    assertEquals(List.of(DiagnosticCode.LIMIT_FEATURES), errorCodes());
+    assertEquals(Limits.MAX_FEATURE_MEMBERS, t.features().get(0).nodes().size());
+  }
+
+  @Test
+  void theBodiesATreeWeavesAreBoundedBeforeWeaving() {
+    String big = ("x = x + 1.0; // " + "y".repeat(9_000) + "\n").repeat(110);
+    var library = org.shadeweaver.Fixtures.library("!!! START Big\n!!! @param x:VEC4_RGB\n"
+        + "!!! @return y:VEC4_RGB\n" + big + "y = x;\n!!! END Big\n");
+    StringBuilder text = new StringBuilder("node e = CubeMap\n");
+    for (int i = 0; i < 70; i++) text.append("node b").append(i).append(" = Big\n");
+    for (int i = 0; i < 70; i++) text.append(i == 0 ? "e" : "b" + (i - 1)).append(" -> b").append(i).append('\n');
+    ShadeTree t = new TreeParser(diagnostics).parse(new SourceFile("big.tree", text.toString()));
+    TreeChecker.checkAtoms(t, library, diagnostics);
+    assertEquals(List.of(DiagnosticCode.LIMIT_WOVEN_SIZE), errorCodes());
+  }
+
+  @Test
   void manyMergesCostLittle() {
     StringBuilder text = new StringBuilder();
     int n = 20_000;
