@@ -8,9 +8,11 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import java.util.stream.Stream;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
@@ -152,7 +154,14 @@ public final class AtomLibrary {
     }
   }
 
+  /** The standard library's files are read from the jar once per process (they cannot change). */
+  private static final Map<String, String> RESOURCES = new java.util.concurrent.ConcurrentHashMap<>();
+
   static String resource(String name) {
+    return RESOURCES.computeIfAbsent(name, AtomLibrary::readResource);
+  }
+
+  private static String readResource(String name) {
     try (InputStream in = AtomLibrary.class.getClassLoader().getResourceAsStream(name)) {
       if (in == null) {
         throw new IllegalStateException("classpath resource '" + name
@@ -202,11 +211,38 @@ public final class AtomLibrary {
         }
       }
       if (atom.stage() == Stage.FRAGMENT) checkFragmentReads(atom, diagnostics);
+      checkRoutineNames(atom, diagnostics);
     }
     for (Routine r : routines.values()) {
       checkUses(r.name(), r.routines(), r.structs(), r.position(), diagnostics);
     }
     checkHiddenBuiltins(diagnostics);
+  }
+
+  /**
+   * A routine or struct keeps its name in the woven shader, so no global may take it, and no
+   * port of an atom that uses it: renaming the port would rename the call or the type too.
+   */
+  private void checkRoutineNames(Atom atom, Diagnostics diagnostics) {
+    for (Global g : atom.globals()) {
+      Routine r = routines.get(g.name());
+      if (r != null) {
+        diagnostics.error(DiagnosticCode.ATOM_RESERVED_NAME, g.position(), "global '" + g.name()
+            + "' has the name of the " + (r.isStruct() ? "struct" : "routine") + " defined at "
+            + r.position() + "; both keep their names in the woven shader");
+      }
+    }
+    Set<String> used = new HashSet<>(atom.routines());
+    used.addAll(atom.structs());
+    List<Port> ports = new ArrayList<>(atom.params());
+    ports.addAll(atom.returns());
+    for (Port p : ports) {
+      if (used.contains(p.name())) {
+        diagnostics.error(DiagnosticCode.ATOM_RESERVED_NAME, p.position(), "port '" + p.name() + "' of '"
+            + atom.name() + "' has the name of a routine or struct it uses; renaming the port would"
+            + " rename its uses too");
+      }
+    }
   }
 
   /**
