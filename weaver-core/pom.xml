@@ -28,6 +28,12 @@
       <artifactId>jqwik</artifactId>
       <scope>test</scope>
     </dependency>
+    <!-- Coverage-guided fuzz tests (*FuzzTest): their seeds run in every build; scripts/fuzz fuzzes. -->
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <scope>test</scope>
+    </dependency>
     <!-- JMH benchmarks live with the tests (src/test/java/.../bench); scripts/bench runs them. -->
     <dependency>
       <groupId>org.openjdk.jmh</groupId>
@@ -41,8 +47,23 @@
     </dependency>
   </dependencies>
 
+  <properties>
+    <!-- The fuzz tests' seeds run in every build (Jazzer's regression mode) without Jazzer's
+         sanitizer hooks, which only matter when fuzzing; scripts/fuzz sets this to true. -->
+    <jazzer.hooks>false</jazzer.hooks>
+  </properties>
+
   <build>
     <plugins>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <configuration>
+          <systemPropertyVariables>
+            <jazzer.hooks>${jazzer.hooks}</jazzer.hooks>
+          </systemPropertyVariables>
+        </configuration>
+      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-jar-plugin</artifactId>
