@@ -31,6 +31,7 @@
     <xtext.version>2.36.0</xtext.version>
     <!-- ELK asks for guava [15.0,); pinned so builds are repeatable and work offline. -->
     <guava.version>33.8.0-jre</guava.version>
+    <jazzer.version>0.30.0</jazzer.version>
   </properties>
 
   <dependencyManagement>
@@ -97,6 +98,11 @@
         <groupId>net.jqwik</groupId>
         <artifactId>jqwik</artifactId>
         <version>${jqwik.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.code-intelligence</groupId>
+        <artifactId>jazzer-junit</artifactId>
+        <version>${jazzer.version}</version>
       </dependency>
       <dependency>
         <groupId>org.openjdk.jmh</groupId>

@@ -1,71 +1,89 @@
 package org.shadeweaver;
 
 import java.nio.file.Path;
+import java.util.List;
 import org.shadeweaver.emit.Profile;
 import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.source.SourceFile;
 import org.shadeweaver.space.CostOrder;
 import org.shadeweaver.space.SpaceModel;
+import org.shadeweaver.tree.ImportPolicy;
 import org.shadeweaver.tree.ShadeTree;
 
 /**
  * What to weave: a tree (its file's text, or one built in code), the target profile, the
  * coercion order, whether to weave the vertex stage that feeds the fragment stage too, and the
  * atom variants to use (speed against accuracy: {@code unguarded}, {@code per-vertex}; see
- * {@link org.shadeweaver.atoms.AtomLibrary#VARIANT}), and whether unit varyings are renormalized
- * after interpolation (the default, accurate; false trusts them, cheaper), what the application
- * declares about its spaces and how space inference ranks costs (space-free paper).
+ * {@link org.shadeweaver.atoms.AtomLibrary#VARIANT}), whether unit varyings are renormalized
+ * after interpolation (the default, accurate; false trusts them, cheaper), where the tree's
+ * imports may come from (by default relative to the importing file, anywhere; see {@link
+ * ImportPolicy}), what the application declares about its spaces, and how space inference ranks
+ * costs (space-free paper). Start from {@code of(...)} and change one thing at a time with the
+ * {@code with...} methods.
  */
 public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile, Profile profile,
-    SearchOrder order, boolean vertexStage, java.util.List<String> variants,
-    boolean renormalizeVaryings, SpaceModel spaces, CostOrder costOrder) {
+    SearchOrder order, boolean vertexStage, List<String> variants, boolean renormalizeVaryings,
+    ImportPolicy imports, SpaceModel spaces, CostOrder costOrder) {
   public WeaveRequest {
     if ((treeSource == null) == (tree == null) && treeFile == null) {
       throw new IllegalArgumentException("give a tree file, its text, or a tree");
     }
     profile = profile == null ? Profile.GLSL110 : profile;
     order = order == null ? SearchOrder.PAPER : order;
-    variants = variants == null ? java.util.List.of() : java.util.List.copyOf(variants);
+    variants = variants == null ? List.of() : List.copyOf(variants);
+    imports = imports == null ? ImportPolicy.relative() : imports;
     spaces = spaces == null ? SpaceModel.safe() : spaces;
     costOrder = costOrder == null ? CostOrder.LEXICOGRAPHIC : costOrder;
   }
 
   /** Weave the tree file at {@code path}. */
   public static WeaveRequest of(Path path) {
-    return new WeaveRequest(null, null, path, null, null, false, null, true, null, null);
+    return new WeaveRequest(null, null, path, null, null, false, null, true, null, null, null);
   }
 
   /** Weave tree-file text; {@code path} is only used in diagnostics. */
   public static WeaveRequest of(String path, String text) {
-    return new WeaveRequest(new SourceFile(path, text), null, null, null, null, false, null, true, null, null);
+    return new WeaveRequest(new SourceFile(path, text), null, null, null, null, false, null, true,
+        null, null, null);
   }
 
   /** Weave a tree built in code. */
   public static WeaveRequest of(ShadeTree tree) {
-    return new WeaveRequest(null, tree, null, null, null, false, null, true, null, null);
+    return new WeaveRequest(null, tree, null, null, null, false, null, true, null, null, null);
   }
 
   public WeaveRequest withProfile(Profile p) {
-    return new WeaveRequest(treeSource, tree, treeFile, p, order, vertexStage, variants, renormalizeVaryings, spaces, costOrder);
+    return new WeaveRequest(treeSource, tree, treeFile, p, order, vertexStage, variants,
+        renormalizeVaryings, imports, spaces, costOrder);
   }
 
   public WeaveRequest withOrder(SearchOrder o) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, o, vertexStage, variants, renormalizeVaryings, spaces, costOrder);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, o, vertexStage, variants,
+        renormalizeVaryings, imports, spaces, costOrder);
   }
 
   /** Also weave the vertex stage (for rendering). */
   public WeaveRequest withVertexStage(boolean v) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, v, variants, renormalizeVaryings, spaces, costOrder);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, v, variants,
+        renormalizeVaryings, imports, spaces, costOrder);
   }
 
   /** Renormalize interpolated unit varyings (true, the default) or trust them as unit. */
   public WeaveRequest withRenormalizedVaryings(boolean r) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants, r, spaces, costOrder);
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants, r,
+        imports, spaces, costOrder);
+  }
+
+  /** Resolve the tree's imports with this policy (roots to stay inside, folders to search). */
+  public WeaveRequest withImports(ImportPolicy policy) {
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants,
+        renormalizeVaryings, policy, spaces, costOrder);
   }
 
   /** Use these atom variants where they exist, the first listed first. */
-  public WeaveRequest withVariants(java.util.List<String> v) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, v, renormalizeVaryings, spaces, costOrder);
+  public WeaveRequest withVariants(List<String> v) {
+    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, v,
+        renormalizeVaryings, imports, spaces, costOrder);
   }
 
   /**
@@ -74,12 +92,12 @@ public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile,
    */
   public WeaveRequest withSpaces(SpaceModel s) {
     return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants,
-        renormalizeVaryings, s, costOrder);
+        renormalizeVaryings, imports, s, costOrder);
   }
 
   /** How space inference ranks candidate programs (default: pixel, then vertex, then model). */
   public WeaveRequest withCostOrder(CostOrder c) {
     return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants,
-        renormalizeVaryings, spaces, c);
+        renormalizeVaryings, imports, spaces, c);
   }
 }

@@ -46,22 +46,20 @@ final class DiagramCommand implements Callable<Integer> {
 
   @Override
   public Integer call() {
-    AtomLibrary library = options.loadOrReport(parent.err);
-    if (library == null) return Main.BAD_INPUT;
+    Report report = new Report(parent.err);
+    AtomLibrary library = options.load(report);
+    if (library == null) return report.finish();
     WeaveResult result = new Weaver(library).weave(WeaveRequest.of(tree));
-    Options.print(result.diagnostics(), parent.err);
-    if (!result.succeeded()) {
-      Options.summary(result.diagnostics(), parent.err);
-      return Main.BAD_INPUT;
-    }
+    report.add(result.diagnostics());
+    if (!result.succeeded()) return report.finish();
     // The tree as written (the weave above read and checked it the same way): its nodes, arrows
     // and features are what the diagram draws.
     Diagnostics again = new Diagnostics();
     SourceFile source = SourceFile.read(tree, again);
     ShadeTree parsed = source == null ? null : new TreeParser(again).parse(source);
     if (parsed == null || again.hasErrors()) {
-      Options.print(again.list(), parent.err);
-      return Main.BAD_INPUT;
+      report.add(again.list());
+      return report.finish();
     }
     TreeDiagram diagram = TreeDiagram.of(parsed, result.program());
     TreeDiagram.View view = woven ? TreeDiagram.View.WOVEN : TreeDiagram.View.ABSTRACT;

@@ -11,8 +11,6 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.render.GoldenImages;
 import org.shadeweaver.render.RenderJob;
 import org.shadeweaver.render.RenderedImage;
-import org.shadeweaver.source.Diagnostic;
-import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.space.SpaceChoice;
 import picocli.CommandLine.Command;
@@ -81,8 +79,9 @@ final class RenderCommand implements Callable<Integer> {
       parent.err.println("weaver: --reference-vertex needs --reference HAND.frag");
       return Main.USAGE;
     }
-    AtomLibrary library = options.loadOrReport(parent.err);
-    if (library == null) return Main.BAD_INPUT;
+    Report diagnostics = new Report(parent.err);
+    AtomLibrary library = options.load(diagnostics);
+    if (library == null) return diagnostics.finish();
     Diagnostics d = new Diagnostics();
     Path work = Files.createTempDirectory("weaver-render");
     RenderJob.Options job = new RenderJob.Options(RenderJob.defaultHarness(), width, height, frames,
@@ -90,15 +89,13 @@ final class RenderCommand implements Callable<Integer> {
         spaces.costOrder);
     RenderJob.Outcome o = RenderJob.render(new Weaver(library), tree, scene,
         reference == null ? null : new RenderJob.Reference(reference, referenceVertex), job, work, d);
-    Options.print(d.list(), parent.err);
-    if (o == null) {
-      for (Diagnostic x : d.list()) {
-        if (x.code() == DiagnosticCode.VALIDATION_TOOL_MISSING) return Main.TOOL_MISSING;
-      }
-      // glslang rejecting woven code is a weaver bug; rejecting a hand-written file is bad input.
-      boolean inputError = d.list().stream().anyMatch(x -> x.isError()
-          && (x.code() != DiagnosticCode.VALIDATION_REJECTED || isReference(x.position().path())));
-      return inputError ? Main.BAD_INPUT : Main.INTERNAL;
+    diagnostics.add(d.list());
+    if (o == null || diagnostics.hasErrors()) return diagnostics.finish();
+    if (o.woven().image().nonFiniteCount() != 0) {
+      parent.err.println("weaver: the woven shader rendered " + o.woven().image().nonFiniteCount()
+          + " non-finite values");
+      parent.err.println(Report.BUG);
+      return Main.INTERNAL;
     }
     o.woven().image().writePng(output, false);
     parent.out.println("device: " + o.woven().device());
@@ -131,7 +128,7 @@ final class RenderCommand implements Callable<Integer> {
           o.woven().medianMillis() / o.reference().medianMillis());
     }
     parent.out.flush();
-    return o.woven().image().nonFiniteCount() == 0 ? Main.OK : Main.INTERNAL;
+    return diagnostics.finish();
   }
 
   private boolean isReference(String path) {

@@ -9,9 +9,11 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.HashMap;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import java.util.stream.Stream;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
@@ -36,6 +38,11 @@ public final class AtomLibrary {
    * in the coercion search.
    */
   public static final String VARIANT = "@";
+  /**
+   * The variant the weaver itself asks for in the vertex stage (a coercion's version that reads
+   * mesh attributes instead of varyings); not one a user chooses.
+   */
+  public static final String VERTEX_STAGE_VARIANT = "vertex-stage";
   /** File extensions read as atom files in a folder. */
   public static final List<String> EXTENSIONS = List.of(".atom", ".glsl");
 
@@ -153,7 +160,14 @@ public final class AtomLibrary {
     }
   }
 
+  /** The standard library's files are read from the jar once per process (they cannot change). */
+  private static final Map<String, String> RESOURCES = new java.util.concurrent.ConcurrentHashMap<>();
+
   static String resource(String name) {
+    return RESOURCES.computeIfAbsent(name, AtomLibrary::readResource);
+  }
+
+  private static String readResource(String name) {
     try (InputStream in = AtomLibrary.class.getClassLoader().getResourceAsStream(name)) {
       if (in == null) {
         throw new IllegalStateException("classpath resource '" + name
@@ -202,9 +216,96 @@ public final class AtomLibrary {
               + p.defaultGlobal() + "' of param '" + p.name() + "' is no declared global");
         }
       }
+      if (atom.stage() == Stage.FRAGMENT) checkFragmentReads(atom, diagnostics);
+      checkRoutineNames(atom, diagnostics);
     }
     for (Routine r : routines.values()) {
       checkUses(r.name(), r.routines(), r.structs(), r.position(), diagnostics);
+    }
+    checkHiddenBuiltins(diagnostics);
+  }
+
+  /**
+   * A routine or struct keeps its name in the woven shader, so no global may take it, and no
+   * port of an atom that uses it: renaming the port would rename the call or the type too.
+   */
+  private void checkRoutineNames(Atom atom, Diagnostics diagnostics) {
+    for (Global g : atom.globals()) {
+      Routine r = routines.get(g.name());
+      if (r != null) {
+        diagnostics.error(DiagnosticCode.ATOM_RESERVED_NAME, g.position(), "global '" + g.name()
+            + "' has the name of the " + (r.isStruct() ? "struct" : "routine") + " defined at "
+            + r.position() + "; both keep their names in the woven shader");
+      }
+    }
+    Set<String> used = new HashSet<>(atom.routines());
+    used.addAll(atom.structs());
+    List<Port> ports = new ArrayList<>(atom.params());
+    ports.addAll(atom.returns());
+    for (Port p : ports) {
+      if (used.contains(p.name())) {
+        diagnostics.error(DiagnosticCode.ATOM_RESERVED_NAME, p.position(), "port '" + p.name() + "' of '"
+            + atom.name() + "' has the name of a routine or struct it uses; renaming the port would"
+            + " rename its uses too");
+      }
+    }
+  }
+
+  /**
+   * A fragment atom can read no mesh attribute, neither through a param's default nor in its
+   * body (any global of the library named in a body is declared by the woven shader).
+   */
+  private void checkFragmentReads(Atom atom, Diagnostics diagnostics) {
+    for (Port p : atom.params()) {
+      Global g = p.defaultGlobal() == null ? null : globals.get(p.defaultGlobal());
+      if (g != null && atom.global(g.name()) == null && g.kind() == GlobalKind.ATTRIBUTE) {
+        diagnostics.error(DiagnosticCode.ATOM_WRONG_STAGE, p.position(), "the default of param '"
+            + p.name() + "' of fragment atom '" + atom.name() + "' is the mesh attribute '" + g.name()
+            + "' (" + g.position() + "), which only vertex atoms can read");
+      }
+    }
+    for (String id : atom.bodyLocals()) {
+      Global g = globals.get(id);
+      if (g != null && atom.global(id) == null && g.kind() == GlobalKind.ATTRIBUTE) {
+        diagnostics.error(DiagnosticCode.ATOM_WRONG_STAGE, atom.position(), "the body of fragment atom '"
+            + atom.name() + "' names the mesh attribute '" + id + "' (" + g.position() + "), which"
+            + " only vertex atoms can read");
+      }
+    }
+  }
+
+  /**
+   * A global named like a built-in function hides the function from every body of a woven
+   * shader that declares it (the standard library's {@code tan} does, harmlessly): an error when
+   * any body calls that function. Reported where the library's user wrote something: at the
+   * global, or at the calling atom when the global is the standard library's.
+   */
+  private void checkHiddenBuiltins(Diagnostics diagnostics) {
+    List<Global> builtins = new ArrayList<>();
+    for (Global g : globals.values()) {
+      if (ReservedNames.of(g.name(), types) == ReservedNames.BUILT_IN) builtins.add(g);
+    }
+    if (builtins.isEmpty()) return;
+    Map<String, Position> callers = new LinkedHashMap<>();
+    Map<String, String> callerNames = new LinkedHashMap<>();
+    for (Atom a : atoms.values()) {
+      for (String c : Identifiers.calls(a.body())) {
+        if (callers.putIfAbsent(c, a.position()) == null) callerNames.put(c, "atom '" + a.name() + "'");
+      }
+    }
+    for (Routine r : routines.values()) {
+      for (String c : Identifiers.calls(r.body())) {
+        if (callers.putIfAbsent(c, r.position()) == null) callerNames.put(c, "routine '" + r.name() + "'");
+      }
+    }
+    for (Global g : builtins) {
+      Position call = callers.get(g.name());
+      if (call == null) continue;
+      boolean standard = g.position().path().startsWith("classpath:");
+      diagnostics.error(DiagnosticCode.ATOM_RESERVED_NAME, standard ? call : g.position(), "global '"
+          + g.name() + "' (" + g.position() + ") is named like a GLSL built-in function, which "
+          + callerNames.get(g.name()) + " (" + call + ") calls; in a woven shader the global would"
+          + " hide the function");
     }
   }
 

@@ -31,7 +31,7 @@ public final class VertexStage {
   /** The vertex atom whose return feeds gl_Position. */
   public static final String POSITION_ATOM = "VertexPosition";
   /** The variant a coercion has for the vertex stage, when its usual body reads varyings. */
-  public static final String VARIANT = "vertex-stage";
+  public static final String VARIANT = AtomLibrary.VERTEX_STAGE_VARIANT;
 
   private VertexStage() {}
 
