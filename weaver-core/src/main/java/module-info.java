@@ -1,9 +1,9 @@
 /**
- * The shader weaver's library: weave abstract shade trees of GLSL atoms into shaders. A tool
- * needs the facade ({@link org.shadeweaver.Weaver}, its request and result), the tree builder,
+ * The shader weaver's library: weave abstract shade trees of GLSL atoms into shaders. A tool needs
+ * the facade ({@link org.shadeweaver.Weaver}, its request and result), the tree builder,
  * diagnostics, the atom library and its types, the profiles and the shader interface, the woven
- * program as records, and what space inference chose; the weaving phases themselves
- * ({@code org.shadeweaver.weave}) are internal.
+ * program as records, and what space inference chose; the weaving phases themselves ({@code
+ * org.shadeweaver.weave}) are internal.
  */
 module org.shadeweaver.core {
   exports org.shadeweaver;

@@ -11,19 +11,28 @@ import org.shadeweaver.tree.ImportPolicy;
 import org.shadeweaver.tree.ShadeTree;
 
 /**
- * What to weave: a tree (its file's text, or one built in code), the target profile, the
- * coercion order, whether to weave the vertex stage that feeds the fragment stage too, and the
- * atom variants to use (speed against accuracy: {@code unguarded}, {@code per-vertex}; see
- * {@link org.shadeweaver.atoms.AtomLibrary#VARIANT}), whether unit varyings are renormalized
- * after interpolation (the default, accurate; false trusts them, cheaper), where the tree's
- * imports may come from (by default relative to the importing file, anywhere; see {@link
- * ImportPolicy}), what the application declares about its spaces, and how space inference ranks
- * costs (space-free paper). Start from {@code of(...)} and change one thing at a time with the
- * {@code with...} methods.
+ * What to weave: a tree (its file's text, or one built in code), the target profile, the coercion
+ * order, whether to weave the vertex stage that feeds the fragment stage too, and the atom variants
+ * to use (speed against accuracy: {@code unguarded}, {@code per-vertex}; see {@link
+ * org.shadeweaver.atoms.AtomLibrary#VARIANT}), whether unit varyings are renormalized after
+ * interpolation (the default, accurate; false trusts them, cheaper), where the tree's imports may
+ * come from (by default relative to the importing file, anywhere; see {@link ImportPolicy}), what
+ * the application declares about its spaces, and how space inference ranks costs (space-free
+ * paper). Start from {@code of(...)} and change one thing at a time with the {@code with...}
+ * methods.
  */
-public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile, Profile profile,
-    SearchOrder order, boolean vertexStage, List<String> variants, boolean renormalizeVaryings,
-    ImportPolicy imports, SpaceModel spaces, CostOrder costOrder) {
+public record WeaveRequest(
+    SourceFile treeSource,
+    ShadeTree tree,
+    Path treeFile,
+    Profile profile,
+    SearchOrder order,
+    boolean vertexStage,
+    List<String> variants,
+    boolean renormalizeVaryings,
+    ImportPolicy imports,
+    SpaceModel spaces,
+    CostOrder costOrder) {
   public WeaveRequest {
     if ((treeSource == null) == (tree == null) && treeFile == null) {
       throw new IllegalArgumentException("give a tree file, its text, or a tree");
@@ -43,8 +52,8 @@ public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile,
 
   /** Weave tree-file text; {@code path} is only used in diagnostics. */
   public static WeaveRequest of(String path, String text) {
-    return new WeaveRequest(new SourceFile(path, text), null, null, null, null, false, null, true,
-        null, null, null);
+    return new WeaveRequest(
+        new SourceFile(path, text), null, null, null, null, false, null, true, null, null, null);
   }
 
   /** Weave a tree built in code. */
@@ -53,37 +62,97 @@ public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile,
   }
 
   public WeaveRequest withProfile(Profile p) {
-    return new WeaveRequest(treeSource, tree, treeFile, p, order, vertexStage, variants,
-        renormalizeVaryings, imports, spaces, costOrder);
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        p,
+        order,
+        vertexStage,
+        variants,
+        renormalizeVaryings,
+        imports,
+        spaces,
+        costOrder);
   }
 
   public WeaveRequest withOrder(SearchOrder o) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, o, vertexStage, variants,
-        renormalizeVaryings, imports, spaces, costOrder);
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        o,
+        vertexStage,
+        variants,
+        renormalizeVaryings,
+        imports,
+        spaces,
+        costOrder);
   }
 
   /** Also weave the vertex stage (for rendering). */
   public WeaveRequest withVertexStage(boolean v) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, v, variants,
-        renormalizeVaryings, imports, spaces, costOrder);
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        order,
+        v,
+        variants,
+        renormalizeVaryings,
+        imports,
+        spaces,
+        costOrder);
   }
 
   /** Renormalize interpolated unit varyings (true, the default) or trust them as unit. */
   public WeaveRequest withRenormalizedVaryings(boolean r) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants, r,
-        imports, spaces, costOrder);
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        order,
+        vertexStage,
+        variants,
+        r,
+        imports,
+        spaces,
+        costOrder);
   }
 
   /** Resolve the tree's imports with this policy (roots to stay inside, folders to search). */
   public WeaveRequest withImports(ImportPolicy policy) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants,
-        renormalizeVaryings, policy, spaces, costOrder);
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        order,
+        vertexStage,
+        variants,
+        renormalizeVaryings,
+        policy,
+        spaces,
+        costOrder);
   }
 
   /** Use these atom variants where they exist, the first listed first. */
   public WeaveRequest withVariants(List<String> v) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, v,
-        renormalizeVaryings, imports, spaces, costOrder);
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        order,
+        vertexStage,
+        v,
+        renormalizeVaryings,
+        imports,
+        spaces,
+        costOrder);
   }
 
   /**
@@ -91,13 +160,33 @@ public record WeaveRequest(SourceFile treeSource, ShadeTree tree, Path treeFile,
    * declares nothing unitary, the safe choice.
    */
   public WeaveRequest withSpaces(SpaceModel s) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants,
-        renormalizeVaryings, imports, s, costOrder);
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        order,
+        vertexStage,
+        variants,
+        renormalizeVaryings,
+        imports,
+        s,
+        costOrder);
   }
 
   /** How space inference ranks candidate programs (default: pixel, then vertex, then model). */
   public WeaveRequest withCostOrder(CostOrder c) {
-    return new WeaveRequest(treeSource, tree, treeFile, profile, order, vertexStage, variants,
-        renormalizeVaryings, imports, spaces, c);
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        order,
+        vertexStage,
+        variants,
+        renormalizeVaryings,
+        imports,
+        spaces,
+        c);
   }
 }

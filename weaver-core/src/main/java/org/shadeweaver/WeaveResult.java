@@ -2,8 +2,8 @@ package org.shadeweaver;
 
 import java.util.List;
 import org.shadeweaver.emit.ShaderInterface;
-import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.program.WovenProgram;
+import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Position;
 import org.shadeweaver.source.Severity;
@@ -18,32 +18,47 @@ import org.shadeweaver.space.SpaceChoice;
  * @param vertex the vertex stage, when the request asked for it, else null
  * @param spaces the spaces chosen for space-free nodes and the program's cost, or null
  */
-public record WeaveResult(String glsl, ShaderInterface shaderInterface, WovenProgram program,
-    Stage vertex, SpaceChoice spaces, List<Diagnostic> diagnostics) {
+public record WeaveResult(
+    String glsl,
+    ShaderInterface shaderInterface,
+    WovenProgram program,
+    Stage vertex,
+    SpaceChoice spaces,
+    List<Diagnostic> diagnostics) {
   /** A woven vertex stage: its GLSL, interface and program. */
   public record Stage(String glsl, ShaderInterface shaderInterface, WovenProgram program) {}
 
   /**
-   * A result without GLSL always says why: should a phase fail without reporting an error (a
-   * weaver bug), an internal error is added, so a failed weave is never silent.
+   * A result without GLSL always says why: should a phase fail without reporting an error (a weaver
+   * bug), an internal error is added, so a failed weave is never silent.
    */
   public WeaveResult {
     diagnostics = List.copyOf(diagnostics);
     if (glsl == null && diagnostics.stream().noneMatch(Diagnostic::isError)) {
       List<Diagnostic> all = new java.util.ArrayList<>(diagnostics);
-      all.add(new Diagnostic(Severity.ERROR, DiagnosticCode.INTERNAL_ERROR,
-          Position.synthetic("weaver"), "weaving stopped without reporting why; this is a weaver"
-          + " bug, please report it with the tree and atoms", ""));
+      all.add(
+          new Diagnostic(
+              Severity.ERROR,
+              DiagnosticCode.INTERNAL_ERROR,
+              Position.synthetic("weaver"),
+              "weaving stopped without reporting why; this is a weaver"
+                  + " bug, please report it with the tree and atoms",
+              ""));
       diagnostics = List.copyOf(all);
     }
   }
 
   /** A result from its woven stages; {@code fragment} null when an error stopped weaving. */
-  static WeaveResult of(Stage fragment, Stage vertex, SpaceChoice spaces,
-      List<Diagnostic> diagnostics) {
+  static WeaveResult of(
+      Stage fragment, Stage vertex, SpaceChoice spaces, List<Diagnostic> diagnostics) {
     if (fragment == null) return new WeaveResult(null, null, null, null, null, diagnostics);
-    return new WeaveResult(fragment.glsl(), fragment.shaderInterface(), fragment.program(), vertex,
-        spaces, diagnostics);
+    return new WeaveResult(
+        fragment.glsl(),
+        fragment.shaderInterface(),
+        fragment.program(),
+        vertex,
+        spaces,
+        diagnostics);
   }
 
   public boolean succeeded() {

@@ -12,6 +12,7 @@ import org.shadeweaver.emit.InterfaceLayout;
 import org.shadeweaver.emit.Profile;
 import org.shadeweaver.emit.ShaderInterface;
 import org.shadeweaver.emit.ShaderVariable;
+import org.shadeweaver.program.WovenProgram;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.search.CostModel;
 import org.shadeweaver.source.Diagnostics;
@@ -32,7 +33,6 @@ import org.shadeweaver.weave.StageSpec;
 import org.shadeweaver.weave.StageWeaver;
 import org.shadeweaver.weave.TopologicalSorter;
 import org.shadeweaver.weave.VertexStage;
-import org.shadeweaver.program.WovenProgram;
 
 /**
  * Weaves abstract shade trees into shaders (McGuire et al., "Abstract Shade Trees", I3D 2006).
@@ -48,15 +48,26 @@ public final class Weaver {
   private final AtomLibrary library;
   private final Atom terminal;
   private final Atom vertexTerminal;
+
   /** One memoizing search per (order, variants) asked for. */
   private final Map<List<Object>, CoercionSearch> searches = new ConcurrentHashMap<>();
 
   public Weaver(AtomLibrary library) {
     this.library = library;
-    this.terminal = StageSpec.terminal("terminal", Stage.FRAGMENT, "fragColor",
-        library.types().parse("VEC4_RGB"), "the pixel color");
-    this.vertexTerminal = StageSpec.terminal("position", Stage.VERTEX, "position",
-        library.types().parse("VEC4_C_PNT"), "the clip-space position");
+    this.terminal =
+        StageSpec.terminal(
+            "terminal",
+            Stage.FRAGMENT,
+            "fragColor",
+            library.types().parse("VEC4_RGB"),
+            "the pixel color");
+    this.vertexTerminal =
+        StageSpec.terminal(
+            "position",
+            Stage.VERTEX,
+            "position",
+            library.types().parse("VEC4_C_PNT"),
+            "the clip-space position");
   }
 
   public AtomLibrary library() {
@@ -65,8 +76,8 @@ public final class Weaver {
 
   /**
    * The pipeline: parse the tree, check it, sort it, weave the fragment stage, lay out its
-   * interface, write its GLSL; then, when asked, the same for the vertex stage that feeds it.
-   * Each phase reports into one list of diagnostics, and weaving stops after a phase with errors.
+   * interface, write its GLSL; then, when asked, the same for the vertex stage that feeds it. Each
+   * phase reports into one list of diagnostics, and weaving stops after a phase with errors.
    */
   public WeaveResult weave(WeaveRequest request) {
     return weave(request, null);
@@ -80,8 +91,10 @@ public final class Weaver {
     Diagnostics diagnostics = new Diagnostics();
     ShadeTree tree = request.tree();
     if (tree == null) {
-      SourceFile source = request.treeSource() != null ? request.treeSource()
-          : SourceFile.read(request.treeFile(), diagnostics);
+      SourceFile source =
+          request.treeSource() != null
+              ? request.treeSource()
+              : SourceFile.read(request.treeFile(), diagnostics);
       if (source == null) return failed(diagnostics);
       tree = new TreeParser(diagnostics, request.imports()).parse(source);
     }
@@ -92,25 +105,43 @@ public final class Weaver {
     List<TreeNode> sorted = TopologicalSorter.sort(tree, outputId, diagnostics);
     if (diagnostics.hasErrors()) return failed(diagnostics);
 
-    StageWeaver stages = new StageWeaver(library, search(request, Stage.FRAGMENT),
-        search(request, Stage.VERTEX));
-    StageSpec unplanned = FragmentStage.spec(tree, sorted, library, terminal, request.variants(),
-        request.renormalizeVaryings(), Map.of());
-    SpaceInference inference = new SpaceInference(library, search(request, Stage.FRAGMENT),
-        search(request, Stage.VERTEX), request.spaces(),
-        request.costOrder(), unplanned.readType(), request.variants());
+    StageWeaver stages =
+        new StageWeaver(library, search(request, Stage.FRAGMENT), search(request, Stage.VERTEX));
+    StageSpec unplanned =
+        FragmentStage.spec(
+            tree,
+            sorted,
+            library,
+            terminal,
+            request.variants(),
+            request.renormalizeVaryings(),
+            Map.of());
+    SpaceInference inference =
+        new SpaceInference(
+            library,
+            search(request, Stage.FRAGMENT),
+            search(request, Stage.VERTEX),
+            request.spaces(),
+            request.costOrder(),
+            unplanned.readType(),
+            request.variants());
     SpaceInference.Plan plan = inference.plan(unplanned.nodes(), unplanned.arrows());
     if (forcedSpaces != null) plan = plan.withSpaces(forcedSpaces);
-    Woven chosen = weaveStages(stages, inference, unplanned, plan.spaces(), plan, request,
-        diagnostics);
+    Woven chosen =
+        weaveStages(stages, inference, unplanned, plan.spaces(), plan, request, diagnostics);
     if (chosen == null) return failed(diagnostics);
     SpaceChoice choice = choice(stages, unplanned, plan, chosen, inference, request);
 
     WeaveResult.Stage fragmentStage = write(chosen.fragment, request.profile(), Map.of(), choice);
-    if (!request.vertexStage()) return WeaveResult.of(fragmentStage, null, choice, diagnostics.list());
+    if (!request.vertexStage())
+      return WeaveResult.of(fragmentStage, null, choice, diagnostics.list());
     if (chosen.vertex == null) return failed(diagnostics);
-    WeaveResult.Stage vertexStage = write(chosen.vertex, request.profile(),
-        varyingLocations(fragmentStage.shaderInterface()), choice);
+    WeaveResult.Stage vertexStage =
+        write(
+            chosen.vertex,
+            request.profile(),
+            varyingLocations(fragmentStage.shaderInterface()),
+            choice);
     return WeaveResult.of(fragmentStage, vertexStage, choice, diagnostics.list());
   }
 
@@ -119,51 +150,84 @@ public final class Weaver {
 
   /**
    * Weaves the fragment stage with the given spaces, then the vertex stage that feeds it. The
-   * vertex stage is woven even when only the fragment is asked for, when spaces were chosen,
-   * since its cost is part of the choice; its errors count only when it was asked for.
+   * vertex stage is woven even when only the fragment is asked for, when spaces were chosen, since
+   * its cost is part of the choice; its errors count only when it was asked for.
    */
-  private Woven weaveStages(StageWeaver stages, SpaceInference inference, StageSpec unplanned,
+  private Woven weaveStages(
+      StageWeaver stages,
+      SpaceInference inference,
+      StageSpec unplanned,
       Map<String, String> spaces,
-      SpaceInference.Plan plan, WeaveRequest request, Diagnostics diagnostics) {
-    StageSpec bound = unplanned.withBindings(plan.bindings(unplanned.nodes(), spaces))
-        .withHoistedUniforms(!spaces.isEmpty());
-    PerVertexSplit split = PerVertexSplit.of(bound, plan.perVertex(),
-        inference.conversions(unplanned.nodes(), unplanned.arrows(), spaces, plan.perVertex()),
-        library, request.variants());
+      SpaceInference.Plan plan,
+      WeaveRequest request,
+      Diagnostics diagnostics) {
+    StageSpec bound =
+        unplanned
+            .withBindings(plan.bindings(unplanned.nodes(), spaces))
+            .withHoistedUniforms(!spaces.isEmpty());
+    PerVertexSplit split =
+        PerVertexSplit.of(
+            bound,
+            plan.perVertex(),
+            inference.conversions(unplanned.nodes(), unplanned.arrows(), spaces, plan.perVertex()),
+            library,
+            request.variants());
     WovenProgram fragment = stages.weave(split.fragment(), names(request), diagnostics);
     if (fragment == null) return null;
     if (!request.vertexStage() && spaces.isEmpty()) return new Woven(fragment, null);
     Diagnostics vertexDiagnostics = request.vertexStage() ? diagnostics : new Diagnostics();
-    StageSpec vertexSpec = VertexStage.spec(fragment, library, vertexTerminal, request.variants(),
-        split, vertexDiagnostics);
-    WovenProgram vertex = vertexSpec == null ? null
-        : stages.weave(vertexSpec, names(request), vertexDiagnostics);
+    StageSpec vertexSpec =
+        VertexStage.spec(
+            fragment, library, vertexTerminal, request.variants(), split, vertexDiagnostics);
+    WovenProgram vertex =
+        vertexSpec == null ? null : stages.weave(vertexSpec, names(request), vertexDiagnostics);
     if (vertex != null) VertexStage.checkAttributes(vertex, vertexDiagnostics);
     if (vertexDiagnostics.hasErrors()) vertex = null;
     return new Woven(fragment, vertex);
   }
 
   /** What was chosen, with the woven cost of the choice and of the runner-up. */
-  private SpaceChoice choice(StageWeaver stages, StageSpec unplanned, SpaceInference.Plan plan,
-      Woven chosen, SpaceInference inference, WeaveRequest request) {
+  private SpaceChoice choice(
+      StageWeaver stages,
+      StageSpec unplanned,
+      SpaceInference.Plan plan,
+      Woven chosen,
+      SpaceInference inference,
+      WeaveRequest request) {
     Cost cost = ProgramCost.of(chosen.fragment, chosen.vertex);
     if (plan.spaces().isEmpty()) return SpaceChoice.fixed(cost);
     Cost runnerUpCost = null;
     if (plan.runnerUp() != null) {
-      Woven other = weaveStages(stages, inference, unplanned, plan.runnerUp(), plan,
-          request.withVertexStage(false), new Diagnostics());
+      Woven other =
+          weaveStages(
+              stages,
+              inference,
+              unplanned,
+              plan.runnerUp(),
+              plan,
+              request.withVertexStage(false),
+              new Diagnostics());
       if (other != null) runnerUpCost = ProgramCost.of(other.fragment, other.vertex);
     }
-    return new SpaceChoice(plan.spaces(), plan.domains(), plan.perVertex(), cost, plan.runnerUp(),
+    return new SpaceChoice(
+        plan.spaces(),
+        plan.domains(),
+        plan.perVertex(),
+        cost,
+        plan.runnerUp(),
         runnerUpCost,
-        inference.assumptions(plan, unplanned.nodes()), plan.exact());
+        inference.assumptions(plan, unplanned.nodes()),
+        plan.exact());
   }
 
   /** Lays out a woven stage's interface, then writes its text as the layout says. */
-  private WeaveResult.Stage write(WovenProgram program, Profile profile,
-      Map<String, Integer> outputLocations, SpaceChoice choice) {
-    ShaderInterface layout = InterfaceLayout.of(program, profile, outputLocations)
-        .withSpaceChoice(choice);
+  private WeaveResult.Stage write(
+      WovenProgram program,
+      Profile profile,
+      Map<String, Integer> outputLocations,
+      SpaceChoice choice) {
+    ShaderInterface layout =
+        InterfaceLayout.of(program, profile, outputLocations).withSpaceChoice(choice);
     String glsl = new GlslWriter(profile, library.types()).write(program, layout);
     return new WeaveResult.Stage(glsl, layout, program);
   }
@@ -185,10 +249,15 @@ public final class Weaver {
    */
   private CoercionSearch search(WeaveRequest request, Stage stage) {
     SpaceModel spaces = request.spaces();
-    return searches.computeIfAbsent(List.of(request.order(), request.variants(), spaces, stage),
-        k -> new CoercionSearch(VertexStage.coercions(library, request.variants(), stage),
-            request.order(), CostModel.declared(), CoercionSearch.MAX_DEPTH,
-            spaces::keepsLength));
+    return searches.computeIfAbsent(
+        List.of(request.order(), request.variants(), spaces, stage),
+        k ->
+            new CoercionSearch(
+                VertexStage.coercions(library, request.variants(), stage),
+                request.order(),
+                CostModel.declared(),
+                CoercionSearch.MAX_DEPTH,
+                spaces::keepsLength));
   }
 
   private static NameAllocator names(WeaveRequest request) {

@@ -20,8 +20,8 @@ import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.SourceFile;
 
 /**
- * Every malformed input in {@code src/test/resources/bad-input} gives exactly the errors written
- * in it ({@code # expect-error: CODE} above the offending line; {@code expectations.txt} for files
+ * Every malformed input in {@code src/test/resources/bad-input} gives exactly the errors written in
+ * it ({@code # expect-error: CODE} above the offending line; {@code expectations.txt} for files
  * that cannot hold a comment), and no shader.
  */
 class BadInputTest {
@@ -52,37 +52,53 @@ class BadInputTest {
 
   static List<Path> inputs() throws IOException {
     try (Stream<Path> files = Files.list(FOLDER)) {
-      return files.filter(p -> !p.getFileName().toString().equals("expectations.txt"))
-          .filter(Files::isRegularFile).sorted().toList();
+      return files
+          .filter(p -> !p.getFileName().toString().equals("expectations.txt"))
+          .filter(Files::isRegularFile)
+          .sorted()
+          .toList();
     }
   }
 
   @TestFactory
   Stream<DynamicTest> eachBadInputGivesItsDiagnostics() throws IOException {
-    return inputs().stream().map(file -> DynamicTest.dynamicTest(file.getFileName().toString(), () -> {
-      List<String> want = expected(file);
-      assertFalse(want.isEmpty(), "no expectation written for " + file);
-      List<Diagnostic> got;
-      if (file.toString().endsWith(".tree")) {
-        WeaveResult r = new Weaver(Fixtures.standard()).weave(WeaveRequest.of(file));
-        assertNull(r.glsl(), "no GLSL for bad input");
-        assertFalse(r.succeeded());
-        got = r.diagnostics();
-      } else {
-        Diagnostics d = new Diagnostics();
-        SourceFile source = SourceFile.read(file, d);
-        List<SourceFile> files = source == null ? List.of() : List.of(source);
-        AtomLibrary.Loaded loaded = AtomLibrary.fromSources(List.of(), files, true);
-        got = new ArrayList<>(d.list());
-        got.addAll(loaded.diagnostics());
-      }
-      List<String> errors = got.stream().filter(Diagnostic::isError)
-          .map(e -> e.code().code() + "@" + e.position().line()).sorted().toList();
-      assertEquals(want.stream().sorted().toList(), errors, () -> Fixtures.messages(got));
-      for (Diagnostic e : got) {
-        assertTrue(e.headline().startsWith(file.toString() + ":") || e.position().path().startsWith("classpath:"),
-            "positioned in the file: " + e.headline());
-      }
-    }));
+    return inputs().stream()
+        .map(
+            file ->
+                DynamicTest.dynamicTest(
+                    file.getFileName().toString(),
+                    () -> {
+                      List<String> want = expected(file);
+                      assertFalse(want.isEmpty(), "no expectation written for " + file);
+                      List<Diagnostic> got;
+                      if (file.toString().endsWith(".tree")) {
+                        WeaveResult r =
+                            new Weaver(Fixtures.standard()).weave(WeaveRequest.of(file));
+                        assertNull(r.glsl(), "no GLSL for bad input");
+                        assertFalse(r.succeeded());
+                        got = r.diagnostics();
+                      } else {
+                        Diagnostics d = new Diagnostics();
+                        SourceFile source = SourceFile.read(file, d);
+                        List<SourceFile> files = source == null ? List.of() : List.of(source);
+                        AtomLibrary.Loaded loaded = AtomLibrary.fromSources(List.of(), files, true);
+                        got = new ArrayList<>(d.list());
+                        got.addAll(loaded.diagnostics());
+                      }
+                      List<String> errors =
+                          got.stream()
+                              .filter(Diagnostic::isError)
+                              .map(e -> e.code().code() + "@" + e.position().line())
+                              .sorted()
+                              .toList();
+                      assertEquals(
+                          want.stream().sorted().toList(), errors, () -> Fixtures.messages(got));
+                      for (Diagnostic e : got) {
+                        assertTrue(
+                            e.headline().startsWith(file.toString() + ":")
+                                || e.position().path().startsWith("classpath:"),
+                            "positioned in the file: " + e.headline());
+                      }
+                    }));
   }
 }

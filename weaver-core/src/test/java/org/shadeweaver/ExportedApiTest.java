@@ -21,9 +21,9 @@ import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 
 /**
- * The exported API, listed: every public type of every package module-info exports, with its
- * public constructors, methods and fields. A change to the API changes the listing, so it shows
- * in review; {@code -Dweaver.update=true} rewrites it (and still fails).
+ * The exported API, listed: every public type of every package module-info exports, with its public
+ * constructors, methods and fields. A change to the API changes the listing, so it shows in review;
+ * {@code -Dweaver.update=true} rewrites it (and still fails).
  */
 class ExportedApiTest {
   private static final Path LISTING = Path.of("src/test/resources/exported-api.txt");
@@ -32,14 +32,17 @@ class ExportedApiTest {
   @Test
   void theExportedApiIsTheCheckedInListing() throws Exception {
     String current = listing();
-    String checkedIn = Files.exists(LISTING) ? Files.readString(LISTING, StandardCharsets.UTF_8) : "";
+    String checkedIn =
+        Files.exists(LISTING) ? Files.readString(LISTING, StandardCharsets.UTF_8) : "";
     if (current.equals(checkedIn)) return;
     if (Boolean.getBoolean("weaver.update")) {
       Files.writeString(LISTING, current, StandardCharsets.UTF_8);
       fail("rewrote " + LISTING + " (-Dweaver.update=true); review the API change and commit it");
     }
-    fail(LISTING + " differs from the exported API: review the change, then rerun with"
-        + " -Dweaver.update=true and commit the listing");
+    fail(
+        LISTING
+            + " differs from the exported API: review the change, then rerun with"
+            + " -Dweaver.update=true and commit the listing");
   }
 
   @Test
@@ -72,13 +75,20 @@ class ExportedApiTest {
     Path dir = CLASSES.resolve(pkg.replace('.', '/'));
     List<String> names = new ArrayList<>();
     try (Stream<Path> files = Files.list(dir)) {
-      files.map(p -> p.getFileName().toString()).filter(n -> n.endsWith(".class"))
-          .filter(n -> !n.equals("package-info.class")).sorted().forEach(names::add);
+      files
+          .map(p -> p.getFileName().toString())
+          .filter(n -> n.endsWith(".class"))
+          .filter(n -> !n.equals("package-info.class"))
+          .sorted()
+          .forEach(names::add);
     }
     List<Class<?>> out = new ArrayList<>();
     for (String n : names) {
-      Class<?> c = Class.forName(pkg + "." + n.substring(0, n.length() - 6), false,
-          ExportedApiTest.class.getClassLoader());
+      Class<?> c =
+          Class.forName(
+              pkg + "." + n.substring(0, n.length() - 6),
+              false,
+              ExportedApiTest.class.getClassLoader());
       if (isVisible(c)) out.add(c);
     }
     return out;
@@ -95,10 +105,14 @@ class ExportedApiTest {
   }
 
   private static String describe(Class<?> c) {
-    String kind = c.isRecord() ? "record" : c.isEnum() ? "enum" : c.isInterface() ? "interface"
-        : "class";
-    return Modifier.toString(c.getModifiers() & ~Modifier.INTERFACE & ~Modifier.ABSTRACT
-        | (c.isInterface() ? 0 : c.getModifiers() & Modifier.ABSTRACT)) + " " + kind + " "
+    String kind =
+        c.isRecord() ? "record" : c.isEnum() ? "enum" : c.isInterface() ? "interface" : "class";
+    return Modifier.toString(
+            c.getModifiers() & ~Modifier.INTERFACE & ~Modifier.ABSTRACT
+                | (c.isInterface() ? 0 : c.getModifiers() & Modifier.ABSTRACT))
+        + " "
+        + kind
+        + " "
         + c.getName();
   }
 

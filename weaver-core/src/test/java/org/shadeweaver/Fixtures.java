@@ -26,7 +26,8 @@ public final class Fixtures {
   /** The standard library plus one atom file per text (named test1.atom, test2.atom, ...). */
   public static AtomLibrary.Loaded withAtoms(boolean withStandard, String... texts) {
     List<SourceFile> files = new ArrayList<>();
-    for (int i = 0; i < texts.length; i++) files.add(new SourceFile("test" + (i + 1) + ".atom", texts[i]));
+    for (int i = 0; i < texts.length; i++)
+      files.add(new SourceFile("test" + (i + 1) + ".atom", texts[i]));
     return AtomLibrary.fromSources(List.of(), files, withStandard);
   }
 
@@ -41,8 +42,10 @@ public final class Fixtures {
     return weave(library, tree, Profile.GLSL110, SearchOrder.PAPER);
   }
 
-  public static WeaveResult weave(AtomLibrary library, String tree, Profile profile, SearchOrder order) {
-    return new Weaver(library).weave(WeaveRequest.of("test.tree", tree).withProfile(profile).withOrder(order));
+  public static WeaveResult weave(
+      AtomLibrary library, String tree, Profile profile, SearchOrder order) {
+    return new Weaver(library)
+        .weave(WeaveRequest.of("test.tree", tree).withProfile(profile).withOrder(order));
   }
 
   /** Weaves and fails the test on any error. */

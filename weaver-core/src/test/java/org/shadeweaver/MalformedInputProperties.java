@@ -14,12 +14,14 @@ import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.SourceFile;
 
 /**
- * Mangled trees and atom files (lines dropped, doubled, swapped, cut, characters spliced in)
- * never make the weaver throw: it either weaves or reports positioned errors, and never both.
+ * Mangled trees and atom files (lines dropped, doubled, swapped, cut, characters spliced in) never
+ * make the weaver throw: it either weaves or reports positioned errors, and never both.
  */
 class MalformedInputProperties {
-  private static final String[] PIECES = {"->", ".", "\"", "{", "}", "=", "!!!", "@param", "START",
-      "END", ":", "_", "$s", "VEC3", "node", "merge", "import", "#", "\t", " ", "\n", "x", "TEX2D"};
+  private static final String[] PIECES = {
+    "->", ".", "\"", "{", "}", "=", "!!!", "@param", "START", "END", ":", "_", "$s", "VEC3", "node",
+    "merge", "import", "#", "\t", " ", "\n", "x", "TEX2D"
+  };
 
   static String mangle(String text, long seed) {
     Random r = new Random(seed);
@@ -49,11 +51,14 @@ class MalformedInputProperties {
 
   @Property(tries = 400)
   void mangledTreesNeverThrow(@ForAll @LongRange(min = 0, max = 10_000_000) long seed) {
-    String tree = mangle(WeaverTest.BUMPY_GLASS + "output sum\nfresnel.fresnelRatio -> invert.x\n", seed);
+    String tree =
+        mangle(WeaverTest.BUMPY_GLASS + "output sum\nfresnel.fresnelRatio -> invert.x\n", seed);
     for (Profile p : List.of(Profile.GLSL110, Profile.VULKAN)) {
-      WeaveResult r = new Weaver(Fixtures.standard()).weave(WeaveRequest.of("m.tree", tree)
-          .withProfile(p).withVertexStage(true));
-      assertTrue(r.succeeded() == (r.glsl() != null) && r.succeeded() != !r.errors().isEmpty(),
+      WeaveResult r =
+          new Weaver(Fixtures.standard())
+              .weave(WeaveRequest.of("m.tree", tree).withProfile(p).withVertexStage(true));
+      assertTrue(
+          r.succeeded() == (r.glsl() != null) && r.succeeded() != !r.errors().isEmpty(),
           () -> tree + Fixtures.messages(r.diagnostics()));
     }
   }
@@ -66,7 +71,9 @@ class MalformedInputProperties {
 
   @Property(tries = 300)
   void mangledAtomFilesNeverThrow(@ForAll @LongRange(min = 0, max = 10_000_000) long seed) {
-    String atoms = mangle("""
+    String atoms =
+        mangle(
+            """
         !!! STARTROUTINE helper
         float helper(float x) { return x; }
         !!! ENDROUTINE helper
@@ -88,15 +95,20 @@ class MalformedInputProperties {
         !!! @return b:VEC3_E_VEC
         b = a;
         !!! END Widen
-        """, seed);
-    AtomLibrary.Loaded loaded = AtomLibrary.fromSources(List.of(),
-        List.of(new SourceFile("m.atom", atoms)), true);
+        """,
+            seed);
+    AtomLibrary.Loaded loaded =
+        AtomLibrary.fromSources(List.of(), List.of(new SourceFile("m.atom", atoms)), true);
     if (loaded.hasErrors()) {
       for (Diagnostic d : loaded.diagnostics()) assertTrue(d.position().line() >= 0);
       return;
     }
-    WeaveResult r = new Weaver(loaded.library()).weave(WeaveRequest.of("t.tree",
-        "node s = Shade\nnode n = NormalMap\nn -> s\n").withVertexStage(true));
-    assertTrue(r.succeeded() == (r.glsl() != null), () -> atoms + Fixtures.messages(r.diagnostics()));
+    WeaveResult r =
+        new Weaver(loaded.library())
+            .weave(
+                WeaveRequest.of("t.tree", "node s = Shade\nnode n = NormalMap\nn -> s\n")
+                    .withVertexStage(true));
+    assertTrue(
+        r.succeeded() == (r.glsl() != null), () -> atoms + Fixtures.messages(r.diagnostics()));
   }
 }

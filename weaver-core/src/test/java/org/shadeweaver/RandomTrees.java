@@ -8,9 +8,9 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Port;
 
 /**
- * Random well-formed trees over a library's atoms, as tree-file text: each node takes arrows from
- * a few earlier nodes (so the graph is a DAG), and every sink feeds a final color node, so the
- * tree has one output that makes a color. Deterministic for a seed.
+ * Random well-formed trees over a library's atoms, as tree-file text: each node takes arrows from a
+ * few earlier nodes (so the graph is a DAG), and every sink feeds a final color node, so the tree
+ * has one output that makes a color. Deterministic for a seed.
  */
 public final class RandomTrees {
   private RandomTrees() {}
@@ -30,7 +30,10 @@ public final class RandomTrees {
     boolean[] hasChild = new boolean[n];
     StringBuilder arrows = new StringBuilder();
     for (int i = 0; i < n; i++) {
-      Atom atom = i == n - 1 ? colors.get(random.nextInt(colors.size())) : atoms.get(random.nextInt(atoms.size()));
+      Atom atom =
+          i == n - 1
+              ? colors.get(random.nextInt(colors.size()))
+              : atoms.get(random.nextInt(atoms.size()));
       out.append("node n").append(i).append(" = \"").append(atom.name()).append("\"\n");
       if (i == 0) continue;
       int parents = random.nextInt(3);

@@ -22,29 +22,35 @@ import org.shadeweaver.space.SpaceModel;
 
 /**
  * Space inference (space-free paper): the spaces chosen follow what the application declares
- * unitary, and the choice is the cheapest of all assignments of spaces, woven and costed one by
- * one (brute force) on every space-free example and on trees that mix fixed and free atoms.
+ * unitary, and the choice is the cheapest of all assignments of spaces, woven and costed one by one
+ * (brute force) on every space-free example and on trees that mix fixed and free atoms.
  */
 class SpaceInferenceTest {
   private static final AtomLibrary STANDARD = Fixtures.standard();
-  private static final List<Set<String>> DECLARATIONS = List.of(Set.of(), Set.of("W2E"),
-      Set.of("O2W", "W2E"), Set.of("T2O", "O2W", "W2E"));
-  private static final String MIXED = """
+  private static final List<Set<String>> DECLARATIONS =
+      List.of(Set.of(), Set.of("W2E"), Set.of("O2W", "W2E"), Set.of("T2O", "O2W", "W2E"));
+  private static final String MIXED =
+      """
       node n = NormalMap
       node l = FreeLightVector
       node d = FreeLambert
       n -> d
       l -> d
       """;
-  private static final String FIXED_AND_FREE = """
+  private static final String FIXED_AND_FREE =
+      """
       node light = LightVector
       node d = FreeLambert
       light -> d
       """;
 
   private static WeaveResult weave(String path, String tree, Set<String> unitary) {
-    WeaveResult r = new Weaver(STANDARD).weave(WeaveRequest.of(path, tree)
-        .withProfile(Profile.VULKAN).withSpaces(new SpaceModel(unitary)));
+    WeaveResult r =
+        new Weaver(STANDARD)
+            .weave(
+                WeaveRequest.of(path, tree)
+                    .withProfile(Profile.VULKAN)
+                    .withSpaces(new SpaceModel(unitary)));
     assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
     return r;
   }
@@ -81,10 +87,15 @@ class SpaceInferenceTest {
 
   @Test
   void bumpMappingLightsInTangentSpaceWithLAndVTakenThereBeforeInterpolation() throws IOException {
-    String tree = Files.readString(Path.of("../examples/space-free/bump-mapping/bump-mapping.tree"));
-    WeaveResult r = new Weaver(STANDARD).weave(WeaveRequest.of("b.tree", tree)
-        .withProfile(Profile.VULKAN).withVertexStage(true)
-        .withSpaces(new SpaceModel(Set.of("T2O", "O2W", "W2E"))));
+    String tree =
+        Files.readString(Path.of("../examples/space-free/bump-mapping/bump-mapping.tree"));
+    WeaveResult r =
+        new Weaver(STANDARD)
+            .weave(
+                WeaveRequest.of("b.tree", tree)
+                    .withProfile(Profile.VULKAN)
+                    .withVertexStage(true)
+                    .withSpaces(new SpaceModel(Set.of("T2O", "O2W", "W2E"))));
     assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
     assertEquals("T", r.spaces().spaces().get("diffuse"));
     assertEquals("T", r.spaces().spaces().get("specular"));
@@ -133,8 +144,11 @@ class SpaceInferenceTest {
     SpaceChoice choice = chosen.spaces();
     List<Map<String, String>> all = assignments(choice.candidates());
     Weaver weaver = new Weaver(STANDARD);
-    WeaveRequest request = WeaveRequest.of(path, tree).withProfile(Profile.VULKAN)
-        .withVertexStage(true).withSpaces(new SpaceModel(unitary));
+    WeaveRequest request =
+        WeaveRequest.of(path, tree)
+            .withProfile(Profile.VULKAN)
+            .withVertexStage(true)
+            .withSpaces(new SpaceModel(unitary));
     long introduced = newUniforms(weaver.weave(request));
     for (Map<String, String> a : all) {
       WeaveResult r = weaver.weave(request, a);
@@ -142,16 +156,28 @@ class SpaceInferenceTest {
       // something else; it is no alternative.
       if (!r.succeeded() || newUniforms(r) > introduced) continue;
       Cost other = r.spaces().cost();
-      assertTrue(CostOrder.LEXICOGRAPHIC.compare(other, choice.cost()) >= 0, () -> path + " with "
-          + unitary + ": " + a + " costs " + other + ", less than the choice " + choice.spaces()
-          + " at " + choice.cost());
+      assertTrue(
+          CostOrder.LEXICOGRAPHIC.compare(other, choice.cost()) >= 0,
+          () ->
+              path
+                  + " with "
+                  + unitary
+                  + ": "
+                  + a
+                  + " costs "
+                  + other
+                  + ", less than the choice "
+                  + choice.spaces()
+                  + " at "
+                  + choice.cost());
     }
     return all.size();
   }
 
   private static long newUniforms(WeaveResult r) {
     return r.diagnostics().stream()
-        .filter(d -> d.code() == org.shadeweaver.source.DiagnosticCode.WEAVE_NEW_UNIFORM).count();
+        .filter(d -> d.code() == org.shadeweaver.source.DiagnosticCode.WEAVE_NEW_UNIFORM)
+        .count();
   }
 
   private static List<Map<String, String>> assignments(Map<String, List<String>> candidates) {

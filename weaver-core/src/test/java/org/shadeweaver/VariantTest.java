@@ -10,7 +10,9 @@ import org.shadeweaver.atoms.AtomLibrary;
 
 /** Atom variants (Name@variant) replace their atoms, node and coercion alike, only when asked. */
 class VariantTest {
-  private static final AtomLibrary LIB = Fixtures.library("""
+  private static final AtomLibrary LIB =
+      Fixtures.library(
+          """
       !!! START Glow
       !!! @param l:VEC3_U_W_VEC = lightDir_w
       !!! @uniform lightDir_w:VEC3_W_VEC
@@ -30,7 +32,8 @@ class VariantTest {
       """);
 
   private static String weave(List<String> variants) {
-    WeaveResult r = new Weaver(LIB).weave(WeaveRequest.of("t.tree", "node g = Glow\n").withVariants(variants));
+    WeaveResult r =
+        new Weaver(LIB).weave(WeaveRequest.of("t.tree", "node g = Glow\n").withVariants(variants));
     assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
     return r.glsl();
   }
@@ -38,14 +41,17 @@ class VariantTest {
   @Test
   void withoutVariantsTheAtomsThemselvesAreUsed() {
     String glsl = weave(List.of());
-    assertTrue(glsl.contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)"), glsl);
+    assertTrue(
+        glsl.contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)"), glsl);
     assertFalse(glsl.contains("@fast"));
   }
 
   @Test
   void aCoercionVariantReplacesItsCoercion() {
     String glsl = weave(List.of("fast"));
-    assertTrue(glsl.contains("// coercion NormalizeDirection@fast: VEC3_W_VEC -> VEC3_U_W_VEC (cost 2)"), glsl);
+    assertTrue(
+        glsl.contains("// coercion NormalizeDirection@fast: VEC3_W_VEC -> VEC3_U_W_VEC (cost 2)"),
+        glsl);
     assertTrue(glsl.contains("inversesqrt(dot("));
   }
 
@@ -59,25 +65,38 @@ class VariantTest {
   @Test
   void theStandardPerVertexVariantComputesTheLightVectorInTheVertexStage() {
     String tree = "node light = LightVector\nnode diffuse = Lambert\nlight -> diffuse\n";
-    WeaveResult r = new Weaver(Fixtures.standard()).weave(WeaveRequest.of("t.tree", tree)
-        .withProfile(org.shadeweaver.emit.Profile.VULKAN).withVertexStage(true)
-        .withVariants(List.of("per-vertex")));
+    WeaveResult r =
+        new Weaver(Fixtures.standard())
+            .weave(
+                WeaveRequest.of("t.tree", tree)
+                    .withProfile(org.shadeweaver.emit.Profile.VULKAN)
+                    .withVertexStage(true)
+                    .withVariants(List.of("per-vertex")));
     assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
     assertTrue(r.glsl().contains("// LightVector@per-vertex, node 'light'"), r.glsl());
-    assertTrue(r.glsl().contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC"),
+    assertTrue(
+        r.glsl().contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC"),
         "interpolation drops unit length: renormalized per pixel");
     assertTrue(r.vertex().glsl().contains("vToLight_w = normalize(lightPos_w - position_w);"));
     org.shadeweaver.validate.GlslangValidator g = new org.shadeweaver.validate.GlslangValidator();
     assertTrue(g.validate(r.glsl(), org.shadeweaver.emit.Profile.VULKAN).accepted());
-    assertTrue(g.validate(r.vertex().glsl(), org.shadeweaver.emit.Profile.VULKAN,
-        org.shadeweaver.atoms.Stage.VERTEX).accepted());
+    assertTrue(
+        g.validate(
+                r.vertex().glsl(),
+                org.shadeweaver.emit.Profile.VULKAN,
+                org.shadeweaver.atoms.Stage.VERTEX)
+            .accepted());
   }
 
   @Test
   void skippingRenormalizationTrustsInterpolatedUnitVaryings() {
     String tree = "node light = LightVector\nnode diffuse = Lambert\nlight -> diffuse\n";
-    WeaveResult r = new Weaver(Fixtures.standard()).weave(WeaveRequest.of("t.tree", tree)
-        .withVariants(List.of("per-vertex")).withRenormalizedVaryings(false));
+    WeaveResult r =
+        new Weaver(Fixtures.standard())
+            .weave(
+                WeaveRequest.of("t.tree", tree)
+                    .withVariants(List.of("per-vertex"))
+                    .withRenormalizedVaryings(false));
     assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
     assertFalse(r.glsl().contains("// coercion NormalizeDirection"), r.glsl());
     assertTrue(r.glsl().contains("varying VEC3_U_W_VEC vToLight_w;"), r.glsl());
@@ -87,15 +106,26 @@ class VariantTest {
   void perVertexViewVectorsAreNormalizedPerVertexAndTrustedOnlyWhenAsked() {
     String tree = "node r = Reflect\nnode e = CubeMap\nr -> e\n";
     Weaver w = new Weaver(Fixtures.standard());
-    WeaveResult renormalized = w.weave(WeaveRequest.of("t.tree", tree).withVertexStage(true)
-        .withVariants(List.of("per-vertex")));
-    assertTrue(renormalized.vertex().glsl().contains("vIncoming_w = normalize(position_w - eyePos_w);"));
-    assertTrue(renormalized.glsl().contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC"));
-    WeaveResult trusted = w.weave(WeaveRequest.of("t.tree", tree).withVertexStage(true)
-        .withVariants(List.of("per-vertex")).withRenormalizedVaryings(false));
+    WeaveResult renormalized =
+        w.weave(
+            WeaveRequest.of("t.tree", tree)
+                .withVertexStage(true)
+                .withVariants(List.of("per-vertex")));
+    assertTrue(
+        renormalized.vertex().glsl().contains("vIncoming_w = normalize(position_w - eyePos_w);"));
+    assertTrue(
+        renormalized.glsl().contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC"));
+    WeaveResult trusted =
+        w.weave(
+            WeaveRequest.of("t.tree", tree)
+                .withVertexStage(true)
+                .withVariants(List.of("per-vertex"))
+                .withRenormalizedVaryings(false));
     assertFalse(trusted.glsl().contains("// coercion NormalizeDirection"), trusted.glsl());
     assertTrue(trusted.glsl().contains("varying VEC3_U_W_VEC vIncoming_w;"), trusted.glsl());
     WeaveResult plain = w.weave(WeaveRequest.of("t.tree", tree).withRenormalizedVaryings(false));
-    assertTrue(plain.glsl().contains("// coercion NormalizeDirection"), "a non-unit varying is never trusted");
+    assertTrue(
+        plain.glsl().contains("// coercion NormalizeDirection"),
+        "a non-unit varying is never trusted");
   }
 }

@@ -16,7 +16,8 @@ import org.shadeweaver.validate.GlslangValidator;
 
 class VertexStageTest {
   private static WeaveResult weave(AtomLibrary lib, String tree, Profile profile) {
-    return new Weaver(lib).weave(WeaveRequest.of("t.tree", tree).withProfile(profile).withVertexStage(true));
+    return new Weaver(lib)
+        .weave(WeaveRequest.of("t.tree", tree).withProfile(profile).withVertexStage(true));
   }
 
   private static List<String> names(ShaderInterface_ i, ShaderVariable.Role role) {
@@ -30,13 +31,17 @@ class VertexStageTest {
 
   @Test
   void onlyTheVaryingsTheFragmentStageReadsAreComputed() {
-    WeaveResult r = weave(Fixtures.standard(), "node e = CubeMap\nnode r = Reflect\nr -> e\n", Profile.VULKAN);
+    WeaveResult r =
+        weave(Fixtures.standard(), "node e = CubeMap\nnode r = Reflect\nr -> e\n", Profile.VULKAN);
     assertTrue(r.succeeded(), Fixtures.messages(r.diagnostics()));
-    assertEquals(List.of("vIncoming_w", "nor"),
+    assertEquals(
+        List.of("vIncoming_w", "nor"),
         names(r.shaderInterface()::withRole, ShaderVariable.Role.VARYING));
-    assertEquals(List.of("vIncoming_w", "nor"),
+    assertEquals(
+        List.of("vIncoming_w", "nor"),
         names(r.vertex().shaderInterface()::withRole, ShaderVariable.Role.VARYING));
-    assertEquals(List.of("aPosition", "aNormal"),
+    assertEquals(
+        List.of("aPosition", "aNormal"),
         names(r.vertex().shaderInterface()::withRole, ShaderVariable.Role.ATTRIBUTE));
     String vert = r.vertex().glsl();
     assertFalse(vert.contains("aTexCoord"));
@@ -59,7 +64,9 @@ class VertexStageTest {
 
   @Test
   void aUnitVaryingArrivesWithoutUnitLengthAndIsRenormalized() {
-    AtomLibrary lib = Fixtures.library("""
+    AtomLibrary lib =
+        Fixtures.library(
+            """
         !!! START VaryingLightDir
         !!! @stage vertex
         !!! @uniform lightDir_w:VEC3_U_W_VEC
@@ -78,13 +85,16 @@ class VertexStageTest {
     WeaveResult r = weave(lib, "node d = Diffuse\n", Profile.GLSL330);
     assertTrue(r.succeeded(), Fixtures.messages(r.diagnostics()));
     assertTrue(r.glsl().contains("in VEC3_W_VEC vLight_w;"), r.glsl());
-    assertTrue(r.glsl().contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC"), r.glsl());
+    assertTrue(
+        r.glsl().contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC"), r.glsl());
     assertTrue(r.vertex().glsl().contains("out VEC3_U_W_VEC vLight_w;"), r.vertex().glsl());
   }
 
   @Test
   void aVaryingNoVertexAtomProvidesIsAnError() {
-    AtomLibrary lib = Fixtures.library("""
+    AtomLibrary lib =
+        Fixtures.library(
+            """
         !!! START Glow
         !!! @varying vGlow:FLOAT
         !!! @param g:FLOAT = vGlow

@@ -12,9 +12,9 @@ import net.jqwik.api.Property;
 import net.jqwik.api.constraints.IntRange;
 import net.jqwik.api.constraints.LongRange;
 import org.shadeweaver.emit.Profile;
+import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.validate.GlslangValidator;
-import org.shadeweaver.program.WovenNode;
 
 /** Properties of weaving random well-formed trees over the standard library. */
 class WeaverProperties {
@@ -27,7 +27,8 @@ class WeaverProperties {
   }
 
   @Property(tries = 300)
-  void weavingNeverFailsAndIsDeterministic(@ForAll @LongRange(min = 0, max = 1_000_000) long seed,
+  void weavingNeverFailsAndIsDeterministic(
+      @ForAll @LongRange(min = 0, max = 1_000_000) long seed,
       @ForAll @IntRange(min = 1, max = 40) int size) {
     WeaveResult first = weave(seed, size, Profile.GLSL330, SearchOrder.PAPER);
     assertTrue(first.succeeded(), () -> Fixtures.messages(first.diagnostics()));
@@ -37,7 +38,8 @@ class WeaverProperties {
 
   @Property(tries = 200)
   void theSortRespectsEveryEdgeAndNamesAreUniqueAndNeverReserved(
-      @ForAll @LongRange(min = 0, max = 1_000_000) long seed, @ForAll @IntRange(min = 1, max = 40) int size) {
+      @ForAll @LongRange(min = 0, max = 1_000_000) long seed,
+      @ForAll @IntRange(min = 1, max = 40) int size) {
     WeaveResult r = weave(seed, size, Profile.GLSL110, SearchOrder.PAPER);
     List<WovenNode> nodes = r.program().nodes();
     Set<String> locals = new HashSet<>();
@@ -47,11 +49,13 @@ class WeaverProperties {
       WovenNode n = nodes.get(i);
       if (n.role() == WovenNode.Role.TERMINAL) continue;
       for (WovenNode.Input in : n.inputs()) {
-        if (in.producer() != 0) assertTrue(position.get(in.producer()) < i, "a value is made before it is read");
+        if (in.producer() != 0)
+          assertTrue(position.get(in.producer()) < i, "a value is made before it is read");
         if (in.opaque()) continue;
         String name = in.local();
         assertTrue(locals.add(name), "unique: " + name);
-        assertTrue(!RESERVED.contains(name) && !name.startsWith("gl_") && !name.contains("__"), name);
+        assertTrue(
+            !RESERVED.contains(name) && !name.startsWith("gl_") && !name.contains("__"), name);
       }
       for (WovenNode.Output out : n.outputs()) {
         String name = out.local();
@@ -62,13 +66,17 @@ class WeaverProperties {
   }
 
   @Property(tries = 200)
-  void insertedCoercionsChainTheirTypes(@ForAll @LongRange(min = 0, max = 1_000_000) long seed,
-      @ForAll @IntRange(min = 1, max = 40) int size, @ForAll SearchOrder order) {
+  void insertedCoercionsChainTheirTypes(
+      @ForAll @LongRange(min = 0, max = 1_000_000) long seed,
+      @ForAll @IntRange(min = 1, max = 40) int size,
+      @ForAll SearchOrder order) {
     WeaveResult r = weave(seed, size, Profile.GLSL110, order);
     for (WovenNode n : r.program().nodes()) {
       for (WovenNode.Input in : n.inputs()) {
-        assertTrue(in.valueType().withoutVariables().isCoveredBy(in.type().withoutVariables())
-            || in.type().hasVariables(), () -> in + " into " + n.label());
+        assertTrue(
+            in.valueType().withoutVariables().isCoveredBy(in.type().withoutVariables())
+                || in.type().hasVariables(),
+            () -> in + " into " + n.label());
       }
       if (n.role() == WovenNode.Role.COERCION) {
         assertEquals(n.coercion().to(), n.outputs().get(0).type());
@@ -79,11 +87,14 @@ class WeaverProperties {
 
   /** At least 200 glslang validations per build, spread over the three profiles. */
   @Property(tries = 210)
-  void glslangAcceptsWhatIsWoven(@ForAll @LongRange(min = 0, max = 1_000_000) long seed,
-      @ForAll @IntRange(min = 1, max = 25) int size, @ForAll("profiles") Profile profile) {
+  void glslangAcceptsWhatIsWoven(
+      @ForAll @LongRange(min = 0, max = 1_000_000) long seed,
+      @ForAll @IntRange(min = 1, max = 25) int size,
+      @ForAll("profiles") Profile profile) {
     WeaveResult r = weave(seed, size, profile, SearchOrder.PAPER);
     GlslangValidator.Result check = new GlslangValidator().validate(r.glsl(), profile);
-    assertEquals(GlslangValidator.Status.ACCEPTED, check.status(), () -> check.output() + "\n" + r.glsl());
+    assertEquals(
+        GlslangValidator.Status.ACCEPTED, check.status(), () -> check.output() + "\n" + r.glsl());
   }
 
   @net.jqwik.api.Provide

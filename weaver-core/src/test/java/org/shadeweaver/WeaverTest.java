@@ -13,16 +13,17 @@ import org.junit.jupiter.api.Test;
 import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.emit.Profile;
 import org.shadeweaver.emit.ShaderVariable;
+import org.shadeweaver.program.LinkSource;
+import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.search.CoercionSearchTest;
 import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.tree.ShadeTree;
-import org.shadeweaver.program.LinkSource;
-import org.shadeweaver.program.WovenNode;
 
 class WeaverTest {
-  static final String BUMPY_GLASS = """
+  static final String BUMPY_GLASS =
+      """
       shader "Bumpy glass"
       node parallax = ParallaxHeight
       node normals  = NormalMap
@@ -85,7 +86,8 @@ class WeaverTest {
   void bumpyGlassHasTheAppendixStructure() {
     WeaveResult r = Fixtures.woven(Fixtures.standard(), BUMPY_GLASS);
     String glsl = r.glsl();
-    assertEquals(1, count(glsl, "// coercion NormalTangentToObject"), "the normal goes to world space once");
+    assertEquals(
+        1, count(glsl, "// coercion NormalTangentToObject"), "the normal goes to world space once");
     assertEquals(1, count(glsl, "// coercion NormalizeNormal"));
     String normal = link(r, "refl", "vNormal_w").value();
     assertEquals(normal, link(r, "fresnel", "vNormal_w").value());
@@ -97,7 +99,8 @@ class WeaverTest {
     assertEquals(output(r, "fresnel"), link(r, "invert", "x").value());
     assertEquals(output(r, "invert"), link(r, "modRefr", "factor").value());
     assertTrue(glsl.contains("gl_FragColor = sum;"));
-    assertTrue(glsl.contains("// coercion NormalObjectToWorld: VEC4_O_NOR -> VEC4_W_NOR (cost 4)"), glsl);
+    assertTrue(
+        glsl.contains("// coercion NormalObjectToWorld: VEC4_O_NOR -> VEC4_W_NOR (cost 4)"), glsl);
     assertTrue(glsl.contains("// Fresnel, node 'fresnel' [Reflection, Refraction]"));
     assertEquals(List.of(), r.diagnostics());
   }
@@ -115,34 +118,43 @@ class WeaverTest {
   @Test
   void weavingIsDeterministic() {
     String a = Fixtures.woven(Fixtures.standard(), BUMPY_GLASS).glsl();
-    String b = new Weaver(AtomLibrary.standard().library())
-        .weave(WeaveRequest.of("test.tree", BUMPY_GLASS)).glsl();
+    String b =
+        new Weaver(AtomLibrary.standard().library())
+            .weave(WeaveRequest.of("test.tree", BUMPY_GLASS))
+            .glsl();
     assertEquals(a, b);
   }
 
   @Test
   void defaultGlobalsAreLinkedAndCoercedWhenNeeded() {
-    WeaveResult r = Fixtures.weave(Fixtures.standard(), """
+    WeaveResult r =
+        Fixtures.weave(
+            Fixtures.standard(),
+            """
         node n = NormalMap
         node r = Reflect
         node c = CubeMap
         r -> c
         n -> c
-        """.replace("n -> c\n", "output c\nn -> r\n"));
+        """
+                .replace("n -> c\n", "output c\nn -> r\n"));
     assertTrue(r.succeeded(), Fixtures.messages(r.diagnostics()));
     WovenNode.Input incoming = link(r, "r", "vIncoming");
     assertEquals(LinkSource.DEFAULT_GLOBAL, incoming.source());
     assertEquals("vIncoming_w", root(r, incoming));
-    assertEquals("NormalizeDirection", byId(r, incoming.producer()).atomName(), "the default is coerced");
+    assertEquals(
+        "NormalizeDirection", byId(r, incoming.producer()).atomName(), "the default is coerced");
     WovenNode.Input coords = link(r, "n", "bumpCoords");
     assertEquals(LinkSource.DEFAULT_GLOBAL, coords.source());
     assertEquals("texCoo", coords.value());
-    assertTrue(r.glsl().contains("textureCube(evtCubeMap, cubetexCoo)"), "samplers are substituted");
+    assertTrue(
+        r.glsl().contains("textureCube(evtCubeMap, cubetexCoo)"), "samplers are substituted");
   }
 
   @Test
   void anUnlinkedInputGetsANewUniformNamedAfterIt() {
-    WeaveResult r = Fixtures.weave(Fixtures.standard(), "node c = CubeMap\nnode m = Modulate\nc -> m\n");
+    WeaveResult r =
+        Fixtures.weave(Fixtures.standard(), "node c = CubeMap\nnode m = Modulate\nc -> m\n");
     assertTrue(r.succeeded(), Fixtures.messages(r.diagnostics()));
     WovenNode.Input factor = link(r, "m", "factor");
     assertEquals(LinkSource.NEW_UNIFORM, factor.source());
@@ -161,7 +173,10 @@ class WeaverTest {
 
   @Test
   void theTwoInputsOfPlusTakeDifferentParents() {
-    WeaveResult r = Fixtures.woven(Fixtures.standard(), """
+    WeaveResult r =
+        Fixtures.woven(
+            Fixtures.standard(),
+            """
         node e1 = CubeMap
         node e2 = CubeMap
         node s = "+"
@@ -174,13 +189,15 @@ class WeaverTest {
 
   @Test
   void theSameParentServesBothInputsWhenItIsTheOnlyOne() {
-    WeaveResult r = Fixtures.woven(Fixtures.standard(), "node e = CubeMap\nnode s = \"+\"\ne -> s\n");
+    WeaveResult r =
+        Fixtures.woven(Fixtures.standard(), "node e = CubeMap\nnode s = \"+\"\ne -> s\n");
     assertEquals(link(r, "s", "a").value(), link(r, "s", "b").value());
   }
 
   @Test
   void pinnedPortsOverrideTheHeuristics() {
-    String tree = """
+    String tree =
+        """
         node f = Fresnel
         node g = Fresnel
         node i = "1-x"
@@ -197,8 +214,10 @@ class WeaverTest {
 
   @Test
   void anImpossiblePinIsAPositionedError() {
-    WeaveResult r = Fixtures.weave(Fixtures.standard(),
-        "node e = CubeMap\nnode i = \"1-x\"\nnode m = Modulate\ne.colorFromEvt -> i.x\ne -> m\ni -> m\n");
+    WeaveResult r =
+        Fixtures.weave(
+            Fixtures.standard(),
+            "node e = CubeMap\nnode i = \"1-x\"\nnode m = Modulate\ne.colorFromEvt -> i.x\ne -> m\ni -> m\n");
     assertFalse(r.succeeded());
     assertNull(r.glsl());
     assertEquals(1, r.errors().size(), Fixtures.messages(r.diagnostics()));
@@ -210,7 +229,10 @@ class WeaverTest {
 
   @Test
   void aCoercionProductIsReusedByLaterConsumers() {
-    WeaveResult r = Fixtures.woven(Fixtures.standard(), """
+    WeaveResult r =
+        Fixtures.woven(
+            Fixtures.standard(),
+            """
         node n = NormalMap
         node a = Reflect
         node b = Refract
@@ -227,9 +249,14 @@ class WeaverTest {
 
   @Test
   void theCheapestOrderIsAnOption() {
-    AtomLibrary lib = Fixtures.library(CoercionSearchTest.DETOUR.replace("VEC3_W_VEC", "VEC3_E_VEC")
-        .replace("VEC3_T_VEC", "VEC3_T_NOR").replace("VEC3_O_VEC", "VEC3_S_NOR")
-        .replace("b:VEC3_E_VEC", "b:VEC3_E_NOR") + """
+    AtomLibrary lib =
+        Fixtures.library(
+            CoercionSearchTest.DETOUR
+                    .replace("VEC3_W_VEC", "VEC3_E_VEC")
+                    .replace("VEC3_T_VEC", "VEC3_T_NOR")
+                    .replace("VEC3_O_VEC", "VEC3_S_NOR")
+                    .replace("b:VEC3_E_VEC", "b:VEC3_E_NOR")
+                + """
         !!! START UseEye
         !!! @param n:VEC3_E_NOR
         !!! @return c:VEC4_RGB
@@ -241,12 +268,16 @@ class WeaverTest {
     String cheapest = Fixtures.weave(lib, tree, Profile.GLSL110, SearchOrder.CHEAPEST).glsl();
     assertTrue(paper.contains("// coercion DirectT2W"), paper);
     assertFalse(paper.contains("StepT2O"));
-    assertTrue(cheapest.contains("// coercion StepT2O") && cheapest.contains("// coercion StepO2W"), cheapest);
+    assertTrue(
+        cheapest.contains("// coercion StepT2O") && cheapest.contains("// coercion StepO2W"),
+        cheapest);
   }
 
   @Test
   void renamingTrapsStayCorrect() {
-    AtomLibrary lib = Fixtures.library("""
+    AtomLibrary lib =
+        Fixtures.library(
+            """
         !!! START Swizzle
         !!! @param x:FLOAT
         !!! @param v:VEC3
@@ -261,7 +292,8 @@ class WeaverTest {
         c = vec4(mix * xOffset);
         !!! END Mixer
         """);
-    WeaveResult r = Fixtures.woven(lib, "node a = Swizzle\nnode b = Swizzle\nnode m = Mixer\na -> m\nb -> m\n");
+    WeaveResult r =
+        Fixtures.woven(lib, "node a = Swizzle\nnode b = Swizzle\nnode m = Mixer\na -> m\nb -> m\n");
     String glsl = r.glsl();
     assertTrue(glsl.contains("xOffset_1 = x_1 + v_1.x + xOffset2;"), glsl);
     assertTrue(glsl.contains("xOffset_2 = x_2 + v_2.x + xOffset2;"), glsl);
@@ -271,7 +303,9 @@ class WeaverTest {
 
   @Test
   void typeVariablesBindToWhatTheyAreLinkedTo() {
-    AtomLibrary lib = Fixtures.library("""
+    AtomLibrary lib =
+        Fixtures.library(
+            """
         !!! START Shade
         !!! @param n:VEC3_U_$s_NOR
         !!! @param l:VEC3_U_$s_VEC = lightDir
@@ -286,8 +320,13 @@ class WeaverTest {
     WovenNode safe = node(Fixtures.woven(lib, tree), "s");
     assertEquals("VEC3_U_E_NOR", safe.input("n").type().toString());
     // With every transform unitary, tangent space is cheapest: both inputs are there already.
-    WeaveResult r = new Weaver(lib).weave(WeaveRequest.of("t.tree", tree)
-        .withSpaces(new org.shadeweaver.space.SpaceModel(java.util.Set.of("T2O", "O2W", "W2E"))));
+    WeaveResult r =
+        new Weaver(lib)
+            .weave(
+                WeaveRequest.of("t.tree", tree)
+                    .withSpaces(
+                        new org.shadeweaver.space.SpaceModel(
+                            java.util.Set.of("T2O", "O2W", "W2E"))));
     assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
     WovenNode s = node(r, "s");
     assertEquals("VEC3_U_T_NOR", s.input("n").type().toString());
@@ -304,7 +343,8 @@ class WeaverTest {
 
   @Test
   void nodesThatDoNotReachTheOutputAreLeftOutWithAWarning() {
-    WeaveResult r = Fixtures.weave(Fixtures.standard(), "node e = CubeMap\nnode f = Fresnel\noutput e\n");
+    WeaveResult r =
+        Fixtures.weave(Fixtures.standard(), "node e = CubeMap\nnode f = Fresnel\noutput e\n");
     assertTrue(r.succeeded());
     assertEquals(DiagnosticCode.TREE_UNREACHABLE, r.diagnostics().get(0).code());
     assertFalse(r.glsl().contains("Fresnel"));
@@ -312,8 +352,10 @@ class WeaverTest {
 
   @Test
   void cyclesAreRejectedWithTheCycle() {
-    WeaveResult r = Fixtures.weave(Fixtures.standard(),
-        "node a = Modulate\nnode b = Modulate\nnode c = \"+\"\na -> b\nb -> a\nb -> c\n");
+    WeaveResult r =
+        Fixtures.weave(
+            Fixtures.standard(),
+            "node a = Modulate\nnode b = Modulate\nnode c = \"+\"\na -> b\nb -> a\nb -> c\n");
     Diagnostic d = r.errors().get(0);
     assertEquals(DiagnosticCode.TREE_CYCLE, d.code());
     assertTrue(d.message().contains("'a' -> 'b' -> 'a'"), d.message());
@@ -322,9 +364,16 @@ class WeaverTest {
 
   @Test
   void aTreeBuiltInCodeWeavesLikeAFile() {
-    ShadeTree tree = ShadeTree.builder("code").node("e", "CubeMap").node("m", "Modulate")
-        .node("f", "Fresnel").arrow("e", "m").arrow("f", "m").build();
-    WeaveResult r = new Weaver(Fixtures.standard()).weave(WeaveRequest.of(tree).withProfile(Profile.VULKAN));
+    ShadeTree tree =
+        ShadeTree.builder("code")
+            .node("e", "CubeMap")
+            .node("m", "Modulate")
+            .node("f", "Fresnel")
+            .arrow("e", "m")
+            .arrow("f", "m")
+            .build();
+    WeaveResult r =
+        new Weaver(Fixtures.standard()).weave(WeaveRequest.of(tree).withProfile(Profile.VULKAN));
     assertTrue(r.succeeded(), Fixtures.messages(r.diagnostics()));
     assertNotNull(r.shaderInterface().variable("evtCubeMap"));
     assertEquals(2, r.shaderInterface().variable("evtCubeMap").binding());

@@ -43,21 +43,32 @@ class ExamplesTest {
     List<DynamicTest> tests = new ArrayList<>();
     for (Path tree : Goldens.trees()) {
       for (Profile profile : Profile.all()) {
-        tests.add(DynamicTest.dynamicTest(Goldens.shown(tree) + " " + profile.name(), () -> {
-          // Woven from the path a user types at the repository root, which the header quotes.
-          WeaveResult r = WEAVER.weave(WeaveRequest.of(tree).withProfile(profile).withVertexStage(true));
-          assertTrue(r.succeeded(), () -> r.diagnostics().toString());
-          assertEquals(List.of(), r.errors());
-          GlslangValidator.Result check = GLSLANG.validate(r.glsl(), profile);
-          assertEquals(GlslangValidator.Status.ACCEPTED, check.status(), check.output());
-          GlslangValidator.Result vertex = GLSLANG.validate(r.vertex().glsl(), profile, Stage.VERTEX);
-          assertEquals(GlslangValidator.Status.ACCEPTED, vertex.status(), vertex.output());
-          String failure = Goldens.check(Goldens.golden(tree, profile.name()), r.glsl());
-          String vertexFailure = Goldens.check(Goldens.golden(tree, profile.name(), "vert"), r.vertex().glsl());
-          if (failure != null || vertexFailure != null) {
-            fail((failure == null ? "" : failure + "\n") + (vertexFailure == null ? "" : vertexFailure));
-          }
-        }));
+        tests.add(
+            DynamicTest.dynamicTest(
+                Goldens.shown(tree) + " " + profile.name(),
+                () -> {
+                  // Woven from the path a user types at the repository root, which the header
+                  // quotes.
+                  WeaveResult r =
+                      WEAVER.weave(
+                          WeaveRequest.of(tree).withProfile(profile).withVertexStage(true));
+                  assertTrue(r.succeeded(), () -> r.diagnostics().toString());
+                  assertEquals(List.of(), r.errors());
+                  GlslangValidator.Result check = GLSLANG.validate(r.glsl(), profile);
+                  assertEquals(GlslangValidator.Status.ACCEPTED, check.status(), check.output());
+                  GlslangValidator.Result vertex =
+                      GLSLANG.validate(r.vertex().glsl(), profile, Stage.VERTEX);
+                  assertEquals(GlslangValidator.Status.ACCEPTED, vertex.status(), vertex.output());
+                  String failure = Goldens.check(Goldens.golden(tree, profile.name()), r.glsl());
+                  String vertexFailure =
+                      Goldens.check(
+                          Goldens.golden(tree, profile.name(), "vert"), r.vertex().glsl());
+                  if (failure != null || vertexFailure != null) {
+                    fail(
+                        (failure == null ? "" : failure + "\n")
+                            + (vertexFailure == null ? "" : vertexFailure));
+                  }
+                }));
       }
     }
     return tests.stream();
@@ -67,21 +78,34 @@ class ExamplesTest {
   Stream<DynamicTest> everyGoldenHasItsTree() throws IOException {
     List<DynamicTest> tests = new ArrayList<>();
     try (Stream<Path> all = Files.walk(Goldens.EXAMPLES)) {
-      for (Path golden : all.filter(p -> p.getParent() != null && p.getParent().getFileName().toString().equals("golden")).toList()) {
-        tests.add(DynamicTest.dynamicTest(Goldens.shown(golden), () -> {
-          String file = golden.getFileName().toString();
-          if (file.endsWith(".png")) {
-            // A golden image (render-tests): NAME.png beside the tree and its scene.
-            String name = file.substring(0, file.length() - 4);
-            assertTrue(Files.exists(golden.getParent().getParent().resolve(name + ".tree")), "no tree for " + file);
-            return;
-          }
-          String[] parts = file.split("\\.");
-          assertEquals(3, parts.length, "golden files are NAME.PROFILE.frag or .vert: " + file);
-          assertTrue(parts[2].equals("frag") || parts[2].equals("vert"), file);
-          assertTrue(Files.exists(golden.getParent().getParent().resolve(parts[0] + ".tree")), "no tree for " + file);
-          assertTrue(Profile.named(parts[1]) != null, "unknown profile in " + file);
-        }));
+      for (Path golden :
+          all.filter(
+                  p ->
+                      p.getParent() != null
+                          && p.getParent().getFileName().toString().equals("golden"))
+              .toList()) {
+        tests.add(
+            DynamicTest.dynamicTest(
+                Goldens.shown(golden),
+                () -> {
+                  String file = golden.getFileName().toString();
+                  if (file.endsWith(".png")) {
+                    // A golden image (render-tests): NAME.png beside the tree and its scene.
+                    String name = file.substring(0, file.length() - 4);
+                    assertTrue(
+                        Files.exists(golden.getParent().getParent().resolve(name + ".tree")),
+                        "no tree for " + file);
+                    return;
+                  }
+                  String[] parts = file.split("\\.");
+                  assertEquals(
+                      3, parts.length, "golden files are NAME.PROFILE.frag or .vert: " + file);
+                  assertTrue(parts[2].equals("frag") || parts[2].equals("vert"), file);
+                  assertTrue(
+                      Files.exists(golden.getParent().getParent().resolve(parts[0] + ".tree")),
+                      "no tree for " + file);
+                  assertTrue(Profile.named(parts[1]) != null, "unknown profile in " + file);
+                }));
       }
     }
     return tests.stream();
@@ -94,11 +118,15 @@ class ExamplesTest {
       for (Path dir : dirs.filter(Files::isDirectory).sorted().toList()) {
         Path reference = dir.resolve("reference.frag");
         if (!Files.exists(reference)) continue;
-        tests.add(DynamicTest.dynamicTest(Goldens.shown(reference), () -> {
-          String text = Files.readString(reference, StandardCharsets.UTF_8);
-          GlslangValidator.Result check = GLSLANG.validate(text, Profile.VULKAN);
-          assertNull(check.status() == GlslangValidator.Status.ACCEPTED ? null : check.output());
-        }));
+        tests.add(
+            DynamicTest.dynamicTest(
+                Goldens.shown(reference),
+                () -> {
+                  String text = Files.readString(reference, StandardCharsets.UTF_8);
+                  GlslangValidator.Result check = GLSLANG.validate(text, Profile.VULKAN);
+                  assertNull(
+                      check.status() == GlslangValidator.Status.ACCEPTED ? null : check.output());
+                }));
       }
     }
     return tests.stream();

@@ -42,18 +42,20 @@ class GalleryTest {
   private static final Weaver WEAVER = new Weaver(AtomLibrary.standard().library());
   private static final GlslangValidator GLSLANG = new GlslangValidator();
   private static final Pattern VARYING =
-      Pattern.compile("layout\\s*\\(\\s*location\\s*=\\s*(\\d+)\\s*\\)\\s*in\\s+(\\w+)\\s+(\\w+)\\s*;");
+      Pattern.compile(
+          "layout\\s*\\(\\s*location\\s*=\\s*(\\d+)\\s*\\)\\s*in\\s+(\\w+)\\s+(\\w+)\\s*;");
 
   private static WeaveResult weave(Path tree) throws IOException {
-    WeaveResult r = WEAVER.weave(WeaveRequest.of(tree).withProfile(Profile.VULKAN).withVertexStage(true));
+    WeaveResult r =
+        WEAVER.weave(WeaveRequest.of(tree).withProfile(Profile.VULKAN).withVertexStage(true));
     assertTrue(r.succeeded(), () -> r.diagnostics().toString());
     return r;
   }
 
   /**
-   * The woven and hand-written shaders bind alike: glslang reflects the same uniforms with the
-   * same offsets, types and bindings in both, and every varying the reference reads is one the
-   * woven vertex stage writes, at the same location and type.
+   * The woven and hand-written shaders bind alike: glslang reflects the same uniforms with the same
+   * offsets, types and bindings in both, and every varying the reference reads is one the woven
+   * vertex stage writes, at the same location and type.
    */
   @TestFactory
   Stream<DynamicTest> wovenAndHandWrittenShadersShareOneInterface() throws IOException {
@@ -61,26 +63,32 @@ class GalleryTest {
     for (Path tree : Goldens.trees()) {
       Path reference = tree.getParent().resolve("reference.frag");
       if (!Files.exists(reference)) continue;
-      tests.add(DynamicTest.dynamicTest(Goldens.shown(reference), () -> {
-        WeaveResult r = weave(tree);
-        String hand = Files.readString(reference, StandardCharsets.UTF_8);
-        Reflection woven = GLSLANG.reflect(r.glsl(), Stage.FRAGMENT);
-        Reflection written = GLSLANG.reflect(hand, Stage.FRAGMENT);
-        assertNotNull(woven);
-        assertNotNull(written, "the reference compiles");
-        assertEquals(woven.uniforms(), written.uniforms());
-        Map<String, ShaderVariable> provided = new LinkedHashMap<>();
-        for (ShaderVariable v : r.vertex().shaderInterface().withRole(ShaderVariable.Role.VARYING)) {
-          provided.put(v.name(), v);
-        }
-        Matcher m = VARYING.matcher(hand);
-        while (m.find()) {
-          ShaderVariable v = provided.get(m.group(3));
-          assertNotNull(v, "the woven vertex stage provides no varying '" + m.group(3) + "'");
-          assertEquals(v.location(), Integer.parseInt(m.group(1)), m.group(3) + " location");
-          assertEquals(v.glslType(), m.group(2), m.group(3) + " type");
-        }
-      }));
+      tests.add(
+          DynamicTest.dynamicTest(
+              Goldens.shown(reference),
+              () -> {
+                WeaveResult r = weave(tree);
+                String hand = Files.readString(reference, StandardCharsets.UTF_8);
+                Reflection woven = GLSLANG.reflect(r.glsl(), Stage.FRAGMENT);
+                Reflection written = GLSLANG.reflect(hand, Stage.FRAGMENT);
+                assertNotNull(woven);
+                assertNotNull(written, "the reference compiles");
+                assertEquals(woven.uniforms(), written.uniforms());
+                Map<String, ShaderVariable> provided = new LinkedHashMap<>();
+                for (ShaderVariable v :
+                    r.vertex().shaderInterface().withRole(ShaderVariable.Role.VARYING)) {
+                  provided.put(v.name(), v);
+                }
+                Matcher m = VARYING.matcher(hand);
+                while (m.find()) {
+                  ShaderVariable v = provided.get(m.group(3));
+                  assertNotNull(
+                      v, "the woven vertex stage provides no varying '" + m.group(3) + "'");
+                  assertEquals(
+                      v.location(), Integer.parseInt(m.group(1)), m.group(3) + " location");
+                  assertEquals(v.glslType(), m.group(2), m.group(3) + " type");
+                }
+              }));
     }
     assertFalse(tests.isEmpty());
     return tests.stream();
@@ -95,17 +103,22 @@ class GalleryTest {
   void bumpyGlassFromEffectsEqualsTheSingleFileTree() throws IOException {
     Path dir = Goldens.EXAMPLES.resolve("bumpy-glass");
     for (Profile p : Profile.all()) {
-      String effects = withoutNames(WEAVER.weave(WeaveRequest.of(dir.resolve("bumpy-glass.tree"))
-          .withProfile(p)).glsl());
-      String single = withoutNames(WEAVER.weave(WeaveRequest.of(dir.resolve("bumpy-glass-single.tree"))
-          .withProfile(p)).glsl());
+      String effects =
+          withoutNames(
+              WEAVER.weave(WeaveRequest.of(dir.resolve("bumpy-glass.tree")).withProfile(p)).glsl());
+      String single =
+          withoutNames(
+              WEAVER
+                  .weave(WeaveRequest.of(dir.resolve("bumpy-glass-single.tree")).withProfile(p))
+                  .glsl());
       assertEquals(single, effects, p.name());
     }
   }
 
   private static String withoutNames(String glsl) {
     assertNotNull(glsl);
-    return glsl.replaceFirst("woven from \\S+", "woven from TREE").replaceAll("node '[^']*'", "node NAME");
+    return glsl.replaceFirst("woven from \\S+", "woven from TREE")
+        .replaceAll("node '[^']*'", "node NAME");
   }
 
   /** examples/README.md lists every example with its features and line counts, up to date. */
@@ -113,7 +126,9 @@ class GalleryTest {
   void theGalleryTableIsUpToDate() throws IOException {
     Path readme = Goldens.EXAMPLES.resolve("README.md");
     String text = Files.readString(readme, StandardCharsets.UTF_8);
-    Pattern row = Pattern.compile("(?m)^\\| \\[(\\S+)]\\((\\S+)/\\) \\| ([^|]*) \\| ([^|]*) \\| ([^|]*) \\| ([^|]*) \\|$");
+    Pattern row =
+        Pattern.compile(
+            "(?m)^\\| \\[(\\S+)]\\((\\S+)/\\) \\| ([^|]*) \\| ([^|]*) \\| ([^|]*) \\| ([^|]*) \\|$");
     Matcher m = row.matcher(text);
     StringBuilder updated = new StringBuilder();
     Set<String> listed = new LinkedHashSet<>();
@@ -124,19 +139,35 @@ class GalleryTest {
       Path dir = Goldens.EXAMPLES.resolve(name);
       Path tree = dir.resolve(name + ".tree");
       String features = Files.exists(tree) ? String.join(", ", features(tree)) : "(reference only)";
-      String woven = Files.exists(tree) ? String.valueOf(lines(Goldens.golden(tree, "glsl110"))) : "-";
+      String woven =
+          Files.exists(tree) ? String.valueOf(lines(Goldens.golden(tree, "glsl110"))) : "-";
       Path ref = dir.resolve("reference.frag");
       String hand = Files.exists(ref) ? String.valueOf(lines(ref)) : "-";
-      String expected = "| [" + name + "](" + name + "/) | " + m.group(3).strip() + " | " + features
-          + " | " + woven + " | " + hand + " |";
-      if (!expected.equals(m.group(0))) problems.add("expected: " + expected + "\n   found: " + m.group(0));
+      String expected =
+          "| ["
+              + name
+              + "]("
+              + name
+              + "/) | "
+              + m.group(3).strip()
+              + " | "
+              + features
+              + " | "
+              + woven
+              + " | "
+              + hand
+              + " |";
+      if (!expected.equals(m.group(0)))
+        problems.add("expected: " + expected + "\n   found: " + m.group(0));
       m.appendReplacement(updated, Matcher.quoteReplacement(expected));
     }
     m.appendTail(updated);
     try (Stream<Path> dirs = Files.list(Goldens.EXAMPLES)) {
       for (Path d : dirs.filter(Files::isDirectory).toList()) {
         String n = d.getFileName().toString();
-        if (Files.exists(d.resolve("README.md")) && !n.equals("effects") && !n.equals("tool")
+        if (Files.exists(d.resolve("README.md"))
+            && !n.equals("effects")
+            && !n.equals("tool")
             && !listed.contains(n)) {
           problems.add("examples/README.md has no row for " + n);
         }
@@ -152,8 +183,9 @@ class GalleryTest {
 
   private static List<String> features(Path tree) throws IOException {
     Diagnostics d = new Diagnostics();
-    ShadeTree t = new TreeParser(d).parse(new SourceFile(tree.toString(),
-        Files.readString(tree, StandardCharsets.UTF_8)));
+    ShadeTree t =
+        new TreeParser(d)
+            .parse(new SourceFile(tree.toString(), Files.readString(tree, StandardCharsets.UTF_8)));
     Set<String> names = new LinkedHashSet<>();
     for (Feature f : t.features()) names.add(f.name());
     return new ArrayList<>(names);

@@ -9,13 +9,15 @@ import java.util.List;
 import java.util.stream.Stream;
 
 /**
- * Golden files: an example folder {@code NAME/} with {@code NAME.tree} has its woven fragment
- * and vertex shaders per profile in {@code NAME/golden/NAME.PROFILE.frag} and {@code .vert}. Run with {@code -Dweaver.update=true} to
- * rewrite them; the run still fails and lists what it rewrote, so a rewrite is never silent.
+ * Golden files: an example folder {@code NAME/} with {@code NAME.tree} has its woven fragment and
+ * vertex shaders per profile in {@code NAME/golden/NAME.PROFILE.frag} and {@code .vert}. Run with
+ * {@code -Dweaver.update=true} to rewrite them; the run still fails and lists what it rewrote, so a
+ * rewrite is never silent.
  */
 final class Goldens {
   /** Tests run from the repository root (see the pom), so this is {@code examples}. */
   static final Path EXAMPLES = Path.of("examples");
+
   static final boolean UPDATE = Boolean.getBoolean("weaver.update");
 
   private Goldens() {}
@@ -49,16 +51,21 @@ final class Goldens {
 
   /** Compares, or rewrites under the switch; returns a failure message or null. */
   static String check(Path golden, String actual) throws IOException {
-    String expected = Files.exists(golden) ? Files.readString(golden, StandardCharsets.UTF_8) : null;
+    String expected =
+        Files.exists(golden) ? Files.readString(golden, StandardCharsets.UTF_8) : null;
     if (actual.equals(expected)) return null;
     if (UPDATE) {
       Files.createDirectories(golden.getParent());
       Files.writeString(golden, actual, StandardCharsets.UTF_8);
-      return "rewrote " + shown(golden) + " (-Dweaver.update=true); review the change and commit it"
+      return "rewrote "
+          + shown(golden)
+          + " (-Dweaver.update=true); review the change and commit it"
           + " with a message saying why";
     }
     if (expected == null) {
-      return "missing golden " + shown(golden) + "; create it with -Dweaver.update=true and review it";
+      return "missing golden "
+          + shown(golden)
+          + "; create it with -Dweaver.update=true and review it";
     }
     return shown(golden) + " differs from the woven output:\n" + diff(expected, actual);
   }
@@ -76,9 +83,12 @@ final class Goldens {
       endB--;
     }
     StringBuilder out = new StringBuilder("@@ line " + (first + 1) + " @@\n");
-    for (int i = Math.max(0, first - 2); i < first; i++) out.append("  ").append(a.get(i)).append('\n');
-    for (int i = first; i <= endA && i < first + 30; i++) out.append("- ").append(a.get(i)).append('\n');
-    for (int i = first; i <= endB && i < first + 30; i++) out.append("+ ").append(b.get(i)).append('\n');
+    for (int i = Math.max(0, first - 2); i < first; i++)
+      out.append("  ").append(a.get(i)).append('\n');
+    for (int i = first; i <= endA && i < first + 30; i++)
+      out.append("- ").append(a.get(i)).append('\n');
+    for (int i = first; i <= endB && i < first + 30; i++)
+      out.append("+ ").append(b.get(i)).append('\n');
     return out.toString();
   }
 }

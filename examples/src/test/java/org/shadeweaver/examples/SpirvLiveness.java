@@ -16,20 +16,22 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
 /**
- * The interface a SPIR-V module declares but never reads: stage inputs, uniform-block members
- * and samplers that no instruction uses (reflection by {@code spirv-dis}, from spirv-tools). A
- * block member counts as read when an access chain into the block names its index.
+ * The interface a SPIR-V module declares but never reads: stage inputs, uniform-block members and
+ * samplers that no instruction uses (reflection by {@code spirv-dis}, from spirv-tools). A block
+ * member counts as read when an access chain into the block names its index.
  */
 final class SpirvLiveness {
   private static final Pattern VARIABLE =
       Pattern.compile("^\\s*%(\\d+) = OpVariable %(\\d+) (Input|Uniform|UniformConstant)\\b");
   private static final Pattern NAME = Pattern.compile("^\\s*OpName %(\\d+) \"([^\"]*)\"");
-  private static final Pattern MEMBER = Pattern.compile("^\\s*OpMemberName %(\\d+) (\\d+) \"([^\"]*)\"");
-  private static final Pattern POINTER = Pattern.compile("^\\s*%(\\d+) = OpTypePointer \\w+ %(\\d+)");
+  private static final Pattern MEMBER =
+      Pattern.compile("^\\s*OpMemberName %(\\d+) (\\d+) \"([^\"]*)\"");
+  private static final Pattern POINTER =
+      Pattern.compile("^\\s*%(\\d+) = OpTypePointer \\w+ %(\\d+)");
   private static final Pattern STRUCT = Pattern.compile("^\\s*%(\\d+) = OpTypeStruct\\b");
-  private static final Pattern CONSTANT = Pattern.compile("^\\s*%(\\d+) = OpConstant %\\d+ (-?\\d+)$");
-  private static final Pattern CHAIN =
-      Pattern.compile("OpAccessChain %\\d+ %(\\d+) %(\\d+)");
+  private static final Pattern CONSTANT =
+      Pattern.compile("^\\s*%(\\d+) = OpConstant %\\d+ (-?\\d+)$");
+  private static final Pattern CHAIN = Pattern.compile("OpAccessChain %\\d+ %(\\d+) %(\\d+)");
   private static final Pattern ID = Pattern.compile("%(\\d+)");
 
   private SpirvLiveness() {}
@@ -39,10 +41,14 @@ final class SpirvLiveness {
     Path file = Files.createTempFile("weaver", ".spv");
     try {
       Files.write(file, spirv);
-      Process p = new ProcessBuilder("spirv-dis", "--raw-id", file.toString()).redirectErrorStream(true).start();
+      Process p =
+          new ProcessBuilder("spirv-dis", "--raw-id", file.toString())
+              .redirectErrorStream(true)
+              .start();
       String text = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
       try {
-        if (!p.waitFor(60, TimeUnit.SECONDS) || p.exitValue() != 0) throw new IOException("spirv-dis failed: " + text);
+        if (!p.waitFor(60, TimeUnit.SECONDS) || p.exitValue() != 0)
+          throw new IOException("spirv-dis failed: " + text);
       } catch (InterruptedException e) {
         Thread.currentThread().interrupt();
         throw new IOException(e);
@@ -64,7 +70,9 @@ final class SpirvLiveness {
       Matcher m;
       if ((m = NAME.matcher(l)).find()) names.put(m.group(1), m.group(2));
       if ((m = MEMBER.matcher(l)).find()) {
-        members.computeIfAbsent(m.group(1), k -> new HashMap<>()).put(Integer.parseInt(m.group(2)), m.group(3));
+        members
+            .computeIfAbsent(m.group(1), k -> new HashMap<>())
+            .put(Integer.parseInt(m.group(2)), m.group(3));
       }
       if ((m = POINTER.matcher(l)).find()) pointee.put(m.group(1), m.group(2));
       if ((m = STRUCT.matcher(l)).find()) structs.add(m.group(1));
@@ -75,13 +83,18 @@ final class SpirvLiveness {
     Map<String, Set<Integer>> usedMembers = new HashMap<>();
     for (String l : lines) {
       String t = l.strip();
-      if (t.startsWith("OpName") || t.startsWith("OpMemberName") || t.startsWith("OpDecorate")
-          || t.startsWith("OpMemberDecorate") || t.startsWith("OpEntryPoint") || t.contains("OpVariable")) {
+      if (t.startsWith("OpName")
+          || t.startsWith("OpMemberName")
+          || t.startsWith("OpDecorate")
+          || t.startsWith("OpMemberDecorate")
+          || t.startsWith("OpEntryPoint")
+          || t.contains("OpVariable")) {
         continue;
       }
       Matcher chain = CHAIN.matcher(t);
       if (chain.find() && constants.containsKey(chain.group(2))) {
-        usedMembers.computeIfAbsent(chain.group(1), k -> new HashSet<>())
+        usedMembers
+            .computeIfAbsent(chain.group(1), k -> new HashSet<>())
             .add(Integer.parseInt(constants.get(chain.group(2))));
       }
       Matcher ids = ID.matcher(t);

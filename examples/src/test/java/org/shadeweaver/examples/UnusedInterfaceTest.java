@@ -36,17 +36,35 @@ class UnusedInterfaceTest {
     List<DynamicTest> tests = new ArrayList<>();
     for (Path tree : Goldens.trees()) {
       for (Profile profile : Profile.all()) {
-        tests.add(DynamicTest.dynamicTest(Goldens.shown(tree) + " " + profile.name(), () -> {
-          WeaveResult r = WEAVER.weave(WeaveRequest.of(tree).withProfile(profile).withVertexStage(true));
-          assertTrue(r.succeeded());
-          check(r.glsl(), "frag", profile, r.shaderInterface().variables().stream()
-              .filter(v -> v.role() == org.shadeweaver.emit.ShaderVariable.Role.UNIFORM
-                  || v.role() == org.shadeweaver.emit.ShaderVariable.Role.SAMPLER)
-              .map(v -> v.name()).toList());
-          check(r.vertex().glsl(), "vert", profile, r.vertex().shaderInterface().variables().stream()
-              .filter(v -> v.role() == org.shadeweaver.emit.ShaderVariable.Role.UNIFORM)
-              .map(v -> v.name()).toList());
-        }));
+        tests.add(
+            DynamicTest.dynamicTest(
+                Goldens.shown(tree) + " " + profile.name(),
+                () -> {
+                  WeaveResult r =
+                      WEAVER.weave(
+                          WeaveRequest.of(tree).withProfile(profile).withVertexStage(true));
+                  assertTrue(r.succeeded());
+                  check(
+                      r.glsl(),
+                      "frag",
+                      profile,
+                      r.shaderInterface().variables().stream()
+                          .filter(
+                              v ->
+                                  v.role() == org.shadeweaver.emit.ShaderVariable.Role.UNIFORM
+                                      || v.role()
+                                          == org.shadeweaver.emit.ShaderVariable.Role.SAMPLER)
+                          .map(v -> v.name())
+                          .toList());
+                  check(
+                      r.vertex().glsl(),
+                      "vert",
+                      profile,
+                      r.vertex().shaderInterface().variables().stream()
+                          .filter(v -> v.role() == org.shadeweaver.emit.ShaderVariable.Role.UNIFORM)
+                          .map(v -> v.name())
+                          .toList());
+                }));
       }
     }
     return tests.stream();
@@ -58,11 +76,14 @@ class UnusedInterfaceTest {
       GlslangValidator.Result r = GLSLANG.validate(glsl, List.of("-l", "-q", "-S", stage), false);
       assertTrue(r.accepted(), r.output());
       Reflection live = Reflection.parse(r.output());
-      for (String u : uniforms) assertTrue(live.uniforms().containsKey(u), "declared, never read: " + u);
+      for (String u : uniforms)
+        assertTrue(live.uniforms().containsKey(u), "declared, never read: " + u);
       return;
     }
-    List<String> args = profile == Profile.VULKAN ? List.of("-V", "-S", stage)
-        : List.of("-G", "--auto-map-locations", "--auto-map-bindings", "-S", stage);
+    List<String> args =
+        profile == Profile.VULKAN
+            ? List.of("-V", "-S", stage)
+            : List.of("-G", "--auto-map-locations", "--auto-map-bindings", "-S", stage);
     GlslangValidator.Result r = GLSLANG.validate(glsl, args, true);
     assertTrue(r.accepted(), r.output());
     assertNotNull(r.spirv());
@@ -71,7 +92,8 @@ class UnusedInterfaceTest {
 
   @Test
   void theCheckFindsAnUnreadUniformAndVarying() throws IOException {
-    String glsl = """
+    String glsl =
+        """
         #version 450
         layout(location = 0) in vec3 used;
         layout(location = 1) in vec3 unusedVarying;
@@ -82,7 +104,8 @@ class UnusedInterfaceTest {
         """;
     GlslangValidator.Result r = GLSLANG.validate(glsl, List.of("-V", "-S", "frag"), true);
     assertTrue(r.accepted(), r.output());
-    assertEquals(List.of("unusedMember", "unusedSampler", "unusedVarying"),
+    assertEquals(
+        List.of("unusedMember", "unusedSampler", "unusedVarying"),
         SpirvLiveness.unread(r.spirv()).stream().sorted().toList());
   }
 }

@@ -1,8 +1,8 @@
 package org.shadeweaver.render;
 
 /**
- * Vulkan's cube-map face selection (Vulkan specification, "Cube Map Face Selection", the same
- * table as OpenGL's): the face is the major axis of the direction, and within it
+ * Vulkan's cube-map face selection (Vulkan specification, "Cube Map Face Selection", the same table
+ * as OpenGL's): the face is the major axis of the direction, and within it
  *
  * <pre>
  * face  index  sc   tc   ma
@@ -15,8 +15,8 @@ package org.shadeweaver.render;
  * </pre>
  *
  * with {@code s = (sc / |ma| + 1) / 2} along a row and {@code t = (tc / |ma| + 1) / 2} down the
- * rows (row 0 at t = 0). So on the side faces +Y is up the picture (t = 0 is the top row) and
- * on the +Y face the top row looks toward -Z.
+ * rows (row 0 at t = 0). So on the side faces +Y is up the picture (t = 0 is the top row) and on
+ * the +Y face the top row looks toward -Z.
  */
 public final class CubeFaces {
   private CubeFaces() {}

@@ -6,11 +6,11 @@ import java.nio.file.Path;
 import javax.imageio.ImageIO;
 
 /**
- * Compares a render with a golden PNG in 8-bit sRGB, as the PNGs hold them. Lavapipe gives the
- * same bits run after run on one machine kind but not across CPU feature sets, so the threshold
- * is tight but not zero: a render matches when no channel of any pixel differs by more than
- * {@link #MAX_DIFFERENCE}/255 and at most {@link #MAX_FRACTION} of the pixels differ by more
- * than {@link #TOLERANCE}/255 (Filament's render tests allow 5/255 on 0.1% of pixels).
+ * Compares a render with a golden PNG in 8-bit sRGB, as the PNGs hold them. Lavapipe gives the same
+ * bits run after run on one machine kind but not across CPU feature sets, so the threshold is tight
+ * but not zero: a render matches when no channel of any pixel differs by more than {@link
+ * #MAX_DIFFERENCE}/255 and at most {@link #MAX_FRACTION} of the pixels differ by more than {@link
+ * #TOLERANCE}/255 (Filament's render tests allow 5/255 on 0.1% of pixels).
  */
 public final class GoldenImages {
   public static final int TOLERANCE = 2;
@@ -20,20 +20,31 @@ public final class GoldenImages {
   private GoldenImages() {}
 
   /** How two images differ. */
-  public record Difference(int width, int height, int maxDifference, long pixelsOverTolerance,
-      double rmse, boolean sizeMismatch) {
+  public record Difference(
+      int width,
+      int height,
+      int maxDifference,
+      long pixelsOverTolerance,
+      double rmse,
+      boolean sizeMismatch) {
     public boolean matches() {
-      return !sizeMismatch && maxDifference <= MAX_DIFFERENCE
+      return !sizeMismatch
+          && maxDifference <= MAX_DIFFERENCE
           && pixelsOverTolerance <= MAX_FRACTION * width * height;
     }
 
     @Override
     public String toString() {
       if (sizeMismatch) return "the sizes differ";
-      return String.format(java.util.Locale.ROOT,
+      return String.format(
+          java.util.Locale.ROOT,
           "max difference %d/255, %d pixels over %d/255 (%.3f%%, limit %.1f%%), RMSE %.3f/255",
-          maxDifference, pixelsOverTolerance, TOLERANCE, 100.0 * pixelsOverTolerance / (width * height),
-          100 * MAX_FRACTION, rmse);
+          maxDifference,
+          pixelsOverTolerance,
+          TOLERANCE,
+          100.0 * pixelsOverTolerance / (width * height),
+          100 * MAX_FRACTION,
+          rmse);
     }
   }
 
@@ -46,7 +57,8 @@ public final class GoldenImages {
   public static Difference compare(BufferedImage expected, BufferedImage actual) {
     int w = expected.getWidth();
     int h = expected.getHeight();
-    if (w != actual.getWidth() || h != actual.getHeight()) return new Difference(w, h, 255, (long) w * h, 255, true);
+    if (w != actual.getWidth() || h != actual.getHeight())
+      return new Difference(w, h, 255, (long) w * h, 255, true);
     int max = 0;
     long over = 0;
     double sum = 0;

@@ -15,21 +15,23 @@ import org.shadeweaver.source.Diagnostics;
 
 /**
  * Golden-image checks for a folder of trees, for a user's CI as for ours: every {@code NAME.tree}
- * whose folder holds a {@code scene.scene} and a {@code golden/NAME.png} is rendered and
- * compared ({@link GoldenImages}); every render must also be free of NaN and Inf. Writes an HTML
- * report (expected, actual, amplified difference) and a JUnit XML report. With {@code update},
- * rewrites the goldens (and makes missing ones) and lists what changed. The driver that made the
- * goldens is recorded in {@code golden-driver.txt} at the folder's top and printed on a mismatch.
+ * whose folder holds a {@code scene.scene} and a {@code golden/NAME.png} is rendered and compared
+ * ({@link GoldenImages}); every render must also be free of NaN and Inf. Writes an HTML report
+ * (expected, actual, amplified difference) and a JUnit XML report. With {@code update}, rewrites
+ * the goldens (and makes missing ones) and lists what changed. The driver that made the goldens is
+ * recorded in {@code golden-driver.txt} at the folder's top and printed on a mismatch.
  */
 public final class GoldenRun {
   /** One tree to check. */
   public record Case(String name, Path tree, Path scene, Path golden) {}
 
   /** What one case gave. */
-  public record Result(Case c, GoldenImages.Difference difference, int nonFinite, String error,
-      boolean updated) {
+  public record Result(
+      Case c, GoldenImages.Difference difference, int nonFinite, String error, boolean updated) {
     public boolean passed() {
-      return error == null && nonFinite == 0 && (updated || difference != null && difference.matches());
+      return error == null
+          && nonFinite == 0
+          && (updated || difference != null && difference.matches());
     }
   }
 
@@ -52,24 +54,28 @@ public final class GoldenRun {
         String name = tree.getFileName().toString().replaceFirst("\\.tree$", "");
         Path scene = tree.resolveSibling("scene.scene");
         Path golden = tree.resolveSibling("golden").resolve(name + ".png");
-        if (Files.exists(scene) && (Files.exists(golden) || update)) cases.add(new Case(name, tree, scene, golden));
+        if (Files.exists(scene) && (Files.exists(golden) || update))
+          cases.add(new Case(name, tree, scene, golden));
       }
     }
     return cases;
   }
 
-  public static Report run(Weaver weaver, Path dir, boolean update, RenderJob.Options options,
-      Path reportDir) throws IOException {
+  public static Report run(
+      Weaver weaver, Path dir, boolean update, RenderJob.Options options, Path reportDir)
+      throws IOException {
     Files.createDirectories(reportDir);
     List<Result> results = new ArrayList<>();
     String driver = "";
     Path driverFile = dir.resolve(DRIVER_FILE);
-    String goldenDriver = Files.exists(driverFile) ? Files.readString(driverFile).strip() : "(not recorded)";
+    String goldenDriver =
+        Files.exists(driverFile) ? Files.readString(driverFile).strip() : "(not recorded)";
     for (Case c : discover(dir, update)) {
       Diagnostics d = new Diagnostics();
       Path work = reportDir.resolve("work").resolve(c.name());
-      RenderJob.Outcome o = RenderJob.render(weaver, c.tree(), c.scene(), (RenderJob.Reference) null,
-          options, work, d);
+      RenderJob.Outcome o =
+          RenderJob.render(
+              weaver, c.tree(), c.scene(), (RenderJob.Reference) null, options, work, d);
       if (o == null) {
         StringBuilder why = new StringBuilder();
         for (Diagnostic x : d.list()) if (x.isError()) why.append(x.headline()).append('\n');
@@ -82,8 +88,9 @@ public final class GoldenRun {
       int nonFinite = o.woven().image().nonFiniteCount();
       if (update) {
         // Any differing pixel rewrites the golden: an update makes it exactly what renders now.
-        boolean changed = !Files.exists(c.golden())
-            || GoldenImages.compare(GoldenImages.read(c.golden()), actual).maxDifference() > 0;
+        boolean changed =
+            !Files.exists(c.golden())
+                || GoldenImages.compare(GoldenImages.read(c.golden()), actual).maxDifference() > 0;
         if (changed) {
           Files.createDirectories(c.golden().getParent());
           ImageIO.write(actual, "png", c.golden().toFile());
@@ -94,11 +101,14 @@ public final class GoldenRun {
       BufferedImage expected = GoldenImages.read(c.golden());
       GoldenImages.Difference diff = GoldenImages.compare(expected, actual);
       ImageIO.write(expected, "png", reportDir.resolve(c.name() + ".expected.png").toFile());
-      ImageIO.write(GoldenImages.amplified(expected, actual), "png",
+      ImageIO.write(
+          GoldenImages.amplified(expected, actual),
+          "png",
           reportDir.resolve(c.name() + ".difference.png").toFile());
       results.add(new Result(c, diff, nonFinite, null, false));
     }
-    if (update && !driver.isEmpty()) Files.writeString(driverFile, driver + "\n", StandardCharsets.UTF_8);
+    if (update && !driver.isEmpty())
+      Files.writeString(driverFile, driver + "\n", StandardCharsets.UTF_8);
     Report report = new Report(results, driver, goldenDriver);
     Files.writeString(reportDir.resolve("index.html"), html(report), StandardCharsets.UTF_8);
     Files.writeString(reportDir.resolve("junit.xml"), junit(report), StandardCharsets.UTF_8);
@@ -106,18 +116,34 @@ public final class GoldenRun {
   }
 
   private static String html(Report r) {
-    StringBuilder out = new StringBuilder("<!doctype html><meta charset=utf-8><title>Golden images</title>\n"
-        + "<style>body{font-family:sans-serif} img{image-rendering:pixelated;width:256px} td{vertical-align:top;padding:4px}"
-        + " .fail{color:#b00} .pass{color:#070}</style>\n<h1>Golden images</h1>\n");
-    out.append("<p>Rendered with ").append(escape(r.driver())).append("; goldens made with ")
-        .append(escape(r.goldenDriver())).append(".</p>\n<table>\n");
-    out.append("<tr><th>example</th><th>result</th><th>expected</th><th>actual</th><th>difference x16</th></tr>\n");
+    StringBuilder out =
+        new StringBuilder(
+            "<!doctype html><meta charset=utf-8><title>Golden images</title>\n"
+                + "<style>body{font-family:sans-serif} img{image-rendering:pixelated;width:256px} td{vertical-align:top;padding:4px}"
+                + " .fail{color:#b00} .pass{color:#070}</style>\n<h1>Golden images</h1>\n");
+    out.append("<p>Rendered with ")
+        .append(escape(r.driver()))
+        .append("; goldens made with ")
+        .append(escape(r.goldenDriver()))
+        .append(".</p>\n<table>\n");
+    out.append(
+        "<tr><th>example</th><th>result</th><th>expected</th><th>actual</th><th>difference x16</th></tr>\n");
     for (Result x : r.results()) {
       String n = x.c().name();
-      out.append("<tr><td>").append(escape(n)).append("</td><td class=").append(x.passed() ? "pass" : "fail")
-          .append('>').append(escape(summary(x))).append("</td>");
-      out.append("<td><img src='").append(n).append(".expected.png'></td><td><img src='").append(n)
-          .append(".actual.png'></td><td><img src='").append(n).append(".difference.png'></td></tr>\n");
+      out.append("<tr><td>")
+          .append(escape(n))
+          .append("</td><td class=")
+          .append(x.passed() ? "pass" : "fail")
+          .append('>')
+          .append(escape(summary(x)))
+          .append("</td>");
+      out.append("<td><img src='")
+          .append(n)
+          .append(".expected.png'></td><td><img src='")
+          .append(n)
+          .append(".actual.png'></td><td><img src='")
+          .append(n)
+          .append(".difference.png'></td></tr>\n");
     }
     return out.append("</table>\n").toString();
   }
@@ -134,21 +160,31 @@ public final class GoldenRun {
   private static String junit(Report r) {
     long failures = r.results().stream().filter(x -> !x.passed()).count();
     StringBuilder out = new StringBuilder("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
-    out.append("<testsuite name=\"weaver golden\" tests=\"").append(r.results().size())
-        .append("\" failures=\"").append(failures).append("\" errors=\"0\" skipped=\"0\">\n");
+    out.append("<testsuite name=\"weaver golden\" tests=\"")
+        .append(r.results().size())
+        .append("\" failures=\"")
+        .append(failures)
+        .append("\" errors=\"0\" skipped=\"0\">\n");
     for (Result x : r.results()) {
-      out.append("  <testcase classname=\"golden\" name=\"").append(escape(x.c().name())).append("\"");
+      out.append("  <testcase classname=\"golden\" name=\"")
+          .append(escape(x.c().name()))
+          .append("\"");
       if (x.passed()) {
         out.append("/>\n");
       } else {
-        out.append(">\n    <failure message=\"").append(escape(summary(x))).append("\"/>\n  </testcase>\n");
+        out.append(">\n    <failure message=\"")
+            .append(escape(summary(x)))
+            .append("\"/>\n  </testcase>\n");
       }
     }
     return out.append("</testsuite>\n").toString();
   }
 
   private static String escape(String s) {
-    return s.replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;").replace("\"", "&quot;")
+    return s.replace("&", "&amp;")
+        .replace("<", "&lt;")
+        .replace(">", "&gt;")
+        .replace("\"", "&quot;")
         .replace("'", "&#39;");
   }
 }

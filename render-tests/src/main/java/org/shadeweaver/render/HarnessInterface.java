@@ -17,17 +17,16 @@ import org.shadeweaver.emit.Profile;
  * The interface between this module and the C harness {@code weaver-render}, written once: the
  * vertex layout, the descriptor bindings, the binary file headers (mesh, texture, output image),
  * the timings file, the lines the harness prints for its caller, and its exit codes. Where
- * weaver-core already fixes a fact (the descriptor set, the uniform block and sampler bindings,
- * the mesh attributes' locations: {@link Profile}) it is read from there.
+ * weaver-core already fixes a fact (the descriptor set, the uniform block and sampler bindings, the
+ * mesh attributes' locations: {@link Profile}) it is read from there.
  *
- * <p>The Java writers and readers ({@link Mesh}, {@link MeshBuilder}, {@link Texture},
- * {@link RenderedImage}, {@link RenderInputs}, {@link RenderJob}, {@link HandWrittenStage},
- * {@link WeaverRender}) take the facts from here; {@link #cHeader} generates {@link #HEADER}, which
- * the harness's C sources include, and {@link #json} generates {@link #JSON}, which the harness's
- * Python tests and {@code scripts/bench-report} read. Both files are checked in;
- * {@code HarnessInterfaceTest} fails while either differs from this description and rewrites them
- * with {@code -Dweaver.update=true} ({@link #REGENERATE}), as does {@link #main} with
- * {@code --write}.
+ * <p>The Java writers and readers ({@link Mesh}, {@link MeshBuilder}, {@link Texture}, {@link
+ * RenderedImage}, {@link RenderInputs}, {@link RenderJob}, {@link HandWrittenStage}, {@link
+ * WeaverRender}) take the facts from here; {@link #cHeader} generates {@link #HEADER}, which the
+ * harness's C sources include, and {@link #json} generates {@link #JSON}, which the harness's
+ * Python tests and {@code scripts/bench-report} read. Both files are checked in; {@code
+ * HarnessInterfaceTest} fails while either differs from this description and rewrites them with
+ * {@code -Dweaver.update=true} ({@link #REGENERATE}), as does {@link #main} with {@code --write}.
  *
  * <p>Every number in the files is little endian; floats are IEEE 754 binary32, counts and sizes
  * unsigned 32-bit.
@@ -37,15 +36,19 @@ public final class HarnessInterface {
 
   /** The generated C header, from the repository root. */
   public static final Path HEADER = Path.of("render-tests/harness/src/harness_interface.h");
+
   /** The generated JSON the scripts read, from the repository root. */
   public static final Path JSON = Path.of("render-tests/harness/harness_interface.json");
+
   /** The command that rewrites both generated files. */
-  public static final String REGENERATE = "mvn -B -o -q -pl atoms,weaver-core,render-tests -am test"
-      + " -Dtest=HarnessInterfaceTest -Dsurefire.failIfNoSpecifiedTests=false"
-      + " -Dweaver.update=true";
+  public static final String REGENERATE =
+      "mvn -B -o -q -pl atoms,weaver-core,render-tests -am test"
+          + " -Dtest=HarnessInterfaceTest -Dsurefire.failIfNoSpecifiedTests=false"
+          + " -Dweaver.update=true";
 
   /** Bytes of a float. */
   public static final int FLOAT_BYTES = 4;
+
   /** Bytes of a u32: a header field, an index. */
   public static final int U32_BYTES = 4;
 
@@ -131,8 +134,10 @@ public final class HarnessInterface {
 
   /** Floats per vertex. */
   public static final int VERTEX_FLOATS = vertexFloats();
+
   /** Bytes per vertex. */
   public static final int VERTEX_STRIDE = VERTEX_FLOATS * FLOAT_BYTES;
+
   /** Bytes per index (u32, a triangle list). */
   public static final int INDEX_BYTES = U32_BYTES;
 
@@ -142,15 +147,22 @@ public final class HarnessInterface {
     for (Attribute a : Attribute.values()) {
       Integer location = Profile.MESH_ATTRIBUTES.get(a.global);
       if (location == null || location != a.ordinal()) {
-        throw new IllegalStateException("the harness's attribute " + a.global + " is at location "
-            + a.ordinal() + ", weaver-core's Profile.MESH_ATTRIBUTES says " + location);
+        throw new IllegalStateException(
+            "the harness's attribute "
+                + a.global
+                + " is at location "
+                + a.ordinal()
+                + ", weaver-core's Profile.MESH_ATTRIBUTES says "
+                + location);
       }
       globals.add(a.global);
       floats += a.components;
     }
     if (!globals.equals(Profile.MESH_ATTRIBUTES.keySet())) {
-      throw new IllegalStateException("Profile.MESH_ATTRIBUTES " + Profile.MESH_ATTRIBUTES
-          + " has attributes the harness's vertex layout lacks");
+      throw new IllegalStateException(
+          "Profile.MESH_ATTRIBUTES "
+              + Profile.MESH_ATTRIBUTES
+              + " has attributes the harness's vertex layout lacks");
     }
     return floats;
   }
@@ -159,15 +171,19 @@ public final class HarnessInterface {
 
   /** The descriptor set of every resource. */
   public static final int DESCRIPTOR_SET = Profile.DESCRIPTOR_SET;
+
   /** The vertex stage's uniform block, the bytes of {@code --vs-uniforms}. */
   public static final int VERTEX_UNIFORMS_BINDING = Profile.VERTEX_BLOCK_BINDING;
+
   /** The fragment stage's uniform block, the bytes of {@code --fs-uniforms}. */
   public static final int FRAGMENT_UNIFORMS_BINDING = Profile.FRAGMENT_BLOCK_BINDING;
+
   /**
-   * Samplers are bound from here up (the weaver's and a hand-written pair's convention; the
-   * harness takes a sampler at any binding the uniform blocks leave free).
+   * Samplers are bound from here up (the weaver's and a hand-written pair's convention; the harness
+   * takes a sampler at any binding the uniform blocks leave free).
    */
   public static final int FIRST_SAMPLER_BINDING = Profile.FIRST_SAMPLER_BINDING;
+
   /** The shadow pre-pass's uniform block ({@code --shadow-uniforms}), in that pass's own set. */
   public static final int SHADOW_UNIFORMS_BINDING = 0;
 
@@ -210,14 +226,15 @@ public final class HarnessInterface {
     }
 
     /**
-     * A little-endian buffer of the header and {@code payloadBytes} more, the header written
-     * (one value per field) and the position after it.
+     * A little-endian buffer of the header and {@code payloadBytes} more, the header written (one
+     * value per field) and the position after it.
      */
     public ByteBuffer start(int payloadBytes, int... values) {
       if (values.length != fields.size()) {
         throw new IllegalArgumentException(key + " has " + fields.size() + " fields");
       }
-      ByteBuffer b = ByteBuffer.allocate(headerBytes() + payloadBytes).order(ByteOrder.LITTLE_ENDIAN);
+      ByteBuffer b =
+          ByteBuffer.allocate(headerBytes() + payloadBytes).order(ByteOrder.LITTLE_ENDIAN);
       b.put(magicBytes());
       for (int v : values) b.putInt(v);
       return b;
@@ -231,30 +248,45 @@ public final class HarnessInterface {
 
     /** The unsigned value of {@code field} in {@code bytes}. */
     public long field(byte[] bytes, String field) {
-      return Integer.toUnsignedLong(ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN)
-          .getInt(offset(field)));
+      return Integer.toUnsignedLong(
+          ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN).getInt(offset(field)));
     }
   }
 
   /** Bytes of an RGBA float texel: a texture's texels and the output image's pixels. */
   public static final int TEXEL_BYTES = 4 * FLOAT_BYTES;
+
   /** The Vulkan format of those texels (textures and the colour target). */
   public static final String TEXEL_FORMAT = "VK_FORMAT_R32G32B32A32_SFLOAT";
+
   /** Layers of a 2D texture and of a cube map (+X, -X, +Y, -Y, +Z, -Z). */
   public static final int TEXTURE_LAYERS_2D = 1;
+
   public static final int TEXTURE_LAYERS_CUBE = 6;
 
   /** The mesh ({@code --mesh}). */
-  public static final Header MESH = new Header("mesh", "WVMESH1\0",
-      List.of("vertexCount", "indexCount"),
-      "vertexCount vertices of VERTEX_STRIDE bytes, then indexCount u32 indices (a triangle list)");
+  public static final Header MESH =
+      new Header(
+          "mesh",
+          "WVMESH1\0",
+          List.of("vertexCount", "indexCount"),
+          "vertexCount vertices of VERTEX_STRIDE bytes, then indexCount u32 indices (a triangle list)");
+
   /** A texture ({@code --texture}). */
-  public static final Header TEXTURE = new Header("texture", "WVTEX1\0\0",
-      List.of("width", "height", "layers"),
-      "width*height*layers RGBA float texels, layer by layer, rows top to bottom");
+  public static final Header TEXTURE =
+      new Header(
+          "texture",
+          "WVTEX1\0\0",
+          List.of("width", "height", "layers"),
+          "width*height*layers RGBA float texels, layer by layer, rows top to bottom");
+
   /** The output image ({@code --out}). */
-  public static final Header IMAGE = new Header("image", "WVIMG1\0\0", List.of("width", "height"),
-      "width*height RGBA float pixels, rows top to bottom");
+  public static final Header IMAGE =
+      new Header(
+          "image",
+          "WVIMG1\0\0",
+          List.of("width", "height"),
+          "width*height RGBA float pixels, rows top to bottom");
 
   /** The binary file headers. */
   public static List<Header> headers() {
@@ -266,16 +298,16 @@ public final class HarnessInterface {
    * {@code noGpu} when the device has no timestamps), then {@code MEDIAN MS}; {@code decimals}
    * digits after the point.
    */
-  public record Timings(String frame, String cpu, String gpu, String noGpu, String median,
-      int decimals) {
+  public record Timings(
+      String frame, String cpu, String gpu, String noGpu, String median, int decimals) {
     /** The median line's start. */
     public String medianPrefix() {
       return median + " ";
     }
   }
 
-  public static final Timings TIMINGS = new Timings("frame", "cpu_ms", "gpu_ms", "-1",
-      "median_cpu_ms", 6);
+  public static final Timings TIMINGS =
+      new Timings("frame", "cpu_ms", "gpu_ms", "-1", "median_cpu_ms", 6);
 
   // ------------------------------------------------------------------------- output and exits
 
@@ -299,7 +331,8 @@ public final class HarnessInterface {
 
     /** The value of this line in {@code output}, or "" when there is none. */
     public String in(String output) {
-      for (String l : output.split("\n")) if (l.startsWith(prefix)) return l.substring(prefix.length()).strip();
+      for (String l : output.split("\n"))
+        if (l.startsWith(prefix)) return l.substring(prefix.length()).strip();
       return "";
     }
   }
@@ -332,13 +365,15 @@ public final class HarnessInterface {
 
   // ---------------------------------------------------------------------------------- generated
 
-  private static final String GENERATED = "GENERATED from render-tests/src/main/java/org/"
-      + "shadeweaver/render/HarnessInterface.java: do not edit.";
+  private static final String GENERATED =
+      "GENERATED from render-tests/src/main/java/org/"
+          + "shadeweaver/render/HarnessInterface.java: do not edit.";
 
   /** The C header the harness includes ({@link #HEADER}). */
   public static String cHeader() {
     StringBuilder h = new StringBuilder();
-    h.append("""
+    h.append(
+        """
         /* The harness interface: the vertex layout, the descriptor bindings, the
          * file headers, the timings file, the stdout lines and the exit codes that
          * weaver-render shares with the Java side (org.shadeweaver.render) and the
@@ -355,9 +390,16 @@ public final class HarnessInterface {
     section(h, "vertex layout");
     h.append("/* One interleaved vertex buffer of floats, by location:\n");
     for (Attribute a : Attribute.values()) {
-      h.append(String.format(Locale.ROOT, " *   %d %-10s %s bytes %2d-%2d  %s\n", a.location(),
-          a.global(), a.glslType(), a.byteOffset(), a.byteOffset() + a.components() * FLOAT_BYTES - 1,
-          a.meaning()));
+      h.append(
+          String.format(
+              Locale.ROOT,
+              " *   %d %-10s %s bytes %2d-%2d  %s\n",
+              a.location(),
+              a.global(),
+              a.glslType(),
+              a.byteOffset(),
+              a.byteOffset() + a.components() * FLOAT_BYTES - 1,
+              a.meaning()));
     }
     h.setLength(h.length() - 1);
     h.append(" */\n");
@@ -372,7 +414,8 @@ public final class HarnessInterface {
     }
     h.append("/* By location; the formats need <vulkan/vulkan.h>. */\n");
     h.append("#define VERTEX_ATTRIBUTE_OFFSETS {").append(String.join(", ", offsets)).append("}\n");
-    h.append("#define VERTEX_ATTRIBUTE_FORMATS \\\n    {").append(String.join(", ", formats))
+    h.append("#define VERTEX_ATTRIBUTE_FORMATS \\\n    {")
+        .append(String.join(", ", formats))
         .append("}\n");
     define(h, "INDEX_BYTES", INDEX_BYTES, "u32, a triangle list");
     h.append('\n');
@@ -381,9 +424,15 @@ public final class HarnessInterface {
     define(h, "DESCRIPTOR_SET", DESCRIPTOR_SET, "of every resource");
     define(h, "VS_UNIFORMS_BINDING", VERTEX_UNIFORMS_BINDING, "--vs-uniforms");
     define(h, "FS_UNIFORMS_BINDING", FRAGMENT_UNIFORMS_BINDING, "--fs-uniforms");
-    define(h, "FIRST_SAMPLER_BINDING", FIRST_SAMPLER_BINDING,
+    define(
+        h,
+        "FIRST_SAMPLER_BINDING",
+        FIRST_SAMPLER_BINDING,
         "the weaver's samplers; any free binding works");
-    define(h, "SHADOW_UNIFORMS_BINDING", SHADOW_UNIFORMS_BINDING,
+    define(
+        h,
+        "SHADOW_UNIFORMS_BINDING",
+        SHADOW_UNIFORMS_BINDING,
         "--shadow-uniforms, in the shadow pass's set");
     h.append('\n');
 
@@ -395,41 +444,59 @@ public final class HarnessInterface {
       h.append(";\n * then ").append(f.payload()).append(". */\n");
       h.append("#define ").append(p).append("_MAGIC ").append(cString(f.magic())).append('\n');
       define(h, p + "_MAGIC_BYTES", f.magic().length());
-      h.append("#define ").append(p).append("_MAGIC_TEXT ")
-          .append(cString('"' + f.magicText() + '"')).append(" /* as messages quote it */\n");
-      for (String field : f.fields()) define(h, p + "_" + snake(field) + "_OFFSET", f.offset(field));
+      h.append("#define ")
+          .append(p)
+          .append("_MAGIC_TEXT ")
+          .append(cString('"' + f.magicText() + '"'))
+          .append(" /* as messages quote it */\n");
+      for (String field : f.fields())
+        define(h, p + "_" + snake(field) + "_OFFSET", f.offset(field));
       define(h, p + "_HEADER_BYTES", f.headerBytes());
     }
     define(h, "TEXEL_BYTES", TEXEL_BYTES, "RGBA float: texture texels and image pixels");
     h.append("#define TEXEL_FORMAT ").append(TEXEL_FORMAT).append('\n');
     define(h, "TEXTURE_LAYERS_2D", TEXTURE_LAYERS_2D);
     define(h, "TEXTURE_LAYERS_CUBE", TEXTURE_LAYERS_CUBE, "+X, -X, +Y, -Y, +Z, -Z");
-    h.append("/* --vs-uniforms, --fs-uniforms, --shadow-uniforms: the std140 block's bytes, no"
-        + " header. */\n");
+    h.append(
+        "/* --vs-uniforms, --fs-uniforms, --shadow-uniforms: the std140 block's bytes, no"
+            + " header. */\n");
     h.append('\n');
 
     section(h, "timings file");
     String number = "%." + TIMINGS.decimals() + "f";
-    String frame = TIMINGS.frame() + " %u " + TIMINGS.cpu() + " " + number + " " + TIMINGS.gpu() + " ";
+    String frame =
+        TIMINGS.frame() + " %u " + TIMINGS.cpu() + " " + number + " " + TIMINGS.gpu() + " ";
     h.append("#define TIMINGS_FRAME_LINE ").append(cString(frame + number + "\n")).append('\n');
-    h.append("#define TIMINGS_FRAME_LINE_NO_GPU ").append(cString(frame + TIMINGS.noGpu() + "\n"))
+    h.append("#define TIMINGS_FRAME_LINE_NO_GPU ")
+        .append(cString(frame + TIMINGS.noGpu() + "\n"))
         .append('\n');
-    h.append("#define TIMINGS_MEDIAN_LINE ").append(cString(TIMINGS.medianPrefix() + number + "\n"))
+    h.append("#define TIMINGS_MEDIAN_LINE ")
+        .append(cString(TIMINGS.medianPrefix() + number + "\n"))
         .append('\n');
     h.append('\n');
 
     section(h, "stdout lines");
     for (OutputLine l : OutputLine.values()) {
-      h.append("#define OUTPUT_").append(l.name()).append(' ').append(cString(l.prefix()))
-          .append(" /* ").append(l.meaning).append(" */\n");
+      h.append("#define OUTPUT_")
+          .append(l.name())
+          .append(' ')
+          .append(cString(l.prefix()))
+          .append(" /* ")
+          .append(l.meaning)
+          .append(" */\n");
     }
     h.append('\n');
 
     section(h, "exit codes");
     h.append("enum {\n");
     for (ExitCode e : ExitCode.values()) {
-      h.append("    EXIT_").append(e.name()).append(" = ").append(e.code()).append(", /* ")
-          .append(e.meaning()).append(" */\n");
+      h.append("    EXIT_")
+          .append(e.name())
+          .append(" = ")
+          .append(e.code())
+          .append(", /* ")
+          .append(e.meaning())
+          .append(" */\n");
     }
     h.append("};\n");
     h.append("/* The usage text's list of them. */\n#define EXIT_CODES_TEXT");
@@ -459,7 +526,10 @@ public final class HarnessInterface {
   }
 
   private static void section(StringBuilder h, String name) {
-    h.append("/* ").append("-".repeat(Math.max(3, 70 - name.length()))).append(' ').append(name)
+    h.append("/* ")
+        .append("-".repeat(Math.max(3, 70 - name.length())))
+        .append(' ')
+        .append(name)
         .append(" */\n");
   }
 
@@ -468,7 +538,12 @@ public final class HarnessInterface {
   }
 
   private static void define(StringBuilder h, String name, int value, String comment) {
-    h.append("#define ").append(name).append(' ').append(value).append(" /* ").append(comment)
+    h.append("#define ")
+        .append(name)
+        .append(' ')
+        .append(value)
+        .append(" /* ")
+        .append(comment)
         .append(" */\n");
   }
 
@@ -500,7 +575,8 @@ public final class HarnessInterface {
   /** The JSON the Python scripts read ({@link #JSON}). */
   public static String json() {
     StringBuilder j = new StringBuilder("{\n");
-    j.append("  \"generated\": ").append(jsonString(GENERATED + " Regenerate with: " + REGENERATE))
+    j.append("  \"generated\": ")
+        .append(jsonString(GENERATED + " Regenerate with: " + REGENERATE))
         .append(",\n");
     j.append("  \"byte_order\": \"little\",\n");
     j.append("  \"vertex\": {\n");
@@ -511,62 +587,104 @@ public final class HarnessInterface {
     Attribute[] attributes = Attribute.values();
     for (int i = 0; i < attributes.length; i++) {
       Attribute a = attributes[i];
-      j.append("      {\"name\": ").append(jsonString(a.key())).append(", \"global\": ")
-          .append(jsonString(a.global())).append(", \"location\": ").append(a.location())
-          .append(", \"components\": ").append(a.components()).append(", \"offset\": ")
-          .append(a.byteOffset()).append(", \"glsl_type\": ").append(jsonString(a.glslType()))
-          .append(", \"format\": ").append(jsonString(a.vulkanFormat())).append('}')
+      j.append("      {\"name\": ")
+          .append(jsonString(a.key()))
+          .append(", \"global\": ")
+          .append(jsonString(a.global()))
+          .append(", \"location\": ")
+          .append(a.location())
+          .append(", \"components\": ")
+          .append(a.components())
+          .append(", \"offset\": ")
+          .append(a.byteOffset())
+          .append(", \"glsl_type\": ")
+          .append(jsonString(a.glslType()))
+          .append(", \"format\": ")
+          .append(jsonString(a.vulkanFormat()))
+          .append('}')
           .append(i + 1 < attributes.length ? ",\n" : "\n");
     }
     j.append("    ]\n  },\n");
-    j.append("  \"bindings\": {\"descriptor_set\": ").append(DESCRIPTOR_SET)
-        .append(", \"vertex_uniforms\": ").append(VERTEX_UNIFORMS_BINDING)
-        .append(", \"fragment_uniforms\": ").append(FRAGMENT_UNIFORMS_BINDING)
-        .append(", \"first_sampler\": ").append(FIRST_SAMPLER_BINDING)
-        .append(", \"shadow_uniforms\": ").append(SHADOW_UNIFORMS_BINDING).append("},\n");
+    j.append("  \"bindings\": {\"descriptor_set\": ")
+        .append(DESCRIPTOR_SET)
+        .append(", \"vertex_uniforms\": ")
+        .append(VERTEX_UNIFORMS_BINDING)
+        .append(", \"fragment_uniforms\": ")
+        .append(FRAGMENT_UNIFORMS_BINDING)
+        .append(", \"first_sampler\": ")
+        .append(FIRST_SAMPLER_BINDING)
+        .append(", \"shadow_uniforms\": ")
+        .append(SHADOW_UNIFORMS_BINDING)
+        .append("},\n");
     j.append("  \"files\": {\n");
     for (Header f : headers()) {
-      j.append("    ").append(jsonString(f.key())).append(": {\"magic\": ")
-          .append(jsonString(f.magic())).append(", \"header_bytes\": ").append(f.headerBytes())
+      j.append("    ")
+          .append(jsonString(f.key()))
+          .append(": {\"magic\": ")
+          .append(jsonString(f.magic()))
+          .append(", \"header_bytes\": ")
+          .append(f.headerBytes())
           .append(", \"fields\": [");
       for (int i = 0; i < f.fields().size(); i++) {
         String field = f.fields().get(i);
-        j.append(i > 0 ? ", " : "").append("{\"name\": ").append(jsonString(field))
-            .append(", \"offset\": ").append(f.offset(field)).append('}');
+        j.append(i > 0 ? ", " : "")
+            .append("{\"name\": ")
+            .append(jsonString(field))
+            .append(", \"offset\": ")
+            .append(f.offset(field))
+            .append('}');
       }
       j.append("],\n      \"payload\": ").append(jsonString(f.payload()));
       if (f == MESH) {
-        j.append(", \"vertex_bytes\": ").append(VERTEX_STRIDE).append(", \"index_bytes\": ")
+        j.append(", \"vertex_bytes\": ")
+            .append(VERTEX_STRIDE)
+            .append(", \"index_bytes\": ")
             .append(INDEX_BYTES);
       } else if (f == TEXTURE) {
-        j.append(", \"texel_bytes\": ").append(TEXEL_BYTES).append(", \"layers_2d\": ")
-            .append(TEXTURE_LAYERS_2D).append(", \"layers_cube\": ").append(TEXTURE_LAYERS_CUBE);
+        j.append(", \"texel_bytes\": ")
+            .append(TEXEL_BYTES)
+            .append(", \"layers_2d\": ")
+            .append(TEXTURE_LAYERS_2D)
+            .append(", \"layers_cube\": ")
+            .append(TEXTURE_LAYERS_CUBE);
       } else {
         j.append(", \"pixel_bytes\": ").append(TEXEL_BYTES);
       }
       j.append("},\n");
     }
     j.append("    \"uniforms\": {\"magic\": null, \"header_bytes\": 0, \"payload\": ")
-        .append(jsonString("the std140 uniform block's bytes")).append("},\n");
-    j.append("    \"timings\": {\"frame\": ").append(jsonString(TIMINGS.frame()))
-        .append(", \"cpu\": ").append(jsonString(TIMINGS.cpu()))
-        .append(", \"gpu\": ").append(jsonString(TIMINGS.gpu()))
-        .append(", \"no_gpu\": ").append(jsonString(TIMINGS.noGpu()))
-        .append(", \"median\": ").append(jsonString(TIMINGS.median()))
-        .append(", \"decimals\": ").append(TIMINGS.decimals()).append("}\n");
+        .append(jsonString("the std140 uniform block's bytes"))
+        .append("},\n");
+    j.append("    \"timings\": {\"frame\": ")
+        .append(jsonString(TIMINGS.frame()))
+        .append(", \"cpu\": ")
+        .append(jsonString(TIMINGS.cpu()))
+        .append(", \"gpu\": ")
+        .append(jsonString(TIMINGS.gpu()))
+        .append(", \"no_gpu\": ")
+        .append(jsonString(TIMINGS.noGpu()))
+        .append(", \"median\": ")
+        .append(jsonString(TIMINGS.median()))
+        .append(", \"decimals\": ")
+        .append(TIMINGS.decimals())
+        .append("}\n");
     j.append("  },\n");
     j.append("  \"output_lines\": {");
     OutputLine[] lines = OutputLine.values();
     for (int i = 0; i < lines.length; i++) {
-      j.append(i > 0 ? ", " : "").append(jsonString(lines[i].name().toLowerCase(Locale.ROOT)))
-          .append(": ").append(jsonString(lines[i].prefix()));
+      j.append(i > 0 ? ", " : "")
+          .append(jsonString(lines[i].name().toLowerCase(Locale.ROOT)))
+          .append(": ")
+          .append(jsonString(lines[i].prefix()));
     }
     j.append("},\n");
     j.append("  \"exit_codes\": {");
     ExitCode[] codes = ExitCode.values();
     for (int i = 0; i < codes.length; i++) {
-      j.append(i > 0 ? ", " : "").append(jsonString(codes[i].name().toLowerCase(Locale.ROOT)))
-          .append(": ").append(codes[i].code());
+      j.append(i > 0 ? ", " : "")
+          .append(jsonString(codes[i].name().toLowerCase(Locale.ROOT)))
+          .append(": ")
+          .append(codes[i].code());
     }
     j.append("}\n}\n");
     return j.toString();
@@ -620,8 +738,8 @@ public final class HarnessInterface {
     int[][] lcs = new int[a.length + 1][b.length + 1];
     for (int i = a.length - 1; i >= 0; i--) {
       for (int k = b.length - 1; k >= 0; k--) {
-        lcs[i][k] = a[i].equals(b[k]) ? lcs[i + 1][k + 1] + 1
-            : Math.max(lcs[i + 1][k], lcs[i][k + 1]);
+        lcs[i][k] =
+            a[i].equals(b[k]) ? lcs[i + 1][k + 1] + 1 : Math.max(lcs[i + 1][k], lcs[i][k + 1]);
       }
     }
     List<String> ops = new ArrayList<>();
@@ -637,8 +755,8 @@ public final class HarnessInterface {
         ops.add("+ " + b[k++]);
       }
     }
-    StringBuilder out = new StringBuilder("--- " + name + " (checked in)\n+++ " + name
-        + " (generated)\n");
+    StringBuilder out =
+        new StringBuilder("--- " + name + " (checked in)\n+++ " + name + " (generated)\n");
     int lastShown = -1;
     for (int n = 0; n < ops.size(); n++) {
       boolean near = false;

@@ -69,8 +69,8 @@ public final class Mat4 {
   }
 
   /**
-   * The right-handed view matrix (world to eye) of a camera at {@code eye} looking at
-   * {@code target}: the eye looks down its -Z axis with +Y up, as in OpenGL's gluLookAt.
+   * The right-handed view matrix (world to eye) of a camera at {@code eye} looking at {@code
+   * target}: the eye looks down its -Z axis with +Y up, as in OpenGL's gluLookAt.
    */
   public static Mat4 lookAt(double[] eye, double[] target, double[] up) {
     double[] f = Vectors.normalize(Vectors.sub(target, eye));
@@ -78,26 +78,52 @@ public final class Mat4 {
     if (Vectors.length(s) < 1e-9) s = Vectors.cross(f, Vectors.perpendicular(f));
     s = Vectors.normalize(s);
     double[] u = Vectors.cross(s, f);
-    return rows(s[0], s[1], s[2], -Vectors.dot(s, eye),
-        u[0], u[1], u[2], -Vectors.dot(u, eye),
-        -f[0], -f[1], -f[2], Vectors.dot(f, eye),
-        0, 0, 0, 1);
+    return rows(
+        s[0],
+        s[1],
+        s[2],
+        -Vectors.dot(s, eye),
+        u[0],
+        u[1],
+        u[2],
+        -Vectors.dot(u, eye),
+        -f[0],
+        -f[1],
+        -f[2],
+        Vectors.dot(f, eye),
+        0,
+        0,
+        0,
+        1);
   }
 
   /**
    * A perspective projection to Vulkan clip space: depth 0 at {@code near} and 1 at {@code far}.
    * With {@code flipY}, eye-space +Y goes to clip -Y, the top of a Vulkan framebuffer, so an image
-   * rendered through a positive-height viewport is upright; without it +Y stays +Y (clip space
-   * with y up, as used for the projector, whose texture coordinates have v up).
+   * rendered through a positive-height viewport is upright; without it +Y stays +Y (clip space with
+   * y up, as used for the projector, whose texture coordinates have v up).
    */
-  public static Mat4 perspective(double fovYDegrees, double aspect, double near, double far,
-      boolean flipY) {
+  public static Mat4 perspective(
+      double fovYDegrees, double aspect, double near, double far, boolean flipY) {
     double f = 1.0 / Math.tan(Math.toRadians(fovYDegrees) / 2);
     double y = flipY ? -f : f;
-    return rows(f / aspect, 0, 0, 0,
-        0, y, 0, 0,
-        0, 0, far / (near - far), near * far / (near - far),
-        0, 0, -1, 0);
+    return rows(
+        f / aspect,
+        0,
+        0,
+        0,
+        0,
+        y,
+        0,
+        0,
+        0,
+        0,
+        far / (near - far),
+        near * far / (near - far),
+        0,
+        0,
+        -1,
+        0);
   }
 
   public double get(int row, int col) {
@@ -145,38 +171,118 @@ public final class Mat4 {
   public Mat4 inverse() {
     double[] a = m;
     double[] inv = new double[16];
-    inv[0] = a[5] * a[10] * a[15] - a[5] * a[11] * a[14] - a[9] * a[6] * a[15]
-        + a[9] * a[7] * a[14] + a[13] * a[6] * a[11] - a[13] * a[7] * a[10];
-    inv[4] = -a[4] * a[10] * a[15] + a[4] * a[11] * a[14] + a[8] * a[6] * a[15]
-        - a[8] * a[7] * a[14] - a[12] * a[6] * a[11] + a[12] * a[7] * a[10];
-    inv[8] = a[4] * a[9] * a[15] - a[4] * a[11] * a[13] - a[8] * a[5] * a[15]
-        + a[8] * a[7] * a[13] + a[12] * a[5] * a[11] - a[12] * a[7] * a[9];
-    inv[12] = -a[4] * a[9] * a[14] + a[4] * a[10] * a[13] + a[8] * a[5] * a[14]
-        - a[8] * a[6] * a[13] - a[12] * a[5] * a[10] + a[12] * a[6] * a[9];
-    inv[1] = -a[1] * a[10] * a[15] + a[1] * a[11] * a[14] + a[9] * a[2] * a[15]
-        - a[9] * a[3] * a[14] - a[13] * a[2] * a[11] + a[13] * a[3] * a[10];
-    inv[5] = a[0] * a[10] * a[15] - a[0] * a[11] * a[14] - a[8] * a[2] * a[15]
-        + a[8] * a[3] * a[14] + a[12] * a[2] * a[11] - a[12] * a[3] * a[10];
-    inv[9] = -a[0] * a[9] * a[15] + a[0] * a[11] * a[13] + a[8] * a[1] * a[15]
-        - a[8] * a[3] * a[13] - a[12] * a[1] * a[11] + a[12] * a[3] * a[9];
-    inv[13] = a[0] * a[9] * a[14] - a[0] * a[10] * a[13] - a[8] * a[1] * a[14]
-        + a[8] * a[2] * a[13] + a[12] * a[1] * a[10] - a[12] * a[2] * a[9];
-    inv[2] = a[1] * a[6] * a[15] - a[1] * a[7] * a[14] - a[5] * a[2] * a[15]
-        + a[5] * a[3] * a[14] + a[13] * a[2] * a[7] - a[13] * a[3] * a[6];
-    inv[6] = -a[0] * a[6] * a[15] + a[0] * a[7] * a[14] + a[4] * a[2] * a[15]
-        - a[4] * a[3] * a[14] - a[12] * a[2] * a[7] + a[12] * a[3] * a[6];
-    inv[10] = a[0] * a[5] * a[15] - a[0] * a[7] * a[13] - a[4] * a[1] * a[15]
-        + a[4] * a[3] * a[13] + a[12] * a[1] * a[7] - a[12] * a[3] * a[5];
-    inv[14] = -a[0] * a[5] * a[14] + a[0] * a[6] * a[13] + a[4] * a[1] * a[14]
-        - a[4] * a[2] * a[13] - a[12] * a[1] * a[6] + a[12] * a[2] * a[5];
-    inv[3] = -a[1] * a[6] * a[11] + a[1] * a[7] * a[10] + a[5] * a[2] * a[11]
-        - a[5] * a[3] * a[10] - a[9] * a[2] * a[7] + a[9] * a[3] * a[6];
-    inv[7] = a[0] * a[6] * a[11] - a[0] * a[7] * a[10] - a[4] * a[2] * a[11]
-        + a[4] * a[3] * a[10] + a[8] * a[2] * a[7] - a[8] * a[3] * a[6];
-    inv[11] = -a[0] * a[5] * a[11] + a[0] * a[7] * a[9] + a[4] * a[1] * a[11]
-        - a[4] * a[3] * a[9] - a[8] * a[1] * a[7] + a[8] * a[3] * a[5];
-    inv[15] = a[0] * a[5] * a[10] - a[0] * a[6] * a[9] - a[4] * a[1] * a[10]
-        + a[4] * a[2] * a[9] + a[8] * a[1] * a[6] - a[8] * a[2] * a[5];
+    inv[0] =
+        a[5] * a[10] * a[15]
+            - a[5] * a[11] * a[14]
+            - a[9] * a[6] * a[15]
+            + a[9] * a[7] * a[14]
+            + a[13] * a[6] * a[11]
+            - a[13] * a[7] * a[10];
+    inv[4] =
+        -a[4] * a[10] * a[15]
+            + a[4] * a[11] * a[14]
+            + a[8] * a[6] * a[15]
+            - a[8] * a[7] * a[14]
+            - a[12] * a[6] * a[11]
+            + a[12] * a[7] * a[10];
+    inv[8] =
+        a[4] * a[9] * a[15]
+            - a[4] * a[11] * a[13]
+            - a[8] * a[5] * a[15]
+            + a[8] * a[7] * a[13]
+            + a[12] * a[5] * a[11]
+            - a[12] * a[7] * a[9];
+    inv[12] =
+        -a[4] * a[9] * a[14]
+            + a[4] * a[10] * a[13]
+            + a[8] * a[5] * a[14]
+            - a[8] * a[6] * a[13]
+            - a[12] * a[5] * a[10]
+            + a[12] * a[6] * a[9];
+    inv[1] =
+        -a[1] * a[10] * a[15]
+            + a[1] * a[11] * a[14]
+            + a[9] * a[2] * a[15]
+            - a[9] * a[3] * a[14]
+            - a[13] * a[2] * a[11]
+            + a[13] * a[3] * a[10];
+    inv[5] =
+        a[0] * a[10] * a[15]
+            - a[0] * a[11] * a[14]
+            - a[8] * a[2] * a[15]
+            + a[8] * a[3] * a[14]
+            + a[12] * a[2] * a[11]
+            - a[12] * a[3] * a[10];
+    inv[9] =
+        -a[0] * a[9] * a[15]
+            + a[0] * a[11] * a[13]
+            + a[8] * a[1] * a[15]
+            - a[8] * a[3] * a[13]
+            - a[12] * a[1] * a[11]
+            + a[12] * a[3] * a[9];
+    inv[13] =
+        a[0] * a[9] * a[14]
+            - a[0] * a[10] * a[13]
+            - a[8] * a[1] * a[14]
+            + a[8] * a[2] * a[13]
+            + a[12] * a[1] * a[10]
+            - a[12] * a[2] * a[9];
+    inv[2] =
+        a[1] * a[6] * a[15]
+            - a[1] * a[7] * a[14]
+            - a[5] * a[2] * a[15]
+            + a[5] * a[3] * a[14]
+            + a[13] * a[2] * a[7]
+            - a[13] * a[3] * a[6];
+    inv[6] =
+        -a[0] * a[6] * a[15]
+            + a[0] * a[7] * a[14]
+            + a[4] * a[2] * a[15]
+            - a[4] * a[3] * a[14]
+            - a[12] * a[2] * a[7]
+            + a[12] * a[3] * a[6];
+    inv[10] =
+        a[0] * a[5] * a[15]
+            - a[0] * a[7] * a[13]
+            - a[4] * a[1] * a[15]
+            + a[4] * a[3] * a[13]
+            + a[12] * a[1] * a[7]
+            - a[12] * a[3] * a[5];
+    inv[14] =
+        -a[0] * a[5] * a[14]
+            + a[0] * a[6] * a[13]
+            + a[4] * a[1] * a[14]
+            - a[4] * a[2] * a[13]
+            - a[12] * a[1] * a[6]
+            + a[12] * a[2] * a[5];
+    inv[3] =
+        -a[1] * a[6] * a[11]
+            + a[1] * a[7] * a[10]
+            + a[5] * a[2] * a[11]
+            - a[5] * a[3] * a[10]
+            - a[9] * a[2] * a[7]
+            + a[9] * a[3] * a[6];
+    inv[7] =
+        a[0] * a[6] * a[11]
+            - a[0] * a[7] * a[10]
+            - a[4] * a[2] * a[11]
+            + a[4] * a[3] * a[10]
+            + a[8] * a[2] * a[7]
+            - a[8] * a[3] * a[6];
+    inv[11] =
+        -a[0] * a[5] * a[11]
+            + a[0] * a[7] * a[9]
+            + a[4] * a[1] * a[11]
+            - a[4] * a[3] * a[9]
+            - a[8] * a[1] * a[7]
+            + a[8] * a[3] * a[5];
+    inv[15] =
+        a[0] * a[5] * a[10]
+            - a[0] * a[6] * a[9]
+            - a[4] * a[1] * a[10]
+            + a[4] * a[2] * a[9]
+            + a[8] * a[1] * a[6]
+            - a[8] * a[2] * a[5];
     double det = a[0] * inv[0] + a[1] * inv[4] + a[2] * inv[8] + a[3] * inv[12];
     if (Math.abs(det) < 1e-300 || !Double.isFinite(det)) {
       throw new IllegalStateException("singular matrix " + this);
@@ -185,7 +291,9 @@ public final class Mat4 {
     return new Mat4(inv);
   }
 
-  /** The normal matrix: the inverse transpose, which maps normals (covectors) like this maps points. */
+  /**
+   * The normal matrix: the inverse transpose, which maps normals (covectors) like this maps points.
+   */
   public Mat4 inverseTranspose() {
     return inverse().transpose();
   }

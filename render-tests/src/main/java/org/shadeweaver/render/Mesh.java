@@ -6,14 +6,14 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 
 /**
- * An indexed triangle mesh in the harness's vertex layout ({@link HarnessInterface.Attribute}):
- * per vertex 12 floats, position (3), unit normal (3), unit tangent (3) with handedness {@code w}
- * (1), texture coordinate (2).
+ * An indexed triangle mesh in the harness's vertex layout ({@link HarnessInterface.Attribute}): per
+ * vertex 12 floats, position (3), unit normal (3), unit tangent (3) with handedness {@code w} (1),
+ * texture coordinate (2).
  *
  * <p>Conventions: triangles are counter-clockwise seen from the side the normals point to (the
- * outside); texture coordinates have v up the picture (OpenGL's, so {@code v = 0} is the bottom
- * row of a picture, see {@link Texture}); the tangent is {@code dP/du} made orthogonal to the
- * normal, and {@code w} is the sign with {@code dP/dv ~ w * cross(normal, tangent)} (MikkTSpace's
+ * outside); texture coordinates have v up the picture (OpenGL's, so {@code v = 0} is the bottom row
+ * of a picture, see {@link Texture}); the tangent is {@code dP/du} made orthogonal to the normal,
+ * and {@code w} is the sign with {@code dP/dv ~ w * cross(normal, tangent)} (MikkTSpace's
  * bitangent): +1 for the layouts made here, -1 where the texture is mirrored.
  */
 public record Mesh(float[] vertices, int[] indices) {
@@ -66,8 +66,12 @@ public record Mesh(float[] vertices, int[] indices) {
    * vertices, indices, little endian.
    */
   public byte[] toBytes() {
-    ByteBuffer b = HarnessInterface.MESH.start(vertices.length * HarnessInterface.FLOAT_BYTES
-        + indices.length * HarnessInterface.INDEX_BYTES, vertexCount(), indices.length);
+    ByteBuffer b =
+        HarnessInterface.MESH.start(
+            vertices.length * HarnessInterface.FLOAT_BYTES
+                + indices.length * HarnessInterface.INDEX_BYTES,
+            vertexCount(),
+            indices.length);
     for (float f : vertices) b.putFloat(f);
     for (int i : indices) b.putInt(i);
     return b.array();

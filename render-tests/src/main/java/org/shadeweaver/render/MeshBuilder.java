@@ -4,9 +4,8 @@ import java.util.Arrays;
 
 /**
  * Builds the scene meshes ({@link MeshKind} lists them): sphere, torus, plane, cube and (with
- * {@link Teapot}) the Utah teapot.
- * Vertices get positions, normals and texture coordinates; {@link #build} derives the tangent
- * frames from the texture coordinates.
+ * {@link Teapot}) the Utah teapot. Vertices get positions, normals and texture coordinates; {@link
+ * #build} derives the tangent frames from the texture coordinates.
  */
 public final class MeshBuilder {
   private double[] data = new double[8 * 64];
@@ -20,8 +19,8 @@ public final class MeshBuilder {
   }
 
   /**
-   * A UV sphere about the origin: u = longitude (0 at +Z, increasing toward +X), v = latitude
-   * from the south pole (0) to the north pole (1). The seam column is duplicated; the zero-area
+   * A UV sphere about the origin: u = longitude (0 at +Z, increasing toward +X), v = latitude from
+   * the south pole (0) to the north pole (1). The seam column is duplicated; the zero-area
    * triangles at the poles are left out.
    */
   public static Mesh sphere(double radius, int segments, int rings) {
@@ -32,8 +31,9 @@ public final class MeshBuilder {
       for (int i = 0; i <= segments; i++) {
         double u = (double) i / segments;
         double phi = 2 * Math.PI * u;
-        double[] n = {Math.sin(theta) * Math.sin(phi), Math.cos(theta),
-            Math.sin(theta) * Math.cos(phi)};
+        double[] n = {
+          Math.sin(theta) * Math.sin(phi), Math.cos(theta), Math.sin(theta) * Math.cos(phi)
+        };
         if (j == 0 || j == rings) n = new double[] {0, j == 0 ? -1 : 1, 0};
         b.vertex(Vectors.scale(n, radius), n, u, v);
       }
@@ -50,8 +50,8 @@ public final class MeshBuilder {
   }
 
   /**
-   * A torus about the Y axis: u around the axis (0 at +Z, toward +X), v around the tube (0 at
-   * the outer equator, then up over the top).
+   * A torus about the Y axis: u around the axis (0 at +Z, toward +X), v around the tube (0 at the
+   * outer equator, then up over the top).
    */
   public static Mesh torus(double major, double minor, int segments, int rings) {
     MeshBuilder b = new MeshBuilder();
@@ -74,8 +74,8 @@ public final class MeshBuilder {
   /** A square in the XZ plane facing +Y: u along +X, v along -Z (away from a camera at +Z). */
   public static Mesh plane(double size, int segments) {
     MeshBuilder b = new MeshBuilder();
-    b.face(new double[] {0, 1, 0}, new double[] {1, 0, 0}, new double[] {0, 0, -1}, size,
-        segments, 0);
+    b.face(
+        new double[] {0, 1, 0}, new double[] {1, 0, 0}, new double[] {0, 0, -1}, size, segments, 0);
     return b.build();
   }
 
@@ -84,23 +84,28 @@ public final class MeshBuilder {
     MeshBuilder b = new MeshBuilder();
     double[][] normals = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     for (double[] n : normals) {
-      double[] up = n[1] > 0 ? new double[] {0, 0, -1} : n[1] < 0 ? new double[] {0, 0, 1}
-          : new double[] {0, 1, 0};
+      double[] up =
+          n[1] > 0
+              ? new double[] {0, 0, -1}
+              : n[1] < 0 ? new double[] {0, 0, 1} : new double[] {0, 1, 0};
       b.face(n, Vectors.cross(up, n), up, size, 1, size / 2);
     }
     return b.build();
   }
 
   /** A square of side {@code size} centred at {@code n * offset}, u along {@code du}. */
-  private void face(double[] n, double[] du, double[] dv, double size, int segments,
-      double offset) {
+  private void face(
+      double[] n, double[] du, double[] dv, double size, int segments, double offset) {
     int first = vertexCount;
     for (int j = 0; j <= segments; j++) {
       double v = (double) j / segments;
       for (int i = 0; i <= segments; i++) {
         double u = (double) i / segments;
-        double[] p = Vectors.add(Vectors.scale(n, offset),
-            Vectors.add(Vectors.scale(du, (u - 0.5) * size), Vectors.scale(dv, (v - 0.5) * size)));
+        double[] p =
+            Vectors.add(
+                Vectors.scale(n, offset),
+                Vectors.add(
+                    Vectors.scale(du, (u - 0.5) * size), Vectors.scale(dv, (v - 0.5) * size)));
         vertex(p, n, u, v);
       }
     }
@@ -141,8 +146,8 @@ public final class MeshBuilder {
   }
 
   /**
-   * The mesh without zero-area triangles and with each triangle wound counter-clockwise around
-   * its vertices' normals, for surfaces whose parameterization does not fix the winding.
+   * The mesh without zero-area triangles and with each triangle wound counter-clockwise around its
+   * vertices' normals, for surfaces whose parameterization does not fix the winding.
    */
   Mesh buildOriented() {
     int kept = 0;
@@ -152,8 +157,10 @@ public final class MeshBuilder {
       int c = indices[t + 2];
       double[] pa = point(a);
       double[] face = Vectors.cross(Vectors.sub(point(b), pa), Vectors.sub(point(c), pa));
-      double scale = Math.max(Vectors.dot(Vectors.sub(point(b), pa), Vectors.sub(point(b), pa)),
-          Vectors.dot(Vectors.sub(point(c), pa), Vectors.sub(point(c), pa)));
+      double scale =
+          Math.max(
+              Vectors.dot(Vectors.sub(point(b), pa), Vectors.sub(point(b), pa)),
+              Vectors.dot(Vectors.sub(point(c), pa), Vectors.sub(point(c), pa)));
       if (Vectors.length(face) <= 1e-12 * scale || scale == 0) continue;
       double[] n = Vectors.add(Vectors.add(normalOf(a), normalOf(b)), normalOf(c));
       boolean flip = Vectors.dot(face, n) < 0;
@@ -179,8 +186,8 @@ public final class MeshBuilder {
     double[] normals = new double[vertexCount * 3];
     double[] uvs = new double[vertexCount * 2];
     for (int i = 0; i < vertexCount; i++) {
-      double[] n = Vectors.normalize(new double[] {data[i * 8 + 3], data[i * 8 + 4],
-          data[i * 8 + 5]});
+      double[] n =
+          Vectors.normalize(new double[] {data[i * 8 + 3], data[i * 8 + 4], data[i * 8 + 5]});
       for (int k = 0; k < 3; k++) {
         positions[i * 3 + k] = data[i * 8 + k];
         normals[i * 3 + k] = n[k];
@@ -198,12 +205,15 @@ public final class MeshBuilder {
     return new Mesh(v, tri);
   }
 
-  /** Writes {@code values} ({@code a.components()} a vertex) into the vertices' slots of {@code a}. */
+  /**
+   * Writes {@code values} ({@code a.components()} a vertex) into the vertices' slots of {@code a}.
+   */
   private static void put(float[] vertices, HarnessInterface.Attribute a, double[] values) {
     int n = a.components();
     int offset = a.offset();
     for (int i = 0; i < values.length / n; i++) {
-      for (int k = 0; k < n; k++) vertices[i * Mesh.STRIDE + offset + k] = (float) values[i * n + k];
+      for (int k = 0; k < n; k++)
+        vertices[i * Mesh.STRIDE + offset + k] = (float) values[i * n + k];
     }
   }
 }

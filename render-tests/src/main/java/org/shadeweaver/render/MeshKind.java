@@ -15,19 +15,37 @@ import java.util.function.Function;
  * Javadoc is checked against {@link #synopsis()}.
  */
 public enum MeshKind {
-  SPHERE("sphere", spec -> MeshBuilder.sphere(spec.get("radius"), (int) spec.get("segments"),
-      (int) spec.get("rings")),
-      positive("radius", 1), count("segments", 64, 3), count("rings", 32, 2)),
-  TORUS("torus", spec -> MeshBuilder.torus(spec.get("major"), spec.get("minor"),
-      (int) spec.get("segments"), (int) spec.get("rings")),
-      positive("major", 1), positive("minor", 0.35), count("segments", 64, 3),
+  SPHERE(
+      "sphere",
+      spec ->
+          MeshBuilder.sphere(
+              spec.get("radius"), (int) spec.get("segments"), (int) spec.get("rings")),
+      positive("radius", 1),
+      count("segments", 64, 3),
+      count("rings", 32, 2)),
+  TORUS(
+      "torus",
+      spec ->
+          MeshBuilder.torus(
+              spec.get("major"),
+              spec.get("minor"),
+              (int) spec.get("segments"),
+              (int) spec.get("rings")),
+      positive("major", 1),
+      positive("minor", 0.35),
+      count("segments", 64, 3),
       count("rings", 32, 3)),
-  PLANE("plane", spec -> MeshBuilder.plane(spec.get("size"), (int) spec.get("segments")),
-      positive("size", 2), count("segments", 1, 1)),
-  CUBE("cube", spec -> MeshBuilder.cube(spec.get("size")),
-      positive("size", 1)),
-  TEAPOT("teapot", spec -> Teapot.mesh((int) spec.get("subdivisions"), spec.get("scale")),
-      count("subdivisions", 8, 1), positive("scale", 1));
+  PLANE(
+      "plane",
+      spec -> MeshBuilder.plane(spec.get("size"), (int) spec.get("segments")),
+      positive("size", 2),
+      count("segments", 1, 1)),
+  CUBE("cube", spec -> MeshBuilder.cube(spec.get("size")), positive("size", 1)),
+  TEAPOT(
+      "teapot",
+      spec -> Teapot.mesh((int) spec.get("subdivisions"), spec.get("scale")),
+      count("subdivisions", 8, 1),
+      positive("scale", 1));
 
   private final String keyword;
   private final Function<Scene.MeshSpec, Mesh> builder;

@@ -21,21 +21,21 @@ import org.shadeweaver.validate.GlslangValidator;
 /**
  * The files the harness {@code weaver-render} needs for one scene and one pair of woven shaders,
  * written into a work folder, and the harness arguments that name them. The one entry point is
- * {@link #prepare}; the caller compiles the two shaders to SPIR-V and passes their paths to
- * {@link #arguments}.
+ * {@link #prepare}; the caller compiles the two shaders to SPIR-V and passes their paths to {@link
+ * #arguments}.
  *
  * <p>Written ({@link HarnessInterface} has the formats and bindings): {@code mesh.bin} (WVMESH1);
  * {@code vs.bin} and {@code fs.bin}, each stage's std140 uniform block (only for a stage with
  * uniforms; binding 0 and 1); one {@code tex-B-NAME.tex} (WVTEX1) per sampler binding B of either
- * stage; and with a {@code shadow} statement whose sampler a shader reads,
- * {@code shadow.vert.spv} (compiled from {@link #SHADOW_VERTEX_GLSL} with glslangValidator) and
- * {@code shadow.bin} (its block: {@code matLightO2C}). A sampler the scene does not give is bound
- * to a 1x1 texture, a flat normal (0.5, 0.5, 1, 1) when its name contains "normal", else white,
- * with a warning.
+ * stage; and with a {@code shadow} statement whose sampler a shader reads, {@code shadow.vert.spv}
+ * (compiled from {@link #SHADOW_VERTEX_GLSL} with glslangValidator) and {@code shadow.bin} (its
+ * block: {@code matLightO2C}). A sampler the scene does not give is bound to a 1x1 texture, a flat
+ * normal (0.5, 0.5, 1, 1) when its name contains "normal", else white, with a warning.
  */
 public final class RenderInputs {
   /** The depth-only vertex shader of the shadow pre-pass: the mesh seen by the projector. */
-  public static final String SHADOW_VERTEX_GLSL = """
+  public static final String SHADOW_VERTEX_GLSL =
+      """
       #version 450
       layout(std140, set = %d, binding = %d) uniform ShadowBlock {
         mat4 matLightO2C;
@@ -44,8 +44,12 @@ public final class RenderInputs {
       void main(void) {
         gl_Position = matLightO2C * vec4(position, 1.0);
       }
-      """.formatted(HarnessInterface.DESCRIPTOR_SET, HarnessInterface.SHADOW_UNIFORMS_BINDING,
-      HarnessInterface.Attribute.POSITION.location(), HarnessInterface.Attribute.POSITION.glslType());
+      """
+          .formatted(
+              HarnessInterface.DESCRIPTOR_SET,
+              HarnessInterface.SHADOW_UNIFORMS_BINDING,
+              HarnessInterface.Attribute.POSITION.location(),
+              HarnessInterface.Attribute.POSITION.glslType());
 
   /** One texture the harness binds. */
   public record BoundTexture(int binding, boolean cube, Path file) {}
@@ -59,8 +63,15 @@ public final class RenderInputs {
   private final Path shadowUniforms;
   private final int shadowBinding;
 
-  private RenderInputs(Scene scene, Path mesh, Path vertexUniforms, Path fragmentUniforms,
-      List<BoundTexture> textures, Path shadowVertex, Path shadowUniforms, int shadowBinding) {
+  private RenderInputs(
+      Scene scene,
+      Path mesh,
+      Path vertexUniforms,
+      Path fragmentUniforms,
+      List<BoundTexture> textures,
+      Path shadowVertex,
+      Path shadowUniforms,
+      int shadowBinding) {
     this.scene = scene;
     this.mesh = mesh;
     this.vertexUniforms = vertexUniforms;
@@ -81,8 +92,12 @@ public final class RenderInputs {
    * pre-pass; report unused scene entries; compile the shadow pre-pass when a sampler reads it;
    * write the files.
    */
-  public static RenderInputs prepare(Scene scene, ShaderInterface vertex, ShaderInterface fragment,
-      Path workDir, Diagnostics diagnostics) {
+  public static RenderInputs prepare(
+      Scene scene,
+      ShaderInterface vertex,
+      ShaderInterface fragment,
+      Path workDir,
+      Diagnostics diagnostics) {
     SceneBinder binder = new SceneBinder(scene, diagnostics);
     byte[] vs = vertex == null ? null : binder.pack(vertex);
     byte[] fs = fragment == null ? null : binder.pack(fragment);
@@ -102,13 +117,15 @@ public final class RenderInputs {
       Path vsFile = write(workDir.resolve("vs.bin"), vs);
       Path fsFile = write(workDir.resolve("fs.bin"), fs);
       List<BoundTexture> files = samplers.write(workDir);
-      Path shadowVert = shadow == null ? null
-          : write(workDir.resolve("shadow.vert.spv"), shadow.spirv());
+      Path shadowVert =
+          shadow == null ? null : write(workDir.resolve("shadow.vert.spv"), shadow.spirv());
       Path shadowBin = shadow == null ? null : write(workDir.resolve("shadow.bin"), shadow.block());
-      return new RenderInputs(scene, meshFile, vsFile, fsFile, files, shadowVert, shadowBin,
-          samplers.shadowBinding);
+      return new RenderInputs(
+          scene, meshFile, vsFile, fsFile, files, shadowVert, shadowBin, samplers.shadowBinding);
     } catch (IOException e) {
-      diagnostics.error(DiagnosticCode.SCENE_WRITE_FAILED, new Position(workDir.toString(), 0, 0),
+      diagnostics.error(
+          DiagnosticCode.SCENE_WRITE_FAILED,
+          new Position(workDir.toString(), 0, 0),
           "cannot write the render inputs: " + e.getMessage());
       return null;
     }
@@ -160,8 +177,9 @@ public final class RenderInputs {
       binder.markUsed(v.name());
       binder.markProjectorUsed();
       if (isCube(v)) {
-        binder.error(scene.shadow().position(), "'" + v.name()
-            + "' is a samplerCube in the shader; a shadow map is 2D");
+        binder.error(
+            scene.shadow().position(),
+            "'" + v.name() + "' is a samplerCube in the shader; a shadow map is 2D");
         failed = true;
       }
       shadowBinding = v.binding();
@@ -173,9 +191,16 @@ public final class RenderInputs {
       if (spec == null) return placeholder(v);
       binder.markUsed(v.name());
       if (spec.isCube() != isCube(v)) {
-        binder.error(spec.position(), "'" + v.name() + "' is a " + v.glslType()
-            + " in the shader, but texture kind '" + spec.kind().keyword() + "' makes a "
-            + (spec.isCube() ? "cube map" : "2D texture"));
+        binder.error(
+            spec.position(),
+            "'"
+                + v.name()
+                + "' is a "
+                + v.glslType()
+                + " in the shader, but texture kind '"
+                + spec.kind().keyword()
+                + "' makes a "
+                + (spec.isCube() ? "cube map" : "2D texture"));
         return null;
       }
       return build(spec, scene, built, binder, diagnostics);
@@ -188,15 +213,27 @@ public final class RenderInputs {
     private Texture placeholder(ShaderVariable v) {
       if (scene.uniforms().containsKey(v.name())) {
         binder.markUsed(v.name());
-        binder.error(scene.uniforms().get(v.name()).position(), "'" + v.name() + "' is a "
-            + v.glslType() + " in the shader; give it with 'texture', not 'uniform'");
+        binder.error(
+            scene.uniforms().get(v.name()).position(),
+            "'"
+                + v.name()
+                + "' is a "
+                + v.glslType()
+                + " in the shader; give it with 'texture', not 'uniform'");
         return null;
       }
       boolean normal = v.name().toLowerCase(Locale.ROOT).contains("normal");
-      diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, new Position(scene.path(), 0, 0),
-          "sampler '" + v.name() + "' (" + v.glslType() + "): the scene gives no texture; using"
+      diagnostics.warning(
+          DiagnosticCode.SCENE_DEFAULTED,
+          new Position(scene.path(), 0, 0),
+          "sampler '"
+              + v.name()
+              + "' ("
+              + v.glslType()
+              + "): the scene gives no texture; using"
               + (normal ? " a flat normal" : " white"));
-      return normal ? Texture.solid(isCube(v), 0.5, 0.5, 1, 1)
+      return normal
+          ? Texture.solid(isCube(v), 0.5, 0.5, 1, 1)
           : Texture.solid(isCube(v), 1, 1, 1, 1);
     }
 
@@ -221,27 +258,37 @@ public final class RenderInputs {
   private record ShadowPass(byte[] spirv, byte[] block) {
     /** Compiles {@link #SHADOW_VERTEX_GLSL} and packs {@code matLightO2C}; null on error. */
     static ShadowPass compile(Scene scene, SceneBinder binder, Diagnostics diagnostics) {
-      GlslangValidator.Result r = new GlslangValidator().validate(SHADOW_VERTEX_GLSL,
-          List.of("-V", "-S", "vert"), true);
+      GlslangValidator.Result r =
+          new GlslangValidator().validate(SHADOW_VERTEX_GLSL, List.of("-V", "-S", "vert"), true);
       if (!r.accepted()) {
-        diagnostics.error(DiagnosticCode.SCENE_TOOL_MISSING, scene.shadow().position(),
+        diagnostics.error(
+            DiagnosticCode.SCENE_TOOL_MISSING,
+            scene.shadow().position(),
             "cannot compile the shadow pre-pass vertex shader: " + r.output().strip());
         return null;
       }
-      Mat4 light = scene.projector() == null ? Mat4.identity()
-          : binder.projectorMatrix("C").times(scene.model().matrix());
+      Mat4 light =
+          scene.projector() == null
+              ? Mat4.identity()
+              : binder.projectorMatrix("C").times(scene.model().matrix());
       ByteBuffer block = ByteBuffer.allocate(64).order(ByteOrder.LITTLE_ENDIAN);
       Std140.put(block, 0, Std140.shape("mat4"), light.columnMajor());
       if (scene.projector() == null) {
-        diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, scene.shadow().position(),
+        diagnostics.warning(
+            DiagnosticCode.SCENE_DEFAULTED,
+            scene.shadow().position(),
             "the shadow map needs a 'projector'; using the identity");
       }
       return new ShadowPass(r.spirv(), block.array());
     }
   }
 
-  private static Texture build(Scene.TextureSpec spec, Scene scene, Map<String, Texture> built,
-      SceneBinder binder, Diagnostics diagnostics) {
+  private static Texture build(
+      Scene.TextureSpec spec,
+      Scene scene,
+      Map<String, Texture> built,
+      SceneBinder binder,
+      Diagnostics diagnostics) {
     Texture done = built.get(spec.name());
     if (done != null) return done;
     if (spec.kind().argument() == TextureKind.Argument.TEXTURE) {
@@ -262,24 +309,46 @@ public final class RenderInputs {
 
   /** The harness arguments (without the program name) for these inputs and the given shaders. */
   public List<String> arguments(Path vertexSpirv, Path fragmentSpirv, Path outImage) {
-    List<String> a = new ArrayList<>(List.of("--vert", vertexSpirv.toString(), "--frag",
-        fragmentSpirv.toString(), "--mesh", mesh.toString(), "--out", outImage.toString()));
+    List<String> a =
+        new ArrayList<>(
+            List.of(
+                "--vert",
+                vertexSpirv.toString(),
+                "--frag",
+                fragmentSpirv.toString(),
+                "--mesh",
+                mesh.toString(),
+                "--out",
+                outImage.toString()));
     if (vertexUniforms != null) a.addAll(List.of("--vs-uniforms", vertexUniforms.toString()));
     if (fragmentUniforms != null) a.addAll(List.of("--fs-uniforms", fragmentUniforms.toString()));
     for (BoundTexture t : textures) {
-      a.addAll(List.of("--texture", t.binding() + ":" + (t.cube() ? "cube" : "2d") + ":"
-          + t.file()));
+      a.addAll(
+          List.of("--texture", t.binding() + ":" + (t.cube() ? "cube" : "2d") + ":" + t.file()));
     }
     if (shadowVertex != null) {
-      a.addAll(List.of("--shadow-vert", shadowVertex.toString(), "--shadow-uniforms",
-          shadowUniforms.toString(), "--shadow-size", Integer.toString(scene.shadow().size()),
-          "--shadow-binding", Integer.toString(shadowBinding)));
+      a.addAll(
+          List.of(
+              "--shadow-vert",
+              shadowVertex.toString(),
+              "--shadow-uniforms",
+              shadowUniforms.toString(),
+              "--shadow-size",
+              Integer.toString(scene.shadow().size()),
+              "--shadow-binding",
+              Integer.toString(shadowBinding)));
     }
-    a.addAll(List.of("--width", Integer.toString(scene.width()), "--height",
-        Integer.toString(scene.height())));
+    a.addAll(
+        List.of(
+            "--width",
+            Integer.toString(scene.width()),
+            "--height",
+            Integer.toString(scene.height())));
     double[] c = scene.background();
-    a.addAll(List.of("--clear", String.format(Locale.ROOT, "%s,%s,%s,%s", num(c[0]), num(c[1]),
-        num(c[2]), num(c[3]))));
+    a.addAll(
+        List.of(
+            "--clear",
+            String.format(Locale.ROOT, "%s,%s,%s,%s", num(c[0]), num(c[1]), num(c[2]), num(c[3]))));
     return a;
   }
 

@@ -23,26 +23,32 @@ import org.shadeweaver.space.SpaceModel;
 import org.shadeweaver.validate.GlslangValidator;
 
 /**
- * Renders a tree with a scene: weaves both stages for Vulkan with the transforms the scene (or
- * the options) declare unitary ({@link SceneSpaces}), compiles them with glslang, lets the scene
+ * Renders a tree with a scene: weaves both stages for Vulkan with the transforms the scene (or the
+ * options) declare unitary ({@link SceneSpaces}), compiles them with glslang, lets the scene
  * compute what the shaders' interfaces ask for, and runs the {@code weaver-render} harness on
- * lavapipe. Optionally renders a hand-written shader for comparison: a fragment shader alone,
- * with the woven vertex stage and the woven interface's inputs; or a hand-written pair, vertex
- * and fragment, with its own varyings and uniforms, bound by the scene by name and the atom
- * library's types ({@link HandWrittenStage}).
+ * lavapipe. Optionally renders a hand-written shader for comparison: a fragment shader alone, with
+ * the woven vertex stage and the woven interface's inputs; or a hand-written pair, vertex and
+ * fragment, with its own varyings and uniforms, bound by the scene by name and the atom library's
+ * types ({@link HandWrittenStage}).
  */
 public final class RenderJob {
   /**
-   * Where the harness is, how big, how many frames (timed), whether under the validation layer,
-   * and what the command line declares about spaces.
+   * Where the harness is, how big, how many frames (timed), whether under the validation layer, and
+   * what the command line declares about spaces.
    *
    * @param width the image size, or 0 for the scene's
-   * @param unitary transforms declared unitary instead of the scene's {@code unitary} statement,
-   *     or null to take the scene's
+   * @param unitary transforms declared unitary instead of the scene's {@code unitary} statement, or
+   *     null to take the scene's
    * @param costOrder how space inference ranks programs, or null for the default
    */
-  public record Options(Path harness, int width, int height, int frames, boolean validation,
-      Set<String> unitary, CostOrder costOrder) {
+  public record Options(
+      Path harness,
+      int width,
+      int height,
+      int frames,
+      boolean validation,
+      Set<String> unitary,
+      CostOrder costOrder) {
     public Options {
       unitary = unitary == null ? null : Collections.unmodifiableSet(new LinkedHashSet<>(unitary));
     }
@@ -67,7 +73,11 @@ public final class RenderJob {
   public record Reference(Path fragment, Path vertex) {}
 
   /** One rendered image with the device it ran on and its frame times. */
-  public record Frame(RenderedImage image, String device, String driver, List<Double> frameMillis,
+  public record Frame(
+      RenderedImage image,
+      String device,
+      String driver,
+      List<Double> frameMillis,
       double medianMillis) {}
 
   /**
@@ -84,11 +94,27 @@ public final class RenderJob {
 
   private RenderJob() {}
 
-  /** {@link #render(Weaver, Path, Path, Reference, Options, Path, Diagnostics)} with a fragment reference. */
-  public static Outcome render(Weaver weaver, Path tree, Path scenePath, Path reference,
-      Options options, Path workDir, Diagnostics diagnostics) throws IOException {
-    return render(weaver, tree, scenePath, reference == null ? null : new Reference(reference, null),
-        options, workDir, diagnostics);
+  /**
+   * {@link #render(Weaver, Path, Path, Reference, Options, Path, Diagnostics)} with a fragment
+   * reference.
+   */
+  public static Outcome render(
+      Weaver weaver,
+      Path tree,
+      Path scenePath,
+      Path reference,
+      Options options,
+      Path workDir,
+      Diagnostics diagnostics)
+      throws IOException {
+    return render(
+        weaver,
+        tree,
+        scenePath,
+        reference == null ? null : new Reference(reference, null),
+        options,
+        workDir,
+        diagnostics);
   }
 
   /**
@@ -96,8 +122,15 @@ public final class RenderJob {
    * reporting a problem (the scene, its unitary declarations, weaving, compiling, binding, the
    * harness).
    */
-  public static Outcome render(Weaver weaver, Path tree, Path scenePath, Reference reference,
-      Options options, Path workDir, Diagnostics diagnostics) throws IOException {
+  public static Outcome render(
+      Weaver weaver,
+      Path tree,
+      Path scenePath,
+      Reference reference,
+      Options options,
+      Path workDir,
+      Diagnostics diagnostics)
+      throws IOException {
     Scene scene = new SceneParser(diagnostics).read(scenePath);
     if (scene == null || diagnostics.hasErrors()) return null;
     SpaceModel spaces = SceneSpaces.declared(scene, options.unitary(), diagnostics);
@@ -107,40 +140,59 @@ public final class RenderJob {
     if (!woven.succeeded()) return null;
     if (options.width() > 0) scene = scene.withSize(options.width(), options.height());
     Files.createDirectories(workDir);
-    RenderInputs inputs = RenderInputs.prepare(scene, woven.vertex().shaderInterface(),
-        woven.shaderInterface(), workDir, diagnostics);
+    RenderInputs inputs =
+        RenderInputs.prepare(
+            scene, woven.vertex().shaderInterface(), woven.shaderInterface(), workDir, diagnostics);
     if (inputs == null || diagnostics.hasErrors()) return null;
-    Path vert = compile(woven.vertex().glsl(), Stage.VERTEX, workDir.resolve("woven.vert.spv"), tree, diagnostics);
-    Path frag = compile(woven.glsl(), Stage.FRAGMENT, workDir.resolve("woven.frag.spv"), tree, diagnostics);
+    Path vert =
+        compile(
+            woven.vertex().glsl(),
+            Stage.VERTEX,
+            workDir.resolve("woven.vert.spv"),
+            tree,
+            diagnostics);
+    Path frag =
+        compile(woven.glsl(), Stage.FRAGMENT, workDir.resolve("woven.frag.spv"), tree, diagnostics);
     if (vert == null || frag == null) return null;
     Frame wovenFrame = run(inputs, vert, frag, workDir.resolve("woven.img"), options, diagnostics);
     if (wovenFrame == null) return null;
     if (reference == null) return new Outcome(wovenFrame, null, woven);
-    Frame referenceFrame = reference.vertex() == null
-        ? renderFragment(reference.fragment(), inputs, vert, options, workDir, diagnostics)
-        : renderPair(reference, weaver, scene, options, workDir, diagnostics);
+    Frame referenceFrame =
+        reference.vertex() == null
+            ? renderFragment(reference.fragment(), inputs, vert, options, workDir, diagnostics)
+            : renderPair(reference, weaver, scene, options, workDir, diagnostics);
     return referenceFrame == null ? null : new Outcome(wovenFrame, referenceFrame, woven);
   }
 
   /** The weave a render asks for: both stages, Vulkan, the declared spaces. */
   public static WeaveRequest request(Path tree, SpaceModel spaces, Options options) {
-    WeaveRequest r = WeaveRequest.of(tree).withProfile(Profile.VULKAN).withVertexStage(true)
-        .withSpaces(spaces);
+    WeaveRequest r =
+        WeaveRequest.of(tree).withProfile(Profile.VULKAN).withVertexStage(true).withSpaces(spaces);
     return options.costOrder() == null ? r : r.withCostOrder(options.costOrder());
   }
 
   /** A hand-written fragment shader with the woven vertex stage and the woven inputs. */
-  private static Frame renderFragment(Path reference, RenderInputs inputs, Path vert,
-      Options options, Path workDir, Diagnostics diagnostics) throws IOException {
+  private static Frame renderFragment(
+      Path reference,
+      RenderInputs inputs,
+      Path vert,
+      Options options,
+      Path workDir,
+      Diagnostics diagnostics)
+      throws IOException {
     String hand;
     try {
       hand = Files.readString(reference);
     } catch (IOException e) {
-      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(reference.toString(), 1, 1),
+      diagnostics.error(
+          DiagnosticCode.FILE_UNREADABLE,
+          new Position(reference.toString(), 1, 1),
           "cannot read the reference shader");
       return null;
     }
-    Path handFrag = compile(hand, Stage.FRAGMENT, workDir.resolve("reference.frag.spv"), reference, diagnostics);
+    Path handFrag =
+        compile(
+            hand, Stage.FRAGMENT, workDir.resolve("reference.frag.spv"), reference, diagnostics);
     if (handFrag == null) return null;
     return run(inputs, vert, handFrag, workDir.resolve("reference.img"), options, diagnostics);
   }
@@ -149,56 +201,85 @@ public final class RenderJob {
    * A hand-written pair: both stages compiled and reflected, typed by the weaver's atom library,
    * bound by the same scene into {@code reference/} of the work folder.
    */
-  private static Frame renderPair(Reference reference, Weaver weaver, Scene scene, Options options,
-      Path workDir, Diagnostics diagnostics) throws IOException {
-    HandWrittenStage v = HandWrittenStage.compile(reference.vertex(), Stage.VERTEX, weaver.library(),
-        diagnostics);
-    HandWrittenStage f = HandWrittenStage.compile(reference.fragment(), Stage.FRAGMENT,
-        weaver.library(), diagnostics);
+  private static Frame renderPair(
+      Reference reference,
+      Weaver weaver,
+      Scene scene,
+      Options options,
+      Path workDir,
+      Diagnostics diagnostics)
+      throws IOException {
+    HandWrittenStage v =
+        HandWrittenStage.compile(reference.vertex(), Stage.VERTEX, weaver.library(), diagnostics);
+    HandWrittenStage f =
+        HandWrittenStage.compile(
+            reference.fragment(), Stage.FRAGMENT, weaver.library(), diagnostics);
     if (v == null || f == null || !HandWrittenStage.checkLinked(v, f, diagnostics)) return null;
     Path dir = workDir.resolve("reference");
-    RenderInputs inputs = RenderInputs.prepare(scene, v.shaderInterface(), f.shaderInterface(), dir,
-        diagnostics);
+    RenderInputs inputs =
+        RenderInputs.prepare(scene, v.shaderInterface(), f.shaderInterface(), dir, diagnostics);
     if (inputs == null || diagnostics.hasErrors()) return null;
     Path vert = Files.write(dir.resolve("reference.vert.spv"), v.spirv());
     Path frag = Files.write(dir.resolve("reference.frag.spv"), f.spirv());
     return run(inputs, vert, frag, dir.resolve("reference.img"), options, diagnostics);
   }
 
-  private static Path compile(String glsl, Stage stage, Path out, Path source, Diagnostics diagnostics)
-      throws IOException {
+  private static Path compile(
+      String glsl, Stage stage, Path out, Path source, Diagnostics diagnostics) throws IOException {
     GlslangValidator.Result r = new GlslangValidator().validate(glsl, Profile.VULKAN, stage);
     if (!r.accepted() || r.spirv() == null) {
-      diagnostics.error(r.status() == GlslangValidator.Status.TOOL_MISSING
-          ? DiagnosticCode.VALIDATION_TOOL_MISSING : DiagnosticCode.VALIDATION_REJECTED,
-          new Position(source.toString(), 1, 1), "glslangValidator did not compile the "
-          + stage.name().toLowerCase(java.util.Locale.ROOT) + " stage: " + r.output());
+      diagnostics.error(
+          r.status() == GlslangValidator.Status.TOOL_MISSING
+              ? DiagnosticCode.VALIDATION_TOOL_MISSING
+              : DiagnosticCode.VALIDATION_REJECTED,
+          new Position(source.toString(), 1, 1),
+          "glslangValidator did not compile the "
+              + stage.name().toLowerCase(java.util.Locale.ROOT)
+              + " stage: "
+              + r.output());
       return null;
     }
     Files.write(out, r.spirv());
     return out;
   }
 
-  private static final Pattern FRAME = Pattern.compile(
-      Pattern.quote(HarnessInterface.TIMINGS.frame()) + " \\d+ "
-      + Pattern.quote(HarnessInterface.TIMINGS.cpu()) + " ([0-9.eE+-]+)");
+  private static final Pattern FRAME =
+      Pattern.compile(
+          Pattern.quote(HarnessInterface.TIMINGS.frame())
+              + " \\d+ "
+              + Pattern.quote(HarnessInterface.TIMINGS.cpu())
+              + " ([0-9.eE+-]+)");
 
-  private static Frame run(RenderInputs inputs, Path vert, Path frag, Path image, Options options,
-      Diagnostics diagnostics) throws IOException {
+  private static Frame run(
+      RenderInputs inputs,
+      Path vert,
+      Path frag,
+      Path image,
+      Options options,
+      Diagnostics diagnostics)
+      throws IOException {
     if (!Files.isExecutable(options.harness())) {
-      diagnostics.error(DiagnosticCode.VALIDATION_TOOL_MISSING, new Position(options.harness().toString(), 1, 1),
+      diagnostics.error(
+          DiagnosticCode.VALIDATION_TOOL_MISSING,
+          new Position(options.harness().toString(), 1, 1),
           "the weaver-render harness is not built; build it with: cmake -S render-tests/harness -B"
-          + " render-tests/harness/build && cmake --build render-tests/harness/build");
+              + " render-tests/harness/build && cmake --build render-tests/harness/build");
       return null;
     }
     Path timings = image.resolveSibling(image.getFileName() + ".timings.txt");
     List<String> args = new ArrayList<>(inputs.arguments(vert, frag, image));
-    args.addAll(List.of("--frames", Integer.toString(Math.max(1, options.frames())), "--timings",
-        timings.toString()));
+    args.addAll(
+        List.of(
+            "--frames",
+            Integer.toString(Math.max(1, options.frames())),
+            "--timings",
+            timings.toString()));
     if (options.validation()) args.add("--validation");
     WeaverRender.Result r = new WeaverRender(options.harness()).run(args, 300);
     if (!r.ok()) {
-      diagnostics.error(DiagnosticCode.VALIDATION_REJECTED, new Position(options.harness().toString(), 1, 1),
+      diagnostics.error(
+          DiagnosticCode.VALIDATION_REJECTED,
+          new Position(options.harness().toString(), 1, 1),
           "weaver-render failed (exit " + r.exitCode() + "):\n" + r.output().strip());
       return null;
     }

@@ -32,8 +32,16 @@ public record RenderedImage(int width, int height, float[] rgba) {
     long h = format.field(bytes, "height");
     long size = format.headerBytes() + w * h * HarnessInterface.TEXEL_BYTES;
     if (w == 0 || h == 0 || size != bytes.length) {
-      throw new IOException(file + ": a " + w + "x" + h + " image needs " + size
-          + " bytes, the file has " + bytes.length);
+      throw new IOException(
+          file
+              + ": a "
+              + w
+              + "x"
+              + h
+              + " image needs "
+              + size
+              + " bytes, the file has "
+              + bytes.length);
     }
     ByteBuffer b = ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN);
     float[] rgba = new float[(int) (w * h * 4)];
@@ -58,8 +66,9 @@ public record RenderedImage(int width, int height, float[] rgba) {
 
   /** The sRGB-encoded 8-bit picture, with alpha ({@code TYPE_INT_ARGB}) or without. */
   public BufferedImage toBufferedImage(boolean alpha) {
-    BufferedImage image = new BufferedImage(width, height,
-        alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
+    BufferedImage image =
+        new BufferedImage(
+            width, height, alpha ? BufferedImage.TYPE_INT_ARGB : BufferedImage.TYPE_INT_RGB);
     for (int y = 0; y < height; y++) {
       for (int x = 0; x < width; x++) {
         int i = (y * width + x) * 4;

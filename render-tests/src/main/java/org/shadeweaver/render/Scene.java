@@ -7,11 +7,11 @@ import java.util.Map;
 import org.shadeweaver.source.Position;
 
 /**
- * What a scene file describes: one mesh, its model transform, a camera, a point light, an
- * optional projector (the light's view for projective textures and shadow maps), uniform values,
- * textures, an optional shadow map, the background, the image size, and the transforms the scene
- * declares unitary (space-free shading; checked against the model and the camera by
- * {@link SceneSpaces}). Read by {@link SceneParser}; bound to woven shaders by {@link RenderInputs}.
+ * What a scene file describes: one mesh, its model transform, a camera, a point light, an optional
+ * projector (the light's view for projective textures and shadow maps), uniform values, textures,
+ * an optional shadow map, the background, the image size, and the transforms the scene declares
+ * unitary (space-free shading; checked against the model and the camera by {@link SceneSpaces}).
+ * Read by {@link SceneParser}; bound to woven shaders by {@link RenderInputs}.
  *
  * @param path the scene file as given, for diagnostics
  * @param directory the folder relative paths (PNG textures) are resolved against
@@ -21,9 +21,20 @@ import org.shadeweaver.source.Position;
  * @param background linear RGBA clear colour
  * @param unitary the codes of the {@code unitary} statement in file order, empty without one
  */
-public record Scene(String path, Path directory, MeshSpec mesh, Transform model, View camera,
-    Light light, View projector, Map<String, UniformValue> uniforms,
-    Map<String, TextureSpec> textures, Shadow shadow, double[] background, int width, int height,
+public record Scene(
+    String path,
+    Path directory,
+    MeshSpec mesh,
+    Transform model,
+    View camera,
+    Light light,
+    View projector,
+    Map<String, UniformValue> uniforms,
+    Map<String, TextureSpec> textures,
+    Shadow shadow,
+    double[] background,
+    int width,
+    int height,
     List<Unitary> unitary) {
   public Scene {
     uniforms = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(uniforms));
@@ -34,8 +45,21 @@ public record Scene(String path, Path directory, MeshSpec mesh, Transform model,
 
   /** This scene rendered at another image size. */
   public Scene withSize(int newWidth, int newHeight) {
-    return new Scene(path, directory, mesh, model, camera, light, projector, uniforms, textures,
-        shadow, background, newWidth, newHeight, unitary);
+    return new Scene(
+        path,
+        directory,
+        mesh,
+        model,
+        camera,
+        light,
+        projector,
+        uniforms,
+        textures,
+        shadow,
+        background,
+        newWidth,
+        newHeight,
+        unitary);
   }
 
   /** The transform codes the scene declares unitary, in file order. */
@@ -46,18 +70,18 @@ public record Scene(String path, Path directory, MeshSpec mesh, Transform model,
   }
 
   /**
-   * One transform code of a {@code unitary O2W,W2E} statement ({@code X2Y}, X and Y among T, O,
-   * W, E), where it was written: the application's promise that the transform is rigid.
+   * One transform code of a {@code unitary O2W,W2E} statement ({@code X2Y}, X and Y among T, O, W,
+   * E), where it was written: the application's promise that the transform is rigid.
    */
   public record Unitary(String code, Position position) {}
 
   /** The default camera: from {@code 0,0,3} toward the origin, 45 degrees, near 0.1, far 100. */
-  public static final View DEFAULT_CAMERA = new View(new double[] {0, 0, 3}, new double[3],
-      new double[] {0, 1, 0}, 45, 0.1, 100, null);
+  public static final View DEFAULT_CAMERA =
+      new View(new double[] {0, 0, 3}, new double[3], new double[] {0, 1, 0}, 45, 0.1, 100, null);
 
   /** Identity model transform. */
-  public static final Transform IDENTITY = new Transform(new double[3], new double[3],
-      new double[] {1, 1, 1}, null);
+  public static final Transform IDENTITY =
+      new Transform(new double[3], new double[3], new double[] {1, 1, 1}, null);
 
   /** A {@code mesh} statement: the kind and its numeric parameters, defaults filled in. */
   public record MeshSpec(MeshKind kind, Map<String, Double> parameters, Position position) {
@@ -73,8 +97,8 @@ public record Scene(String path, Path directory, MeshSpec mesh, Transform model,
   }
 
   /** Object to world: scale, then rotate about X, then Y, then Z (degrees), then translate. */
-  public record Transform(double[] translate, double[] rotateDegrees, double[] scale,
-      Position position) {
+  public record Transform(
+      double[] translate, double[] rotateDegrees, double[] scale, Position position) {
     public Mat4 matrix() {
       return Mat4.translation(translate[0], translate[1], translate[2])
           .times(Mat4.rotationZ(rotateDegrees[2]))
@@ -85,8 +109,14 @@ public record Scene(String path, Path directory, MeshSpec mesh, Transform model,
   }
 
   /** A camera or projector: a look-at view and a perspective with a vertical field of view. */
-  public record View(double[] eye, double[] target, double[] up, double fovDegrees, double near,
-      double far, Position position) {
+  public record View(
+      double[] eye,
+      double[] target,
+      double[] up,
+      double fovDegrees,
+      double near,
+      double far,
+      Position position) {
     public Mat4 view() {
       return Mat4.lookAt(eye, target, up);
     }
@@ -104,8 +134,12 @@ public record Scene(String path, Path directory, MeshSpec mesh, Transform model,
    * @param argument the source texture of {@code normals-from}, the path of {@code png}, else null
    * @param parameters numeric parameters with defaults filled in (colours have three components)
    */
-  public record TextureSpec(String name, TextureKind kind, String argument,
-      Map<String, double[]> parameters, Position position) {
+  public record TextureSpec(
+      String name,
+      TextureKind kind,
+      String argument,
+      Map<String, double[]> parameters,
+      Position position) {
     public TextureSpec {
       parameters = Map.copyOf(parameters);
     }
@@ -116,7 +150,8 @@ public record Scene(String path, Path directory, MeshSpec mesh, Transform model,
 
     public double[] vector(String key) {
       double[] v = parameters.get(key);
-      if (v == null) throw new IllegalStateException("texture parameter '" + key + "' has no value");
+      if (v == null)
+        throw new IllegalStateException("texture parameter '" + key + "' has no value");
       return v.clone();
     }
 

@@ -24,47 +24,46 @@ import org.shadeweaver.source.Position;
  *       <ul>
  *         <li>{@link Source#PROJECTOR_MATRIX}: a matrix named {@code matLight<X>2<Y>} ({@code X}:
  *             {@code O} object or {@code W} world; {@code Y}: {@code E} the projector's eye space,
- *             {@code C} its clip space, {@code T} its texture space) gets the projector's
- *             matrices: {@code matLightW2E} its view, {@code matLightW2C}
- *             {@code projection * view}, {@code matLightW2T = bias * projection * view} with
- *             {@code bias} mapping clip x, y from [-1, 1] to [0, 1] and keeping z (Vulkan depth
- *             is already 0..1), {@code O} variants times the model matrix; {@code matLightTex}
- *             (the standard library's vertex atom) is {@code matLightW2T}. The projector's
- *             projection is square (aspect 1, as the shadow map) and keeps +Y up (no flip), so
- *             {@code xy/w} of {@code matLightW2T * p} addresses both a slide (v up) and the
- *             harness's shadow map, whose row 0 is the bottom of the projector's view.
+ *             {@code C} its clip space, {@code T} its texture space) gets the projector's matrices:
+ *             {@code matLightW2E} its view, {@code matLightW2C} {@code projection * view}, {@code
+ *             matLightW2T = bias * projection * view} with {@code bias} mapping clip x, y from [-1,
+ *             1] to [0, 1] and keeping z (Vulkan depth is already 0..1), {@code O} variants times
+ *             the model matrix; {@code matLightTex} (the standard library's vertex atom) is {@code
+ *             matLightW2T}. The projector's projection is square (aspect 1, as the shadow map) and
+ *             keeps +Y up (no flip), so {@code xy/w} of {@code matLightW2T * p} addresses both a
+ *             slide (v up) and the harness's shadow map, whose row 0 is the bottom of the
+ *             projector's view.
  *         <li>{@link Source#TRANSFORM}: a matrix type with a transform code, {@code MAT4_X2Y} or
  *             {@code MAT3_X2Y}, {@code X} and {@code Y} among {@code O} (object), {@code W}
- *             (world), {@code E} (the camera's eye space: right-handed, looking down -Z) and
- *             {@code C} (clip: {@code projection * view}, Vulkan depth 0..1, Y flipped so the
- *             image is upright with a positive-height viewport, aspect from the scene's image
- *             size), is the transform from X to Y; with {@code NOR} its inverse transpose (the
- *             normal matrix). {@code MAT3} takes the upper 3x3 (for {@code NOR}, the inverse
- *             transpose of that). {@code UNI} changes nothing.
- *         <li>{@link Source#LIGHT_POSITION} and {@link Source#EYE_POSITION}: a point
- *             ({@code _PNT}) vector named {@code lightPos...} is the light's position, one named
- *             {@code eyePos...} the camera's, both in the basis of the type ({@code VEC3_W_PNT}
- *             world, {@code _O_} object, {@code _E_} eye; world when none; a {@code vec4} gets
- *             w = 1).
- *         <li>{@link Source#LIGHT_COLOR}: a colour ({@code _RGB}) vector named
- *             {@code lightColor} is the light's colour.
+ *             (world), {@code E} (the camera's eye space: right-handed, looking down -Z) and {@code
+ *             C} (clip: {@code projection * view}, Vulkan depth 0..1, Y flipped so the image is
+ *             upright with a positive-height viewport, aspect from the scene's image size), is the
+ *             transform from X to Y; with {@code NOR} its inverse transpose (the normal matrix).
+ *             {@code MAT3} takes the upper 3x3 (for {@code NOR}, the inverse transpose of that).
+ *             {@code UNI} changes nothing.
+ *         <li>{@link Source#LIGHT_POSITION} and {@link Source#EYE_POSITION}: a point ({@code _PNT})
+ *             vector named {@code lightPos...} is the light's position, one named {@code eyePos...}
+ *             the camera's, both in the basis of the type ({@code VEC3_W_PNT} world, {@code _O_}
+ *             object, {@code _E_} eye; world when none; a {@code vec4} gets w = 1).
+ *         <li>{@link Source#LIGHT_COLOR}: a colour ({@code _RGB}) vector named {@code lightColor}
+ *             is the light's colour.
  *       </ul>
- *   <li>Anything else, or a rule whose scene statement is missing (no {@code light}, no
- *       {@code projector}), gets a default and a warning ({@link DiagnosticCode#SCENE_DEFAULTED}):
- *       identity matrices, 0.5 for float scalars, 0 for int and bool, white for colours
- *       ({@code _RGB}, alpha 1), (0, 0, 1) for unit vectors ({@code _U}), else zeros; the light
- *       defaults to position (2, 3, 2.5), colour white; the projector to the identity.
+ *   <li>Anything else, or a rule whose scene statement is missing (no {@code light}, no {@code
+ *       projector}), gets a default and a warning ({@link DiagnosticCode#SCENE_DEFAULTED}):
+ *       identity matrices, 0.5 for float scalars, 0 for int and bool, white for colours ({@code
+ *       _RGB}, alpha 1), (0, 0, 1) for unit vectors ({@code _U}), else zeros; the light defaults to
+ *       position (2, 3, 2.5), colour white; the projector to the identity.
  * </ol>
  *
  * <p>Scene entries no shader reads are reported by {@link #reportUnused}.
  */
 final class SceneBinder {
   /**
-   * Where a uniform the scene does not name gets its value. The semantic type picks the row; a
-   * name pattern is there only where the standard library's types cannot tell scene values
-   * apart: the light's and the camera's positions are both {@code VEC3_W_PNT}, the light's colour
-   * is a {@code VEC3_RGB} like every material colour, and {@code matLightTex} is a bare
-   * {@code MAT4} (no basis code names the projector's spaces).
+   * Where a uniform the scene does not name gets its value. The semantic type picks the row; a name
+   * pattern is there only where the standard library's types cannot tell scene values apart: the
+   * light's and the camera's positions are both {@code VEC3_W_PNT}, the light's colour is a {@code
+   * VEC3_RGB} like every material colour, and {@code matLightTex} is a bare {@code MAT4} (no basis
+   * code names the projector's spaces).
    */
   enum Source {
     PROJECTOR_MATRIX("matLight(?:([OW])2([ECT])|Tex)") {
@@ -74,7 +73,11 @@ final class SceneBinder {
       }
 
       @Override
-      double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
+      double[] value(
+          SceneBinder b,
+          ShaderVariable v,
+          UniformType type,
+          org.shadeweaver.emit.Std140.Shape shape,
           Matcher name) {
         String from = name.group(1) == null ? "W" : name.group(1);
         String to = name.group(2) == null ? "T" : name.group(2);
@@ -88,14 +91,18 @@ final class SceneBinder {
       }
 
       @Override
-      double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
+      double[] value(
+          SceneBinder b,
+          ShaderVariable v,
+          UniformType type,
+          org.shadeweaver.emit.Std140.Shape shape,
           Matcher name) {
         String from = type.transform().substring(0, 1);
         String to = type.transform().substring(2);
         Mat4 t = b.transform(from, to);
         if (t == null) {
-          return b.defaulted(v, shape, "no scene transform reaches basis '"
-              + (isScene(from) ? to : from) + "'");
+          return b.defaulted(
+              v, shape, "no scene transform reaches basis '" + (isScene(from) ? to : from) + "'");
         }
         return matrixValue(t, shape, type.has("NOR"));
       }
@@ -107,7 +114,11 @@ final class SceneBinder {
       }
 
       @Override
-      double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
+      double[] value(
+          SceneBinder b,
+          ShaderVariable v,
+          UniformType type,
+          org.shadeweaver.emit.Std140.Shape shape,
           Matcher name) {
         return b.point(b.lightPosition(v), v, type, shape);
       }
@@ -119,7 +130,11 @@ final class SceneBinder {
       }
 
       @Override
-      double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
+      double[] value(
+          SceneBinder b,
+          ShaderVariable v,
+          UniformType type,
+          org.shadeweaver.emit.Std140.Shape shape,
           Matcher name) {
         return b.point(b.scene.camera().eye(), v, type, shape);
       }
@@ -131,7 +146,11 @@ final class SceneBinder {
       }
 
       @Override
-      double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
+      double[] value(
+          SceneBinder b,
+          ShaderVariable v,
+          UniformType type,
+          org.shadeweaver.emit.Std140.Shape shape,
           Matcher name) {
         b.lightUsed = true;
         if (b.scene.light() == null) return b.defaulted(v, shape, "the scene has no 'light'");
@@ -149,7 +168,11 @@ final class SceneBinder {
     abstract boolean fits(UniformType type, org.shadeweaver.emit.Std140.Shape shape);
 
     /** The value in storage order; a default (with a warning) when the scene lacks it. */
-    abstract double[] value(SceneBinder b, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape,
+    abstract double[] value(
+        SceneBinder b,
+        ShaderVariable v,
+        UniformType type,
+        org.shadeweaver.emit.Std140.Shape shape,
         Matcher name);
 
     /** The name's match when this row applies to the uniform, else null. */
@@ -180,8 +203,9 @@ final class SceneBinder {
     this.model = scene.model().matrix();
     this.view = scene.camera().view();
     Scene.View c = scene.camera();
-    this.projection = Mat4.perspective(c.fovDegrees(), (double) scene.width() / scene.height(),
-        c.near(), c.far(), true);
+    this.projection =
+        Mat4.perspective(
+            c.fovDegrees(), (double) scene.width() / scene.height(), c.near(), c.far(), true);
   }
 
   boolean failed() {
@@ -196,8 +220,12 @@ final class SceneBinder {
     for (ShaderVariable v : uniforms) {
       org.shadeweaver.emit.Std140.Shape shape = Std140.shape(v.glslType());
       if (shape == null) {
-        throw new IllegalStateException("uniform '" + v.name() + "' has type " + v.glslType()
-            + ", which a std140 block here cannot hold");
+        throw new IllegalStateException(
+            "uniform '"
+                + v.name()
+                + "' has type "
+                + v.glslType()
+                + ", which a std140 block here cannot hold");
       }
       double[] value = value(v, shape);
       if (value != null) Std140.put(block, v.offset(), shape, value);
@@ -212,18 +240,29 @@ final class SceneBinder {
     if (given != null) {
       used.add(name);
       if (given.values().length != shape.components()) {
-        error(given.position(), "'" + name + "' is a " + v.glslType() + " (" + shape.components()
-            + (shape.components() == 1 ? " number" : " numbers") + ") in the shader, but the scene"
-            + " gives " + given.values().length);
+        error(
+            given.position(),
+            "'"
+                + name
+                + "' is a "
+                + v.glslType()
+                + " ("
+                + shape.components()
+                + (shape.components() == 1 ? " number" : " numbers")
+                + ") in the shader, but the scene"
+                + " gives "
+                + given.values().length);
         return null;
       }
       return given.values().clone();
     }
-    if (scene.textures().containsKey(name) || (scene.shadow() != null
-        && scene.shadow().name().equals(name))) {
+    if (scene.textures().containsKey(name)
+        || (scene.shadow() != null && scene.shadow().name().equals(name))) {
       used.add(name);
-      Position at = scene.textures().containsKey(name) ? scene.textures().get(name).position()
-          : scene.shadow().position();
+      Position at =
+          scene.textures().containsKey(name)
+              ? scene.textures().get(name).position()
+              : scene.shadow().position();
       error(at, "'" + name + "' is a " + v.glslType() + " uniform in the shader, not a sampler");
       return null;
     }
@@ -236,7 +275,8 @@ final class SceneBinder {
   }
 
   /** A scene point (world space) in the basis of the uniform's type, w = 1 for a vec4. */
-  private double[] point(double[] world, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape) {
+  private double[] point(
+      double[] world, ShaderVariable v, UniformType type, org.shadeweaver.emit.Std140.Shape shape) {
     String basis = type.basis();
     double[] p = world;
     if (!basis.equals("W")) {
@@ -250,7 +290,9 @@ final class SceneBinder {
   private double[] lightPosition(ShaderVariable v) {
     lightUsed = true;
     if (scene.light() == null) {
-      diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, new Position(scene.path(), 0, 0),
+      diagnostics.warning(
+          DiagnosticCode.SCENE_DEFAULTED,
+          new Position(scene.path(), 0, 0),
           "uniform '" + v.name() + "': the scene has no 'light'; using position 2,3,2.5");
       return DEFAULT_LIGHT.clone();
     }
@@ -261,7 +303,9 @@ final class SceneBinder {
     projectorUsed = true;
     Scene.View p = scene.projector();
     if (p == null) {
-      diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, new Position(scene.path(), 0, 0),
+      diagnostics.warning(
+          DiagnosticCode.SCENE_DEFAULTED,
+          new Position(scene.path(), 0, 0),
           "uniform '" + v.name() + "': the scene has no 'projector'; using the identity");
       return Mat4.identity();
     }
@@ -309,7 +353,8 @@ final class SceneBinder {
     };
   }
 
-  private static double[] matrixValue(Mat4 m, org.shadeweaver.emit.Std140.Shape shape, boolean normal) {
+  private static double[] matrixValue(
+      Mat4 m, org.shadeweaver.emit.Std140.Shape shape, boolean normal) {
     if (shape.columns() == 4) return (normal ? m.inverseTranspose() : m).columnMajor();
     Mat4 linear = m.linearPart();
     if (normal) linear = linear.inverseTranspose();
@@ -331,10 +376,19 @@ final class SceneBinder {
     return out;
   }
 
-  private double[] defaulted(ShaderVariable v, org.shadeweaver.emit.Std140.Shape shape, String why) {
+  private double[] defaulted(
+      ShaderVariable v, org.shadeweaver.emit.Std140.Shape shape, String why) {
     double[] value = defaultValue(v, shape);
-    diagnostics.warning(DiagnosticCode.SCENE_DEFAULTED, new Position(scene.path(), 0, 0),
-        "uniform '" + v.name() + "' (" + v.semanticType() + "): " + why + "; using "
+    diagnostics.warning(
+        DiagnosticCode.SCENE_DEFAULTED,
+        new Position(scene.path(), 0, 0),
+        "uniform '"
+            + v.name()
+            + "' ("
+            + v.semanticType()
+            + "): "
+            + why
+            + "; using "
             + describe(value, shape));
     return value;
   }
@@ -360,8 +414,8 @@ final class SceneBinder {
     StringBuilder out = new StringBuilder();
     for (int i = 0; i < value.length; i++) {
       double d = value[i];
-      out.append(i == 0 ? "" : ",").append(d == Math.rint(d) ? Long.toString((long) d)
-          : Double.toString(d));
+      out.append(i == 0 ? "" : ",")
+          .append(d == Math.rint(d) ? Long.toString((long) d) : Double.toString(d));
     }
     return out.toString();
   }
@@ -378,26 +432,36 @@ final class SceneBinder {
   void reportUnused() {
     for (Scene.UniformValue u : scene.uniforms().values()) {
       if (!used.contains(u.name())) {
-        diagnostics.warning(DiagnosticCode.SCENE_UNUSED, u.position(), "no shader reads uniform '"
-            + u.name() + "'");
+        diagnostics.warning(
+            DiagnosticCode.SCENE_UNUSED,
+            u.position(),
+            "no shader reads uniform '" + u.name() + "'");
       }
     }
     for (Scene.TextureSpec t : scene.textures().values()) {
       if (!used.contains(t.name())) {
-        diagnostics.warning(DiagnosticCode.SCENE_UNUSED, t.position(), "no shader reads texture '"
-            + t.name() + "'");
+        diagnostics.warning(
+            DiagnosticCode.SCENE_UNUSED,
+            t.position(),
+            "no shader reads texture '" + t.name() + "'");
       }
     }
     if (scene.shadow() != null && !used.contains(scene.shadow().name())) {
-      diagnostics.warning(DiagnosticCode.SCENE_UNUSED, scene.shadow().position(),
+      diagnostics.warning(
+          DiagnosticCode.SCENE_UNUSED,
+          scene.shadow().position(),
           "no shader reads shadow map '" + scene.shadow().name() + "'");
     }
     if (scene.light() != null && !lightUsed) {
-      diagnostics.warning(DiagnosticCode.SCENE_UNUSED, scene.light().at(),
+      diagnostics.warning(
+          DiagnosticCode.SCENE_UNUSED,
+          scene.light().at(),
           "no shader reads the light (lightPos..., lightColor)");
     }
     if (scene.projector() != null && !projectorUsed) {
-      diagnostics.warning(DiagnosticCode.SCENE_UNUSED, scene.projector().position(),
+      diagnostics.warning(
+          DiagnosticCode.SCENE_UNUSED,
+          scene.projector().position(),
           "no shader reads the projector (matLight..., a shadow map)");
     }
   }

@@ -20,8 +20,8 @@ record SceneParameter(String name, int[] arities, double[] fallback, double min,
 
   /** One number, any value. */
   static SceneParameter number(String name, double fallback) {
-    return new SceneParameter(name, new int[] {1}, new double[] {fallback},
-        Double.NEGATIVE_INFINITY, false);
+    return new SceneParameter(
+        name, new int[] {1}, new double[] {fallback}, Double.NEGATIVE_INFINITY, false);
   }
 
   /** One number above zero. */
@@ -47,26 +47,39 @@ record SceneParameter(String name, int[] arities, double[] fallback, double min,
   }
 
   /**
-   * What is wrong with {@code v} (given as {@code text}) for this parameter, or null when it
-   * fits: the wrong component count, a fraction or out-of-range count, a value below the bound.
+   * What is wrong with {@code v} (given as {@code text}) for this parameter, or null when it fits:
+   * the wrong component count, a fraction or out-of-range count, a value below the bound.
    */
   String problem(double[] v, String text) {
     boolean arityOk = false;
     for (int a : arities) arityOk |= a == v.length;
     if (!arityOk) {
-      String expected = arities.length == 1 ? Integer.toString(arities[0])
-          : arities[0] + " or " + arities[1];
-      return "'" + name + "' takes " + expected + (expected.equals("1") ? " number" : " numbers")
-          + ", not " + v.length;
+      String expected =
+          arities.length == 1 ? Integer.toString(arities[0]) : arities[0] + " or " + arities[1];
+      return "'"
+          + name
+          + "' takes "
+          + expected
+          + (expected.equals("1") ? " number" : " numbers")
+          + ", not "
+          + v.length;
     }
     for (double d : v) {
       if (integer && (d != Math.rint(d) || Math.abs(d) > (min > -1 ? MAX_COUNT : 1e9))) {
-        return "'" + name + "' must be a whole number"
-            + (min > -1 ? " from " + format(min) + " to " + MAX_COUNT : "") + ", not " + text;
+        return "'"
+            + name
+            + "' must be a whole number"
+            + (min > -1 ? " from " + format(min) + " to " + MAX_COUNT : "")
+            + ", not "
+            + text;
       }
       if (d < min || (min == 0 && d == 0 && !integer)) {
-        return "'" + name + "' must be " + (integer ? "at least " + format(min) : "positive")
-            + ", not " + text;
+        return "'"
+            + name
+            + "' must be "
+            + (integer ? "at least " + format(min) : "positive")
+            + ", not "
+            + text;
       }
     }
     return null;

@@ -17,10 +17,10 @@ import org.shadeweaver.source.Position;
 import org.shadeweaver.source.SourceFile;
 
 /**
- * Reads a scene file. One statement a line; {@code #} starts a comment; parameters are
- * {@code key=value}, a value one number or a comma-separated vector ({@code 0,0.6,3.2}), in any
- * order, each at most once, defaults as listed. Numbers are decimal, angles in degrees, colours
- * linear RGB.
+ * Reads a scene file. One statement a line; {@code #} starts a comment; parameters are {@code
+ * key=value}, a value one number or a comma-separated vector ({@code 0,0.6,3.2}), in any order,
+ * each at most once, defaults as listed. Numbers are decimal, angles in degrees, colours linear
+ * RGB.
  *
  * <pre>
  * mesh sphere radius=1 segments=64 rings=32
@@ -49,33 +49,39 @@ import org.shadeweaver.source.SourceFile;
  * keeps this listing and the README in step.
  *
  * <p>{@code unitary} lists transform codes {@code X2Y} (X and Y two of T, O, W, E; each with its
- * inverse), commas between them: what the render's weave may assume rigid (space inference:
- * with {@code O2W,W2E} a space-free Lambert runs in object space; without, in eye space). The
- * scene must make them true ({@link SceneSpaces}): a declared {@code O2W} with a {@code model}
- * that scales or shears, or a {@code T2O} whose mesh has a frame that is not orthonormal, is an
- * error at the code. {@code weaver render --unitary} replaces the statement.
+ * inverse), commas between them: what the render's weave may assume rigid (space inference: with
+ * {@code O2W,W2E} a space-free Lambert runs in object space; without, in eye space). The scene must
+ * make them true ({@link SceneSpaces}): a declared {@code O2W} with a {@code model} that scales or
+ * shears, or a {@code T2O} whose mesh has a frame that is not orthonormal, is an error at the code.
+ * {@code weaver render --unitary} replaces the statement.
  *
- * <p>Exactly one {@code mesh} is required; {@code model}, {@code camera}, {@code light},
- * {@code projector}, {@code background}, {@code image}, {@code unitary} and {@code shadow} may
- * appear once; a
- * {@code uniform} or {@code texture} name once. Without {@code camera} the camera is
- * {@link Scene#DEFAULT_CAMERA}; without {@code model} the identity. Every problem is reported with
- * its line and column (codes S001 on); the parser never throws on bad input and returns null
- * when it reported an error.
+ * <p>Exactly one {@code mesh} is required; {@code model}, {@code camera}, {@code light}, {@code
+ * projector}, {@code background}, {@code image}, {@code unitary} and {@code shadow} may appear
+ * once; a {@code uniform} or {@code texture} name once. Without {@code camera} the camera is {@link
+ * Scene#DEFAULT_CAMERA}; without {@code model} the identity. Every problem is reported with its
+ * line and column (codes S001 on); the parser never throws on bad input and returns null when it
+ * reported an error.
  */
 public final class SceneParser {
-  private static final Map<String, SceneParameter> MODEL = schema(
-      vector("translate", 0, 0, 0), vector("rotate", 0, 0, 0), new SceneParameter("scale",
-          new int[] {1, 3}, new double[] {1}, Double.NEGATIVE_INFINITY, false));
-  private static final Map<String, SceneParameter> VIEW = schema(vector("eye", 0, 0, 3),
-      vector("target", 0, 0, 0), vector("up", 0, 1, 0), positive("fov", 45), positive("near", 0.1),
-      positive("far", 100));
-  private static final Map<String, SceneParameter> LIGHT = schema(vector("position", 2, 3, 2.5),
-      vector("color", 1, 1, 1));
+  private static final Map<String, SceneParameter> MODEL =
+      schema(
+          vector("translate", 0, 0, 0),
+          vector("rotate", 0, 0, 0),
+          new SceneParameter(
+              "scale", new int[] {1, 3}, new double[] {1}, Double.NEGATIVE_INFINITY, false));
+  private static final Map<String, SceneParameter> VIEW =
+      schema(
+          vector("eye", 0, 0, 3),
+          vector("target", 0, 0, 0),
+          vector("up", 0, 1, 0),
+          positive("fov", 45),
+          positive("near", 0.1),
+          positive("far", 100));
+  private static final Map<String, SceneParameter> LIGHT =
+      schema(vector("position", 2, 3, 2.5), vector("color", 1, 1, 1));
   private static final Map<String, SceneParameter> SHADOW = schema(count("size", 1024, 1));
-  private static final Map<String, SceneParameter> IMAGE = schema(count("width", 256, 1),
-      count("height", 256, 1));
-
+  private static final Map<String, SceneParameter> IMAGE =
+      schema(count("width", 256, 1), count("height", 256, 1));
 
   private final Diagnostics diagnostics;
   private SourceFile file;
@@ -85,7 +91,9 @@ public final class SceneParser {
     this.diagnostics = diagnostics;
   }
 
-  /** Reads and parses a scene file; relative paths resolve against its folder. Null on any error. */
+  /**
+   * Reads and parses a scene file; relative paths resolve against its folder. Null on any error.
+   */
   public Scene read(Path path) {
     SourceFile source = SourceFile.read(path, diagnostics);
     if (source == null) return null;
@@ -106,15 +114,28 @@ public final class SceneParser {
       statement(tokens, b);
     }
     if (b.mesh == null && !failed) {
-      error(DiagnosticCode.SCENE_NO_MESH, new Position(file.path(), 1, 1),
+      error(
+          DiagnosticCode.SCENE_NO_MESH,
+          new Position(file.path(), 1, 1),
           "scene has no 'mesh' statement");
     }
     if (b.mesh == null) return null;
-    Scene scene = new Scene(file.path(), directory, b.mesh,
-        b.model == null ? Scene.IDENTITY : b.model,
-        b.camera == null ? Scene.DEFAULT_CAMERA : b.camera, b.light, b.projector, b.uniforms,
-        b.textures, b.shadow, b.background == null ? new double[] {0, 0, 0, 1} : b.background,
-        b.width, b.height, b.unitary);
+    Scene scene =
+        new Scene(
+            file.path(),
+            directory,
+            b.mesh,
+            b.model == null ? Scene.IDENTITY : b.model,
+            b.camera == null ? Scene.DEFAULT_CAMERA : b.camera,
+            b.light,
+            b.projector,
+            b.uniforms,
+            b.textures,
+            b.shadow,
+            b.background == null ? new double[] {0, 0, 0, 1} : b.background,
+            b.width,
+            b.height,
+            b.unitary);
     // Checked even after another error, so every broken promise is reported at once.
     for (Scene.Unitary u : scene.unitary()) {
       SceneSpaces.Problem p = SceneSpaces.problem(scene, u.code());
@@ -156,9 +177,14 @@ public final class SceneParser {
       case "unitary" -> {
         if (!repeated(b, head)) unitary(t, b);
       }
-      default -> error(DiagnosticCode.SCENE_UNKNOWN_STATEMENT, pos(head), "unknown statement '"
-          + head.text + "' (expected mesh, model, camera, light, projector, uniform, texture,"
-          + " shadow, background, image or unitary)");
+      default ->
+          error(
+              DiagnosticCode.SCENE_UNKNOWN_STATEMENT,
+              pos(head),
+              "unknown statement '"
+                  + head.text
+                  + "' (expected mesh, model, camera, light, projector, uniform, texture,"
+                  + " shadow, background, image or unitary)");
     }
   }
 
@@ -166,15 +192,23 @@ public final class SceneParser {
   private void mesh(List<Token> t, Builder b) {
     Token head = t.get(0);
     if (t.size() < 2) {
-      error(DiagnosticCode.SCENE_SYNTAX, end(head), "expected a mesh kind after 'mesh' ("
-          + String.join(", ", MeshKind.keywords()) + ")");
+      error(
+          DiagnosticCode.SCENE_SYNTAX,
+          end(head),
+          "expected a mesh kind after 'mesh' (" + String.join(", ", MeshKind.keywords()) + ")");
       return;
     }
     Token kind = t.get(1);
     MeshKind mesh = MeshKind.named(kind.text);
     if (mesh == null) {
-      error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kind), "unknown mesh kind '" + kind.text
-          + "' (expected " + String.join(", ", MeshKind.keywords()) + ")");
+      error(
+          DiagnosticCode.SCENE_UNKNOWN_KIND,
+          pos(kind),
+          "unknown mesh kind '"
+              + kind.text
+              + "' (expected "
+              + String.join(", ", MeshKind.keywords())
+              + ")");
       return;
     }
     Map<String, double[]> p = parameters(t, 2, mesh.parameters(), "mesh " + kind.text);
@@ -223,15 +257,19 @@ public final class SceneParser {
   /** {@code background r,g,b} or {@code r,g,b,a}. */
   private void background(List<Token> t, Builder b) {
     if (t.size() != 2) {
-      error(DiagnosticCode.SCENE_SYNTAX, t.size() < 2 ? end(t.get(0)) : pos(t.get(2)),
+      error(
+          DiagnosticCode.SCENE_SYNTAX,
+          t.size() < 2 ? end(t.get(0)) : pos(t.get(2)),
           "expected one colour after 'background', such as 0.1,0.1,0.12");
       return;
     }
     double[] c = numbers(t.get(1));
     if (c == null) return;
     if (c.length != 3 && c.length != 4) {
-      error(DiagnosticCode.SCENE_BAD_VALUE, pos(t.get(1)), "a background has 3 or 4 components,"
-          + " not " + c.length);
+      error(
+          DiagnosticCode.SCENE_BAD_VALUE,
+          pos(t.get(1)),
+          "a background has 3 or 4 components," + " not " + c.length);
       return;
     }
     b.background = c.length == 4 ? c : new double[] {c[0], c[1], c[2], 1};
@@ -245,13 +283,15 @@ public final class SceneParser {
   }
 
   /**
-   * {@code unitary O2W,W2E}: transform codes, commas or blanks between them; each once,
-   * counting a code and its inverse as one.
+   * {@code unitary O2W,W2E}: transform codes, commas or blanks between them; each once, counting a
+   * code and its inverse as one.
    */
   private void unitary(List<Token> t, Builder b) {
     if (t.size() < 2) {
-      error(DiagnosticCode.SCENE_SYNTAX, end(t.get(0)), "expected transform codes after"
-          + " 'unitary', such as O2W,W2E");
+      error(
+          DiagnosticCode.SCENE_SYNTAX,
+          end(t.get(0)),
+          "expected transform codes after" + " 'unitary', such as O2W,W2E");
       return;
     }
     Map<String, Position> seen = new HashMap<>();
@@ -277,8 +317,14 @@ public final class SceneParser {
         String inverse = code.charAt(2) + "2" + code.charAt(0);
         Position first = seen.containsKey(code) ? seen.get(code) : seen.get(inverse);
         if (first != null) {
-          error(DiagnosticCode.SCENE_DUPLICATE, at, "'" + code + "' is already declared at column "
-              + first.column() + " (a transform is unitary with its inverse)");
+          error(
+              DiagnosticCode.SCENE_DUPLICATE,
+              at,
+              "'"
+                  + code
+                  + "' is already declared at column "
+                  + first.column()
+                  + " (a transform is unitary with its inverse)");
           continue;
         }
         seen.put(code, at);
@@ -297,13 +343,19 @@ public final class SceneParser {
     double far = p.get("far")[0];
     double[] dir = Vectors.sub(target, eye);
     if (Vectors.length(dir) < 1e-9) {
-      error(DiagnosticCode.SCENE_BAD_VALUE, at, "the " + what + "'s eye and target are the same point");
+      error(
+          DiagnosticCode.SCENE_BAD_VALUE,
+          at,
+          "the " + what + "'s eye and target are the same point");
       return null;
     }
-    if (Vectors.length(up) < 1e-9 || Vectors.length(Vectors.cross(dir, up)) < 1e-9 * Vectors.length(dir)
-        * Vectors.length(up)) {
-      error(DiagnosticCode.SCENE_BAD_VALUE, at, "the " + what
-          + "'s 'up' is zero or parallel to its view direction");
+    if (Vectors.length(up) < 1e-9
+        || Vectors.length(Vectors.cross(dir, up))
+            < 1e-9 * Vectors.length(dir) * Vectors.length(up)) {
+      error(
+          DiagnosticCode.SCENE_BAD_VALUE,
+          at,
+          "the " + what + "'s 'up' is zero or parallel to its view direction");
       return null;
     }
     if (fov >= 180) {
@@ -311,8 +363,10 @@ public final class SceneParser {
       return null;
     }
     if (far <= near) {
-      error(DiagnosticCode.SCENE_BAD_VALUE, at, "'far' (" + fmt(far) + ") must exceed 'near' ("
-          + fmt(near) + ")");
+      error(
+          DiagnosticCode.SCENE_BAD_VALUE,
+          at,
+          "'far' (" + fmt(far) + ") must exceed 'near' (" + fmt(near) + ")");
       return null;
     }
     return new Scene.View(eye, target, up, fov, near, far, at);
@@ -327,15 +381,21 @@ public final class SceneParser {
       return;
     }
     if (t.size() > 4) {
-      error(DiagnosticCode.SCENE_SYNTAX, pos(t.get(4)), "unexpected '" + t.get(4).text
-          + "' after the value (write vectors with commas: 1,0.5,0)");
+      error(
+          DiagnosticCode.SCENE_SYNTAX,
+          pos(t.get(4)),
+          "unexpected '"
+              + t.get(4).text
+              + "' after the value (write vectors with commas: 1,0.5,0)");
       return;
     }
     double[] v = numbers(t.get(3));
     if (v == null) return;
     if (v.length > 16) {
-      error(DiagnosticCode.SCENE_BAD_VALUE, pos(t.get(3)), "a uniform has at most 16 components, not "
-          + v.length);
+      error(
+          DiagnosticCode.SCENE_BAD_VALUE,
+          pos(t.get(3)),
+          "a uniform has at most 16 components, not " + v.length);
       return;
     }
     b.uniforms.put(name.text, new Scene.UniformValue(name.text, v, pos(name)));
@@ -346,15 +406,23 @@ public final class SceneParser {
     Token name = named(t, "texture");
     if (name == null || taken(b, name)) return;
     if (t.size() == 3) {
-      error(DiagnosticCode.SCENE_SYNTAX, end(t.get(2)), "expected a texture kind after '=' ("
-          + String.join(", ", TextureKind.keywords()) + ")");
+      error(
+          DiagnosticCode.SCENE_SYNTAX,
+          end(t.get(2)),
+          "expected a texture kind after '=' (" + String.join(", ", TextureKind.keywords()) + ")");
       return;
     }
     Token kindToken = t.get(3);
     TextureKind kind = kindToken.quoted ? null : TextureKind.named(kindToken.text);
     if (kind == null) {
-      error(DiagnosticCode.SCENE_UNKNOWN_KIND, pos(kindToken), "unknown texture kind '"
-          + kindToken.text + "' (expected " + String.join(", ", TextureKind.keywords()) + ")");
+      error(
+          DiagnosticCode.SCENE_UNKNOWN_KIND,
+          pos(kindToken),
+          "unknown texture kind '"
+              + kindToken.text
+              + "' (expected "
+              + String.join(", ", TextureKind.keywords())
+              + ")");
       return;
     }
     Token argument = null;
@@ -362,31 +430,44 @@ public final class SceneParser {
       argument = textureArgument(t, kind, b);
       if (argument == null) return;
     }
-    Map<String, double[]> p = parameters(t, argument == null ? 4 : 5, kind.parameters(),
-        "texture " + kind.keyword());
+    Map<String, double[]> p =
+        parameters(t, argument == null ? 4 : 5, kind.parameters(), "texture " + kind.keyword());
     if (p == null) return;
-    b.textures.put(name.text, new Scene.TextureSpec(name.text, kind,
-        argument == null ? null : argument.text, p, pos(name)));
+    b.textures.put(
+        name.text,
+        new Scene.TextureSpec(
+            name.text, kind, argument == null ? null : argument.text, p, pos(name)));
   }
 
   /** The word after a texture kind that takes one: a source texture or a path; null on error. */
   private Token textureArgument(List<Token> t, TextureKind kind, Builder b) {
     if (t.size() <= 4 || t.get(4).text.equals("=") || (t.size() > 5 && t.get(5).text.equals("="))) {
-      error(DiagnosticCode.SCENE_SYNTAX, t.size() <= 4 ? end(t.get(3)) : pos(t.get(4)), "expected "
-          + kind.argument().description() + " after '" + kind.keyword() + "'");
+      error(
+          DiagnosticCode.SCENE_SYNTAX,
+          t.size() <= 4 ? end(t.get(3)) : pos(t.get(4)),
+          "expected " + kind.argument().description() + " after '" + kind.keyword() + "'");
       return null;
     }
     Token arg = t.get(4);
     if (kind.argument() != TextureKind.Argument.TEXTURE) return arg;
     Scene.TextureSpec source = b.textures.get(arg.text);
     if (source == null) {
-      error(DiagnosticCode.SCENE_UNKNOWN_TEXTURE, pos(arg), "no texture '" + arg.text
-          + "' is defined above this line");
+      error(
+          DiagnosticCode.SCENE_UNKNOWN_TEXTURE,
+          pos(arg),
+          "no texture '" + arg.text + "' is defined above this line");
       return null;
     }
     if (source.isCube()) {
-      error(DiagnosticCode.SCENE_TYPE_MISMATCH, pos(arg), "'" + kind.keyword() + "' needs a 2D"
-          + " height texture; '" + arg.text + "' is a cube map");
+      error(
+          DiagnosticCode.SCENE_TYPE_MISMATCH,
+          pos(arg),
+          "'"
+              + kind.keyword()
+              + "' needs a 2D"
+              + " height texture; '"
+              + arg.text
+              + "' is a cube map");
       return null;
     }
     return arg;
@@ -395,7 +476,9 @@ public final class SceneParser {
   /** Checks {@code KEYWORD NAME =} and returns the name token. */
   private Token named(List<Token> t, String keyword) {
     if (t.size() < 2 || t.get(1).text.equals("=")) {
-      error(DiagnosticCode.SCENE_SYNTAX, t.size() < 2 ? end(t.get(0)) : pos(t.get(1)),
+      error(
+          DiagnosticCode.SCENE_SYNTAX,
+          t.size() < 2 ? end(t.get(0)) : pos(t.get(1)),
           "expected a name after '" + keyword + "'");
       return null;
     }
@@ -406,7 +489,9 @@ public final class SceneParser {
     }
     if (keyword.equals("shadow")) return name;
     if (t.size() < 3 || !t.get(2).text.equals("=")) {
-      error(DiagnosticCode.SCENE_SYNTAX, t.size() < 3 ? end(name) : pos(t.get(2)),
+      error(
+          DiagnosticCode.SCENE_SYNTAX,
+          t.size() < 3 ? end(name) : pos(t.get(2)),
           "expected '=' after '" + name.text + "'");
       return null;
     }
@@ -416,8 +501,10 @@ public final class SceneParser {
   private boolean taken(Builder b, Token name) {
     Position first = b.names.putIfAbsent(name.text, pos(name));
     if (first == null) return false;
-    error(DiagnosticCode.SCENE_DUPLICATE, pos(name), "'" + name.text + "' is already given at line "
-        + first.line());
+    error(
+        DiagnosticCode.SCENE_DUPLICATE,
+        pos(name),
+        "'" + name.text + "' is already given at line " + first.line());
     return true;
   }
 
@@ -425,14 +512,16 @@ public final class SceneParser {
   private boolean repeated(Builder b, Token head) {
     Position first = b.seen.putIfAbsent(head.text, pos(head));
     if (first == null) return false;
-    error(DiagnosticCode.SCENE_DUPLICATE, pos(head), "a scene has one '" + head.text
-        + "' statement; the first is at line " + first.line());
+    error(
+        DiagnosticCode.SCENE_DUPLICATE,
+        pos(head),
+        "a scene has one '" + head.text + "' statement; the first is at line " + first.line());
     return true;
   }
 
   /** Parses {@code key=value} triples from index {@code from}; fills defaults; null on error. */
-  private Map<String, double[]> parameters(List<Token> t, int from,
-      Map<String, SceneParameter> schema, String what) {
+  private Map<String, double[]> parameters(
+      List<Token> t, int from, Map<String, SceneParameter> schema, String what) {
     Map<String, double[]> out = new HashMap<>();
     Map<String, Token> given = new HashMap<>();
     boolean ok = true;
@@ -440,21 +529,32 @@ public final class SceneParser {
     while (i < t.size()) {
       Token key = t.get(i);
       if (key.text.equals("=") || i + 1 >= t.size() || !t.get(i + 1).text.equals("=")) {
-        error(DiagnosticCode.SCENE_SYNTAX, pos(key), "expected key=value, found '" + key.text + "'");
+        error(
+            DiagnosticCode.SCENE_SYNTAX, pos(key), "expected key=value, found '" + key.text + "'");
         return null;
       }
       if (i + 2 >= t.size() || t.get(i + 2).text.equals("=")) {
-        error(DiagnosticCode.SCENE_SYNTAX, end(t.get(i + 1)), "expected a value after '" + key.text
-            + "='");
+        error(
+            DiagnosticCode.SCENE_SYNTAX,
+            end(t.get(i + 1)),
+            "expected a value after '" + key.text + "='");
         return null;
       }
       Token value = t.get(i + 2);
       i += 3;
       SceneParameter p = schema.get(key.text);
       if (p == null) {
-        error(DiagnosticCode.SCENE_UNKNOWN_PARAMETER, pos(key), "'" + what + "' has no parameter '"
-            + key.text + "'" + (schema.isEmpty() ? "" : " (expected "
-            + String.join(", ", schema.keySet()) + ")"));
+        error(
+            DiagnosticCode.SCENE_UNKNOWN_PARAMETER,
+            pos(key),
+            "'"
+                + what
+                + "' has no parameter '"
+                + key.text
+                + "'"
+                + (schema.isEmpty()
+                    ? ""
+                    : " (expected " + String.join(", ", schema.keySet()) + ")"));
         ok = false;
         continue;
       }
@@ -487,9 +587,10 @@ public final class SceneParser {
       boolean good = !token.quoted && s.matches("[+-]?(\\d+\\.?\\d*|\\.\\d+)([eE][+-]?\\d+)?");
       double d = good ? Double.parseDouble(s) : Double.NaN;
       if (!good || !Double.isFinite(d)) {
-        error(DiagnosticCode.SCENE_BAD_VALUE, new Position(file.path(), token.line, column),
-            s.isEmpty() ? "missing number in '" + token.text + "'"
-                : "'" + s + "' is not a number");
+        error(
+            DiagnosticCode.SCENE_BAD_VALUE,
+            new Position(file.path(), token.line, column),
+            s.isEmpty() ? "missing number in '" + token.text + "'" : "'" + s + "' is not a number");
         return null;
       }
       out[k] = d;
@@ -532,7 +633,9 @@ public final class SceneParser {
       } else if (c == '"') {
         int close = line.indexOf('"', i + 1);
         if (close < 0) {
-          error(DiagnosticCode.SCENE_SYNTAX, new Position(file.path(), number, i + 1),
+          error(
+              DiagnosticCode.SCENE_SYNTAX,
+              new Position(file.path(), number, i + 1),
               "unterminated string");
           return null;
         }
@@ -540,7 +643,8 @@ public final class SceneParser {
         i = close + 1;
       } else {
         int start = i;
-        while (i < line.length() && !Character.isWhitespace(line.charAt(i))
+        while (i < line.length()
+            && !Character.isWhitespace(line.charAt(i))
             && "=#\"".indexOf(line.charAt(i)) < 0) {
           i++;
         }

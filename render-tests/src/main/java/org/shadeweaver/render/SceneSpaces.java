@@ -11,16 +11,16 @@ import org.shadeweaver.space.SpaceModel;
 /**
  * The transforms a render declares unitary (space-free paper, section 2.1: the application places
  * the model and the viewer, so it knows which transforms are rigid), held to what the scene
- * renders. A declaration is a promise the weaver builds on (a dot product moved to object space,
- * a normal taken by the matrix itself instead of its inverse transpose), so a scene that breaks
- * it would render a wrong picture without a word: it is an error instead.
+ * renders. A declaration is a promise the weaver builds on (a dot product moved to object space, a
+ * normal taken by the matrix itself instead of its inverse transpose), so a scene that breaks it
+ * would render a wrong picture without a word: it is an error instead.
  *
  * <p>The spaces form a chain, tangent - object - world - eye, with one link each: the mesh's
- * tangent frames (T-O), the {@code model} matrix (O-W) and the {@code camera}'s view (W-E). A
- * code {@code X2Y} (or its inverse, the same promise) holds when every link between X and Y is
- * rigid: for a matrix, its upper 3x3 R has {@code R^T R = I} within {@link #TOLERANCE} in every
- * entry (rotations, translations and mirrors pass; scale and shear fail); for the tangent frames,
- * the normal and the tangent are unit and orthogonal within {@link #TOLERANCE} at every vertex.
+ * tangent frames (T-O), the {@code model} matrix (O-W) and the {@code camera}'s view (W-E). A code
+ * {@code X2Y} (or its inverse, the same promise) holds when every link between X and Y is rigid:
+ * for a matrix, its upper 3x3 R has {@code R^T R = I} within {@link #TOLERANCE} in every entry
+ * (rotations, translations and mirrors pass; scale and shear fail); for the tangent frames, the
+ * normal and the tangent are unit and orthogonal within {@link #TOLERANCE} at every vertex.
  */
 public final class SceneSpaces {
   /** The largest entry of {@code |R^T R - I|} a rigid transform may have. */
@@ -41,15 +41,15 @@ public final class SceneSpaces {
     boolean ok = true;
     for (String code : override) {
       if (!SpaceModel.isTransform(code)) {
-        diagnostics.error(DiagnosticCode.SCENE_BAD_VALUE, new Position(scene.path(), 1, 1),
-            notATransform(code));
+        diagnostics.error(
+            DiagnosticCode.SCENE_BAD_VALUE, new Position(scene.path(), 1, 1), notATransform(code));
         ok = false;
         continue;
       }
       Problem p = problem(scene, code);
       if (p != null) {
-        diagnostics.error(DiagnosticCode.SCENE_BAD_VALUE, p.at(), "--unitary " + code + ": "
-            + p.message());
+        diagnostics.error(
+            DiagnosticCode.SCENE_BAD_VALUE, p.at(), "--unitary " + code + ": " + p.message());
         ok = false;
       }
     }
@@ -58,7 +58,9 @@ public final class SceneSpaces {
 
   /** Why {@code code} is no transform code. */
   static String notATransform(String code) {
-    return "'" + code + "' is not a transform code (X2Y with X and Y two of T, O, W, E, such as"
+    return "'"
+        + code
+        + "' is not a transform code (X2Y with X and Y two of T, O, W, E, such as"
         + " O2W, W2E, T2O)";
   }
 
@@ -70,13 +72,24 @@ public final class SceneSpaces {
     int a = CHAIN.indexOf(code.charAt(0));
     int b = CHAIN.indexOf(code.charAt(2));
     for (int link = Math.min(a, b); link < Math.max(a, b); link++) {
-      Problem p = switch (link) {
-        case 0 -> tangentFrames(scene, code);
-        case 1 -> matrix(scene.model().matrix(), code, "the model transform",
-            scene.model().position(), scene);
-        default -> matrix(scene.camera().view(), code, "the camera's view",
-            scene.camera().position(), scene);
-      };
+      Problem p =
+          switch (link) {
+            case 0 -> tangentFrames(scene, code);
+            case 1 ->
+                matrix(
+                    scene.model().matrix(),
+                    code,
+                    "the model transform",
+                    scene.model().position(),
+                    scene);
+            default ->
+                matrix(
+                    scene.camera().view(),
+                    code,
+                    "the camera's view",
+                    scene.camera().position(),
+                    scene);
+          };
       if (p != null) return p;
     }
     return null;
@@ -100,10 +113,19 @@ public final class SceneSpaces {
     double d = deviation(m);
     if (d <= TOLERANCE) return null;
     Position where = at != null ? at : new Position(scene.path(), 1, 1);
-    return new Problem("'" + code + "' is declared unitary, but " + what
-        + (at == null ? "" : " (line " + at.line() + ")") + " is not rigid: its upper 3x3 R has"
-        + " R^T R - I up to " + fmt(d) + " (scale or shear; at most " + fmt(TOLERANCE)
-        + " allowed)", where);
+    return new Problem(
+        "'"
+            + code
+            + "' is declared unitary, but "
+            + what
+            + (at == null ? "" : " (line " + at.line() + ")")
+            + " is not rigid: its upper 3x3 R has"
+            + " R^T R - I up to "
+            + fmt(d)
+            + " (scale or shear; at most "
+            + fmt(TOLERANCE)
+            + " allowed)",
+        where);
   }
 
   private static Problem tangentFrames(Scene scene, String code) {
@@ -115,11 +137,23 @@ public final class SceneSpaces {
       double ln = Vectors.length(n);
       double lt = Vectors.length(t);
       double nt = Vectors.dot(n, t);
-      if (Math.abs(ln - 1) > TOLERANCE || Math.abs(lt - 1) > TOLERANCE
+      if (Math.abs(ln - 1) > TOLERANCE
+          || Math.abs(lt - 1) > TOLERANCE
           || Math.abs(nt) > TOLERANCE) {
-        return new Problem("'" + code + "' is declared unitary, but the mesh's tangent frame"
-            + " (line " + scene.mesh().position().line() + ") is not orthonormal at vertex " + i
-            + ": |N| = " + fmt(ln) + ", |T| = " + fmt(lt) + ", N.T = " + fmt(nt),
+        return new Problem(
+            "'"
+                + code
+                + "' is declared unitary, but the mesh's tangent frame"
+                + " (line "
+                + scene.mesh().position().line()
+                + ") is not orthonormal at vertex "
+                + i
+                + ": |N| = "
+                + fmt(ln)
+                + ", |T| = "
+                + fmt(lt)
+                + ", N.T = "
+                + fmt(nt),
             scene.mesh().position());
       }
     }

@@ -13,11 +13,11 @@ import java.util.Set;
 /**
  * The stage inputs and outputs of a SPIR-V module with their locations, read from the binary
  * (SPIR-V 1.x specification, section 2.3: a five-word header, then instructions whose first word
- * holds the word count in its high half and the opcode in its low half). glslang's reflection
- * lists pipeline inputs without their locations, and the harness and the other stage match them
- * by location, so they are read here. Built-ins ({@code gl_Position}, {@code gl_FragCoord}, the
- * {@code gl_PerVertex} block) are left out. Also says whether a uniform block member is
- * {@code row_major}, which the renderer's column-major std140 bytes cannot feed.
+ * holds the word count in its high half and the opcode in its low half). glslang's reflection lists
+ * pipeline inputs without their locations, and the harness and the other stage match them by
+ * location, so they are read here. Built-ins ({@code gl_Position}, {@code gl_FragCoord}, the {@code
+ * gl_PerVertex} block) are left out. Also says whether a uniform block member is {@code row_major},
+ * which the renderer's column-major std140 bytes cannot feed.
  */
 record SpirvInterface(List<Variable> inputs, List<Variable> outputs, boolean rowMajorMember) {
   /** One input or output: its name (empty when stripped), location and GLSL type. */
@@ -47,7 +47,8 @@ record SpirvInterface(List<Variable> inputs, List<Variable> outputs, boolean row
 
   /** Reads a module; IllegalArgumentException when the bytes are not SPIR-V. */
   static SpirvInterface read(byte[] spirv) {
-    if (spirv.length < 20 || spirv.length % 4 != 0) throw new IllegalArgumentException("not SPIR-V");
+    if (spirv.length < 20 || spirv.length % 4 != 0)
+      throw new IllegalArgumentException("not SPIR-V");
     ByteBuffer b = ByteBuffer.wrap(spirv).order(ByteOrder.LITTLE_ENDIAN);
     if (b.getInt(0) != MAGIC) {
       b.order(ByteOrder.BIG_ENDIAN);
@@ -65,7 +66,8 @@ record SpirvInterface(List<Variable> inputs, List<Variable> outputs, boolean row
     for (int at = 5; at < w.length; ) {
       int count = w[at] >>> 16;
       int op = w[at] & 0xffff;
-      if (count == 0 || at + count > w.length) throw new IllegalArgumentException("truncated SPIR-V");
+      if (count == 0 || at + count > w.length)
+        throw new IllegalArgumentException("truncated SPIR-V");
       switch (op) {
         case OP_NAME -> names.put(w[at + 1], string(spirv, b.order(), at + 2, count - 2));
         case OP_DECORATE -> {
@@ -78,13 +80,16 @@ record SpirvInterface(List<Variable> inputs, List<Variable> outputs, boolean row
         case OP_TYPE_FLOAT -> types.put(w[at + 1], w[at + 2] == 32 ? "float" : "double");
         case OP_TYPE_VECTOR -> {
           String c = types.get(w[at + 2]);
-          String prefix = c == null ? "?" : switch (c) {
-            case "float" -> "";
-            case "int" -> "i";
-            case "uint" -> "u";
-            case "bool" -> "b";
-            default -> "d";
-          };
+          String prefix =
+              c == null
+                  ? "?"
+                  : switch (c) {
+                    case "float" -> "";
+                    case "int" -> "i";
+                    case "uint" -> "u";
+                    case "bool" -> "b";
+                    default -> "d";
+                  };
           types.put(w[at + 1], prefix + "vec" + w[at + 3]);
         }
         case OP_TYPE_MATRIX -> {
@@ -99,7 +104,7 @@ record SpirvInterface(List<Variable> inputs, List<Variable> outputs, boolean row
             variables.add(new int[] {w[at + 2], w[at + 1], w[at + 3]});
           }
         }
-        default -> { }
+        default -> {}
       }
       at += count;
     }

@@ -1,9 +1,9 @@
 package org.shadeweaver.render;
 
 /**
- * The sRGB transfer function (IEC 61966-2-1): encoding {@code 12.92 c} for
- * {@code c <= 0.0031308}, else {@code 1.055 c^(1/2.4) - 0.055}; decoding its inverse
- * ({@code c / 12.92} for {@code c <= 0.04045}, else {@code ((c + 0.055) / 1.055)^2.4}).
+ * The sRGB transfer function (IEC 61966-2-1): encoding {@code 12.92 c} for {@code c <= 0.0031308},
+ * else {@code 1.055 c^(1/2.4) - 0.055}; decoding its inverse ({@code c / 12.92} for {@code c <=
+ * 0.04045}, else {@code ((c + 0.055) / 1.055)^2.4}).
  */
 public final class Srgb {
   private Srgb() {}

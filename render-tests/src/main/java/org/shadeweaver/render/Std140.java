@@ -5,12 +5,12 @@ import java.nio.ByteOrder;
 import org.shadeweaver.emit.Std140.Shape;
 
 /**
- * std140 storage of GLSL uniform types (OpenGL 4.5 specification, section 7.6.2.2): scalars 4
- * bytes aligned to 4; {@code vec2} 8 aligned to 8; {@code vec3} 12 aligned to 16; {@code vec4}
- * 16; a {@code matCxR} is C column vectors, each stored as a {@code vec4} (stride 16), aligned to
- * 16: {@code mat3} 48 bytes, {@code mat4} 64. Column-major, little endian (what SPIR-V's
- * {@code ColMajor}, {@code MatrixStride 16} decorations say). {@code int}/{@code uint} are stored
- * as 32-bit integers, {@code bool} as 0 or 1. The shapes (sizes and alignments) are weaver-core's
+ * std140 storage of GLSL uniform types (OpenGL 4.5 specification, section 7.6.2.2): scalars 4 bytes
+ * aligned to 4; {@code vec2} 8 aligned to 8; {@code vec3} 12 aligned to 16; {@code vec4} 16; a
+ * {@code matCxR} is C column vectors, each stored as a {@code vec4} (stride 16), aligned to 16:
+ * {@code mat3} 48 bytes, {@code mat4} 64. Column-major, little endian (what SPIR-V's {@code
+ * ColMajor}, {@code MatrixStride 16} decorations say). {@code int}/{@code uint} are stored as
+ * 32-bit integers, {@code bool} as 0 or 1. The shapes (sizes and alignments) are weaver-core's
  * {@link org.shadeweaver.emit.Std140}, the same rules its interface layout placed the offsets by;
  * this class only writes the bytes.
  */
@@ -23,19 +23,23 @@ public final class Std140 {
   }
 
   /**
-   * Writes {@code values} (column-major for matrices, {@code shape.components()} of them) at
-   * {@code offset} of {@code block}. A misaligned or overflowing offset is a bug in the interface
-   * that gave it: IllegalStateException.
+   * Writes {@code values} (column-major for matrices, {@code shape.components()} of them) at {@code
+   * offset} of {@code block}. A misaligned or overflowing offset is a bug in the interface that
+   * gave it: IllegalStateException.
    */
   public static void put(ByteBuffer block, int offset, Shape shape, double[] values) {
     if (values.length != shape.components()) {
-      throw new IllegalStateException("need " + shape.components() + " values, got "
-          + values.length);
+      throw new IllegalStateException(
+          "need " + shape.components() + " values, got " + values.length);
     }
-    if (offset < 0 || offset % shape.alignment() != 0
-        || offset + shape.size() > block.capacity()) {
-      throw new IllegalStateException("std140 offset " + offset + " is misaligned or outside a "
-          + block.capacity() + "-byte block for a " + shape);
+    if (offset < 0 || offset % shape.alignment() != 0 || offset + shape.size() > block.capacity()) {
+      throw new IllegalStateException(
+          "std140 offset "
+              + offset
+              + " is misaligned or outside a "
+              + block.capacity()
+              + "-byte block for a "
+              + shape);
     }
     ByteBuffer b = block.duplicate().order(ByteOrder.LITTLE_ENDIAN);
     for (int col = 0; col < shape.columns(); col++) {

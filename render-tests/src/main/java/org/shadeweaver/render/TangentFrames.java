@@ -6,11 +6,11 @@ package org.shadeweaver.render;
  *
  * <p>Each triangle contributes {@code dP/du} and {@code dP/dv}, solved from its edges and their
  * texture-coordinate deltas, to its three vertices. At a vertex the summed {@code dP/du} is made
- * orthogonal to the normal (Gram-Schmidt) and normalized; {@code w} is the sign of
- * {@code dot(cross(N, T), dP/dv)}, so mirrored texture coordinates give the opposite sign. A
- * triangle whose texture coordinates have (almost) no area contributes nothing; a vertex left
- * without a usable tangent gets one perpendicular to its normal, with {@code w = 1}, so no
- * component is ever NaN.
+ * orthogonal to the normal (Gram-Schmidt) and normalized; {@code w} is the sign of {@code
+ * dot(cross(N, T), dP/dv)}, so mirrored texture coordinates give the opposite sign. A triangle
+ * whose texture coordinates have (almost) no area contributes nothing; a vertex left without a
+ * usable tangent gets one perpendicular to its normal, with {@code w = 1}, so no component is ever
+ * NaN.
  */
 final class TangentFrames {
   private TangentFrames() {}

@@ -6,17 +6,18 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 
 /**
- * A float RGBA texture in the harness's texture layout ({@link HarnessInterface#TEXTURE}):
- * {@code layers} images (1 for 2D, 6 for a cube map in the order +X, -X, +Y, -Y, +Z, -Z), each
- * {@code height} rows of {@code width} texels. Row 0 is sampled at {@code v = 0} (2D) or
- * {@code t = 0} (cube face, Vulkan's face coordinates, see {@link CubeFaces}). 2D pictures keep
- * OpenGL's convention, v up: row 0 is the bottom row of a picture, so PNG files are stored bottom
- * row first.
+ * A float RGBA texture in the harness's texture layout ({@link HarnessInterface#TEXTURE}): {@code
+ * layers} images (1 for 2D, 6 for a cube map in the order +X, -X, +Y, -Y, +Z, -Z), each {@code
+ * height} rows of {@code width} texels. Row 0 is sampled at {@code v = 0} (2D) or {@code t = 0}
+ * (cube face, Vulkan's face coordinates, see {@link CubeFaces}). 2D pictures keep OpenGL's
+ * convention, v up: row 0 is the bottom row of a picture, so PNG files are stored bottom row first.
  */
 public record Texture(int width, int height, int layers, float[] rgba) {
   public Texture {
-    if (width < 1 || height < 1 || (layers != HarnessInterface.TEXTURE_LAYERS_2D
-        && layers != HarnessInterface.TEXTURE_LAYERS_CUBE)) {
+    if (width < 1
+        || height < 1
+        || (layers != HarnessInterface.TEXTURE_LAYERS_2D
+            && layers != HarnessInterface.TEXTURE_LAYERS_CUBE)) {
       throw new IllegalArgumentException("bad texture size");
     }
     if (layers == HarnessInterface.TEXTURE_LAYERS_CUBE && width != height) {
@@ -33,8 +34,9 @@ public record Texture(int width, int height, int layers, float[] rgba) {
 
   /** A 1x1 texture (6 faces when {@code cube}) of one colour. */
   public static Texture solid(boolean cube, double r, double g, double b, double a) {
-    Texture t = blank(1, 1, cube ? HarnessInterface.TEXTURE_LAYERS_CUBE
-        : HarnessInterface.TEXTURE_LAYERS_2D);
+    Texture t =
+        blank(
+            1, 1, cube ? HarnessInterface.TEXTURE_LAYERS_CUBE : HarnessInterface.TEXTURE_LAYERS_2D);
     for (int layer = 0; layer < t.layers; layer++) t.set(layer, 0, 0, r, g, b, a);
     return t;
   }
@@ -64,8 +66,9 @@ public record Texture(int width, int height, int layers, float[] rgba) {
 
   /** The texture file's bytes ({@link HarnessInterface#TEXTURE}), little endian. */
   public byte[] toBytes() {
-    ByteBuffer b = HarnessInterface.TEXTURE.start(rgba.length * HarnessInterface.FLOAT_BYTES,
-        width, height, layers);
+    ByteBuffer b =
+        HarnessInterface.TEXTURE.start(
+            rgba.length * HarnessInterface.FLOAT_BYTES, width, height, layers);
     for (float f : rgba) b.putFloat(f);
     return b.array();
   }

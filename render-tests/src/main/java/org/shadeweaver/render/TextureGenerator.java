@@ -1,7 +1,5 @@
 package org.shadeweaver.render;
 
-import org.shadeweaver.source.DiagnosticCode;
-
 import java.awt.image.BufferedImage;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -9,31 +7,32 @@ import java.nio.file.Path;
 import java.util.Map;
 import java.util.Random;
 import javax.imageio.ImageIO;
+import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 
 /**
  * Makes the textures of {@code texture} statements ({@link TextureKind} lists the kinds and their
- * parameters). All 2D generators tile (they wrap at the edges, for the harness's REPEAT
- * addressing) and work in texel space with x along u and rows along v.
+ * parameters). All 2D generators tile (they wrap at the edges, for the harness's REPEAT addressing)
+ * and work in texel space with x along u and rows along v.
  *
  * <ul>
- *   <li>{@code bumps}: {@code count} raised-cosine bumps of random centre, radius (from
- *       {@code radius/3} to {@code radius}, in texture units) and height ({@code 0.5..1}), from
- *       {@code java.util.Random(seed)}, summed, scaled so the highest point is 1; the height is in
- *       every channel, alpha included.
+ *   <li>{@code bumps}: {@code count} raised-cosine bumps of random centre, radius (from {@code
+ *       radius/3} to {@code radius}, in texture units) and height ({@code 0.5..1}), from {@code
+ *       java.util.Random(seed)}, summed, scaled so the highest point is 1; the height is in every
+ *       channel, alpha included.
  *   <li>{@code normals-from}: the tangent-space normal {@code normalize(-s dh/dx, -s dh/dy, 1)} of
- *       the source's red channel, with central differences per texel and {@code s = strength}
- *       (so the slope is per texel: a larger texture of the same bumps needs a larger strength),
- *       stored 0.5-biased in RGB ({@code n * 0.5 + 0.5}), the source height in alpha. Green points
- *       along +v, the bitangent {@code w * cross(N, T)} of {@link Mesh}.
+ *       the source's red channel, with central differences per texel and {@code s = strength} (so
+ *       the slope is per texel: a larger texture of the same bumps needs a larger strength), stored
+ *       0.5-biased in RGB ({@code n * 0.5 + 0.5}), the source height in alpha. Green points along
+ *       +v, the bitangent {@code w * cross(N, T)} of {@link Mesh}.
  *   <li>{@code checker}: {@code squares} x {@code squares} squares, colour {@code a} in the square
  *       at u = v = 0, alpha 1.
  *   <li>{@code sky}: a cube map of an outdoor environment in linear RGB: a sky from a pale horizon
  *       to a blue zenith, a sun (brighter than 1) toward {@code (0.5, 0.6, -0.6)}, and below the
  *       horizon a grey checkered ground plane one unit down, faded into the horizon.
- *   <li>{@code png}: a PNG (any format javax.imageio reads), stored bottom row first; with
- *       {@code srgb=1} (the default, for colour pictures) the colour channels are decoded from
- *       sRGB to linear, with {@code srgb=0} (normal and height maps) taken as they are.
+ *   <li>{@code png}: a PNG (any format javax.imageio reads), stored bottom row first; with {@code
+ *       srgb=1} (the default, for colour pictures) the colour channels are decoded from sRGB to
+ *       linear, with {@code srgb=0} (normal and height maps) taken as they are.
  * </ul>
  */
 public final class TextureGenerator {
@@ -45,8 +44,8 @@ public final class TextureGenerator {
    * The texture of {@code spec}; {@code built} holds the textures made so far by name (the sources
    * of {@code normals-from}). Returns null after reporting an unreadable PNG.
    */
-  public static Texture make(Scene.TextureSpec spec, Map<String, Texture> built, Path directory,
-      Diagnostics diagnostics) {
+  public static Texture make(
+      Scene.TextureSpec spec, Map<String, Texture> built, Path directory, Diagnostics diagnostics) {
     return spec.kind().make(spec, built, directory, diagnostics);
   }
 
@@ -120,8 +119,8 @@ public final class TextureGenerator {
     for (int face = 0; face < 6; face++) {
       for (int y = 0; y < size; y++) {
         for (int x = 0; x < size; x++) {
-          double[] d = Vectors.normalize(CubeFaces.direction(face, (x + 0.5) / size,
-              (y + 0.5) / size));
+          double[] d =
+              Vectors.normalize(CubeFaces.direction(face, (x + 0.5) / size, (y + 0.5) / size));
           double[] c = skyColor(d);
           t.set(face, x, y, c[0], c[1], c[2], 1);
         }
@@ -138,17 +137,21 @@ public final class TextureGenerator {
       double k = Math.sqrt(d[1]);
       double sun = Math.max(Vectors.dot(d, SUN), 0);
       double disc = Math.pow(sun, 800) * 6 + Math.pow(sun, 12) * 0.35;
-      return new double[] {mix(horizon[0], zenith[0], k) + disc,
-          mix(horizon[1], zenith[1], k) + disc * 0.92, mix(horizon[2], zenith[2], k) + disc * 0.8};
+      return new double[] {
+        mix(horizon[0], zenith[0], k) + disc,
+        mix(horizon[1], zenith[1], k) + disc * 0.92,
+        mix(horizon[2], zenith[2], k) + disc * 0.8
+      };
     }
     double u = d[0] / -d[1];
     double v = d[2] / -d[1];
-    boolean even = (Math.floorMod((long) Math.floor(u), 2) + Math.floorMod((long) Math.floor(v), 2))
-        % 2 == 0;
+    boolean even =
+        (Math.floorMod((long) Math.floor(u), 2) + Math.floorMod((long) Math.floor(v), 2)) % 2 == 0;
     double g = even ? 0.32 : 0.14;
     double fade = Math.min(1, -d[1] * 5);
-    return new double[] {mix(horizon[0], g * 1.1, fade), mix(horizon[1], g, fade),
-        mix(horizon[2], g * 0.85, fade)};
+    return new double[] {
+      mix(horizon[0], g * 1.1, fade), mix(horizon[1], g, fade), mix(horizon[2], g * 0.85, fade)
+    };
   }
 
   private static double mix(double a, double b, double k) {
@@ -161,17 +164,23 @@ public final class TextureGenerator {
     try {
       image = Files.isRegularFile(file) ? ImageIO.read(file.toFile()) : null;
       if (image == null && Files.isRegularFile(file)) {
-        diagnostics.error(DiagnosticCode.SCENE_IMAGE_UNREADABLE, spec.position(),
+        diagnostics.error(
+            DiagnosticCode.SCENE_IMAGE_UNREADABLE,
+            spec.position(),
             "'" + spec.argument() + "' is not an image javax.imageio can read");
         return null;
       }
     } catch (IOException | RuntimeException e) {
-      diagnostics.error(DiagnosticCode.SCENE_IMAGE_UNREADABLE, spec.position(),
+      diagnostics.error(
+          DiagnosticCode.SCENE_IMAGE_UNREADABLE,
+          spec.position(),
           "cannot read '" + spec.argument() + "': " + e.getMessage());
       return null;
     }
     if (image == null) {
-      diagnostics.error(DiagnosticCode.SCENE_IMAGE_UNREADABLE, spec.position(),
+      diagnostics.error(
+          DiagnosticCode.SCENE_IMAGE_UNREADABLE,
+          spec.position(),
           "no such file '" + spec.argument() + "' (resolved to " + file + ")");
       return null;
     }

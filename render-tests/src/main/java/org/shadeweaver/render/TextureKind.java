@@ -13,31 +13,60 @@ import java.util.Map;
 import org.shadeweaver.source.Diagnostics;
 
 /**
- * The kinds of a scene's {@code texture NAME = KIND ...} statement, one row each: the keyword,
- * the word that follows it (none, a source texture or a file path), whether it makes a cube map,
- * the parameters it accepts (defaults and ranges) and the generator that makes it
- * ({@link TextureGenerator} describes each). {@link SceneParser} reads against this table,
- * {@link TextureGenerator#make} builds from it, and the listing in {@link SceneParser}'s Javadoc
- * is checked against {@link #synopsis()}.
+ * The kinds of a scene's {@code texture NAME = KIND ...} statement, one row each: the keyword, the
+ * word that follows it (none, a source texture or a file path), whether it makes a cube map, the
+ * parameters it accepts (defaults and ranges) and the generator that makes it ({@link
+ * TextureGenerator} describes each). {@link SceneParser} reads against this table, {@link
+ * TextureGenerator#make} builds from it, and the listing in {@link SceneParser}'s Javadoc is
+ * checked against {@link #synopsis()}.
  */
 public enum TextureKind {
-  BUMPS("bumps", Argument.NONE, false, (spec, built, directory, diagnostics) ->
-      TextureGenerator.bumps((int) spec.number("size"), (int) spec.number("count"),
-          (long) spec.number("seed"), spec.number("radius")),
-      count("size", 256, 1), count("count", 40, 0), whole("seed", 1), positive("radius", 0.08)),
-  NORMALS_FROM("normals-from", Argument.TEXTURE, false, (spec, built, directory, diagnostics) ->
-      TextureGenerator.normalsFrom(built.get(spec.argument()), spec.number("strength")),
+  BUMPS(
+      "bumps",
+      Argument.NONE,
+      false,
+      (spec, built, directory, diagnostics) ->
+          TextureGenerator.bumps(
+              (int) spec.number("size"),
+              (int) spec.number("count"),
+              (long) spec.number("seed"),
+              spec.number("radius")),
+      count("size", 256, 1),
+      count("count", 40, 0),
+      whole("seed", 1),
+      positive("radius", 0.08)),
+  NORMALS_FROM(
+      "normals-from",
+      Argument.TEXTURE,
+      false,
+      (spec, built, directory, diagnostics) ->
+          TextureGenerator.normalsFrom(built.get(spec.argument()), spec.number("strength")),
       number("strength", 4)),
-  CHECKER("checker", Argument.NONE, false, (spec, built, directory, diagnostics) ->
-      TextureGenerator.checker((int) spec.number("size"), (int) spec.number("squares"),
-          spec.vector("a"), spec.vector("b")),
-      count("size", 256, 1), count("squares", 8, 1), vector("a", 1, 1, 1),
+  CHECKER(
+      "checker",
+      Argument.NONE,
+      false,
+      (spec, built, directory, diagnostics) ->
+          TextureGenerator.checker(
+              (int) spec.number("size"),
+              (int) spec.number("squares"),
+              spec.vector("a"),
+              spec.vector("b")),
+      count("size", 256, 1),
+      count("squares", 8, 1),
+      vector("a", 1, 1, 1),
       vector("b", 0.2, 0.2, 0.2)),
-  SKY("sky", Argument.NONE, true, (spec, built, directory, diagnostics) ->
-      TextureGenerator.sky((int) spec.number("size")),
+  SKY(
+      "sky",
+      Argument.NONE,
+      true,
+      (spec, built, directory, diagnostics) -> TextureGenerator.sky((int) spec.number("size")),
       count("size", 128, 1)),
-  PNG("png", Argument.FILE, false, (spec, built, directory, diagnostics) ->
-      TextureGenerator.png(spec, directory, diagnostics),
+  PNG(
+      "png",
+      Argument.FILE,
+      false,
+      (spec, built, directory, diagnostics) -> TextureGenerator.png(spec, directory, diagnostics),
       count("srgb", 1, 0));
 
   /** The word after the keyword, if any, with its placeholder in the reference. */
@@ -69,7 +98,10 @@ public enum TextureKind {
   /** Makes the texture of a statement; null after reporting a problem (an unreadable file). */
   @FunctionalInterface
   interface Generator {
-    Texture make(Scene.TextureSpec spec, Map<String, Texture> built, Path directory,
+    Texture make(
+        Scene.TextureSpec spec,
+        Map<String, Texture> built,
+        Path directory,
         Diagnostics diagnostics);
   }
 
@@ -79,7 +111,11 @@ public enum TextureKind {
   private final Generator generator;
   private final Map<String, SceneParameter> parameters;
 
-  TextureKind(String keyword, Argument argument, boolean cube, Generator generator,
+  TextureKind(
+      String keyword,
+      Argument argument,
+      boolean cube,
+      Generator generator,
       SceneParameter... parameters) {
     this.keyword = keyword;
     this.argument = argument;
@@ -110,8 +146,8 @@ public enum TextureKind {
    * The texture of {@code spec}; {@code built} holds the textures made so far by name (the source
    * of {@code normals-from}). Null after reporting a problem.
    */
-  Texture make(Scene.TextureSpec spec, Map<String, Texture> built, Path directory,
-      Diagnostics diagnostics) {
+  Texture make(
+      Scene.TextureSpec spec, Map<String, Texture> built, Path directory, Diagnostics diagnostics) {
     return generator.make(spec, built, directory, diagnostics);
   }
 

@@ -4,10 +4,10 @@ import java.util.Arrays;
 import java.util.List;
 
 /**
- * The codes of a uniform's semantic type, read from the canonical spelling a
- * {@link org.shadeweaver.emit.ShaderVariable} carries ({@code MAT4_O2W_NOR}: kind {@code MAT4},
- * codes {@code O2W}, {@code NOR}). What {@link SceneBinder} binds by: the kind family, the
- * transform of a matrix, the basis and interpretation of a vector.
+ * The codes of a uniform's semantic type, read from the canonical spelling a {@link
+ * org.shadeweaver.emit.ShaderVariable} carries ({@code MAT4_O2W_NOR}: kind {@code MAT4}, codes
+ * {@code O2W}, {@code NOR}). What {@link SceneBinder} binds by: the kind family, the transform of a
+ * matrix, the basis and interpretation of a vector.
  */
 record UniformType(String kind, List<String> codes) {
   private static final String BASES = "TOWECS";
@@ -42,7 +42,9 @@ record UniformType(String kind, List<String> codes) {
   /** A matrix's transform code {@code X2Y} (X and Y bases), or null when it has none. */
   String transform() {
     for (String c : codes) {
-      if (c.length() == 3 && c.charAt(1) == '2' && BASES.indexOf(c.charAt(0)) >= 0
+      if (c.length() == 3
+          && c.charAt(1) == '2'
+          && BASES.indexOf(c.charAt(0)) >= 0
           && BASES.indexOf(c.charAt(2)) >= 0) {
         return c;
       }

@@ -21,8 +21,9 @@ final class Vectors {
   }
 
   static double[] cross(double[] a, double[] b) {
-    return new double[] {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0]};
+    return new double[] {
+      a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]
+    };
   }
 
   static double length(double[] a) {
@@ -41,8 +42,10 @@ final class Vectors {
     double ax = Math.abs(n[0]);
     double ay = Math.abs(n[1]);
     double az = Math.abs(n[2]);
-    double[] axis = ax <= ay && ax <= az ? new double[] {1, 0, 0}
-        : ay <= az ? new double[] {0, 1, 0} : new double[] {0, 0, 1};
+    double[] axis =
+        ax <= ay && ax <= az
+            ? new double[] {1, 0, 0}
+            : ay <= az ? new double[] {0, 1, 0} : new double[] {0, 0, 1};
     return normalize(sub(axis, scale(n, dot(n, axis))));
   }
 }

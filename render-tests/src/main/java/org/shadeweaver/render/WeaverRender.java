@@ -10,9 +10,9 @@ import java.util.Map;
 import java.util.concurrent.TimeUnit;
 
 /**
- * Runs the C harness {@code weaver-render} on Mesa's lavapipe: {@code VK_DRIVER_FILES} and
- * {@code VK_ICD_FILENAMES} are set to lavapipe's ICD file (both spellings, for old and new
- * Vulkan loaders) unless the caller's environment already sets them.
+ * Runs the C harness {@code weaver-render} on Mesa's lavapipe: {@code VK_DRIVER_FILES} and {@code
+ * VK_ICD_FILENAMES} are set to lavapipe's ICD file (both spellings, for old and new Vulkan loaders)
+ * unless the caller's environment already sets them.
  */
 public final class WeaverRender {
   /** Debian's lavapipe ICD file. */

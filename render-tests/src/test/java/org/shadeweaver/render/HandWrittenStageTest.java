@@ -29,8 +29,7 @@ class HandWrittenStageTest {
   static final AtomLibrary LIBRARY = AtomLibrary.standard().library();
   static final Path LAMBERT = Path.of("examples/space-free/lambert");
 
-  @TempDir
-  Path dir;
+  @TempDir Path dir;
 
   private final Diagnostics diagnostics = new Diagnostics();
 
@@ -52,17 +51,33 @@ class HandWrittenStageTest {
     ShaderInterface vi = v.shaderInterface();
     // glslang's block size: the end of the last member (std140 rounds only arrays and structs).
     assertEquals(268, vi.uniformBlockSize());
-    assertEquals(List.of("matO2W MAT4_O2W mat4 0", "matW2E MAT4_W2E mat4 64",
-        "matE2C MAT4_E2C mat4 128", "matW2O MAT4_W2O mat4 192", "lightPos_w VEC3_W_PNT vec3 256"),
-        vi.withRole(ShaderVariable.Role.UNIFORM).stream().map(HandWrittenStageTest::uniform).toList());
-    assertEquals(List.of("aPosition 0", "aNormal 1"), vi.withRole(ShaderVariable.Role.ATTRIBUTE)
-        .stream().map(x -> x.name() + " " + x.location()).toList());
-    assertEquals(List.of("N 0", "L 1"), vi.withRole(ShaderVariable.Role.VARYING).stream()
-        .map(x -> x.name() + " " + x.location()).toList());
+    assertEquals(
+        List.of(
+            "matO2W MAT4_O2W mat4 0",
+            "matW2E MAT4_W2E mat4 64",
+            "matE2C MAT4_E2C mat4 128",
+            "matW2O MAT4_W2O mat4 192",
+            "lightPos_w VEC3_W_PNT vec3 256"),
+        vi.withRole(ShaderVariable.Role.UNIFORM).stream()
+            .map(HandWrittenStageTest::uniform)
+            .toList());
+    assertEquals(
+        List.of("aPosition 0", "aNormal 1"),
+        vi.withRole(ShaderVariable.Role.ATTRIBUTE).stream()
+            .map(x -> x.name() + " " + x.location())
+            .toList());
+    assertEquals(
+        List.of("N 0", "L 1"),
+        vi.withRole(ShaderVariable.Role.VARYING).stream()
+            .map(x -> x.name() + " " + x.location())
+            .toList());
     ShaderInterface fi = f.shaderInterface();
     assertEquals(28, fi.uniformBlockSize());
-    assertEquals(List.of("diffuseColor VEC3_RGB vec3 0", "lightColor VEC3_RGB vec3 16"),
-        fi.withRole(ShaderVariable.Role.UNIFORM).stream().map(HandWrittenStageTest::uniform).toList());
+    assertEquals(
+        List.of("diffuseColor VEC3_RGB vec3 0", "lightColor VEC3_RGB vec3 16"),
+        fi.withRole(ShaderVariable.Role.UNIFORM).stream()
+            .map(HandWrittenStageTest::uniform)
+            .toList());
     assertEquals("fragColor", fi.withRole(ShaderVariable.Role.OUTPUT).get(0).name());
     assertEquals(List.of(), diagnostics.list());
   }
@@ -73,7 +88,10 @@ class HandWrittenStageTest {
 
   @Test
   void samplersNamedBlocksAndUnknownNames() throws IOException {
-    Path frag = write("t.frag", """
+    Path frag =
+        write(
+            "t.frag",
+            """
         #version 450
         layout(std140, set = 0, binding = 1) uniform Material {
             float roughness;
@@ -91,9 +109,13 @@ class HandWrittenStageTest {
     HandWrittenStage f = compile(frag, Stage.FRAGMENT);
     assertNotNull(f, () -> diagnostics.list().toString());
     ShaderInterface fi = f.shaderInterface();
-    assertEquals(List.of("roughness FLOAT float 0", "diffuseColor VEC3_RGB vec3 16"),
-        fi.withRole(ShaderVariable.Role.UNIFORM).stream().map(HandWrittenStageTest::uniform).toList());
-    assertEquals(List.of("myPicture TEX2D sampler2D 2", "evtCubeMap TEXCUBE samplerCube 3"),
+    assertEquals(
+        List.of("roughness FLOAT float 0", "diffuseColor VEC3_RGB vec3 16"),
+        fi.withRole(ShaderVariable.Role.UNIFORM).stream()
+            .map(HandWrittenStageTest::uniform)
+            .toList());
+    assertEquals(
+        List.of("myPicture TEX2D sampler2D 2", "evtCubeMap TEXCUBE samplerCube 3"),
         fi.withRole(ShaderVariable.Role.SAMPLER).stream()
             .map(x -> x.name() + " " + x.semanticType() + " " + x.glslType() + " " + x.binding())
             .toList());
@@ -101,7 +123,10 @@ class HandWrittenStageTest {
 
   @Test
   void theHarnessLayoutIsCheckedAtTheDeclarations() throws IOException {
-    Path vert = write("bad.vert", """
+    Path vert =
+        write(
+            "bad.vert",
+            """
         #version 450
         layout(std140, set = 0, binding = 1) uniform VertexUniforms {
             mat4 matO2W;
@@ -114,8 +139,9 @@ class HandWrittenStageTest {
         }
         """);
     assertNull(compile(vert, Stage.VERTEX));
-    assertEquals(List.of("2 S012", "4 S012", "7 S012"), diagnostics.list().stream()
-        .map(x -> x.position().line() + " " + x.code().code()).toList(),
+    assertEquals(
+        List.of("2 S012", "4 S012", "7 S012"),
+        diagnostics.list().stream().map(x -> x.position().line() + " " + x.code().code()).toList(),
         () -> diagnostics.list().stream().map(Diagnostic::format).toList().toString());
     assertTrue(diagnostics.list().get(0).message().contains("binding 0"));
     assertTrue(diagnostics.list().get(1).message().contains("MAT4_E2C"));
@@ -124,7 +150,10 @@ class HandWrittenStageTest {
 
   @Test
   void unmatchedVaryingsAreReportedAtTheFragmentInput() throws IOException {
-    Path vert = write("v.vert", """
+    Path vert =
+        write(
+            "v.vert",
+            """
         #version 450
         layout(location = 0) in vec3 aPosition;
         layout(location = 0) out vec3 a;
@@ -135,7 +164,10 @@ class HandWrittenStageTest {
             gl_Position = vec4(aPosition, 1.0);
         }
         """);
-    Path frag = write("f.frag", """
+    Path frag =
+        write(
+            "f.frag",
+            """
         #version 450
         layout(location = 0) in vec3 a;
         layout(location = 1) in vec3 b;
@@ -150,17 +182,22 @@ class HandWrittenStageTest {
     assertNotNull(v);
     assertNotNull(f);
     assertFalse(HandWrittenStage.checkLinked(v, f, diagnostics));
-    assertEquals(List.of("3 S012", "4 S012"), diagnostics.list().stream()
-        .map(x -> x.position().line() + " " + x.code().code()).toList());
-    assertTrue(diagnostics.list().get(0).message().contains("writes a vec2 'b'"),
+    assertEquals(
+        List.of("3 S012", "4 S012"),
+        diagnostics.list().stream().map(x -> x.position().line() + " " + x.code().code()).toList());
+    assertTrue(
+        diagnostics.list().get(0).message().contains("writes a vec2 'b'"),
         diagnostics.list().get(0).message());
     assertTrue(diagnostics.list().get(1).message().contains("writes nothing at location 2"));
   }
 
   @Test
   void glslangErrorsAreReportedAtTheirLines() throws IOException {
-    Path frag = write("e.frag", "#version 450\nlayout(location = 0) out vec4 fragColor;\n"
-        + "void main() {\n    fragColor = vec3(1.0);\n}\n");
+    Path frag =
+        write(
+            "e.frag",
+            "#version 450\nlayout(location = 0) out vec4 fragColor;\n"
+                + "void main() {\n    fragColor = vec3(1.0);\n}\n");
     assertNull(compile(frag, Stage.FRAGMENT));
     assertEquals(DiagnosticCode.VALIDATION_REJECTED, diagnostics.list().get(0).code());
     assertEquals(4, diagnostics.list().get(0).position().line());

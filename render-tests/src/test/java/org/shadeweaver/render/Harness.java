@@ -7,9 +7,9 @@ import java.util.List;
 import java.util.concurrent.TimeUnit;
 
 /**
- * Finds the built harness: the system property {@code weaver.render}, else
- * {@code render-tests/harness/build/weaver-render}, else builds it with CMake into
- * {@code target/harness-build}. Fails (never skips) when it cannot.
+ * Finds the built harness: the system property {@code weaver.render}, else {@code
+ * render-tests/harness/build/weaver-render}, else builds it with CMake into {@code
+ * target/harness-build}. Fails (never skips) when it cannot.
  */
 final class Harness {
   private Harness() {}
@@ -27,8 +27,9 @@ final class Harness {
     Path dir = root.resolve("render-tests/target/harness-build");
     Path local = dir.resolve("weaver-render");
     if (Files.isExecutable(local)) return local;
-    run(List.of("cmake", "-S", root.resolve("render-tests/harness").toString(), "-B",
-        dir.toString()));
+    run(
+        List.of(
+            "cmake", "-S", root.resolve("render-tests/harness").toString(), "-B", dir.toString()));
     run(List.of("cmake", "--build", dir.toString(), "-j", "--target", "weaver-render"));
     if (!Files.isExecutable(local)) throw new IllegalStateException("cmake made no " + local);
     return local;

@@ -23,10 +23,10 @@ import org.shadeweaver.render.HarnessInterface.Header;
 
 /**
  * The harness interface is written once, in {@link HarnessInterface}: the C header the harness
- * includes and the JSON its Python scripts read must be what it generates
- * ({@code -Dweaver.update=true} rewrites them, and still fails), no source of the harness, its
- * scripts or this module keeps its own copy of a file magic, the Java writers produce the layout
- * it describes, and the harness README (written by hand) agrees with it.
+ * includes and the JSON its Python scripts read must be what it generates ({@code
+ * -Dweaver.update=true} rewrites them, and still fails), no source of the harness, its scripts or
+ * this module keeps its own copy of a file magic, the Java writers produce the layout it describes,
+ * and the harness README (written by hand) agrees with it.
  */
 class HarnessInterfaceTest {
   /** Surefire runs from the repository root. */
@@ -46,20 +46,25 @@ class HarnessInterfaceTest {
       }
     }
     if (stale.isEmpty()) return;
-    fail(String.join("\n", stale) + "\nRegenerate both with:\n  " + HarnessInterface.REGENERATE
-        + "\n(or: java -cp render-tests/target/classes:weaver-core/target/classes:"
-        + "atoms/target/classes org.shadeweaver.render.HarnessInterface --write)");
+    fail(
+        String.join("\n", stale)
+            + "\nRegenerate both with:\n  "
+            + HarnessInterface.REGENERATE
+            + "\n(or: java -cp render-tests/target/classes:weaver-core/target/classes:"
+            + "atoms/target/classes org.shadeweaver.render.HarnessInterface --write)");
   }
 
   @Test
   void theCHarnessIncludesTheHeader() throws IOException {
     Path src = ROOT.resolve("render-tests/harness/src");
-    assertTrue(Files.readString(src.resolve("inputs.h")).contains("#include \"harness_interface.h\""));
+    assertTrue(
+        Files.readString(src.resolve("inputs.h")).contains("#include \"harness_interface.h\""));
     assertTrue(Files.readString(src.resolve("app.h")).contains("#include \"harness_interface.h\""));
     for (String s : List.of("inputs.h", "app.h")) {
       String text = Files.readString(src.resolve(s));
       for (String name : List.of("VERTEX_STRIDE", "VERTEX_FLOATS", "EXIT_INPUT")) {
-        assertTrue(!text.contains("#define " + name) && !text.contains(name + " = "),
+        assertTrue(
+            !text.contains("#define " + name) && !text.contains(name + " = "),
             s + " defines " + name + " itself; it belongs to harness_interface.h");
       }
     }
@@ -73,8 +78,11 @@ class HarnessInterfaceTest {
     sources.addAll(files("render-tests/harness/tests", ".py"));
     sources.addAll(files("render-tests/src/main/java", ".java"));
     sources.add(ROOT.resolve("scripts/bench-report"));
-    List<Path> allowed = List.of(ROOT.resolve(HarnessInterface.HEADER),
-        ROOT.resolve("render-tests/src/main/java/org/shadeweaver/render/HarnessInterface.java"));
+    List<Path> allowed =
+        List.of(
+            ROOT.resolve(HarnessInterface.HEADER),
+            ROOT.resolve(
+                "render-tests/src/main/java/org/shadeweaver/render/HarnessInterface.java"));
     List<String> copies = new ArrayList<>();
     for (Path p : sources) {
       if (allowed.contains(p) || !Files.exists(p)) continue;
@@ -84,8 +92,11 @@ class HarnessInterfaceTest {
         if (text.contains(h.magicText())) copies.add(p + " writes " + h.magicText());
       }
     }
-    assertTrue(copies.isEmpty(), "copies of the harness's file magics (use HarnessInterface, "
-        + "harness_interface.h or harness_interface.json instead):\n" + String.join("\n", copies));
+    assertTrue(
+        copies.isEmpty(),
+        "copies of the harness's file magics (use HarnessInterface, "
+            + "harness_interface.h or harness_interface.json instead):\n"
+            + String.join("\n", copies));
   }
 
   @Test
@@ -112,8 +123,11 @@ class HarnessInterfaceTest {
     assertTrue(m.matches(mesh));
     assertEquals(quad.vertexCount(), m.field(mesh, "vertexCount"));
     assertEquals(quad.indices().length, m.field(mesh, "indexCount"));
-    assertEquals(m.headerBytes() + quad.vertexCount() * HarnessInterface.VERTEX_STRIDE
-        + quad.indices().length * HarnessInterface.INDEX_BYTES, mesh.length);
+    assertEquals(
+        m.headerBytes()
+            + quad.vertexCount() * HarnessInterface.VERTEX_STRIDE
+            + quad.indices().length * HarnessInterface.INDEX_BYTES,
+        mesh.length);
     ByteBuffer b = ByteBuffer.wrap(mesh).order(ByteOrder.LITTLE_ENDIAN);
     int second = m.headerBytes() + HarnessInterface.VERTEX_STRIDE;
     for (Attribute a : Attribute.values()) {
@@ -129,8 +143,9 @@ class HarnessInterfaceTest {
     assertTrue(t.matches(tex));
     assertEquals(1, t.field(tex, "width"));
     assertEquals(HarnessInterface.TEXTURE_LAYERS_CUBE, t.field(tex, "layers"));
-    assertEquals(t.headerBytes() + HarnessInterface.TEXTURE_LAYERS_CUBE
-        * HarnessInterface.TEXEL_BYTES, tex.length);
+    assertEquals(
+        t.headerBytes() + HarnessInterface.TEXTURE_LAYERS_CUBE * HarnessInterface.TEXEL_BYTES,
+        tex.length);
   }
 
   @Test
@@ -145,16 +160,19 @@ class HarnessInterfaceTest {
     assertEquals(2, image.width());
     assertArrayEquals(rgba, image.rgba());
     Files.write(file, new byte[] {'W', 'V'});
-    IOException e = org.junit.jupiter.api.Assertions.assertThrows(IOException.class,
-        () -> RenderedImage.read(file));
+    IOException e =
+        org.junit.jupiter.api.Assertions.assertThrows(
+            IOException.class, () -> RenderedImage.read(file));
     assertTrue(e.getMessage().endsWith("not a WVIMG1 image"), e.getMessage());
   }
 
   @Test
   void theUsageTextListsTheExitCodesAsBefore() {
-    assertEquals(List.of(
-        "exit codes: 0 ok, 1 bad input, 2 bad usage, 3 Vulkan failure, 4 missing layer/driver,",
-        "            5 validation messages"), HarnessInterface.exitCodesText());
+    assertEquals(
+        List.of(
+            "exit codes: 0 ok, 1 bad input, 2 bad usage, 3 Vulkan failure, 4 missing layer/driver,",
+            "            5 validation messages"),
+        HarnessInterface.exitCodesText());
     assertEquals("\"WVMESH1\\0\"", HarnessInterface.cString(HarnessInterface.MESH.magic()));
     assertEquals("\"a\\0001\"", HarnessInterface.cString("a\0001"));
   }
@@ -168,8 +186,8 @@ class HarnessInterfaceTest {
   /** The README's hand-written tables and pipeline notes say what the description says. */
   @Test
   void theHarnessReadmeAgrees() throws IOException {
-    String readme = Files.readString(ROOT.resolve("render-tests/harness/README.md"))
-        .replaceAll("\\s+", " ");
+    String readme =
+        Files.readString(ROOT.resolve("render-tests/harness/README.md")).replaceAll("\\s+", " ");
     List<String> want = new ArrayList<>();
     for (Header h : HarnessInterface.headers()) {
       StringBuilder line = new StringBuilder("`\"" + h.magicText() + "\"`");
@@ -192,14 +210,18 @@ class HarnessInterfaceTest {
     want.add("`" + t.median() + " X`");
     for (ExitCode e : ExitCode.values()) want.add("| " + e.code() + " | ");
     List<String> missing = want.stream().filter(w -> !readme.contains(w)).toList();
-    assertTrue(missing.isEmpty(), "render-tests/harness/README.md does not say (or no longer says"
-        + " it as HarnessInterface does): " + missing);
+    assertTrue(
+        missing.isEmpty(),
+        "render-tests/harness/README.md does not say (or no longer says"
+            + " it as HarnessInterface does): "
+            + missing);
   }
 
   private static List<Path> files(String dir, String... endings) throws IOException {
     try (Stream<Path> s = Files.walk(ROOT.resolve(dir))) {
       return s.filter(Files::isRegularFile)
-          .filter(p -> Stream.of(endings).anyMatch(e -> p.toString().endsWith(e))).toList();
+          .filter(p -> Stream.of(endings).anyMatch(e -> p.toString().endsWith(e)))
+          .toList();
     }
   }
 }

@@ -20,14 +20,14 @@ import org.shadeweaver.validate.GlslangValidator;
 
 /**
  * Renders a lit, textured sphere through the real harness on lavapipe, with a hand-written shader
- * pair and hand-made interfaces, and checks the image. Never skipped: a missing harness, glslang
- * or Vulkan driver fails the test (STYLE.md, "Render tests run in CI, always").
+ * pair and hand-made interfaces, and checks the image. Never skipped: a missing harness, glslang or
+ * Vulkan driver fails the test (STYLE.md, "Render tests run in CI, always").
  */
 class HarnessRenderTest {
-  @TempDir
-  Path work;
+  @TempDir Path work;
 
-  static final String VERTEX = """
+  static final String VERTEX =
+      """
       #version 450
       layout(std140, set = 0, binding = 0) uniform VertexBlock {
         mat4 matO2C;
@@ -45,7 +45,8 @@ class HarnessRenderTest {
       }
       """;
 
-  static final String FRAGMENT = """
+  static final String FRAGMENT =
+      """
       #version 450
       layout(std140, set = 0, binding = 1) uniform FragmentBlock {
         vec3 lightPos_w;
@@ -62,23 +63,46 @@ class HarnessRenderTest {
       """;
 
   static ShaderVariable uniform(String name, String type, String glsl, int binding, int offset) {
-    return new ShaderVariable(name, ShaderVariable.Role.UNIFORM, type, glsl, List.of(), binding,
-        -1, offset, false);
+    return new ShaderVariable(
+        name, ShaderVariable.Role.UNIFORM, type, glsl, List.of(), binding, -1, offset, false);
   }
 
   @Test
   void litSphereOnBackground() throws Exception {
     Path harness = Harness.executable();
-    ShaderInterface vertex = new ShaderInterface("vulkan", "vertex", List.of(
-        uniform("matO2C", "MAT4_O2C", "mat4", 0, 0),
-        uniform("matNorO2W", "MAT4_O2W_NOR", "mat4", 0, 64)), 128);
-    ShaderInterface fragment = new ShaderInterface("vulkan", "fragment", List.of(
-        uniform("lightPos_w", "VEC3_W_PNT", "vec3", 1, 0),
-        uniform("diffuseColor", "VEC3_RGB", "vec3", 1, 16),
-        new ShaderVariable("diffuseTex", ShaderVariable.Role.SAMPLER, "TEX2D", "sampler2D",
-            List.of(), 2, -1, -1, false)), 32);
+    ShaderInterface vertex =
+        new ShaderInterface(
+            "vulkan",
+            "vertex",
+            List.of(
+                uniform("matO2C", "MAT4_O2C", "mat4", 0, 0),
+                uniform("matNorO2W", "MAT4_O2W_NOR", "mat4", 0, 64)),
+            128);
+    ShaderInterface fragment =
+        new ShaderInterface(
+            "vulkan",
+            "fragment",
+            List.of(
+                uniform("lightPos_w", "VEC3_W_PNT", "vec3", 1, 0),
+                uniform("diffuseColor", "VEC3_RGB", "vec3", 1, 16),
+                new ShaderVariable(
+                    "diffuseTex",
+                    ShaderVariable.Role.SAMPLER,
+                    "TEX2D",
+                    "sampler2D",
+                    List.of(),
+                    2,
+                    -1,
+                    -1,
+                    false)),
+            32);
     Diagnostics d = new Diagnostics();
-    Scene scene = new SceneParser(d).parse(new SourceFile("sphere.scene", """
+    Scene scene =
+        new SceneParser(d)
+            .parse(
+                new SourceFile(
+                    "sphere.scene",
+                    """
         mesh sphere radius=1 segments=48 rings=24
         model rotate=0,30,0
         camera eye=0,0,4 target=0,0,0 fov=40
@@ -87,7 +111,8 @@ class HarnessRenderTest {
         texture diffuseTex = checker size=64 squares=8 a=1,1,1 b=0.5,0.5,0.5
         background 0.1,0.1,0.12
         image width=64 height=48
-        """), work);
+        """),
+                work);
     RenderInputs inputs = RenderInputs.prepare(scene, vertex, fragment, work.resolve("in"), d);
     assertNotNull(inputs, () -> d.list().stream().map(Diagnostic::format).toList().toString());
     assertEquals(List.of(), d.list());
@@ -116,8 +141,8 @@ class HarnessRenderTest {
   }
 
   private Path compile(String glsl, String stage) throws IOException {
-    GlslangValidator.Result r = new GlslangValidator().validate(glsl,
-        List.of("-V", "-S", stage), true);
+    GlslangValidator.Result r =
+        new GlslangValidator().validate(glsl, List.of("-V", "-S", stage), true);
     assertTrue(r.accepted(), r.output());
     Path file = work.resolve(stage + ".spv");
     Files.write(file, r.spirv());

@@ -12,14 +12,20 @@ import org.shadeweaver.source.SourceFile;
 
 class MatricesTest {
   private static void assertMatrix(Mat4 expected, Mat4 actual, double tolerance) {
-    assertArrayEquals(expected.columnMajor(), actual.columnMajor(), tolerance,
+    assertArrayEquals(
+        expected.columnMajor(),
+        actual.columnMajor(),
+        tolerance,
         () -> "expected " + expected + " got " + actual);
   }
 
   @Test
   void inverseAndInverseTranspose() {
-    Mat4 m = Mat4.translation(1, -2, 3).times(Mat4.rotationY(30)).times(Mat4.rotationX(-70))
-        .times(Mat4.scaling(2, 0.5, 3));
+    Mat4 m =
+        Mat4.translation(1, -2, 3)
+            .times(Mat4.rotationY(30))
+            .times(Mat4.rotationX(-70))
+            .times(Mat4.scaling(2, 0.5, 3));
     assertMatrix(Mat4.identity(), m.times(m.inverse()), 1e-12);
     assertMatrix(m.inverse().transpose(), m.inverseTranspose(), 0);
     // A normal stays perpendicular to a surface tangent under the normal matrix.
@@ -49,8 +55,10 @@ class MatricesTest {
     assertEquals(-1, p.transformPoint(new double[] {0, top, -2})[1], 1e-12);
     assertEquals(1, p.transformPoint(new double[] {top * 1.5, 0, -2})[0], 1e-12);
     // ... and to +Y without it.
-    assertEquals(1, Mat4.perspective(60, 1.5, 0.5, 20, false)
-        .transformPoint(new double[] {0, top, -2})[1], 1e-12);
+    assertEquals(
+        1,
+        Mat4.perspective(60, 1.5, 0.5, 20, false).transformPoint(new double[] {0, top, -2})[1],
+        1e-12);
   }
 
   @Test
@@ -69,13 +77,17 @@ class MatricesTest {
   }
 
   private static double[] value(SceneBinder b, String name, String type, String glsl) {
-    return b.value(new ShaderVariable(name, ShaderVariable.Role.UNIFORM, type, glsl, List.of(), 1,
-        -1, 0, false), Std140.shape(glsl));
+    return b.value(
+        new ShaderVariable(
+            name, ShaderVariable.Role.UNIFORM, type, glsl, List.of(), 1, -1, 0, false),
+        Std140.shape(glsl));
   }
 
   @Test
   void aKnownPointProjectsWhereExpected() {
-    SceneBinder b = binder("""
+    SceneBinder b =
+        binder(
+            """
         mesh sphere
         model translate=1,0,0
         camera eye=0,0,5 target=0,0,0 fov=90 near=1 far=11
@@ -93,7 +105,9 @@ class MatricesTest {
 
   @Test
   void transformsComposeAndNormalMatricesAreInverseTransposes() {
-    SceneBinder b = binder("""
+    SceneBinder b =
+        binder(
+            """
         mesh sphere
         model translate=0,1,0 rotate=10,20,30 scale=1,2,3
         camera eye=1,2,4 target=0,0.5,0 fov=50
@@ -118,7 +132,9 @@ class MatricesTest {
 
   @Test
   void projectorMatricesMapToTextureSpace() {
-    SceneBinder b = binder("""
+    SceneBinder b =
+        binder(
+            """
         mesh plane
         model translate=0,0,-1
         projector eye=0,0,4 target=0,0,0 fov=90 near=1 far=9
@@ -141,7 +157,9 @@ class MatricesTest {
 
   @Test
   void theSemanticTypePicksTheSceneValueAndTheNameOnlyTellsLightFromEye() {
-    SceneBinder b = binder("""
+    SceneBinder b =
+        binder(
+            """
         mesh sphere
         model translate=1,0,0
         camera eye=0,0,5
@@ -151,8 +169,8 @@ class MatricesTest {
     assertArrayEquals(new double[] {1, 3, 4}, value(b, "lightPos_o", "VEC3_O_PNT", "vec3"), 1e-12);
     assertArrayEquals(new double[] {0, 0, 5, 1}, value(b, "eyePos_w", "VEC4_W_PNT", "vec4"), 0);
     assertArrayEquals(new double[] {0.5, 0.25, 1}, value(b, "lightColor", "VEC3_RGB", "vec3"), 0);
-    assertArrayEquals(value(b, "matLightW2T", "MAT4", "mat4"),
-        value(b, "matLightTex", "MAT4", "mat4"), 0);
+    assertArrayEquals(
+        value(b, "matLightW2T", "MAT4", "mat4"), value(b, "matLightTex", "MAT4", "mat4"), 0);
     // A name alone binds nothing: not a point, a colour or a matrix gets the documented default.
     assertArrayEquals(new double[] {0, 0, 0}, value(b, "lightPos_w", "VEC3_W_VEC", "vec3"), 0);
     assertArrayEquals(new double[] {0.5}, value(b, "lightColor", "FLOAT", "float"), 0);

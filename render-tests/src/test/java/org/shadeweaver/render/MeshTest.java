@@ -11,28 +11,31 @@ import java.util.Set;
 import org.junit.jupiter.api.Test;
 
 class MeshTest {
-  private static final Map<String, Mesh> MESHES = Map.of(
-      "sphere", MeshBuilder.sphere(1, 24, 12),
-      "torus", MeshBuilder.torus(1, 0.35, 24, 12),
-      "plane", MeshBuilder.plane(2, 3),
-      "cube", MeshBuilder.cube(1.5),
-      "teapot", Teapot.mesh(6, 1));
+  private static final Map<String, Mesh> MESHES =
+      Map.of(
+          "sphere", MeshBuilder.sphere(1, 24, 12),
+          "torus", MeshBuilder.torus(1, 0.35, 24, 12),
+          "plane", MeshBuilder.plane(2, 3),
+          "cube", MeshBuilder.cube(1.5),
+          "teapot", Teapot.mesh(6, 1));
 
   @Test
   void everyMeshHasAUnitOrthogonalFrameAndNoNaN() {
-    MESHES.forEach((name, m) -> {
-      for (float f : m.vertices()) assertTrue(Float.isFinite(f), name + " has a non-finite float");
-      for (int i = 0; i < m.vertexCount(); i++) {
-        double[] n = m.normal(i);
-        double[] t = m.tangent(i);
-        double[] t3 = {t[0], t[1], t[2]};
-        assertEquals(1, Vectors.length(n), 1e-5, name + " normal " + i);
-        assertEquals(1, Vectors.length(t3), 1e-5, name + " tangent " + i);
-        assertEquals(0, Vectors.dot(n, t3), 1e-5, name + " tangent not orthogonal at " + i);
-        assertEquals(1, Math.abs(t[3]), 0, name + " handedness " + i);
-      }
-      for (int idx : m.indices()) assertTrue(idx >= 0 && idx < m.vertexCount());
-    });
+    MESHES.forEach(
+        (name, m) -> {
+          for (float f : m.vertices())
+            assertTrue(Float.isFinite(f), name + " has a non-finite float");
+          for (int i = 0; i < m.vertexCount(); i++) {
+            double[] n = m.normal(i);
+            double[] t = m.tangent(i);
+            double[] t3 = {t[0], t[1], t[2]};
+            assertEquals(1, Vectors.length(n), 1e-5, name + " normal " + i);
+            assertEquals(1, Vectors.length(t3), 1e-5, name + " tangent " + i);
+            assertEquals(0, Vectors.dot(n, t3), 1e-5, name + " tangent not orthogonal at " + i);
+            assertEquals(1, Math.abs(t[3]), 0, name + " handedness " + i);
+          }
+          for (int idx : m.indices()) assertTrue(idx >= 0 && idx < m.vertexCount());
+        });
   }
 
   @Test
@@ -82,17 +85,20 @@ class MeshTest {
 
   @Test
   void trianglesAreCounterClockwiseAroundTheNormals() {
-    MESHES.forEach((name, m) -> {
-      int[] ix = m.indices();
-      for (int t = 0; t < ix.length; t += 3) {
-        double[] a = m.position(ix[t]);
-        double[] face = Vectors.cross(Vectors.sub(m.position(ix[t + 1]), a),
-            Vectors.sub(m.position(ix[t + 2]), a));
-        double[] normals = Vectors.add(Vectors.add(m.normal(ix[t]), m.normal(ix[t + 1])),
-            m.normal(ix[t + 2]));
-        assertTrue(Vectors.dot(face, normals) > 0, name + " triangle " + t / 3 + " is clockwise");
-      }
-    });
+    MESHES.forEach(
+        (name, m) -> {
+          int[] ix = m.indices();
+          for (int t = 0; t < ix.length; t += 3) {
+            double[] a = m.position(ix[t]);
+            double[] face =
+                Vectors.cross(
+                    Vectors.sub(m.position(ix[t + 1]), a), Vectors.sub(m.position(ix[t + 2]), a));
+            double[] normals =
+                Vectors.add(Vectors.add(m.normal(ix[t]), m.normal(ix[t + 1])), m.normal(ix[t + 2]));
+            assertTrue(
+                Vectors.dot(face, normals) > 0, name + " triangle " + t / 3 + " is clockwise");
+          }
+        });
   }
 
   @Test
@@ -116,13 +122,17 @@ class MeshTest {
     return new double[] {p[0] - p[0] / r, p[1], p[2] - p[2] / r};
   }
 
-  /** The divergence-theorem volume: positive when every triangle winds counter-clockwise outside. */
+  /**
+   * The divergence-theorem volume: positive when every triangle winds counter-clockwise outside.
+   */
   static double signedVolume(Mesh m) {
     double v = 0;
     int[] ix = m.indices();
     for (int t = 0; t < ix.length; t += 3) {
-      v += Vectors.dot(m.position(ix[t]), Vectors.cross(m.position(ix[t + 1]),
-          m.position(ix[t + 2]))) / 6;
+      v +=
+          Vectors.dot(
+                  m.position(ix[t]), Vectors.cross(m.position(ix[t + 1]), m.position(ix[t + 2])))
+              / 6;
     }
     return v;
   }
@@ -192,7 +202,8 @@ class MeshTest {
   void wvmeshLayout() {
     Mesh m = MeshBuilder.cube(1);
     ByteBuffer b = ByteBuffer.wrap(m.toBytes()).order(ByteOrder.LITTLE_ENDIAN);
-    assertEquals("WVMESH1\0", new String(m.toBytes(), 0, 8, java.nio.charset.StandardCharsets.US_ASCII));
+    assertEquals(
+        "WVMESH1\0", new String(m.toBytes(), 0, 8, java.nio.charset.StandardCharsets.US_ASCII));
     assertEquals(24, b.getInt(8));
     assertEquals(36, b.getInt(12));
     assertEquals(16 + 24 * 48 + 36 * 4, m.toBytes().length);

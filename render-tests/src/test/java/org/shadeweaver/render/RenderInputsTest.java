@@ -1,7 +1,5 @@
 package org.shadeweaver.render;
 
-import org.shadeweaver.source.DiagnosticCode;
-
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
@@ -21,8 +19,7 @@ import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.SourceFile;
 
 class RenderInputsTest {
-  @TempDir
-  Path work;
+  @TempDir Path work;
 
   private final Diagnostics d = new Diagnostics();
 
@@ -37,23 +34,34 @@ class RenderInputsTest {
   }
 
   private static ShaderVariable sampler(String name, String type, String glsl, int binding) {
-    return new ShaderVariable(name, ShaderVariable.Role.SAMPLER, type, glsl, List.of(), binding,
-        -1, -1, false);
+    return new ShaderVariable(
+        name, ShaderVariable.Role.SAMPLER, type, glsl, List.of(), binding, -1, -1, false);
   }
 
   private List<String> lines() {
-    return d.list().stream().map(x -> x.code().code() + " " + x.position().line() + " "
-        + x.severity().label()).toList();
+    return d.list().stream()
+        .map(x -> x.code().code() + " " + x.position().line() + " " + x.severity().label())
+        .toList();
   }
 
   @Test
   void bumpyGlassFragmentBindsEverything() throws Exception {
-    ShaderInterface fs = new ShaderInterface("vulkan", "fragment", List.of(
-        u("bumpBias", "FLOAT", "float", 0), u("bumpScale", "FLOAT", "float", 4),
-        u("matNorO2W", "MAT4_O2W_NOR", "mat4", 16), u("etaRatio", "FLOAT", "float", 80),
-        sampler("heightTex", "TEX2D", "sampler2D", 2), sampler("normalMap", "TEX2D", "sampler2D", 3),
-        sampler("evtCubeMap", "TEXCUBE", "samplerCube", 4)), 96);
-    Scene s = scene("""
+    ShaderInterface fs =
+        new ShaderInterface(
+            "vulkan",
+            "fragment",
+            List.of(
+                u("bumpBias", "FLOAT", "float", 0),
+                u("bumpScale", "FLOAT", "float", 4),
+                u("matNorO2W", "MAT4_O2W_NOR", "mat4", 16),
+                u("etaRatio", "FLOAT", "float", 80),
+                sampler("heightTex", "TEX2D", "sampler2D", 2),
+                sampler("normalMap", "TEX2D", "sampler2D", 3),
+                sampler("evtCubeMap", "TEXCUBE", "samplerCube", 4)),
+            96);
+    Scene s =
+        scene(
+            """
         mesh sphere segments=8 rings=4
         model scale=2
         uniform bumpBias = -0.02
@@ -66,8 +74,8 @@ class RenderInputsTest {
     RenderInputs in = RenderInputs.prepare(s, null, fs, work, d);
     assertNotNull(in);
     assertEquals(List.of(), d.list());
-    ByteBuffer block = ByteBuffer.wrap(Files.readAllBytes(in.fragmentUniforms()))
-        .order(ByteOrder.LITTLE_ENDIAN);
+    ByteBuffer block =
+        ByteBuffer.wrap(Files.readAllBytes(in.fragmentUniforms())).order(ByteOrder.LITTLE_ENDIAN);
     assertEquals(96, block.capacity());
     assertEquals(-0.02f, block.getFloat(0));
     assertEquals(0.04f, block.getFloat(4));
@@ -84,11 +92,20 @@ class RenderInputsTest {
 
   @Test
   void missingValuesGetDefaultsAndWarnings() throws Exception {
-    ShaderInterface fs = new ShaderInterface("vulkan", "fragment", List.of(
-        u("shininess", "FLOAT", "float", 0), u("specularColor", "VEC3_RGB", "vec3", 16),
-        u("lightPos_w", "VEC3_W_PNT", "vec3", 32), u("matTangent", "MAT4_T2W", "mat4", 48),
-        sampler("normalMap", "TEX2D", "sampler2D", 2)), 112);
-    Scene s = scene("""
+    ShaderInterface fs =
+        new ShaderInterface(
+            "vulkan",
+            "fragment",
+            List.of(
+                u("shininess", "FLOAT", "float", 0),
+                u("specularColor", "VEC3_RGB", "vec3", 16),
+                u("lightPos_w", "VEC3_W_PNT", "vec3", 32),
+                u("matTangent", "MAT4_T2W", "mat4", 48),
+                sampler("normalMap", "TEX2D", "sampler2D", 2)),
+            112);
+    Scene s =
+        scene(
+            """
         mesh plane
         uniform unused = 1
         texture lonely = checker size=4
@@ -96,26 +113,44 @@ class RenderInputsTest {
         """);
     RenderInputs in = RenderInputs.prepare(s, null, fs, work, d);
     assertNotNull(in);
-    assertEquals(List.of("S010 0 warning", "S010 0 warning", "S010 0 warning", "S010 0 warning",
-        "S010 0 warning", "S011 2 warning", "S011 3 warning", "S011 4 warning"), lines(),
+    assertEquals(
+        List.of(
+            "S010 0 warning",
+            "S010 0 warning",
+            "S010 0 warning",
+            "S010 0 warning",
+            "S010 0 warning",
+            "S011 2 warning",
+            "S011 3 warning",
+            "S011 4 warning"),
+        lines(),
         d.list().stream().map(Diagnostic::format).toList().toString());
-    ByteBuffer block = ByteBuffer.wrap(Files.readAllBytes(in.fragmentUniforms()))
-        .order(ByteOrder.LITTLE_ENDIAN);
+    ByteBuffer block =
+        ByteBuffer.wrap(Files.readAllBytes(in.fragmentUniforms())).order(ByteOrder.LITTLE_ENDIAN);
     assertEquals(0.5f, block.getFloat(0));
     assertEquals(1f, block.getFloat(24));
     assertEquals(3f, block.getFloat(36), "default light position 2,3,2.5");
     assertEquals(1f, block.getFloat(48));
     assertEquals(0f, block.getFloat(52));
-    assertTrue(d.list().get(0).headline().startsWith("r.scene: warning["), d.list().get(0).headline());
+    assertTrue(
+        d.list().get(0).headline().startsWith("r.scene: warning["), d.list().get(0).headline());
   }
 
   @Test
   void wrongSizesAndKindsAreErrorsAtTheSceneLine() {
-    ShaderInterface fs = new ShaderInterface("vulkan", "fragment", List.of(
-        u("diffuseColor", "VEC3_RGB", "vec3", 0), u("evtCubeMap2", "FLOAT", "float", 12),
-        sampler("evtCubeMap", "TEXCUBE", "samplerCube", 2),
-        sampler("heightTex", "TEX2D", "sampler2D", 3)), 16);
-    Scene s = scene("""
+    ShaderInterface fs =
+        new ShaderInterface(
+            "vulkan",
+            "fragment",
+            List.of(
+                u("diffuseColor", "VEC3_RGB", "vec3", 0),
+                u("evtCubeMap2", "FLOAT", "float", 12),
+                sampler("evtCubeMap", "TEXCUBE", "samplerCube", 2),
+                sampler("heightTex", "TEX2D", "sampler2D", 3)),
+            16);
+    Scene s =
+        scene(
+            """
         mesh cube
         uniform diffuseColor = 1,0
         texture evtCubeMap = checker
@@ -123,18 +158,28 @@ class RenderInputsTest {
         texture evtCubeMap2 = sky
         """);
     assertNull(RenderInputs.prepare(s, null, fs, work, d));
-    assertEquals(List.of("S012 2 error", "S012 5 error", "S012 3 error", "S012 4 error"), lines(),
+    assertEquals(
+        List.of("S012 2 error", "S012 5 error", "S012 3 error", "S012 4 error"),
+        lines(),
         d.list().stream().map(Diagnostic::format).toList().toString());
   }
 
   @Test
   void vertexAndFragmentBlocksAreSeparate() throws Exception {
-    ShaderInterface vs = new ShaderInterface("vulkan", "vertex", List.of(
-        HarnessRenderTest.uniform("matO2W", "MAT4_O2W", "mat4", 0, 0),
-        HarnessRenderTest.uniform("matLightO2T", "MAT4", "mat4", 0, 64)), 128);
-    ShaderInterface fs = new ShaderInterface("vulkan", "fragment", List.of(
-        u("lightColor", "VEC3_RGB", "vec3", 0)), 16);
-    Scene s = scene("""
+    ShaderInterface vs =
+        new ShaderInterface(
+            "vulkan",
+            "vertex",
+            List.of(
+                HarnessRenderTest.uniform("matO2W", "MAT4_O2W", "mat4", 0, 0),
+                HarnessRenderTest.uniform("matLightO2T", "MAT4", "mat4", 0, 64)),
+            128);
+    ShaderInterface fs =
+        new ShaderInterface(
+            "vulkan", "fragment", List.of(u("lightColor", "VEC3_RGB", "vec3", 0)), 16);
+    Scene s =
+        scene(
+            """
         mesh cube
         model translate=1,2,3
         light position=0,1,0 color=0.5,0.25,1
@@ -143,12 +188,12 @@ class RenderInputsTest {
     RenderInputs in = RenderInputs.prepare(s, vs, fs, work, d);
     assertNotNull(in);
     assertEquals(List.of(), d.list());
-    ByteBuffer v = ByteBuffer.wrap(Files.readAllBytes(in.vertexUniforms()))
-        .order(ByteOrder.LITTLE_ENDIAN);
+    ByteBuffer v =
+        ByteBuffer.wrap(Files.readAllBytes(in.vertexUniforms())).order(ByteOrder.LITTLE_ENDIAN);
     assertEquals(128, v.capacity());
     assertEquals(2f, v.getFloat(52));
-    ByteBuffer f = ByteBuffer.wrap(Files.readAllBytes(in.fragmentUniforms()))
-        .order(ByteOrder.LITTLE_ENDIAN);
+    ByteBuffer f =
+        ByteBuffer.wrap(Files.readAllBytes(in.fragmentUniforms())).order(ByteOrder.LITTLE_ENDIAN);
     assertEquals(0.25f, f.getFloat(4));
     List<String> args = in.arguments(Path.of("v"), Path.of("f"), Path.of("o"));
     assertEquals(in.vertexUniforms().toString(), args.get(args.indexOf("--vs-uniforms") + 1));

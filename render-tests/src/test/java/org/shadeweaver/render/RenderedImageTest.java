@@ -14,8 +14,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 class RenderedImageTest {
-  @TempDir
-  Path dir;
+  @TempDir Path dir;
 
   @Test
   void srgbEncodingOfKnownValues() {
@@ -43,8 +42,8 @@ class RenderedImageTest {
 
   @Test
   void readsCountsNonFiniteAndWritesPng() throws IOException {
-    RenderedImage img = RenderedImage.read(image(2, 1, 0.5f, 0, 1, 1, Float.NaN, 2,
-        Float.POSITIVE_INFINITY, 0.5f));
+    RenderedImage img =
+        RenderedImage.read(image(2, 1, 0.5f, 0, 1, 1, Float.NaN, 2, Float.POSITIVE_INFINITY, 0.5f));
     assertEquals(2, img.width());
     assertEquals(2, img.nonFiniteCount());
     assertEquals(0.5f, img.pixel(0, 0)[0]);

@@ -1,7 +1,5 @@
 package org.shadeweaver.render;
 
-import org.shadeweaver.source.DiagnosticCode;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
@@ -31,7 +29,9 @@ class SceneParserTest {
 
   @Test
   void everyStatement() {
-    Scene s = parse("""
+    Scene s =
+        parse(
+            """
         # a comment
         mesh torus major=1.5 minor=0.25   # trailing comment
         model translate=0,1,0 rotate=0,30,0 scale=2
@@ -114,8 +114,8 @@ class SceneParserTest {
   }
 
   /**
-   * Each file under {@code render/bad} marks the statements it expects to be rejected with
-   * {@code # expect-error: CODE} on the line above; the parser must report exactly those.
+   * Each file under {@code render/bad} marks the statements it expects to be rejected with {@code #
+   * expect-error: CODE} on the line above; the parser must report exactly those.
    */
   @TestFactory
   Stream<DynamicTest> badScenes() throws IOException {
@@ -125,23 +125,37 @@ class SceneParserTest {
       files = list.filter(p -> p.toString().endsWith(".scene")).sorted().toList();
     }
     assertFalse(files.isEmpty());
-    return files.stream().map(file -> DynamicTest.dynamicTest(file.getFileName().toString(), () -> {
-      List<String> lines = Files.readAllLines(file);
-      List<String> expected = new ArrayList<>();
-      for (int i = 0; i < lines.size(); i++) {
-        String line = lines.get(i).strip();
-        if (!line.startsWith("# expect-error:")) continue;
-        int target = i + 1;
-        while (lines.get(target).strip().startsWith("#")) target++;
-        expected.add((target + 1) + " " + line.substring("# expect-error:".length()).strip());
-      }
-      Diagnostics d = new Diagnostics();
-      Scene s = new SceneParser(d).read(file);
-      assertNull(s);
-      List<String> actual = d.list().stream()
-          .map(x -> x.position().line() + " " + x.code().code()).toList();
-      assertEquals(expected, actual, () -> String.join("\n",
-          d.list().stream().map(Diagnostic::format).toList()));
-    }));
+    return files.stream()
+        .map(
+            file ->
+                DynamicTest.dynamicTest(
+                    file.getFileName().toString(),
+                    () -> {
+                      List<String> lines = Files.readAllLines(file);
+                      List<String> expected = new ArrayList<>();
+                      for (int i = 0; i < lines.size(); i++) {
+                        String line = lines.get(i).strip();
+                        if (!line.startsWith("# expect-error:")) continue;
+                        int target = i + 1;
+                        while (lines.get(target).strip().startsWith("#")) target++;
+                        expected.add(
+                            (target + 1)
+                                + " "
+                                + line.substring("# expect-error:".length()).strip());
+                      }
+                      Diagnostics d = new Diagnostics();
+                      Scene s = new SceneParser(d).read(file);
+                      assertNull(s);
+                      List<String> actual =
+                          d.list().stream()
+                              .map(x -> x.position().line() + " " + x.code().code())
+                              .toList();
+                      assertEquals(
+                          expected,
+                          actual,
+                          () ->
+                              String.join(
+                                  "\n", d.list().stream().map(Diagnostic::format).toList()));
+                    }));
   }
 }

@@ -25,7 +25,9 @@ class SceneSpacesTest {
 
   @Test
   void aRigidSceneKeepsItsDeclaration() {
-    Scene s = parse("""
+    Scene s =
+        parse(
+            """
         mesh sphere
         model translate=1,2,3 rotate=10,20,30
         camera eye=1,2,5 target=0,0.5,0
@@ -76,7 +78,8 @@ class SceneSpacesTest {
 
   @Test
   void mirrorsAndTinyRoundingAreRigid() {
-    assertNotNull(parse("mesh sphere\nmodel scale=-1,1,1 rotate=33,12,-70\nunitary O2W\n"),
+    assertNotNull(
+        parse("mesh sphere\nmodel scale=-1,1,1 rotate=33,12,-70\nunitary O2W\n"),
         () -> diagnostics.list().toString());
     assertNotNull(parse("mesh sphere\nmodel scale=1.000001\nunitary W2O\n"));
     assertEquals(0, diagnostics.errorCount(), () -> diagnostics.list().toString());

@@ -31,8 +31,11 @@ class Std140Test {
     Std140.put(block, 16, Std140.shape("vec3"), new double[] {3, 4, 5});
     Std140.put(block, 28, Std140.shape("bool"), new double[] {1});
     Std140.put(block, 32, Std140.shape("mat3"), new double[] {1, 2, 3, 4, 5, 6, 7, 8, 9});
-    Std140.put(block, 80, Std140.shape("mat4"), new double[] {
-        10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25});
+    Std140.put(
+        block,
+        80,
+        Std140.shape("mat4"),
+        new double[] {10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25});
     ByteBuffer b = block.order(ByteOrder.LITTLE_ENDIAN);
     assertEquals(0.25f, b.getFloat(0));
     assertEquals(-7, b.getInt(4));
@@ -55,11 +58,14 @@ class Std140Test {
   @Test
   void misalignedOrOverflowingOffsetsAreBugs() {
     ByteBuffer block = ByteBuffer.allocate(64);
-    assertThrows(IllegalStateException.class,
+    assertThrows(
+        IllegalStateException.class,
         () -> Std140.put(block, 4, Std140.shape("vec3"), new double[] {1, 2, 3}));
-    assertThrows(IllegalStateException.class,
+    assertThrows(
+        IllegalStateException.class,
         () -> Std140.put(block, 16, Std140.shape("mat4"), new double[16]));
-    assertThrows(IllegalStateException.class,
+    assertThrows(
+        IllegalStateException.class,
         () -> Std140.put(block, 0, Std140.shape("vec4"), new double[3]));
   }
 }

@@ -1,7 +1,5 @@
 package org.shadeweaver.render;
 
-import org.shadeweaver.source.DiagnosticCode;
-
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNull;
@@ -20,15 +18,17 @@ import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.SourceFile;
 
 class TexturesTest {
-  @TempDir
-  Path dir;
+  @TempDir Path dir;
 
   @Test
   void majorAxesSelectTheirFacesAtTheCentre() {
     double[][] axes = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
     for (int face = 0; face < 6; face++) {
       double[] a = axes[face];
-      assertArrayEquals(new double[] {face, 0.5, 0.5}, CubeFaces.lookup(a[0], a[1], a[2]), 1e-12,
+      assertArrayEquals(
+          new double[] {face, 0.5, 0.5},
+          CubeFaces.lookup(a[0], a[1], a[2]),
+          1e-12,
           CubeFaces.NAMES[face]);
     }
   }
@@ -107,8 +107,8 @@ class TexturesTest {
   void wvtexLayout() {
     Texture t = Texture.solid(true, 0.25, 0.5, 0.75, 1);
     ByteBuffer b = ByteBuffer.wrap(t.toBytes()).order(ByteOrder.LITTLE_ENDIAN);
-    assertEquals("WVTEX1\0\0", new String(t.toBytes(), 0, 8,
-        java.nio.charset.StandardCharsets.US_ASCII));
+    assertEquals(
+        "WVTEX1\0\0", new String(t.toBytes(), 0, 8, java.nio.charset.StandardCharsets.US_ASCII));
     assertEquals(1, b.getInt(8));
     assertEquals(1, b.getInt(12));
     assertEquals(6, b.getInt(16));
@@ -125,9 +125,14 @@ class TexturesTest {
     image.setRGB(1, 1, 0x80bcbcbc);
     ImageIO.write(image, "png", dir.resolve("p.png").toFile());
     Diagnostics d = new Diagnostics();
-    Scene s = new SceneParser(d).parse(new SourceFile("p.scene",
-        "mesh plane\ntexture a = png p.png\ntexture b = png p.png srgb=0\n"
-            + "texture c = png missing.png\n"), dir);
+    Scene s =
+        new SceneParser(d)
+            .parse(
+                new SourceFile(
+                    "p.scene",
+                    "mesh plane\ntexture a = png p.png\ntexture b = png p.png srgb=0\n"
+                        + "texture c = png missing.png\n"),
+                dir);
     Map<String, Texture> built = new HashMap<>();
     Texture a = TextureGenerator.make(s.textures().get("a"), built, dir, d);
     float[] bottom = a.texel(0, 0, 0);

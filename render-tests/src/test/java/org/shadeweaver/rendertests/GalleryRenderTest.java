@@ -25,9 +25,9 @@ import org.shadeweaver.source.Diagnostics;
 /**
  * The gallery on lavapipe, under the Khronos validation layer (any validation message fails the
  * harness, and so the test): every example matches its golden image with zero non-finite pixels,
- * runs the same code as {@code weaver golden}, and the woven and hand-written shaders give the
- * same picture. The harness must be built (scripts/test builds it first); a missing harness or
- * Vulkan device fails, never skips.
+ * runs the same code as {@code weaver golden}, and the woven and hand-written shaders give the same
+ * picture. The harness must be built (scripts/test builds it first); a missing harness or Vulkan
+ * device fails, never skips.
  */
 class GalleryRenderTest {
   static final Path EXAMPLES = Path.of("examples");
@@ -41,7 +41,8 @@ class GalleryRenderTest {
     try (Stream<Path> dirs = Files.list(EXAMPLES)) {
       for (Path d : dirs.filter(Files::isDirectory).sorted().toList()) {
         String n = d.getFileName().toString();
-        if (Files.exists(d.resolve("scene.scene")) && Files.exists(d.resolve(n + ".tree"))
+        if (Files.exists(d.resolve("scene.scene"))
+            && Files.exists(d.resolve(n + ".tree"))
             && !Files.exists(d.resolve("golden").resolve(n + ".png"))) {
           missing.add(n);
         }
@@ -57,16 +58,25 @@ class GalleryRenderTest {
     assertFalse(r.results().isEmpty());
     StringBuilder failures = new StringBuilder();
     for (GoldenRun.Result x : r.results()) {
-      if (!x.passed()) failures.append('\n').append(x.c().name()).append(": ").append(GoldenRun.summary(x));
+      if (!x.passed())
+        failures.append('\n').append(x.c().name()).append(": ").append(GoldenRun.summary(x));
     }
-    assertTrue(failures.length() == 0, "golden images differ (report: " + report.resolve("index.html")
-        + "; rendered with " + r.driver() + ", goldens made with " + r.goldenDriver() + "):" + failures);
+    assertTrue(
+        failures.length() == 0,
+        "golden images differ (report: "
+            + report.resolve("index.html")
+            + "; rendered with "
+            + r.driver()
+            + ", goldens made with "
+            + r.goldenDriver()
+            + "):"
+            + failures);
     for (GoldenRun.Result x : r.results()) assertEquals(0, x.nonFinite(), x.c().name());
   }
 
   /**
-   * Woven against hand-written, same scene: the math is the same, so every channel agrees to
-   * 1/255. view-space-bump is left out by design: it has no tree, and its reference reads two more
+   * Woven against hand-written, same scene: the math is the same, so every channel agrees to 1/255.
+   * view-space-bump is left out by design: it has no tree, and its reference reads two more
    * matrices (view-space lighting) than any woven shader's interface gives.
    */
   @TestFactory
@@ -79,19 +89,27 @@ class GalleryRenderTest {
         Path reference = d.resolve("reference.frag");
         Path scene = d.resolve("scene.scene");
         if (!Files.exists(tree) || !Files.exists(reference) || !Files.exists(scene)) continue;
-        tests.add(DynamicTest.dynamicTest(n, () -> {
-          Diagnostics diagnostics = new Diagnostics();
-          Path work = Path.of("render-tests/target/compare").resolve(n);
-          RenderJob.Outcome o = RenderJob.render(WEAVER, tree, scene, reference, OPTIONS, work, diagnostics);
-          assertNotNull(o, () -> diagnostics.list().stream().map(Diagnostic::format).toList().toString());
-          RenderedImage a = o.woven().image();
-          RenderedImage b = o.reference().image();
-          assertEquals(0, a.nonFiniteCount());
-          assertEquals(0, b.nonFiniteCount());
-          double max = 0;
-          for (int i = 0; i < a.rgba().length; i++) max = Math.max(max, Math.abs(a.rgba()[i] - b.rgba()[i]));
-          assertTrue(max <= 1.0 / 255, n + ": woven and hand-written differ by " + max);
-        }));
+        tests.add(
+            DynamicTest.dynamicTest(
+                n,
+                () -> {
+                  Diagnostics diagnostics = new Diagnostics();
+                  Path work = Path.of("render-tests/target/compare").resolve(n);
+                  RenderJob.Outcome o =
+                      RenderJob.render(WEAVER, tree, scene, reference, OPTIONS, work, diagnostics);
+                  assertNotNull(
+                      o,
+                      () ->
+                          diagnostics.list().stream().map(Diagnostic::format).toList().toString());
+                  RenderedImage a = o.woven().image();
+                  RenderedImage b = o.reference().image();
+                  assertEquals(0, a.nonFiniteCount());
+                  assertEquals(0, b.nonFiniteCount());
+                  double max = 0;
+                  for (int i = 0; i < a.rgba().length; i++)
+                    max = Math.max(max, Math.abs(a.rgba()[i] - b.rgba()[i]));
+                  assertTrue(max <= 1.0 / 255, n + ": woven and hand-written differ by " + max);
+                }));
       }
     }
     assertTrue(tests.size() >= 8);

@@ -36,21 +36,20 @@ import org.shadeweaver.space.SpaceModel;
 /**
  * Space-free examples against an expert's hand-written pair (space-free paper, Table 2: "the
  * transforms and spaces inferred by our compiler precisely match those used in the hand-written
- * examples"). For every {@code examples/space-free/NAME} with {@code NAME.tree},
- * {@code scene.scene} (a rigid model declaring {@code unitary O2W,W2E}) and
- * {@code expert.vert} + {@code expert.frag} (object space, as an expert lights a rigid model;
- * an example that also declares {@code T2O} lights in tangent space: see
- * {@link SpaceFreeBumpRenderTest}):
+ * examples"). For every {@code examples/space-free/NAME} with {@code NAME.tree}, {@code
+ * scene.scene} (a rigid model declaring {@code unitary O2W,W2E}) and {@code expert.vert} + {@code
+ * expert.frag} (object space, as an expert lights a rigid model; an example that also declares
+ * {@code T2O} lights in tangent space: see {@link SpaceFreeBumpRenderTest}):
  *
  * <ol>
- *   <li>the spaces inferred with the scene's declaration are the expert's, object space for
- *       every space-free node; with nothing declared, eye space;
- *   <li>they follow the declaration: the same scene with a scaled model cannot declare O2W
- *       unitary (an error at the code), and without the declaration gives eye space;
- *   <li>the woven render, in the spaces chosen with and without the declaration, matches the
- *       expert pair's within 1/255 per channel with no non-finite pixel, under the Khronos
- *       validation layer; and where the expert's assumption is broken (a non-uniformly scaled
- *       model) the expert's picture is wrong and the woven one (eye space) is not.
+ *   <li>the spaces inferred with the scene's declaration are the expert's, object space for every
+ *       space-free node; with nothing declared, eye space;
+ *   <li>they follow the declaration: the same scene with a scaled model cannot declare O2W unitary
+ *       (an error at the code), and without the declaration gives eye space;
+ *   <li>the woven render, in the spaces chosen with and without the declaration, matches the expert
+ *       pair's within 1/255 per channel with no non-finite pixel, under the Khronos validation
+ *       layer; and where the expert's assumption is broken (a non-uniformly scaled model) the
+ *       expert's picture is wrong and the woven one (eye space) is not.
  * </ol>
  *
  * The harness must be built (scripts/test builds it first); a missing harness fails.
@@ -60,12 +59,13 @@ class SpaceFreeRenderTest {
   static final Weaver WEAVER = new Weaver(AtomLibrary.standard().library());
   static final RenderJob.Options OPTIONS =
       new RenderJob.Options(RenderJob.defaultHarness(), 0, 0, 1, true);
+
   /** The space an expert lights a rigid model in, and the one the safe default gives. */
   static final String EXPERT = "O";
+
   static final String SAFE = "E";
 
-  @TempDir
-  Path scratch;
+  @TempDir Path scratch;
 
   @TestFactory
   Stream<DynamicNode> spaceFreeExamplesMatchTheirExpertPairs() throws IOException {
@@ -77,18 +77,29 @@ class SpaceFreeRenderTest {
         Path scene = d.resolve("scene.scene");
         Path vert = d.resolve("expert.vert");
         Path frag = d.resolve("expert.frag");
-        if (!Files.exists(tree) || !Files.exists(scene) || !Files.exists(vert)
-            || !Files.exists(frag) || declaresTangentFrames(scene)) {
+        if (!Files.exists(tree)
+            || !Files.exists(scene)
+            || !Files.exists(vert)
+            || !Files.exists(frag)
+            || declaresTangentFrames(scene)) {
           continue;
         }
-        out.add(DynamicContainer.dynamicContainer(n, List.of(
-            DynamicTest.dynamicTest("spaces are the expert's", () -> expertSpaces(tree, scene)),
-            DynamicTest.dynamicTest("spaces follow the declaration",
-                () -> declarationChanges(n, tree, scene)),
-            DynamicTest.dynamicTest("renders like the expert pair",
-                () -> rendersAlike(n, tree, scene, new RenderJob.Reference(frag, vert))),
-            DynamicTest.dynamicTest("the expert is wrong where its assumption is",
-                () -> brokenAssumption(n, tree, scene, new RenderJob.Reference(frag, vert))))));
+        out.add(
+            DynamicContainer.dynamicContainer(
+                n,
+                List.of(
+                    DynamicTest.dynamicTest(
+                        "spaces are the expert's", () -> expertSpaces(tree, scene)),
+                    DynamicTest.dynamicTest(
+                        "spaces follow the declaration", () -> declarationChanges(n, tree, scene)),
+                    DynamicTest.dynamicTest(
+                        "renders like the expert pair",
+                        () -> rendersAlike(n, tree, scene, new RenderJob.Reference(frag, vert))),
+                    DynamicTest.dynamicTest(
+                        "the expert is wrong where its assumption is",
+                        () ->
+                            brokenAssumption(
+                                n, tree, scene, new RenderJob.Reference(frag, vert))))));
       }
     }
     assertEquals(2, out.size(), "lambert and blinn-phong");
@@ -109,7 +120,8 @@ class SpaceFreeRenderTest {
     Diagnostics d = new Diagnostics();
     Scene scene = new SceneParser(d).read(scenePath);
     assertNotNull(scene, () -> messages(d));
-    assertEquals(Set.of("O2W", "W2E"), scene.unitaryCodes(), "the example declares its rigid model");
+    assertEquals(
+        Set.of("O2W", "W2E"), scene.unitaryCodes(), "the example declares its rigid model");
     WeaveResult declared = weave(tree, SceneSpaces.declared(scene, null, d));
     assertEquals(uniform(declared, EXPERT), declared.spaces().spaces(), header(declared));
     assertTrue(declared.spaces().spaces().size() >= 2);
@@ -118,7 +130,9 @@ class SpaceFreeRenderTest {
     assertEquals(Set.of(), none.spaces().assumptions());
   }
 
-  /** (b) A scaled model cannot be declared rigid, and without the declaration lights in eye space. */
+  /**
+   * (b) A scaled model cannot be declared rigid, and without the declaration lights in eye space.
+   */
   private void declarationChanges(String name, Path tree, Path scenePath) throws IOException {
     Path scaled = scaled(name, scenePath, "1.5", true);
     Diagnostics d = new Diagnostics();
@@ -126,8 +140,10 @@ class SpaceFreeRenderTest {
     List<Diagnostic> errors = d.list().stream().filter(Diagnostic::isError).toList();
     assertEquals(1, errors.size(), () -> messages(d));
     assertEquals(DiagnosticCode.SCENE_BAD_VALUE, errors.get(0).code());
-    assertTrue(errors.get(0).message().startsWith("'O2W' is declared unitary"), errors.get(0).message());
-    assertTrue(errors.get(0).sourceLine().strip().startsWith("unitary"), "positioned at the declaration");
+    assertTrue(
+        errors.get(0).message().startsWith("'O2W' is declared unitary"), errors.get(0).message());
+    assertTrue(
+        errors.get(0).sourceLine().strip().startsWith("unitary"), "positioned at the declaration");
 
     Diagnostics ok = new Diagnostics();
     Scene undeclared = new SceneParser(ok).read(scaled(name, scenePath, "1.5", false));
@@ -146,13 +162,17 @@ class SpaceFreeRenderTest {
     for (Set<String> unitary : List.of(Set.<String>of("O2W", "W2E"), Set.<String>of())) {
       String what = unitary.isEmpty() ? "nothing declared" : "O2W,W2E declared";
       Diagnostics d = new Diagnostics();
-      Path work = Path.of("render-tests/target/space-free").resolve(name)
-          .resolve(unitary.isEmpty() ? "eye" : "object");
-      RenderJob.Outcome o = RenderJob.render(WEAVER, tree, scene, expert,
-          OPTIONS.withUnitary(unitary), work, d);
+      Path work =
+          Path.of("render-tests/target/space-free")
+              .resolve(name)
+              .resolve(unitary.isEmpty() ? "eye" : "object");
+      RenderJob.Outcome o =
+          RenderJob.render(WEAVER, tree, scene, expert, OPTIONS.withUnitary(unitary), work, d);
       assertNotNull(o, () -> messages(d));
-      assertEquals(List.of(), d.list().stream().filter(x -> x.code() != DiagnosticCode.SCENE_UNUSED)
-          .toList(), () -> "the scene gives both pairs everything: " + messages(d));
+      assertEquals(
+          List.of(),
+          d.list().stream().filter(x -> x.code() != DiagnosticCode.SCENE_UNUSED).toList(),
+          () -> "the scene gives both pairs everything: " + messages(d));
       // The render path wove with the declaration: the spaces a plain weave with it chooses.
       WeaveResult direct = weave(tree, new SpaceModel(unitary));
       assertEquals(direct.spaces().spaces(), o.weave().spaces().spaces(), what);
@@ -163,29 +183,48 @@ class SpaceFreeRenderTest {
       assertEquals(0, a.nonFiniteCount(), what);
       assertEquals(0, b.nonFiniteCount(), what);
       double max = maxDifference(a, b);
-      assertTrue(max <= 1.0 / 255, name + ", " + what + ": woven and expert differ by " + max
-          + " (" + max * 255 + "/255); woven shaders in " + work);
+      assertTrue(
+          max <= 1.0 / 255,
+          name
+              + ", "
+              + what
+              + ": woven and expert differ by "
+              + max
+              + " ("
+              + max * 255
+              + "/255); woven shaders in "
+              + work);
       assertTrue(litPixels(a) > a.width() * a.height() / 10, "the object fills the picture");
     }
   }
 
   /**
    * The expert's object-space lighting assumes a rigid model. Scale it non-uniformly (without
-   * declaring anything, as the scene must): the weaver lights in eye space and stays right, so
-   * the expert's picture now differs from the woven one by far more than rounding.
+   * declaring anything, as the scene must): the weaver lights in eye space and stays right, so the
+   * expert's picture now differs from the woven one by far more than rounding.
    */
   private void brokenAssumption(String name, Path tree, Path scenePath, RenderJob.Reference expert)
       throws IOException {
     Path scene = scaled(name, scenePath, "1,1.6,0.7", false);
     Diagnostics d = new Diagnostics();
-    RenderJob.Outcome o = RenderJob.render(WEAVER, tree, scene, expert,
-        new RenderJob.Options(RenderJob.defaultHarness(), 96, 96, 1, true),
-        Path.of("render-tests/target/space-free").resolve(name).resolve("scaled"), d);
+    RenderJob.Outcome o =
+        RenderJob.render(
+            WEAVER,
+            tree,
+            scene,
+            expert,
+            new RenderJob.Options(RenderJob.defaultHarness(), 96, 96, 1, true),
+            Path.of("render-tests/target/space-free").resolve(name).resolve("scaled"),
+            d);
     assertNotNull(o, () -> messages(d));
     assertEquals(uniform(o.weave(), SAFE), o.weave().spaces().spaces());
     double max = maxDifference(o.woven().image(), o.reference().image());
-    assertTrue(max > 0.05, name + ": a non-uniform scale should break object-space lighting;"
-        + " the pictures differ by only " + max);
+    assertTrue(
+        max > 0.05,
+        name
+            + ": a non-uniform scale should break object-space lighting;"
+            + " the pictures differ by only "
+            + max);
   }
 
   /** The example's scene with the model scaled, declaring O2W,W2E or nothing. */
@@ -198,9 +237,11 @@ class SpaceFreeRenderTest {
         lines.add(l.startsWith("model ") ? l + " scale=" + scale : l);
       }
     }
-    assertTrue(lines.stream().anyMatch(l -> l.contains("scale=" + scale)), "the scene has a model line");
-    Path out = scratch.resolve(name + "-" + scale.replace(',', '_') + (declare ? "-declared" : "")
-        + ".scene");
+    assertTrue(
+        lines.stream().anyMatch(l -> l.contains("scale=" + scale)), "the scene has a model line");
+    Path out =
+        scratch.resolve(
+            name + "-" + scale.replace(',', '_') + (declare ? "-declared" : "") + ".scene");
     return Files.write(out, lines);
   }
 
@@ -228,7 +269,8 @@ class SpaceFreeRenderTest {
   static double maxDifference(RenderedImage a, RenderedImage b) {
     assertEquals(a.rgba().length, b.rgba().length);
     double max = 0;
-    for (int i = 0; i < a.rgba().length; i++) max = Math.max(max, Math.abs(a.rgba()[i] - b.rgba()[i]));
+    for (int i = 0; i < a.rgba().length; i++)
+      max = Math.max(max, Math.abs(a.rgba()[i] - b.rgba()[i]));
     return max;
   }
 

@@ -10,13 +10,16 @@ import picocli.CommandLine.Mixin;
 import picocli.CommandLine.ParentCommand;
 
 /** {@code weaver atoms}: every loaded atom with its interface and where it is defined. */
-@Command(name = "atoms", mixinStandardHelpOptions = true,
+@Command(
+    name = "atoms",
+    mixinStandardHelpOptions = true,
     description = "List every loaded atom: name, params, returns, globals, file:line.")
 final class AtomsCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
 
-  @picocli.CommandLine.Option(names = "--markdown",
+  @picocli.CommandLine.Option(
+      names = "--markdown",
       description = "Print the catalogue as Markdown (docs/atoms.md is the standard library's).")
   boolean markdown;
 
@@ -31,15 +34,23 @@ final class AtomsCommand implements Callable<Integer> {
       return report.finish();
     }
     for (Atom a : library.atoms()) {
-      parent.out.println(a.name() + (a.isCoercion() ? "  (coercion, cost " + a.cost() + ")" : "")
-          + "  " + a.position());
+      parent.out.println(
+          a.name()
+              + (a.isCoercion() ? "  (coercion, cost " + a.cost() + ")" : "")
+              + "  "
+              + a.position());
       for (Port p : a.params()) {
-        parent.out.println("  param    " + p.name() + ":" + p.type()
-            + (p.defaultGlobal() == null ? "" : " = " + p.defaultGlobal()));
+        parent.out.println(
+            "  param    "
+                + p.name()
+                + ":"
+                + p.type()
+                + (p.defaultGlobal() == null ? "" : " = " + p.defaultGlobal()));
       }
       for (Port r : a.returns()) parent.out.println("  return   " + r.name() + ":" + r.type());
       for (Global g : a.globals()) {
-        parent.out.println("  " + String.format("%-8s", g.kind().directive()) + " " + g.name() + ":" + g.type());
+        parent.out.println(
+            "  " + String.format("%-8s", g.kind().directive()) + " " + g.name() + ":" + g.type());
       }
     }
     parent.out.flush();

@@ -15,7 +15,9 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.ParentCommand;
 
 /** {@code weaver check TREE}: diagnostics only. */
-@Command(name = "check", mixinStandardHelpOptions = true,
+@Command(
+    name = "check",
+    mixinStandardHelpOptions = true,
     description = "Check TREE and its atoms; print diagnostics only.")
 final class CheckCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
@@ -25,8 +27,11 @@ final class CheckCommand implements Callable<Integer> {
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
 
-  @Option(names = "--include", paramLabel = "DIR",
-      description = "Also look for imported trees in DIR, after the importing file's folder; repeatable.")
+  @Option(
+      names = "--include",
+      paramLabel = "DIR",
+      description =
+          "Also look for imported trees in DIR, after the importing file's folder; repeatable.")
   List<Path> includes = new ArrayList<>();
 
   @Override
@@ -34,8 +39,11 @@ final class CheckCommand implements Callable<Integer> {
     Report report = new Report(parent.err);
     AtomLibrary library = options.load(report);
     if (library == null) return report.finish();
-    report.add(new Weaver(library).weave(spaces.apply(WeaveRequest.of(tree))
-        .withImports(ImportPolicy.searching(includes))).diagnostics());
+    report.add(
+        new Weaver(library)
+            .weave(
+                spaces.apply(WeaveRequest.of(tree)).withImports(ImportPolicy.searching(includes)))
+            .diagnostics());
     return report.finish();
   }
 }

@@ -21,9 +21,12 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.ParentCommand;
 
 /** {@code weaver diagram TREE -o FILE}: draws the tree, its features and, asked, its coercions. */
-@Command(name = "diagram", mixinStandardHelpOptions = true,
-    description = "Draw TREE as SVG: its nodes laid out by the Eclipse Layout Kernel, its features"
-        + " outlined as in the AST paper's editor.")
+@Command(
+    name = "diagram",
+    mixinStandardHelpOptions = true,
+    description =
+        "Draw TREE as SVG: its nodes laid out by the Eclipse Layout Kernel, its features"
+            + " outlined as in the AST paper's editor.")
 final class DiagramCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
@@ -31,16 +34,22 @@ final class DiagramCommand implements Callable<Integer> {
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
 
-  @Option(names = {"-o", "--output"}, paramLabel = "FILE", required = true,
+  @Option(
+      names = {"-o", "--output"},
+      paramLabel = "FILE",
+      required = true,
       description = "Write the diagram here.")
   Path output;
 
-  @Option(names = "--woven",
-      description = "Draw the woven stage beside the tree: every inserted coercion, dimmed, with"
-          + " its types, its cost and the nodes it feeds.")
+  @Option(
+      names = "--woven",
+      description =
+          "Draw the woven stage beside the tree: every inserted coercion, dimmed, with"
+              + " its types, its cost and the nodes it feeds.")
   boolean woven;
 
-  @Option(names = "--html",
+  @Option(
+      names = "--html",
       description = "Write one HTML page: the diagram and a table of the nodes and their links.")
   boolean html;
 
@@ -64,7 +73,8 @@ final class DiagramCommand implements Callable<Integer> {
     TreeDiagram diagram = TreeDiagram.of(parsed, result.program());
     TreeDiagram.View view = woven ? TreeDiagram.View.WOVEN : TreeDiagram.View.ABSTRACT;
     try {
-      Files.writeString(output, html ? diagram.html(view) : diagram.svg(view), StandardCharsets.UTF_8);
+      Files.writeString(
+          output, html ? diagram.html(view) : diagram.svg(view), StandardCharsets.UTF_8);
     } catch (IOException e) {
       parent.err.println("weaver: error: cannot write: " + e.getMessage());
       return Main.BAD_INPUT;

@@ -15,9 +15,9 @@ import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
 
 /**
- * Writes a command's output files: all are checked first (a folder that exists and can be
- * written, no folder in the way), then each is written to a temporary file beside it and moved
- * into place, so a failure leaves neither a half-written file nor an old one destroyed.
+ * Writes a command's output files: all are checked first (a folder that exists and can be written,
+ * no folder in the way), then each is written to a temporary file beside it and moved into place,
+ * so a failure leaves neither a half-written file nor an old one destroyed.
  */
 final class FileOutputs {
   private FileOutputs() {}
@@ -41,8 +41,10 @@ final class FileOutputs {
     if (Files.isDirectory(target)) {
       d.error(DiagnosticCode.USAGE_CANNOT_WRITE, at, "cannot write: it is a folder");
     } else if (parent == null || !Files.isDirectory(parent)) {
-      d.error(DiagnosticCode.USAGE_CANNOT_WRITE, at, "cannot write: no folder "
-          + (target.getParent() == null ? "." : target.getParent()));
+      d.error(
+          DiagnosticCode.USAGE_CANNOT_WRITE,
+          at,
+          "cannot write: no folder " + (target.getParent() == null ? "." : target.getParent()));
     } else if (!Files.isWritable(parent) || (Files.exists(target) && !Files.isWritable(target))) {
       d.error(DiagnosticCode.USAGE_CANNOT_WRITE, at, "cannot write: permission denied");
     }
@@ -55,15 +57,22 @@ final class FileOutputs {
       temp = Files.createTempFile(parent, "." + target.getFileName(), ".tmp");
       Files.writeString(temp, text, StandardCharsets.UTF_8);
       try {
-        Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        Files.move(
+            temp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
       } catch (AtomicMoveNotSupportedException e) {
         Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
       }
       return true;
     } catch (IOException e) {
-      d.error(DiagnosticCode.USAGE_CANNOT_WRITE, new Position(target.toString(), 0, 0), "cannot write: "
-          + (e instanceof AccessDeniedException ? "permission denied"
-          : e instanceof NoSuchFileException ? "no such folder" : String.valueOf(e.getMessage())));
+      d.error(
+          DiagnosticCode.USAGE_CANNOT_WRITE,
+          new Position(target.toString(), 0, 0),
+          "cannot write: "
+              + (e instanceof AccessDeniedException
+                  ? "permission denied"
+                  : e instanceof NoSuchFileException
+                      ? "no such folder"
+                      : String.valueOf(e.getMessage())));
       return false;
     } finally {
       if (temp != null) {
@@ -76,7 +85,9 @@ final class FileOutputs {
     }
   }
 
-  /** True when two paths name one file: equal once absolute and normal, or the same file on disk. */
+  /**
+   * True when two paths name one file: equal once absolute and normal, or the same file on disk.
+   */
   static boolean same(Path a, Path b) {
     try {
       if (a.toAbsolutePath().normalize().equals(b.toAbsolutePath().normalize())) return true;

@@ -15,10 +15,14 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.ParentCommand;
 
 /** {@code weaver golden DIR}: renders every tree with a scene and a golden image, and compares. */
-@Command(name = "golden", mixinStandardHelpOptions = true,
-    description = {"Render every NAME.tree under DIR whose folder has scene.scene and golden/NAME.png,"
-        + " compare with the golden, and write an HTML and a JUnit XML report.",
-        "Exits 1 on any mismatch or non-finite pixel. --update rewrites the goldens instead."})
+@Command(
+    name = "golden",
+    mixinStandardHelpOptions = true,
+    description = {
+      "Render every NAME.tree under DIR whose folder has scene.scene and golden/NAME.png,"
+          + " compare with the golden, and write an HTML and a JUnit XML report.",
+      "Exits 1 on any mismatch or non-finite pixel. --update rewrites the goldens instead."
+    })
 final class GoldenCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
@@ -27,10 +31,15 @@ final class GoldenCommand implements Callable<Integer> {
   @Parameters(paramLabel = "DIR", description = "The folder of trees.")
   Path dir;
 
-  @Option(names = "--update", description = "Rewrite the golden images (and make missing ones); list what changed.")
+  @Option(
+      names = "--update",
+      description = "Rewrite the golden images (and make missing ones); list what changed.")
   boolean update;
 
-  @Option(names = "--report", paramLabel = "DIR", description = "Report folder (default target/golden-report).")
+  @Option(
+      names = "--report",
+      paramLabel = "DIR",
+      description = "Report folder (default target/golden-report).")
   Path report = Path.of("target/golden-report");
 
   @Option(names = "--validation-layer", description = "Run under the Khronos validation layer.")
@@ -42,10 +51,20 @@ final class GoldenCommand implements Callable<Integer> {
     AtomLibrary library = options.load(diagnostics);
     if (library == null) return diagnostics.finish();
     // --unitary replaces every scene's own unitary statement; without it each scene's holds.
-    GoldenRun.Report r = GoldenRun.run(new Weaver(library), dir, update,
-        new RenderJob.Options(RenderJob.defaultHarness(), 0, 0, 1, validationLayer,
-            spaces.unitary.isEmpty() ? null : new LinkedHashSet<>(spaces.unitary), spaces.costOrder),
-        report);
+    GoldenRun.Report r =
+        GoldenRun.run(
+            new Weaver(library),
+            dir,
+            update,
+            new RenderJob.Options(
+                RenderJob.defaultHarness(),
+                0,
+                0,
+                1,
+                validationLayer,
+                spaces.unitary.isEmpty() ? null : new LinkedHashSet<>(spaces.unitary),
+                spaces.costOrder),
+            report);
     // Nothing on stdout unless every image matches: a failing command prints to stderr only.
     for (GoldenRun.Result x : r.results()) {
       (r.passed() ? parent.out : parent.err).println(x.c().name() + ": " + GoldenRun.summary(x));
@@ -55,8 +74,14 @@ final class GoldenCommand implements Callable<Integer> {
       parent.err.println("report: " + report.resolve("index.html"));
       return Main.BAD_INPUT;
     }
-    parent.out.println(r.results().size() + " golden image" + (r.results().size() == 1 ? "" : "s")
-        + (update ? " checked, rewritten where changed" : " match") + " (" + r.driver() + ")");
+    parent.out.println(
+        r.results().size()
+            + " golden image"
+            + (r.results().size() == 1 ? "" : "s")
+            + (update ? " checked, rewritten where changed" : " match")
+            + " ("
+            + r.driver()
+            + ")");
     return Main.OK;
   }
 }

@@ -9,9 +9,9 @@ import picocli.CommandLine;
  * The {@code weaver} command. Parses arguments, calls the library, prints, and returns an exit
  * code; no weaving logic lives here.
  *
- * <p>Exit codes: 0 success, 1 bad input, 2 bad usage, 3 internal error (including glslang
- * rejecting woven output: the weaver promises legal code), 4 a required external tool is missing.
- * {@link Report#exitCode} derives them from the category of each diagnostic's code.
+ * <p>Exit codes: 0 success, 1 bad input, 2 bad usage, 3 internal error (including glslang rejecting
+ * woven output: the weaver promises legal code), 4 a required external tool is missing. {@link
+ * Report#exitCode} derives them from the category of each diagnostic's code.
  */
 public final class Main {
   public static final int OK = 0;
@@ -33,11 +33,12 @@ public final class Main {
     CommandLine cli = new CommandLine(new WeaverCommand(out, err));
     cli.setOut(new PrintWriter(out, true));
     cli.setErr(new PrintWriter(err, true));
-    cli.setParameterExceptionHandler((e, a) -> {
-      err.println("weaver: " + e.getMessage());
-      e.getCommandLine().usage(err);
-      return USAGE;
-    });
+    cli.setParameterExceptionHandler(
+        (e, a) -> {
+          err.println("weaver: " + e.getMessage());
+          e.getCommandLine().usage(err);
+          return USAGE;
+        });
     cli.setExecutionExceptionHandler((e, commandLine, parseResult) -> internalError(e, err));
     try {
       return cli.execute(args);

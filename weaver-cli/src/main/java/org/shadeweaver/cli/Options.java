@@ -8,11 +8,14 @@ import picocli.CommandLine.Option;
 
 /** Options every subcommand shares: where the atoms come from. */
 final class Options {
-  @Option(names = "--atoms", paramLabel = "DIR",
+  @Option(
+      names = "--atoms",
+      paramLabel = "DIR",
       description = "Also load the atom files (*.atom, *.glsl) in DIR; repeatable.")
   List<Path> atomFolders = new ArrayList<>();
 
-  @Option(names = "--no-standard-atoms",
+  @Option(
+      names = "--no-standard-atoms",
       description = "Load only the --atoms folders (the standard type registry stays).")
   boolean noStandardAtoms;
 

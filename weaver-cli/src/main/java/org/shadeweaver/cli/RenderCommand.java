@@ -20,9 +20,13 @@ import picocli.CommandLine.Parameters;
 import picocli.CommandLine.ParentCommand;
 
 /** {@code weaver render TREE --scene SCENE -o image.png}: renders offscreen on lavapipe. */
-@Command(name = "render", mixinStandardHelpOptions = true,
-    description = {"Render TREE with SCENE offscreen on lavapipe and write a PNG.",
-        "The float image is clamped to [0, 1] and encoded with the sRGB transfer function."})
+@Command(
+    name = "render",
+    mixinStandardHelpOptions = true,
+    description = {
+      "Render TREE with SCENE offscreen on lavapipe and write a PNG.",
+      "The float image is clamped to [0, 1] and encoded with the sRGB transfer function."
+    })
 final class RenderCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
@@ -34,24 +38,37 @@ final class RenderCommand implements Callable<Integer> {
   @Option(names = "--scene", required = true, paramLabel = "SCENE", description = "The scene file.")
   Path scene;
 
-  @Option(names = {"-o", "--output"}, required = true, paramLabel = "FILE.png", description = "The image.")
+  @Option(
+      names = {"-o", "--output"},
+      required = true,
+      paramLabel = "FILE.png",
+      description = "The image.")
   Path output;
 
   @Option(names = "--size", paramLabel = "WxH", description = "Image size (default: the scene's).")
   String size;
 
-  @Option(names = "--frames", paramLabel = "N", description = "Frames to render and time (default 1).")
+  @Option(
+      names = "--frames",
+      paramLabel = "N",
+      description = "Frames to render and time (default 1).")
   int frames = 1;
 
-  @Option(names = "--reference", paramLabel = "HAND.frag",
-      description = "Also render this hand-written Vulkan fragment shader with the same scene;"
-          + " print the image difference and the time ratio.")
+  @Option(
+      names = "--reference",
+      paramLabel = "HAND.frag",
+      description =
+          "Also render this hand-written Vulkan fragment shader with the same scene;"
+              + " print the image difference and the time ratio.")
   Path reference;
 
-  @Option(names = "--reference-vertex", paramLabel = "HAND.vert",
-      description = "The reference's own vertex shader: render the hand-written pair with its own"
-          + " varyings and uniforms, bound by the scene by name and the atom library's types"
-          + " (default: the woven vertex stage and the woven interface).")
+  @Option(
+      names = "--reference-vertex",
+      paramLabel = "HAND.vert",
+      description =
+          "The reference's own vertex shader: render the hand-written pair with its own"
+              + " varyings and uniforms, bound by the scene by name and the atom library's types"
+              + " (default: the woven vertex stage and the woven interface).")
   Path referenceVertex;
 
   @Option(names = "--validation-layer", description = "Run under the Khronos validation layer.")
@@ -84,16 +101,31 @@ final class RenderCommand implements Callable<Integer> {
     if (library == null) return diagnostics.finish();
     Diagnostics d = new Diagnostics();
     Path work = Files.createTempDirectory("weaver-render");
-    RenderJob.Options job = new RenderJob.Options(RenderJob.defaultHarness(), width, height, frames,
-        validationLayer, spaces.unitary.isEmpty() ? null : new LinkedHashSet<>(spaces.unitary),
-        spaces.costOrder);
-    RenderJob.Outcome o = RenderJob.render(new Weaver(library), tree, scene,
-        reference == null ? null : new RenderJob.Reference(reference, referenceVertex), job, work, d);
+    RenderJob.Options job =
+        new RenderJob.Options(
+            RenderJob.defaultHarness(),
+            width,
+            height,
+            frames,
+            validationLayer,
+            spaces.unitary.isEmpty() ? null : new LinkedHashSet<>(spaces.unitary),
+            spaces.costOrder);
+    RenderJob.Outcome o =
+        RenderJob.render(
+            new Weaver(library),
+            tree,
+            scene,
+            reference == null ? null : new RenderJob.Reference(reference, referenceVertex),
+            job,
+            work,
+            d);
     diagnostics.add(d.list());
     if (o == null || diagnostics.hasErrors()) return diagnostics.finish();
     if (o.woven().image().nonFiniteCount() != 0) {
-      parent.err.println("weaver: the woven shader rendered " + o.woven().image().nonFiniteCount()
-          + " non-finite values");
+      parent.err.println(
+          "weaver: the woven shader rendered "
+              + o.woven().image().nonFiniteCount()
+              + " non-finite values");
       parent.err.println(Report.BUG);
       return Main.INTERNAL;
     }
@@ -102,14 +134,22 @@ final class RenderCommand implements Callable<Integer> {
     SpaceChoice chosen = o.weave().spaces();
     if (chosen != null && !chosen.spaces().isEmpty()) {
       StringBuilder line = new StringBuilder("spaces:");
-      chosen.spaces().forEach((node, space) -> line.append(' ').append(node).append('=').append(space));
-      line.append(" (unitary: ").append(chosen.assumptions().isEmpty() ? "none"
-          : String.join(",", new TreeSet<>(chosen.assumptions()))).append(')');
+      chosen
+          .spaces()
+          .forEach((node, space) -> line.append(' ').append(node).append('=').append(space));
+      line.append(" (unitary: ")
+          .append(
+              chosen.assumptions().isEmpty()
+                  ? "none"
+                  : String.join(",", new TreeSet<>(chosen.assumptions())))
+          .append(')');
       parent.out.println(line);
     }
     report("woven", output, o.woven());
     if (o.reference() != null) {
-      Path refPng = output.resolveSibling(output.getFileName().toString().replaceFirst("(\\.png)?$", ".reference.png"));
+      Path refPng =
+          output.resolveSibling(
+              output.getFileName().toString().replaceFirst("(\\.png)?$", ".reference.png"));
       o.reference().image().writePng(refPng, false);
       report("hand-written", refPng, o.reference());
       RenderedImage a = o.woven().image();
@@ -121,10 +161,15 @@ final class RenderCommand implements Callable<Integer> {
         max = Math.max(max, diff);
         sum += diff * diff;
       }
-      parent.out.printf(java.util.Locale.ROOT, "difference: max %.3g, RMSE %.3g (float); %s (8-bit sRGB)%n",
-          max, Math.sqrt(sum / a.rgba().length),
+      parent.out.printf(
+          java.util.Locale.ROOT,
+          "difference: max %.3g, RMSE %.3g (float); %s (8-bit sRGB)%n",
+          max,
+          Math.sqrt(sum / a.rgba().length),
           GoldenImages.compare(b.toBufferedImage(false), a.toBufferedImage(false)));
-      parent.out.printf(java.util.Locale.ROOT, "time ratio woven/hand-written: %.3f (medians)%n",
+      parent.out.printf(
+          java.util.Locale.ROOT,
+          "time ratio woven/hand-written: %.3f (medians)%n",
           o.woven().medianMillis() / o.reference().medianMillis());
     }
     parent.out.flush();
@@ -136,8 +181,16 @@ final class RenderCommand implements Callable<Integer> {
   }
 
   private void report(String what, Path png, RenderJob.Frame f) {
-    parent.out.printf(java.util.Locale.ROOT, "%s: %s, %dx%d, median %.3f ms over %d frame%s, %d non-finite values%n",
-        what, png, f.image().width(), f.image().height(), f.medianMillis(), f.frameMillis().size(),
-        f.frameMillis().size() == 1 ? "" : "s", f.image().nonFiniteCount());
+    parent.out.printf(
+        java.util.Locale.ROOT,
+        "%s: %s, %dx%d, median %.3f ms over %d frame%s, %d non-finite values%n",
+        what,
+        png,
+        f.image().width(),
+        f.image().height(),
+        f.medianMillis(),
+        f.frameMillis().size(),
+        f.frameMillis().size() == 1 ? "" : "s",
+        f.image().nonFiniteCount());
   }
 }

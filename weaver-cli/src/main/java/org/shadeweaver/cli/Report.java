@@ -8,10 +8,10 @@ import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Limits;
 
 /**
- * What one command reports, printed to stderr as it comes (at most {@link
- * Limits#MAX_DIAGNOSTICS} a run, then a count), and the one place that turns it into the exit
- * code: the worst category among the errors, by {@link #exitCode}. Subcommands never print an
- * "internal error" of their own; an error of category {@code INTERNAL} gets the one footer here.
+ * What one command reports, printed to stderr as it comes (at most {@link Limits#MAX_DIAGNOSTICS} a
+ * run, then a count), and the one place that turns it into the exit code: the worst category among
+ * the errors, by {@link #exitCode}. Subcommands never print an "internal error" of their own; an
+ * error of category {@code INTERNAL} gets the one footer here.
  */
 final class Report {
   private final PrintStream err;
@@ -43,14 +43,24 @@ final class Report {
   /** Ends the report (what was left out, the error count, the bug footer) and says how to exit. */
   int finish() {
     if (hidden > 0) {
-      err.println(hidden + " more diagnostics not shown (at most " + Limits.MAX_DIAGNOSTICS
-          + " are printed a run)");
+      err.println(
+          hidden
+              + " more diagnostics not shown (at most "
+              + Limits.MAX_DIAGNOSTICS
+              + " are printed a run)");
     }
-    long errors = all.stream().filter(Diagnostic::isError)
-        .filter(d -> d.code() != DiagnosticCode.LIMIT_DIAGNOSTICS).count();
+    long errors =
+        all.stream()
+            .filter(Diagnostic::isError)
+            .filter(d -> d.code() != DiagnosticCode.LIMIT_DIAGNOSTICS)
+            .count();
     if (errors > 0) {
-      err.println(errors + (errors == 1 ? " error" : " errors")
-          + (all.stream().anyMatch(d -> d.code() == DiagnosticCode.LIMIT_DIAGNOSTICS) ? " and more" : ""));
+      err.println(
+          errors
+              + (errors == 1 ? " error" : " errors")
+              + (all.stream().anyMatch(d -> d.code() == DiagnosticCode.LIMIT_DIAGNOSTICS)
+                  ? " and more"
+                  : ""));
     }
     int code = exitCode(all);
     if (code == Main.INTERNAL) err.println(BUG);
@@ -59,8 +69,9 @@ final class Report {
   }
 
   /** The footer of every internal error, diagnostic or exception. */
-  static final String BUG = "internal error: this is a bug in the weaver, not in the input; please"
-      + " report it with the tree and atoms that caused it";
+  static final String BUG =
+      "internal error: this is a bug in the weaver, not in the input; please"
+          + " report it with the tree and atoms that caused it";
 
   /**
    * The exit code of a run that reported {@code diagnostics}: 0 without errors, else by the worst

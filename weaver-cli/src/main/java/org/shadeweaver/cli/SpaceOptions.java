@@ -13,15 +13,24 @@ import picocli.CommandLine.TypeConversionException;
 
 /** What the application declares about its spaces, for space-free trees: every weaving command. */
 final class SpaceOptions {
-  @Option(names = "--unitary", paramLabel = "LIST", split = ",", converter = TransformConverter.class,
-      description = "Transforms the application guarantees unitary (rigid: no scale or shear), such"
-          + " as O2W,W2E,T2O; each with its inverse. Default: none, the safe choice (metric work"
-          + " in eye space).")
+  @Option(
+      names = "--unitary",
+      paramLabel = "LIST",
+      split = ",",
+      converter = TransformConverter.class,
+      description =
+          "Transforms the application guarantees unitary (rigid: no scale or shear), such"
+              + " as O2W,W2E,T2O; each with its inverse. Default: none, the safe choice (metric work"
+              + " in eye space).")
   List<String> unitary = new ArrayList<>();
 
-  @Option(names = "--cost-order", paramLabel = "ORDER", converter = CostOrderConverter.class,
-      description = "How space inference ranks programs: lexicographic (pixel, vertex, model;"
-          + " default) or wireframe (vertex first).")
+  @Option(
+      names = "--cost-order",
+      paramLabel = "ORDER",
+      converter = CostOrderConverter.class,
+      description =
+          "How space inference ranks programs: lexicographic (pixel, vertex, model;"
+              + " default) or wireframe (vertex first).")
   CostOrder costOrder = CostOrder.LEXICOGRAPHIC;
 
   WeaveRequest apply(WeaveRequest request) {
@@ -33,8 +42,11 @@ final class SpaceOptions {
     @Override
     public String convert(String value) {
       if (!SpaceModel.isTransform(value)) {
-        throw new TypeConversionException("unknown transform '" + value + "' (X2Y with X and Y"
-            + " among T, O, W, E: O2W, W2E, T2O, ...)");
+        throw new TypeConversionException(
+            "unknown transform '"
+                + value
+                + "' (X2Y with X and Y"
+                + " among T, O, W, E: O2W, W2E, T2O, ...)");
       }
       return value;
     }
@@ -45,7 +57,8 @@ final class SpaceOptions {
     public CostOrder convert(String value) {
       CostOrder o = CostOrder.named(value);
       if (o == null) {
-        throw new TypeConversionException("unknown cost order '" + value + "' (lexicographic, wireframe)");
+        throw new TypeConversionException(
+            "unknown cost order '" + value + "' (lexicographic, wireframe)");
       }
       return o;
     }

@@ -32,7 +32,9 @@ import picocli.CommandLine.ParentCommand;
 import picocli.CommandLine.TypeConversionException;
 
 /** {@code weaver weave TREE}: writes the woven shader. */
-@Command(name = "weave", mixinStandardHelpOptions = true,
+@Command(
+    name = "weave",
+    mixinStandardHelpOptions = true,
     description = "Weave TREE into a fragment shader and print it (or write it with -o).")
 final class WeaveCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
@@ -42,51 +44,75 @@ final class WeaveCommand implements Callable<Integer> {
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
 
-  @Option(names = "--profile", paramLabel = "P", converter = ProfileConverter.class,
+  @Option(
+      names = "--profile",
+      paramLabel = "P",
+      converter = ProfileConverter.class,
       description = "Target: glsl110 (the paper's dialect, default), glsl330 or vulkan.")
   Profile profile = Profile.GLSL110;
 
-  @Option(names = {"-o", "--output"}, paramLabel = "FILE", description = "Write the shader here.")
+  @Option(
+      names = {"-o", "--output"},
+      paramLabel = "FILE",
+      description = "Write the shader here.")
   Path output;
 
   @Option(names = "--validate", description = "Check the shader with glslangValidator.")
   boolean validate;
 
-  @Option(names = "--coercion-order", paramLabel = "ORDER", converter = OrderConverter.class,
-      description = "paper (fewest steps, then lowest cost; default) or cheapest (lowest cost, then fewest steps).")
+  @Option(
+      names = "--coercion-order",
+      paramLabel = "ORDER",
+      converter = OrderConverter.class,
+      description =
+          "paper (fewest steps, then lowest cost; default) or cheapest (lowest cost, then fewest steps).")
   SearchOrder order = SearchOrder.PAPER;
 
-  @Option(names = "--variant", paramLabel = "NAME",
-      description = "Use the NAME variant of atoms where one exists (Atom@NAME), trading accuracy for"
-          + " speed: unguarded (numerics without guards), per-vertex (view and light vectors per"
-          + " vertex); repeatable, the first listed wins.")
+  @Option(
+      names = "--variant",
+      paramLabel = "NAME",
+      description =
+          "Use the NAME variant of atoms where one exists (Atom@NAME), trading accuracy for"
+              + " speed: unguarded (numerics without guards), per-vertex (view and light vectors per"
+              + " vertex); repeatable, the first listed wins.")
   java.util.List<String> variants = new java.util.ArrayList<>();
 
-  @Option(names = "--skip-renormalization",
-      description = "Trust unit varyings as unit after interpolation instead of renormalizing them"
-          + " per pixel (cheaper; interpolation shortens them between vertices).")
+  @Option(
+      names = "--skip-renormalization",
+      description =
+          "Trust unit varyings as unit after interpolation instead of renormalizing them"
+              + " per pixel (cheaper; interpolation shortens them between vertices).")
   boolean skipRenormalization;
 
-  @Option(names = "--interface", paramLabel = "FILE.json",
+  @Option(
+      names = "--interface",
+      paramLabel = "FILE.json",
       description = "Write the shader's interface (uniforms, samplers, varyings) as JSON.")
   Path interfaceFile;
 
-  @Option(names = "--vertex", paramLabel = "FILE",
+  @Option(
+      names = "--vertex",
+      paramLabel = "FILE",
       description = "Also weave the vertex stage that feeds the shader, and write it here.")
   Path vertexFile;
 
-  @Option(names = "--vertex-interface", paramLabel = "FILE.json",
+  @Option(
+      names = "--vertex-interface",
+      paramLabel = "FILE.json",
       description = "With --vertex: write the vertex stage's interface as JSON.")
   Path vertexInterfaceFile;
 
-  @Option(names = "--include", paramLabel = "DIR",
-      description = "Also look for imported trees in DIR, after the importing file's folder; repeatable.")
+  @Option(
+      names = "--include",
+      paramLabel = "DIR",
+      description =
+          "Also look for imported trees in DIR, after the importing file's folder; repeatable.")
   java.util.List<Path> includes = new java.util.ArrayList<>();
 
   /**
-   * Loads, weaves, validates, then writes: every file first, each checked before any is
-   * written, and the shader on stdout last, so a failing run prints nothing there and no input
-   * is ever overwritten.
+   * Loads, weaves, validates, then writes: every file first, each checked before any is written,
+   * and the shader on stdout last, so a failing run prints nothing there and no input is ever
+   * overwritten.
    */
   @Override
   public Integer call() {
@@ -99,15 +125,23 @@ final class WeaveCommand implements Callable<Integer> {
     Set<Path> read = new LinkedHashSet<>();
     read.add(tree);
     ImportPolicy searching = ImportPolicy.searching(includes);
-    ImportPolicy recording = (importer, name) -> {
-      ImportPolicy.Resolution r = searching.resolve(importer, name);
-      if (r.file() != null) read.add(r.file());
-      return r;
-    };
-    WeaveResult result = new Weaver(library)
-        .weave(spaces.apply(WeaveRequest.of(tree)).withProfile(profile).withOrder(order)
-            .withVertexStage(vertexFile != null).withVariants(variants)
-            .withRenormalizedVaryings(!skipRenormalization).withImports(recording));
+    ImportPolicy recording =
+        (importer, name) -> {
+          ImportPolicy.Resolution r = searching.resolve(importer, name);
+          if (r.file() != null) read.add(r.file());
+          return r;
+        };
+    WeaveResult result =
+        new Weaver(library)
+            .weave(
+                spaces
+                    .apply(WeaveRequest.of(tree))
+                    .withProfile(profile)
+                    .withOrder(order)
+                    .withVertexStage(vertexFile != null)
+                    .withVariants(variants)
+                    .withRenormalizedVaryings(!skipRenormalization)
+                    .withImports(recording));
     report.add(result.diagnostics());
     if (!result.succeeded()) return report.finish();
     for (Atom a : library.atoms()) readFrom(a.position(), read);
@@ -134,7 +168,8 @@ final class WeaveCommand implements Callable<Integer> {
   }
 
   /** One file the command writes, and what goes into it. */
-  private record Output(String option, Path path, java.util.function.Function<WeaveResult, String> text) {
+  private record Output(
+      String option, Path path, java.util.function.Function<WeaveResult, String> text) {
     String text(WeaveResult r) {
       return text.apply(r);
     }
@@ -148,8 +183,11 @@ final class WeaveCommand implements Callable<Integer> {
     }
     if (vertexFile != null) out.add(new Output("--vertex", vertexFile, r -> r.vertex().glsl()));
     if (vertexInterfaceFile != null && vertexFile != null) {
-      out.add(new Output("--vertex-interface", vertexInterfaceFile,
-          r -> r.vertex().shaderInterface().toJson()));
+      out.add(
+          new Output(
+              "--vertex-interface",
+              vertexInterfaceFile,
+              r -> r.vertex().shaderInterface().toJson()));
     }
     return out;
   }
@@ -160,13 +198,17 @@ final class WeaveCommand implements Callable<Integer> {
     for (int i = 0; i < outputs.size(); i++) {
       Output o = outputs.get(i);
       if (FileOutputs.same(o.path(), tree)) {
-        d.error(DiagnosticCode.USAGE_OUTPUT_IS_INPUT, new Position(o.path().toString(), 0, 0), o.option()
-            + " would overwrite the tree being woven");
+        d.error(
+            DiagnosticCode.USAGE_OUTPUT_IS_INPUT,
+            new Position(o.path().toString(), 0, 0),
+            o.option() + " would overwrite the tree being woven");
       }
       for (Output before : outputs.subList(0, i)) {
         if (FileOutputs.same(o.path(), before.path())) {
-          d.error(DiagnosticCode.USAGE_SAME_OUTPUT, new Position(o.path().toString(), 0, 0), o.option()
-              + " and " + before.option() + " name the same file");
+          d.error(
+              DiagnosticCode.USAGE_SAME_OUTPUT,
+              new Position(o.path().toString(), 0, 0),
+              o.option() + " and " + before.option() + " name the same file");
         }
       }
     }
@@ -180,8 +222,10 @@ final class WeaveCommand implements Callable<Integer> {
     for (Output o : outputs) {
       for (Path input : read) {
         if (FileOutputs.same(o.path(), input)) {
-          d.error(DiagnosticCode.USAGE_OUTPUT_IS_INPUT, new Position(o.path().toString(), 0, 0), o.option()
-              + " would overwrite " + input + ", which this weave reads");
+          d.error(
+              DiagnosticCode.USAGE_OUTPUT_IS_INPUT,
+              new Position(o.path().toString(), 0, 0),
+              o.option() + " would overwrite " + input + ", which this weave reads");
           break;
         }
       }
@@ -201,9 +245,14 @@ final class WeaveCommand implements Callable<Integer> {
     Diagnostics d = new Diagnostics();
     for (String v : variants) {
       if (!known.contains(v)) {
-        d.error(DiagnosticCode.USAGE_UNKNOWN_VARIANT, Position.synthetic("command line"), "--variant '"
-            + v + "' is no variant of the loaded atoms (" + (known.isEmpty() ? "they have none"
-            : "they have " + String.join(", ", known)) + ")");
+        d.error(
+            DiagnosticCode.USAGE_UNKNOWN_VARIANT,
+            Position.synthetic("command line"),
+            "--variant '"
+                + v
+                + "' is no variant of the loaded atoms ("
+                + (known.isEmpty() ? "they have none" : "they have " + String.join(", ", known))
+                + ")");
       }
     }
     report.add(d.list());
@@ -215,13 +264,22 @@ final class WeaveCommand implements Callable<Integer> {
     Diagnostics d = new Diagnostics();
     String which = "the woven " + stage.name().toLowerCase(java.util.Locale.ROOT) + " shader";
     if (check.status() == GlslangValidator.Status.TOOL_MISSING) {
-      d.error(DiagnosticCode.VALIDATION_TOOL_MISSING, Position.synthetic("glslangValidator"),
+      d.error(
+          DiagnosticCode.VALIDATION_TOOL_MISSING,
+          Position.synthetic("glslangValidator"),
           "cannot validate " + which + ": " + check.output());
     } else if (!check.accepted()) {
-      String output = check.output().isEmpty() ? "(glslangValidator printed nothing)" : check.output();
-      d.error(DiagnosticCode.VALIDATION_REJECTED, new Position(tree.toString(), 0, 0),
-          "glslangValidator rejected " + which + " for profile " + profile.name() + ":\n    "
-          + output.replace("\n", "\n    "));
+      String output =
+          check.output().isEmpty() ? "(glslangValidator printed nothing)" : check.output();
+      d.error(
+          DiagnosticCode.VALIDATION_REJECTED,
+          new Position(tree.toString(), 0, 0),
+          "glslangValidator rejected "
+              + which
+              + " for profile "
+              + profile.name()
+              + ":\n    "
+              + output.replace("\n", "\n    "));
     }
     report.add(d.list());
   }
@@ -231,7 +289,8 @@ final class WeaveCommand implements Callable<Integer> {
     public Profile convert(String value) {
       Profile p = Profile.named(value);
       if (p == null) {
-        throw new TypeConversionException("unknown profile '" + value + "' (glsl110, glsl330, vulkan)");
+        throw new TypeConversionException(
+            "unknown profile '" + value + "' (glsl110, glsl330, vulkan)");
       }
       return p;
     }
@@ -241,7 +300,9 @@ final class WeaveCommand implements Callable<Integer> {
     @Override
     public SearchOrder convert(String value) {
       SearchOrder o = SearchOrder.named(value);
-      if (o == null) throw new TypeConversionException("unknown coercion order '" + value + "' (paper, cheapest)");
+      if (o == null)
+        throw new TypeConversionException(
+            "unknown coercion order '" + value + "' (paper, cheapest)");
       return o;
     }
   }

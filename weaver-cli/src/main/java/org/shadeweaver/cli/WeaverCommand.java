@@ -7,14 +7,27 @@ import picocli.CommandLine.ParameterException;
 import picocli.CommandLine.Spec;
 
 /** The top-level command: it only dispatches to a subcommand. */
-@Command(name = "weaver", mixinStandardHelpOptions = true, version = "weaver 0.1.0",
+@Command(
+    name = "weaver",
+    mixinStandardHelpOptions = true,
+    version = "weaver 0.1.0",
     description = "Weaves abstract shade trees of GLSL atoms into shaders.",
-    subcommands = {WeaveCommand.class, CheckCommand.class, AtomsCommand.class, RenderCommand.class,
-        GoldenCommand.class, DiagramCommand.class},
+    subcommands = {
+      WeaveCommand.class,
+      CheckCommand.class,
+      AtomsCommand.class,
+      RenderCommand.class,
+      GoldenCommand.class,
+      DiagramCommand.class
+    },
     exitCodeListHeading = "%nExit codes:%n",
-    exitCodeList = {"0:success", "1:bad input (diagnostics on stderr)", "2:bad usage",
-        "3:internal error (a weaver bug; glslang rejecting woven output is one)",
-        "4:a required external tool is missing"})
+    exitCodeList = {
+      "0:success",
+      "1:bad input (diagnostics on stderr)",
+      "2:bad usage",
+      "3:internal error (a weaver bug; glslang rejecting woven output is one)",
+      "4:a required external tool is missing"
+    })
 final class WeaverCommand implements Runnable {
   final PrintStream out;
   final PrintStream err;
@@ -27,6 +40,7 @@ final class WeaverCommand implements Runnable {
 
   @Override
   public void run() {
-    throw new ParameterException(spec.commandLine(), "missing subcommand: weave, check, atoms, render or golden");
+    throw new ParameterException(
+        spec.commandLine(), "missing subcommand: weave, check, atoms, render or golden");
   }
 }

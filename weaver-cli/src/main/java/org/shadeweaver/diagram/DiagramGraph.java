@@ -4,20 +4,20 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.shadeweaver.program.WovenGlobal;
+import org.shadeweaver.program.WovenNode;
+import org.shadeweaver.program.WovenProgram;
 import org.shadeweaver.tree.Arrow;
 import org.shadeweaver.tree.Endpoint;
 import org.shadeweaver.tree.Feature;
 import org.shadeweaver.tree.ShadeTree;
 import org.shadeweaver.tree.TreeNode;
-import org.shadeweaver.program.WovenGlobal;
-import org.shadeweaver.program.WovenNode;
-import org.shadeweaver.program.WovenProgram;
 
 /**
- * What one panel of a diagram shows, before layout: boxes with their text, the links between
- * them, and the features (by declaration order) each box belongs to. Built either from the
- * abstract tree (its nodes and arrows) or from the woven program (the tree's nodes plus every
- * coercion the weaver inserted, joined by the links weaving chose).
+ * What one panel of a diagram shows, before layout: boxes with their text, the links between them,
+ * and the features (by declaration order) each box belongs to. Built either from the abstract tree
+ * (its nodes and arrows) or from the woven program (the tree's nodes plus every coercion the weaver
+ * inserted, joined by the links weaving chose).
  */
 record DiagramGraph(List<Box> boxes, List<Link> links, List<String> features) {
   DiagramGraph {
@@ -66,17 +66,18 @@ record DiagramGraph(List<Box> boxes, List<Link> links, List<String> features) {
       arrows.computeIfAbsent(pair, k -> new ArrayList<>()).add(a.from() + " -> " + a.to());
     }
     List<Link> links = new ArrayList<>();
-    arrows.forEach((pair, texts) -> {
-      String[] ends = pair.split("\n", 2);
-      links.add(new Link(ends[0], ends[1], Style.ATOM, String.join("\n", texts)));
-    });
+    arrows.forEach(
+        (pair, texts) -> {
+          String[] ends = pair.split("\n", 2);
+          links.add(new Link(ends[0], ends[1], Style.ATOM, String.join("\n", texts)));
+        });
     return new DiagramGraph(boxes, links, features);
   }
 
   /**
-   * The woven stage: the tree's nodes, every coercion node, every global a coercion reads, and
-   * the terminal that writes the stage output; a link for each input that reads another node's
-   * output (or a coerced global), labelled with the param, the value and its type.
+   * The woven stage: the tree's nodes, every coercion node, every global a coercion reads, and the
+   * terminal that writes the stage output; a link for each input that reads another node's output
+   * (or a coerced global), labelled with the param, the value and its type.
    */
   static DiagramGraph ofProgram(ShadeTree tree, WovenProgram program) {
     List<String> features = featureNames(tree);
@@ -112,7 +113,9 @@ record DiagramGraph(List<Box> boxes, List<Link> links, List<String> features) {
           continue;
         }
         String tooltip = in.param() + " <- " + in.value() + " : " + in.valueType();
-        links.merge(from + "\n" + to, new Link(from, to, style, tooltip),
+        links.merge(
+            from + "\n" + to,
+            new Link(from, to, style, tooltip),
             (a, b) -> new Link(a.from(), a.to(), a.style(), a.tooltip() + "\n" + b.tooltip()));
       }
     }
@@ -149,8 +152,11 @@ record DiagramGraph(List<Box> boxes, List<Link> links, List<String> features) {
     return result;
   }
 
-  private static void downstream(String key, Map<String, Box> boxes,
-      Map<String, List<String>> targets, java.util.Set<Integer> into) {
+  private static void downstream(
+      String key,
+      Map<String, Box> boxes,
+      Map<String, List<String>> targets,
+      java.util.Set<Integer> into) {
     for (String t : targets.getOrDefault(key, List.of())) {
       Box b = boxes.get(t);
       if (b.style() == Style.COERCION) downstream(t, boxes, targets, into);
@@ -172,23 +178,39 @@ record DiagramGraph(List<Box> boxes, List<Link> links, List<String> features) {
         }
       }
     }
-    return new Box("n:" + n.id(), List.of(n.id(), n.atom()), Style.ATOM, in,
+    return new Box(
+        "n:" + n.id(),
+        List.of(n.id(), n.atom()),
+        Style.ATOM,
+        in,
         "node '" + n.id() + "' (" + n.atom() + ")");
   }
 
   private static Box coercionBox(WovenNode n) {
     WovenNode.Coercion c = n.coercion();
-    return new Box("c:" + n.id(),
-        List.of(n.atomName(), c.from() + " -> " + c.to(), "cost " + c.cost()), Style.COERCION,
-        List.of(), "coercion " + n.atomName() + " #" + n.id() + ": " + c.from() + " -> " + c.to()
-            + " (cost " + c.cost() + ")");
+    return new Box(
+        "c:" + n.id(),
+        List.of(n.atomName(), c.from() + " -> " + c.to(), "cost " + c.cost()),
+        Style.COERCION,
+        List.of(),
+        "coercion "
+            + n.atomName()
+            + " #"
+            + n.id()
+            + ": "
+            + c.from()
+            + " -> "
+            + c.to()
+            + " (cost "
+            + c.cost()
+            + ")");
   }
 
   private static Box terminalBox(WovenNode n) {
     List<String> lines = new ArrayList<>(List.of("output"));
     for (WovenNode.Input in : n.inputs()) lines.add(in.param() + " : " + in.type());
-    return new Box("t:" + n.id(), lines, Style.TERMINAL, List.of(),
-        "the terminal: writes the stage output");
+    return new Box(
+        "t:" + n.id(), lines, Style.TERMINAL, List.of(), "the terminal: writes the stage output");
   }
 
   private static Box globalBox(WovenProgram program, WovenNode.Input in) {
@@ -196,7 +218,11 @@ record DiagramGraph(List<Box> boxes, List<Link> links, List<String> features) {
     for (WovenGlobal g : program.reads()) {
       if (g.name().equals(in.value())) kind = g.kind().directive();
     }
-    return new Box("g:" + in.value(), List.of(in.value(), kind + " " + in.valueType()),
-        Style.GLOBAL, List.of(), kind + " " + in.value() + " : " + in.valueType());
+    return new Box(
+        "g:" + in.value(),
+        List.of(in.value(), kind + " " + in.valueType()),
+        Style.GLOBAL,
+        List.of(),
+        kind + " " + in.value() + " : " + in.valueType());
   }
 }

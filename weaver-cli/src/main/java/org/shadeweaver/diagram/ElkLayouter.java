@@ -20,15 +20,15 @@ import org.eclipse.elk.graph.util.ElkGraphUtil;
 
 /**
  * Lays a {@link DiagramGraph} out with the Eclipse Layout Kernel's layered algorithm (Sugiyama
- * style: layers top to bottom, inputs above what reads them, as the AST paper's Eclipse editor
- * drew its trees). Box sizes come from the text at a fixed monospace advance; the spacing leaves
- * room for the widest feature outline between two boxes. ELK's layered algorithm is
- * deterministic for one input (a fixed random seed, model order kept), and coordinates are
- * rounded to whole pixels.
+ * style: layers top to bottom, inputs above what reads them, as the AST paper's Eclipse editor drew
+ * its trees). Box sizes come from the text at a fixed monospace advance; the spacing leaves room
+ * for the widest feature outline between two boxes. ELK's layered algorithm is deterministic for
+ * one input (a fixed random seed, model order kept), and coordinates are rounded to whole pixels.
  */
 final class ElkLayouter {
   /** Font size of box text, and the advance of one character of DejaVu Sans Mono at that size. */
   static final int FONT_SIZE = 12;
+
   static final double CHAR_WIDTH = 7.3;
   static final int LINE_HEIGHT = 16;
   static final int PADDING_X = 10;
@@ -47,7 +47,8 @@ final class ElkLayouter {
     root.setProperty(CoreOptions.DIRECTION, Direction.DOWN);
     root.setProperty(CoreOptions.EDGE_ROUTING, EdgeRouting.POLYLINE);
     root.setProperty(CoreOptions.RANDOM_SEED, 1);
-    root.setProperty(LayeredOptions.CONSIDER_MODEL_ORDER_STRATEGY, OrderingStrategy.NODES_AND_EDGES);
+    root.setProperty(
+        LayeredOptions.CONSIDER_MODEL_ORDER_STRATEGY, OrderingStrategy.NODES_AND_EDGES);
     double gap = 2.0 * outlineRoom + 16;
     root.setProperty(CoreOptions.SPACING_NODE_NODE, gap);
     root.setProperty(LayeredOptions.SPACING_NODE_NODE_BETWEEN_LAYERS, gap + 8);
@@ -70,8 +71,9 @@ final class ElkLayouter {
     List<Layout.PlacedBox> placed = new ArrayList<>();
     for (DiagramGraph.Box b : graph.boxes()) {
       ElkNode n = nodes.get(b.key());
-      placed.add(new Layout.PlacedBox(b, round(n.getX()), round(n.getY()), round(n.getWidth()),
-          round(n.getHeight())));
+      placed.add(
+          new Layout.PlacedBox(
+              b, round(n.getX()), round(n.getY()), round(n.getWidth()), round(n.getHeight())));
     }
     List<Layout.RoutedLink> routed = new ArrayList<>();
     for (int i = 0; i < edges.size(); i++) {

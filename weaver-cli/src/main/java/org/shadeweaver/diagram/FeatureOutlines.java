@@ -4,13 +4,13 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * Feature outlines by the AST paper's section 6 method (a variation on Raskar's): for each
- * feature, on a cleared off-screen layer, draw every node of the feature as a solid rounded
- * rectangle {@code f} pixels larger than the node and every arrow between two of its nodes as a
- * line {@code 2f} thick; then clear the interior by drawing the same shapes {@code f - 2} pixels
- * larger with a transparent fill, and composite what is left over the graph. {@code f} is a
- * different small integer per feature, so the outlines of a node shared by several features
- * (Fresnel in bumpy glass) nest instead of overlapping.
+ * Feature outlines by the AST paper's section 6 method (a variation on Raskar's): for each feature,
+ * on a cleared off-screen layer, draw every node of the feature as a solid rounded rectangle {@code
+ * f} pixels larger than the node and every arrow between two of its nodes as a line {@code 2f}
+ * thick; then clear the interior by drawing the same shapes {@code f - 2} pixels larger with a
+ * transparent fill, and composite what is left over the graph. {@code f} is a different small
+ * integer per feature, so the outlines of a node shared by several features (Fresnel in bumpy
+ * glass) nest instead of overlapping.
  *
  * <p>In SVG the off-screen layer is a {@code <mask>}: the outer shapes white, the inner shapes
  * black; a rectangle of the feature's colour drawn through it is the outline.
@@ -18,6 +18,7 @@ import java.util.List;
 final class FeatureOutlines {
   /** Corner radius of a node box; an outline at offset f has radius {@code RADIUS + f}. */
   static final int RADIUS = 6;
+
   /** Width of the outline ring: the outer shape at f, the cleared interior at f - 2. */
   static final int RING = 2;
 
@@ -46,10 +47,17 @@ final class FeatureOutlines {
   static void writeMasks(StringBuilder svg, Layout layout, String prefix) {
     int margin = largestOffset(layout.graph().features().size()) + RING;
     for (int f = 0; f < layout.graph().features().size(); f++) {
-      svg.append("<mask id=\"").append(maskId(prefix, f))
-          .append("\" maskUnits=\"userSpaceOnUse\" x=\"").append(-margin).append("\" y=\"")
-          .append(-margin).append("\" width=\"").append(layout.width() + 2 * margin)
-          .append("\" height=\"").append(layout.height() + 2 * margin).append("\">\n");
+      svg.append("<mask id=\"")
+          .append(maskId(prefix, f))
+          .append("\" maskUnits=\"userSpaceOnUse\" x=\"")
+          .append(-margin)
+          .append("\" y=\"")
+          .append(-margin)
+          .append("\" width=\"")
+          .append(layout.width() + 2 * margin)
+          .append("\" height=\"")
+          .append(layout.height() + 2 * margin)
+          .append("\">\n");
       svg.append("<g fill=\"#fff\" stroke=\"#fff\">\n");
       shapes(svg, layout, f, offset(f));
       svg.append("</g>\n<g fill=\"#000\" stroke=\"#000\">\n");
@@ -63,13 +71,25 @@ final class FeatureOutlines {
     int margin = largestOffset(layout.graph().features().size()) + RING;
     List<String> features = layout.graph().features();
     for (int f = 0; f < features.size(); f++) {
-      svg.append("<rect class=\"feature-outline\" data-feature=\"").append(Xml.escape(features.get(f)))
-          .append("\" data-offset=\"").append(offset(f)).append("\" x=\"").append(-margin)
-          .append("\" y=\"").append(-margin).append("\" width=\"")
-          .append(layout.width() + 2 * margin).append("\" height=\"")
-          .append(layout.height() + 2 * margin).append("\" fill=\"").append(color(f))
-          .append("\" mask=\"url(#").append(maskId(prefix, f)).append(")\"><title>feature ")
-          .append(Xml.escape(features.get(f))).append("</title></rect>\n");
+      svg.append("<rect class=\"feature-outline\" data-feature=\"")
+          .append(Xml.escape(features.get(f)))
+          .append("\" data-offset=\"")
+          .append(offset(f))
+          .append("\" x=\"")
+          .append(-margin)
+          .append("\" y=\"")
+          .append(-margin)
+          .append("\" width=\"")
+          .append(layout.width() + 2 * margin)
+          .append("\" height=\"")
+          .append(layout.height() + 2 * margin)
+          .append("\" fill=\"")
+          .append(color(f))
+          .append("\" mask=\"url(#")
+          .append(maskId(prefix, f))
+          .append(")\"><title>feature ")
+          .append(Xml.escape(features.get(f)))
+          .append("</title></rect>\n");
     }
   }
 
@@ -79,15 +99,24 @@ final class FeatureOutlines {
     for (Layout.PlacedBox b : layout.boxes()) {
       if (!b.box().features().contains(f)) continue;
       members.add(b.box().key());
-      svg.append("<rect x=\"").append(b.x() - grow).append("\" y=\"").append(b.y() - grow)
-          .append("\" width=\"").append(b.width() + 2 * grow).append("\" height=\"")
-          .append(b.height() + 2 * grow).append("\" rx=\"").append(RADIUS + grow)
+      svg.append("<rect x=\"")
+          .append(b.x() - grow)
+          .append("\" y=\"")
+          .append(b.y() - grow)
+          .append("\" width=\"")
+          .append(b.width() + 2 * grow)
+          .append("\" height=\"")
+          .append(b.height() + 2 * grow)
+          .append("\" rx=\"")
+          .append(RADIUS + grow)
           .append("\" stroke=\"none\"/>\n");
     }
     for (Layout.RoutedLink l : layout.links()) {
       if (!members.contains(l.link().from()) || !members.contains(l.link().to())) continue;
-      svg.append("<polyline points=\"").append(SvgWriter.points(l.points()))
-          .append("\" fill=\"none\" stroke-width=\"").append(2 * grow)
+      svg.append("<polyline points=\"")
+          .append(SvgWriter.points(l.points()))
+          .append("\" fill=\"none\" stroke-width=\"")
+          .append(2 * grow)
           .append("\" stroke-linecap=\"round\" stroke-linejoin=\"round\"/>\n");
     }
   }

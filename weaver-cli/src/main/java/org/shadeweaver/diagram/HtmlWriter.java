@@ -2,19 +2,20 @@ package org.shadeweaver.diagram;
 
 import java.util.HashMap;
 import java.util.Map;
-import org.shadeweaver.tree.ShadeTree;
-import org.shadeweaver.tree.TreeNode;
 import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.program.WovenProgram;
+import org.shadeweaver.tree.ShadeTree;
+import org.shadeweaver.tree.TreeNode;
 
 /**
- * One self-contained page: the diagram as inline SVG, then a table of the woven nodes in
- * emission order (id, tree node, atom, features, every input with the value it reads and the
- * node that makes it, as a link to that node's row, and the outputs), and the tree nodes the
- * output does not depend on, which weaving dropped.
+ * One self-contained page: the diagram as inline SVG, then a table of the woven nodes in emission
+ * order (id, tree node, atom, features, every input with the value it reads and the node that makes
+ * it, as a link to that node's row, and the outputs), and the tree nodes the output does not depend
+ * on, which weaving dropped.
  */
 final class HtmlWriter {
-  private static final String STYLE = """
+  private static final String STYLE =
+      """
       body { font-family: DejaVu Sans, sans-serif; margin: 24px; color: #1d2a44; }
       code, td { font-family: DejaVu Sans Mono, monospace; font-size: 12px; }
       table { border-collapse: collapse; margin-top: 16px; }
@@ -32,10 +33,18 @@ final class HtmlWriter {
     StringBuilder html = new StringBuilder();
     String name = tree.name() == null ? tree.path() : tree.name();
     html.append("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>")
-        .append(Xml.escape(name)).append(": shade tree</title>\n<style>\n").append(STYLE)
-        .append("</style>\n</head>\n<body>\n<h1>").append(Xml.escape(name)).append("</h1>\n")
-        .append("<p><code>").append(Xml.escape(tree.path())).append("</code></p>\n")
-        .append("<figure>\n").append(svg).append("</figure>\n");
+        .append(Xml.escape(name))
+        .append(": shade tree</title>\n<style>\n")
+        .append(STYLE)
+        .append("</style>\n</head>\n<body>\n<h1>")
+        .append(Xml.escape(name))
+        .append("</h1>\n")
+        .append("<p><code>")
+        .append(Xml.escape(tree.path()))
+        .append("</code></p>\n")
+        .append("<figure>\n")
+        .append(svg)
+        .append("</figure>\n");
     table(html, tree, program);
     html.append("</body>\n</html>\n");
     return html.toString();
@@ -47,30 +56,47 @@ final class HtmlWriter {
     html.append("<table class=\"nodes\">\n<thead><tr><th>#</th><th>node</th><th>atom</th>")
         .append("<th>features</th><th>inputs</th><th>outputs</th></tr></thead>\n<tbody>\n");
     for (WovenNode n : program.nodes()) {
-      html.append("<tr id=\"node-").append(n.id()).append("\" class=\"")
-          .append(n.role().name().toLowerCase(java.util.Locale.ROOT)).append("\"><td>")
-          .append(n.id()).append("</td><td>").append(Xml.escape(nodeName(n))).append("</td><td>")
+      html.append("<tr id=\"node-")
+          .append(n.id())
+          .append("\" class=\"")
+          .append(n.role().name().toLowerCase(java.util.Locale.ROOT))
+          .append("\"><td>")
+          .append(n.id())
+          .append("</td><td>")
+          .append(Xml.escape(nodeName(n)))
+          .append("</td><td>")
           .append(Xml.escape(n.atomName()));
       if (n.coercion() != null) {
-        html.append("<br><span class=\"why\">").append(n.coercion().from()).append(" -&gt; ")
-            .append(n.coercion().to()).append(", cost ").append(n.coercion().cost())
+        html.append("<br><span class=\"why\">")
+            .append(n.coercion().from())
+            .append(" -&gt; ")
+            .append(n.coercion().to())
+            .append(", cost ")
+            .append(n.coercion().cost())
             .append("</span>");
       }
-      html.append("</td><td>").append(Xml.escape(String.join(", ", n.features())))
+      html.append("</td><td>")
+          .append(Xml.escape(String.join(", ", n.features())))
           .append("</td><td><ul>");
       for (WovenNode.Input in : n.inputs()) input(html, in, byId);
       html.append("</ul></td><td><ul>");
       for (WovenNode.Output out : n.outputs()) {
-        html.append("<li><code>").append(Xml.escape(out.local())).append("</code> : ")
-            .append(out.type()).append("</li>");
+        html.append("<li><code>")
+            .append(Xml.escape(out.local()))
+            .append("</code> : ")
+            .append(out.type())
+            .append("</li>");
       }
       html.append("</ul></td></tr>\n");
     }
     for (TreeNode t : tree.nodes()) {
       if (program.node(t.id()) != null) continue;
-      html.append("<tr class=\"dropped\"><td></td><td>").append(Xml.escape(t.id()))
-          .append("</td><td>").append(Xml.escape(t.atom()))
-          .append("</td><td colspan=\"3\" class=\"why\">not woven: the output does not depend on it")
+      html.append("<tr class=\"dropped\"><td></td><td>")
+          .append(Xml.escape(t.id()))
+          .append("</td><td>")
+          .append(Xml.escape(t.atom()))
+          .append(
+              "</td><td colspan=\"3\" class=\"why\">not woven: the output does not depend on it")
           .append("</td></tr>\n");
     }
     html.append("</tbody>\n</table>\n");
@@ -80,21 +106,29 @@ final class HtmlWriter {
     html.append("<li><code>").append(Xml.escape(in.param())).append("</code> &lt;- ");
     WovenNode producer = byId.get(in.producer());
     if (producer != null) {
-      html.append("<a href=\"#node-").append(producer.id()).append("\"><code>")
-          .append(Xml.escape(in.value())).append("</code></a>");
+      html.append("<a href=\"#node-")
+          .append(producer.id())
+          .append("\"><code>")
+          .append(Xml.escape(in.value()))
+          .append("</code></a>");
     } else {
       html.append("<code>").append(Xml.escape(in.value())).append("</code>");
     }
-    html.append(" : ").append(in.valueType()).append(" <span class=\"why\">")
-        .append(Xml.escape(why(in, producer))).append("</span></li>");
+    html.append(" : ")
+        .append(in.valueType())
+        .append(" <span class=\"why\">")
+        .append(Xml.escape(why(in, producer)))
+        .append("</span></li>");
   }
 
   /** Why the input reads what it reads, in words. */
   private static String why(WovenNode.Input in, WovenNode producer) {
     return switch (in.source()) {
       case PARENT -> producer == null ? "from the global" : "from " + producer.label();
-      case DEFAULT_GLOBAL -> producer == null ? "the default global"
-          : "the default global, through " + producer.label();
+      case DEFAULT_GLOBAL ->
+          producer == null
+              ? "the default global"
+              : "the default global, through " + producer.label();
       case NEW_UNIFORM -> "a uniform the weaver introduced";
     };
   }

@@ -6,8 +6,8 @@ import java.util.List;
  * A laid-out panel, in whole pixels so the SVG text is the same on every machine: each box's
  * rectangle and each link's polyline (from the source box's border to the target's).
  */
-record Layout(DiagramGraph graph, int width, int height, List<PlacedBox> boxes,
-    List<RoutedLink> links) {
+record Layout(
+    DiagramGraph graph, int width, int height, List<PlacedBox> boxes, List<RoutedLink> links) {
   Layout {
     boxes = List.copyOf(boxes);
     links = List.copyOf(links);

@@ -2,15 +2,15 @@ package org.shadeweaver.diagram;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.shadeweaver.tree.ShadeTree;
 import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.program.WovenProgram;
+import org.shadeweaver.tree.ShadeTree;
 
 /**
- * A picture of what the weaver did and why: the abstract tree laid out by the Eclipse Layout
- * Kernel with its features outlined as in the AST paper's editor, optionally beside the woven
- * stage with every inserted coercion (the paper's Figure 1, left beside right), as SVG or as an
- * HTML page with a table of the woven nodes and their links. Same input, same bytes.
+ * A picture of what the weaver did and why: the abstract tree laid out by the Eclipse Layout Kernel
+ * with its features outlined as in the AST paper's editor, optionally beside the woven stage with
+ * every inserted coercion (the paper's Figure 1, left beside right), as SVG or as an HTML page with
+ * a table of the woven nodes and their links. Same input, same bytes.
  *
  * <pre>{@code
  * WeaveResult r = weaver.weave(WeaveRequest.of(tree));
@@ -28,7 +28,8 @@ public final class TreeDiagram {
   private final WovenProgram program;
 
   private TreeDiagram(ShadeTree tree, WovenProgram program) {
-    if (tree == null || program == null) throw new IllegalArgumentException("a tree and its woven program");
+    if (tree == null || program == null)
+      throw new IllegalArgumentException("a tree and its woven program");
     this.tree = tree;
     this.program = program;
   }
@@ -45,11 +46,13 @@ public final class TreeDiagram {
     List<SvgWriter.Panel> panels = new ArrayList<>();
     if (view == View.WOVEN) {
       DiagramGraph woven = DiagramGraph.ofProgram(tree, program);
-      long coercions = program.nodes().stream()
-          .filter(n -> n.role() == WovenNode.Role.COERCION).count();
-      panels.add(new SvgWriter.Panel("woven: " + coercions
-          + (coercions == 1 ? " coercion" : " coercions") + " inserted", "woven",
-          layouter.layout(woven)));
+      long coercions =
+          program.nodes().stream().filter(n -> n.role() == WovenNode.Role.COERCION).count();
+      panels.add(
+          new SvgWriter.Panel(
+              "woven: " + coercions + (coercions == 1 ? " coercion" : " coercions") + " inserted",
+              "woven",
+              layouter.layout(woven)));
     }
     panels.add(new SvgWriter.Panel("abstract tree", "abstract", layouter.layout(abstractTree)));
     return SvgWriter.write(title(), panels);

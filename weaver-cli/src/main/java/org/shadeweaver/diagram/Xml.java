@@ -1,8 +1,8 @@
 package org.shadeweaver.diagram;
 
 /**
- * Escapes text for XML and HTML content and attribute values; control characters XML forbids
- * become U+FFFD.
+ * Escapes text for XML and HTML content and attribute values; control characters XML forbids become
+ * U+FFFD.
  */
 final class Xml {
   private Xml() {}

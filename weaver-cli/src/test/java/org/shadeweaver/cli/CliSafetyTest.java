@@ -25,7 +25,8 @@ import org.shadeweaver.source.Severity;
 class CliSafetyTest {
   @TempDir Path dir;
 
-  private static final String LAMBERT = """
+  private static final String LAMBERT =
+      """
       node light   = LightVector
       node diffuse = Lambert
       light -> diffuse
@@ -62,13 +63,23 @@ class CliSafetyTest {
   void noOutputOverwritesAnImportedTreeOrAnAtomFile() throws IOException {
     Path effect = write("fx/light.tree", LAMBERT);
     Path tree = write("main.tree", "import \"fx/light.tree\" as l\n");
-    Path atom = write("atoms/Tint.atom", "!!! START Tint\n!!! @param c:VEC4_RGB\n!!! @return d:VEC4_RGB\n"
-        + "d = c;\n!!! END Tint\n");
+    Path atom =
+        write(
+            "atoms/Tint.atom",
+            "!!! START Tint\n!!! @param c:VEC4_RGB\n!!! @return d:VEC4_RGB\n"
+                + "d = c;\n!!! END Tint\n");
     byte[] effectBefore = Files.readAllBytes(effect);
     byte[] atomBefore = Files.readAllBytes(atom);
     Transcript t = run("weave", tree.toString(), "-o", effect.toString());
     assertEquals(Main.USAGE, t.exit(), t.stderr());
-    t = run("weave", tree.toString(), "--atoms", dir.resolve("atoms").toString(), "--interface", atom.toString());
+    t =
+        run(
+            "weave",
+            tree.toString(),
+            "--atoms",
+            dir.resolve("atoms").toString(),
+            "--interface",
+            atom.toString());
     assertEquals(Main.USAGE, t.exit(), t.stderr());
     assertArrayEquals(effectBefore, Files.readAllBytes(effect));
     assertArrayEquals(atomBefore, Files.readAllBytes(atom));
@@ -79,8 +90,14 @@ class CliSafetyTest {
     Path tree = write("in.tree", LAMBERT);
     Path frag = dir.resolve("out.frag");
     for (String option : List.of("--interface", "--vertex")) {
-      Transcript t = run("weave", tree.toString(), "-o", frag.toString(), option,
-          dir.resolve("missing/folder/x").toString());
+      Transcript t =
+          run(
+              "weave",
+              tree.toString(),
+              "-o",
+              frag.toString(),
+              option,
+              dir.resolve("missing/folder/x").toString());
       assertEquals(Main.USAGE, t.exit(), t.stderr());
       assertFalse(Files.exists(frag), "nothing written when one output cannot be");
       t = run("weave", tree.toString(), option, dir.resolve("missing/folder/x").toString());
@@ -124,10 +141,14 @@ class CliSafetyTest {
   void theExitCodeIsTheWorstCategoryAmongTheErrors() {
     Position at = Position.synthetic("t");
     Diagnostic input = new Diagnostic(Severity.ERROR, DiagnosticCode.TREE_SYNTAX, at, "x", "");
-    Diagnostic usage = new Diagnostic(Severity.ERROR, DiagnosticCode.USAGE_CANNOT_WRITE, at, "x", "");
-    Diagnostic tool = new Diagnostic(Severity.ERROR, DiagnosticCode.VALIDATION_TOOL_MISSING, at, "x", "");
-    Diagnostic bug = new Diagnostic(Severity.ERROR, DiagnosticCode.VALIDATION_REJECTED, at, "x", "");
-    Diagnostic warning = new Diagnostic(Severity.WARNING, DiagnosticCode.VALIDATION_REJECTED, at, "x", "");
+    Diagnostic usage =
+        new Diagnostic(Severity.ERROR, DiagnosticCode.USAGE_CANNOT_WRITE, at, "x", "");
+    Diagnostic tool =
+        new Diagnostic(Severity.ERROR, DiagnosticCode.VALIDATION_TOOL_MISSING, at, "x", "");
+    Diagnostic bug =
+        new Diagnostic(Severity.ERROR, DiagnosticCode.VALIDATION_REJECTED, at, "x", "");
+    Diagnostic warning =
+        new Diagnostic(Severity.WARNING, DiagnosticCode.VALIDATION_REJECTED, at, "x", "");
     assertEquals(Main.OK, Report.exitCode(List.of(warning)));
     assertEquals(Main.BAD_INPUT, Report.exitCode(List.of(input, warning)));
     assertEquals(Main.USAGE, Report.exitCode(List.of(input, usage)));

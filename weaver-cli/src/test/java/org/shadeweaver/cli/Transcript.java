@@ -11,8 +11,8 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * A CLI transcript file: the arguments, optional system properties, the exit code, and stdout
- * and stderr in full.
+ * A CLI transcript file: the arguments, optional system properties, the exit code, and stdout and
+ * stderr in full.
  *
  * <pre>
  * args: weave ../examples/bumpy-glass/bumpy-glass.tree --profile vulkan
@@ -24,8 +24,8 @@ import java.util.Map;
  * ...
  * </pre>
  */
-record Transcript(List<String> args, Map<String, String> properties, int exit, String stdout,
-    String stderr) {
+record Transcript(
+    List<String> args, Map<String, String> properties, int exit, String stdout, String stderr) {
 
   static Transcript read(Path file) throws IOException {
     List<String> lines = Files.readAllLines(file, StandardCharsets.UTF_8);
@@ -63,26 +63,37 @@ record Transcript(List<String> args, Map<String, String> properties, int exit, S
     ByteArrayOutputStream out = new ByteArrayOutputStream();
     ByteArrayOutputStream err = new ByteArrayOutputStream();
     Map<String, String> saved = new java.util.HashMap<>();
-    properties.forEach((k, v) -> {
-      saved.put(k, System.getProperty(k));
-      System.setProperty(k, v);
-    });
+    properties.forEach(
+        (k, v) -> {
+          saved.put(k, System.getProperty(k));
+          System.setProperty(k, v);
+        });
     int code;
     try {
-      code = Main.run(args.toArray(String[]::new), new PrintStream(out, true, StandardCharsets.UTF_8),
-          new PrintStream(err, true, StandardCharsets.UTF_8));
+      code =
+          Main.run(
+              args.toArray(String[]::new),
+              new PrintStream(out, true, StandardCharsets.UTF_8),
+              new PrintStream(err, true, StandardCharsets.UTF_8));
     } finally {
-      saved.forEach((k, v) -> {
-        if (v == null) System.clearProperty(k); else System.setProperty(k, v);
-      });
+      saved.forEach(
+          (k, v) -> {
+            if (v == null) System.clearProperty(k);
+            else System.setProperty(k, v);
+          });
     }
-    return new Transcript(args, properties, code, out.toString(StandardCharsets.UTF_8),
+    return new Transcript(
+        args,
+        properties,
+        code,
+        out.toString(StandardCharsets.UTF_8),
         err.toString(StandardCharsets.UTF_8));
   }
 
   String format() {
     StringBuilder s = new StringBuilder("args: ").append(String.join(" ", args)).append('\n');
-    properties.forEach((k, v) -> s.append("property: ").append(k).append('=').append(v).append('\n'));
+    properties.forEach(
+        (k, v) -> s.append("property: ").append(k).append('=').append(v).append('\n'));
     s.append("exit: ").append(exit).append('\n').append("--- stdout\n").append(stdout);
     if (!stdout.isEmpty() && !stdout.endsWith("\n")) s.append('\n');
     s.append("--- stderr\n").append(stderr);

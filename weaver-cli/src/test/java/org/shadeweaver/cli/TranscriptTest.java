@@ -28,16 +28,24 @@ class TranscriptTest {
       files = list.filter(p -> p.toString().endsWith(".txt")).sorted().toList();
     }
     assertFalse(files.isEmpty());
-    return files.stream().map(file -> DynamicTest.dynamicTest(file.getFileName().toString(), () -> {
-      Transcript expected = Transcript.read(file);
-      Transcript actual = expected.run();
-      if (actual.format().equals(expected.format())) return;
-      if (Boolean.getBoolean("weaver.update")) {
-        Files.writeString(file, actual.format(), StandardCharsets.UTF_8);
-        fail("rewrote " + file + " (-Dweaver.update=true); review it and say why in the commit");
-      }
-      assertEquals(expected.format(), actual.format(), file.toString());
-    }));
+    return files.stream()
+        .map(
+            file ->
+                DynamicTest.dynamicTest(
+                    file.getFileName().toString(),
+                    () -> {
+                      Transcript expected = Transcript.read(file);
+                      Transcript actual = expected.run();
+                      if (actual.format().equals(expected.format())) return;
+                      if (Boolean.getBoolean("weaver.update")) {
+                        Files.writeString(file, actual.format(), StandardCharsets.UTF_8);
+                        fail(
+                            "rewrote "
+                                + file
+                                + " (-Dweaver.update=true); review it and say why in the commit");
+                      }
+                      assertEquals(expected.format(), actual.format(), file.toString());
+                    }));
   }
 
   @TestFactory
@@ -47,21 +55,29 @@ class TranscriptTest {
     try (Stream<Path> list = Files.list(bad)) {
       files = list.filter(p -> !p.toString().endsWith(".txt")).sorted().toList();
     }
-    return files.stream().map(file -> DynamicTest.dynamicTest(file.getFileName().toString(), () -> {
-      List<String> args;
-      if (file.toString().endsWith(".tree")) {
-        args = List.of("weave", file.toString());
-      } else {
-        Path dir = Files.createTempDirectory("weaver-bad");
-        Files.copy(file, dir.resolve(file.getFileName()));
-        args = List.of("atoms", "--atoms", dir.toString());
-      }
-      Transcript t = new Transcript(args, java.util.Map.of(), -1, "", "").run();
-      assertEquals(Main.BAD_INPUT, t.exit(), t.stderr());
-      assertTrue(t.stdout().isEmpty(), "no output for bad input: " + t.stdout());
-      assertTrue(t.stderr().contains(": error["), t.stderr());
-      assertFalse(t.stderr().contains("Exception") || t.stderr().contains("\tat ")
-          || t.stderr().contains("    at org."), "no stack trace: " + t.stderr());
-    }));
+    return files.stream()
+        .map(
+            file ->
+                DynamicTest.dynamicTest(
+                    file.getFileName().toString(),
+                    () -> {
+                      List<String> args;
+                      if (file.toString().endsWith(".tree")) {
+                        args = List.of("weave", file.toString());
+                      } else {
+                        Path dir = Files.createTempDirectory("weaver-bad");
+                        Files.copy(file, dir.resolve(file.getFileName()));
+                        args = List.of("atoms", "--atoms", dir.toString());
+                      }
+                      Transcript t = new Transcript(args, java.util.Map.of(), -1, "", "").run();
+                      assertEquals(Main.BAD_INPUT, t.exit(), t.stderr());
+                      assertTrue(t.stdout().isEmpty(), "no output for bad input: " + t.stdout());
+                      assertTrue(t.stderr().contains(": error["), t.stderr());
+                      assertFalse(
+                          t.stderr().contains("Exception")
+                              || t.stderr().contains("\tat ")
+                              || t.stderr().contains("    at org."),
+                          "no stack trace: " + t.stderr());
+                    }));
   }
 }

@@ -36,7 +36,8 @@ import org.shadeweaver.tree.TreeNode;
  */
 class DiagramBrowserTest {
   /** Records each box's and outline's rendered rectangle in the DOM, for --dump-dom to show. */
-  private static final String PROBE = """
+  private static final String PROBE =
+      """
       <script>
       for (const e of document.querySelectorAll('.node, .coercion, .global, .feature-outline')) {
         const box = e.tagName === 'g' ? e.querySelector('rect') : e;
@@ -53,9 +54,18 @@ class DiagramBrowserTest {
     String chromium = chromium();
     Path page = dir.resolve("bumpy-glass.html");
     ByteArrayOutputStream err = new ByteArrayOutputStream();
-    int code = Main.run(new String[] {"diagram", TreeDiagramTest.BUMPY_GLASS.toString(), "-o",
-        page.toString(), "--woven", "--html"}, new PrintStream(new ByteArrayOutputStream()),
-        new PrintStream(err, true, StandardCharsets.UTF_8));
+    int code =
+        Main.run(
+            new String[] {
+              "diagram",
+              TreeDiagramTest.BUMPY_GLASS.toString(),
+              "-o",
+              page.toString(),
+              "--woven",
+              "--html"
+            },
+            new PrintStream(new ByteArrayOutputStream()),
+            new PrintStream(err, true, StandardCharsets.UTF_8));
     assertEquals(Main.OK, code, err.toString(StandardCharsets.UTF_8));
     TreeDiagramTest.Woven glass = TreeDiagramTest.Woven.of(TreeDiagramTest.BUMPY_GLASS);
 
@@ -65,8 +75,8 @@ class DiagramBrowserTest {
 
     Map<String, int[]> nodes = rendered(dom, "<g class=\"node\" data-key=\"n:([^\"]+)\"");
     Map<String, int[]> coercions = rendered(dom, "<g class=\"coercion\" data-key=\"(c:\\d+)\"");
-    Map<String, int[]> outlines = rendered(dom,
-        "<rect class=\"feature-outline\" data-feature=\"([^\"]+)\"");
+    Map<String, int[]> outlines =
+        rendered(dom, "<rect class=\"feature-outline\" data-feature=\"([^\"]+)\"");
     for (TreeNode n : glass.tree().nodes()) {
       int[] r = nodes.get(n.id());
       assertTrue(r != null && r[2] > 20 && r[3] > 20, "node " + n.id() + " rendered: " + dom);
@@ -76,18 +86,25 @@ class DiagramBrowserTest {
     assertEquals(7, coercions.size(), "every coercion rendered");
     assertEquals(Set.of("Parallax mapping", "Reflection", "Refraction"), outlines.keySet());
     for (int[] r : outlines.values()) assertTrue(r[2] > 100 && r[3] > 100, "outline rendered");
-    assertEquals(glass.result().program().nodes().size(),
-        count(dom, "<tr id=\"node-"), "a table row per woven node");
+    assertEquals(
+        glass.result().program().nodes().size(),
+        count(dom, "<tr id=\"node-"),
+        "a table row per woven node");
 
     int[] size = ints(match(dom, "data-svg=\"([\\d,]+)\""));
     Path png = dir.resolve("bumpy-glass.png");
-    run(chromium, dir, "--screenshot=" + png, "--window-size=" + (size[0] + 40) + "," + (size[1] + 40),
+    run(
+        chromium,
+        dir,
+        "--screenshot=" + png,
+        "--window-size=" + (size[0] + 40) + "," + (size[1] + 40),
         page.toUri().toString());
     BufferedImage image = ImageIO.read(png.toFile());
     assertTrue(image != null, "a PNG screenshot");
     assertNotBlank(image);
     for (int f = 0; f < 3; f++) {
-      assertTrue(pixels(image, FeatureOutlines.color(f)) > 300,
+      assertTrue(
+          pixels(image, FeatureOutlines.color(f)) > 300,
           "outline of feature " + f + " drawn in " + FeatureOutlines.color(f));
     }
     // Fresnel, in Reflection (blue, 10 px out) and Refraction (green, 14 px out): walking left
@@ -104,7 +121,8 @@ class DiagramBrowserTest {
   static String chromium() {
     String configured = System.getProperty("weaver.chromium");
     if (configured != null) {
-      if (!Files.isExecutable(Path.of(configured))) fail("-Dweaver.chromium=" + configured + " is not an executable");
+      if (!Files.isExecutable(Path.of(configured)))
+        fail("-Dweaver.chromium=" + configured + " is not an executable");
       return configured;
     }
     for (String dir : System.getenv().getOrDefault("PATH", "").split(File.pathSeparator)) {
@@ -112,17 +130,27 @@ class DiagramBrowserTest {
         if (Files.isExecutable(Path.of(dir, name))) return Path.of(dir, name).toString();
       }
     }
-    fail("headless Chromium is needed to test the diagram page and was not found on PATH"
-        + " (chromium, chromium-browser): install the Debian package 'chromium'"
-        + " (apt-get install chromium; scripts/test does), or give -Dweaver.chromium=PATH");
+    fail(
+        "headless Chromium is needed to test the diagram page and was not found on PATH"
+            + " (chromium, chromium-browser): install the Debian package 'chromium'"
+            + " (apt-get install chromium; scripts/test does), or give -Dweaver.chromium=PATH");
     return null;
   }
 
   /** Runs headless Chromium with its own profile folder; returns its stdout. */
-  private static String run(String chromium, Path dir, String... args) throws IOException, InterruptedException {
-    List<String> command = new ArrayList<>(List.of(chromium, "--headless", "--no-sandbox",
-        "--disable-gpu", "--hide-scrollbars", "--no-first-run", "--force-device-scale-factor=1",
-        "--user-data-dir=" + dir.resolve("profile")));
+  private static String run(String chromium, Path dir, String... args)
+      throws IOException, InterruptedException {
+    List<String> command =
+        new ArrayList<>(
+            List.of(
+                chromium,
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--hide-scrollbars",
+                "--no-first-run",
+                "--force-device-scale-factor=1",
+                "--user-data-dir=" + dir.resolve("profile")));
     command.addAll(List.of(args));
     Path log = dir.resolve("chromium.log");
     Process p = new ProcessBuilder(command).redirectError(log.toFile()).start();
@@ -154,7 +182,8 @@ class DiagramBrowserTest {
       }
     }
     assertTrue(colors.size() > 20, "the screenshot has " + colors.size() + " colours");
-    assertTrue(ink > image.getWidth() * (long) image.getHeight() / 50, "ink on the screenshot: " + ink);
+    assertTrue(
+        ink > image.getWidth() * (long) image.getHeight() / 50, "ink on the screenshot: " + ink);
   }
 
   private static long pixels(BufferedImage image, String color) {

@@ -19,12 +19,12 @@ import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.WeaveResult;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.SourceFile;
 import org.shadeweaver.tree.ShadeTree;
 import org.shadeweaver.tree.TreeNode;
 import org.shadeweaver.tree.TreeParser;
-import org.shadeweaver.program.WovenNode;
 import org.w3c.dom.Document;
 import org.w3c.dom.Element;
 import org.w3c.dom.NodeList;
@@ -70,9 +70,11 @@ class TreeDiagramTest {
     String text = glass.diagram().svg(TreeDiagram.View.ABSTRACT);
     Document svg = parse(text);
     List<Element> outlines = byClass(svg, "rect", "feature-outline");
-    assertEquals(List.of("Parallax mapping", "Reflection", "Refraction"),
+    assertEquals(
+        List.of("Parallax mapping", "Reflection", "Refraction"),
         outlines.stream().map(e -> e.getAttribute("data-feature")).toList());
-    assertEquals(List.of("6", "10", "14"),
+    assertEquals(
+        List.of("6", "10", "14"),
         outlines.stream().map(e -> e.getAttribute("data-offset")).toList());
     // The paper's method: each feature's mask holds its nodes grown by f (white) and by f - 2
     // (black, the cleared interior); Fresnel is in the Reflection and Refraction masks.
@@ -95,36 +97,56 @@ class TreeDiagramTest {
     Woven glass = Woven.of(BUMPY_GLASS);
     Document svg = parse(glass.diagram().svg(TreeDiagram.View.WOVEN));
     List<Element> coercions = byClass(svg, "g", "coercion");
-    List<WovenNode> inserted = glass.result().program().nodes().stream()
-        .filter(n -> n.role() == WovenNode.Role.COERCION).toList();
+    List<WovenNode> inserted =
+        glass.result().program().nodes().stream()
+            .filter(n -> n.role() == WovenNode.Role.COERCION)
+            .toList();
     assertEquals(7, inserted.size());
     assertEquals(inserted.size(), coercions.size());
     List<Element> links = byClass(svg, "polyline", "link");
     for (WovenNode c : inserted) {
       Element box = withAttribute(coercions, "data-key", "c:" + c.id());
       assertNotNull(box, c.label());
-      assertEquals(List.of(c.atomName(), c.coercion().from() + " -> " + c.coercion().to(),
-          "cost " + c.coercion().cost()), texts(box));
+      assertEquals(
+          List.of(
+              c.atomName(),
+              c.coercion().from() + " -> " + c.coercion().to(),
+              "cost " + c.coercion().cost()),
+          texts(box));
       assertEquals("0.75", box.getAttribute("opacity"), "dimmed");
       Set<String> fed = new LinkedHashSet<>();
       for (WovenNode n : glass.result().program().nodes()) {
         if (n.role() == WovenNode.Role.TERMINAL) continue;
         for (WovenNode.Input in : n.inputs()) {
-          if (in.producer() == c.id()) fed.add(n.role() == WovenNode.Role.ATOM ? "n:" + n.treeId() : "c:" + n.id());
+          if (in.producer() == c.id())
+            fed.add(n.role() == WovenNode.Role.ATOM ? "n:" + n.treeId() : "c:" + n.id());
         }
       }
       assertTrue(!fed.isEmpty(), c.label() + " feeds something");
       for (String to : fed) {
-        assertTrue(links.stream().anyMatch(l -> l.getAttribute("data-from").equals("c:" + c.id())
-            && l.getAttribute("data-to").equals(to)), c.label() + " -> " + to);
+        assertTrue(
+            links.stream()
+                .anyMatch(
+                    l ->
+                        l.getAttribute("data-from").equals("c:" + c.id())
+                            && l.getAttribute("data-to").equals(to)),
+            c.label() + " -> " + to);
       }
     }
     // The terminal that writes the pixel colour, fed by the output node.
-    WovenNode terminal = glass.result().program().nodes().stream()
-        .filter(n -> n.role() == WovenNode.Role.TERMINAL).findFirst().orElseThrow();
+    WovenNode terminal =
+        glass.result().program().nodes().stream()
+            .filter(n -> n.role() == WovenNode.Role.TERMINAL)
+            .findFirst()
+            .orElseThrow();
     assertEquals(1, byClass(svg, "g", "terminal").size());
-    assertTrue(links.stream().anyMatch(l -> l.getAttribute("data-from").equals("n:sum")
-        && l.getAttribute("data-to").equals("t:" + terminal.id())), "sum -> terminal");
+    assertTrue(
+        links.stream()
+            .anyMatch(
+                l ->
+                    l.getAttribute("data-from").equals("n:sum")
+                        && l.getAttribute("data-to").equals("t:" + terminal.id())),
+        "sum -> terminal");
     // Both panels: the woven one (left) and the abstract one (right), each with every tree node.
     assertEquals(2 * glass.tree().nodes().size(), byClass(svg, "g", "node").size());
   }
@@ -133,11 +155,17 @@ class TreeDiagramTest {
   void aCoercionBetweenTwoNodesOfAFeatureIsInsideItsOutline() {
     Woven lambert = Woven.of(Path.of("../examples/lambert/lambert.tree"));
     DiagramGraph woven = DiagramGraph.ofProgram(lambert.tree(), lambert.result().program());
-    DiagramGraph.Box normalize = woven.boxes().stream()
-        .filter(b -> b.lines().get(0).equals("NormalizeDirection")).findFirst().orElseThrow();
+    DiagramGraph.Box normalize =
+        woven.boxes().stream()
+            .filter(b -> b.lines().get(0).equals("NormalizeDirection"))
+            .findFirst()
+            .orElseThrow();
     assertEquals(List.of(0), normalize.features(), "light -> normalize -> diffuse, one feature");
-    DiagramGraph.Box toWorld = woven.boxes().stream()
-        .filter(b -> b.lines().get(0).equals("NormalObjectToWorld")).findFirst().orElseThrow();
+    DiagramGraph.Box toWorld =
+        woven.boxes().stream()
+            .filter(b -> b.lines().get(0).equals("NormalObjectToWorld"))
+            .findFirst()
+            .orElseThrow();
     assertEquals(List.of(), toWorld.features(), "the normal comes from a varying, no feature");
   }
 
@@ -159,14 +187,18 @@ class TreeDiagramTest {
     List<String> targets = matches(html, "href=\"#(node-\\d+)\"");
     assertTrue(targets.size() >= 20, "links: " + targets.size());
     for (String t : targets) assertTrue(rows.contains(t), t);
-    assertTrue(html.contains("<code>vNormal_w</code> &lt;- <a href=\"#node-18\"><code>nUnit</code></a>"
-        + " : VEC3_U_W_NOR <span class=\"why\">from coercion NormalizeNormal #18</span>"), html);
+    assertTrue(
+        html.contains(
+            "<code>vNormal_w</code> &lt;- <a href=\"#node-18\"><code>nUnit</code></a>"
+                + " : VEC3_U_W_NOR <span class=\"why\">from coercion NormalizeNormal #18</span>"),
+        html);
   }
 
   static Document parse(String xml) throws Exception {
     DocumentBuilderFactory f = DocumentBuilderFactory.newInstance();
     f.setNamespaceAware(false);
-    return f.newDocumentBuilder().parse(new ByteArrayInputStream(xml.getBytes(StandardCharsets.UTF_8)));
+    return f.newDocumentBuilder()
+        .parse(new ByteArrayInputStream(xml.getBytes(StandardCharsets.UTF_8)));
   }
 
   static List<Element> byClass(Document doc, String tag, String cls) {
@@ -197,7 +229,8 @@ class TreeDiagramTest {
     NodeList rects = parent.getElementsByTagName("rect");
     for (int i = 0; i < rects.getLength(); i++) {
       Element r = (Element) rects.item(i);
-      if (r.getAttribute("x").equals(String.valueOf(x)) && r.getAttribute("y").equals(String.valueOf(y))) {
+      if (r.getAttribute("x").equals(String.valueOf(x))
+          && r.getAttribute("y").equals(String.valueOf(y))) {
         return true;
       }
     }

@@ -13,10 +13,10 @@ import org.shadeweaver.source.Position;
  *     written into comments of woven shaders
  * @param body the text between the declaration lines, byte for byte
  * @param cost the coercion cost, or -1 for an ordinary atom
- * @param operation how the body behaves under a change of space ({@code @operation}; metric when
- *     an atom with basis variables does not say, the safe choice)
- * @param identifiers every variable-position identifier of the body, computed from it (pass
- *     null): weaving asks for them per node, and bodies are shared by many nodes
+ * @param operation how the body behaves under a change of space ({@code @operation}; metric when an
+ *     atom with basis variables does not say, the safe choice)
+ * @param identifiers every variable-position identifier of the body, computed from it (pass null):
+ *     weaving asks for them per node, and bodies are shared by many nodes
  */
 public record Atom(
     String name,

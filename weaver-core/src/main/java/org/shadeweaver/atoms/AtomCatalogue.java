@@ -4,8 +4,8 @@ import java.util.List;
 
 /**
  * The library as Markdown, for people choosing atoms: every atom with its documentation, params
- * (types and defaults), returns, globals and file. {@code weaver atoms --markdown} prints it;
- * the standard library's is checked in as docs/atoms.md.
+ * (types and defaults), returns, globals and file. {@code weaver atoms --markdown} prints it; the
+ * standard library's is checked in as docs/atoms.md.
  */
 public final class AtomCatalogue {
   private AtomCatalogue() {}
@@ -19,7 +19,10 @@ public final class AtomCatalogue {
     return out.toString();
   }
 
-  private static void section(StringBuilder out, String title, AtomLibrary library,
+  private static void section(
+      StringBuilder out,
+      String title,
+      AtomLibrary library,
       java.util.function.Predicate<Atom> which) {
     List<Atom> atoms = library.atoms().stream().filter(which).toList();
     if (atoms.isEmpty()) return;
@@ -29,24 +32,38 @@ public final class AtomCatalogue {
       if (!a.docs().isEmpty()) out.append(String.join(" ", a.docs())).append("\n\n");
       if (a.isCoercion()) {
         out.append("Coercion, cost ").append(a.cost());
-        if (!a.resets().isEmpty()) out.append(", resets ").append(String.join(", ", a.resets().stream().sorted().toList()));
+        if (!a.resets().isEmpty())
+          out.append(", resets ").append(String.join(", ", a.resets().stream().sorted().toList()));
         out.append(".\n\n");
       }
       out.append("| port | name | type | default | doc |\n| --- | --- | --- | --- | --- |\n");
-      for (Port p : a.params()) row(out, "param", p.name(), p.type().toString(), p.defaultGlobal(), p.doc());
+      for (Port p : a.params())
+        row(out, "param", p.name(), p.type().toString(), p.defaultGlobal(), p.doc());
       for (Port r : a.returns()) row(out, "return", r.name(), r.type().toString(), null, r.doc());
-      for (Global g : a.globals()) row(out, g.kind().directive(), g.name(), g.type().toString(), null, g.doc());
-      out.append("\nFile: `").append(a.position().path().replace("classpath:", "atoms/src/main/resources/"))
+      for (Global g : a.globals())
+        row(out, g.kind().directive(), g.name(), g.type().toString(), null, g.doc());
+      out.append("\nFile: `")
+          .append(a.position().path().replace("classpath:", "atoms/src/main/resources/"))
           .append("`");
-      if (!a.routines().isEmpty()) out.append("; routines: ").append(String.join(", ", a.routines()));
+      if (!a.routines().isEmpty())
+        out.append("; routines: ").append(String.join(", ", a.routines()));
       if (a.multiAspect()) out.append("; multi-aspect");
       out.append("\n\n");
     }
   }
 
-  private static void row(StringBuilder out, String port, String name, String type, String dflt, String doc) {
-    out.append("| ").append(port).append(" | `").append(name).append("` | `").append(type).append("` | ")
-        .append(dflt == null ? "" : "`" + dflt + "`").append(" | ").append(doc.replace("|", "\\|"))
+  private static void row(
+      StringBuilder out, String port, String name, String type, String dflt, String doc) {
+    out.append("| ")
+        .append(port)
+        .append(" | `")
+        .append(name)
+        .append("` | `")
+        .append(type)
+        .append("` | ")
+        .append(dflt == null ? "" : "`" + dflt + "`")
+        .append(" | ")
+        .append(doc.replace("|", "\\|"))
         .append(" |\n");
   }
 }

@@ -24,25 +24,28 @@ import org.shadeweaver.types.TypeRegistry;
 
 /**
  * Every atom, routine, struct and global that the loaded atom files declare, checked together: a
- * name means one thing everywhere. The standard library comes from the classpath (the
- * weaver-atoms jar); a user's folders add to it, and may extend the type registry with a {@code
- * types.registry} file of their own.
+ * name means one thing everywhere. The standard library comes from the classpath (the weaver-atoms
+ * jar); a user's folders add to it, and may extend the type registry with a {@code types.registry}
+ * file of their own.
  */
 public final class AtomLibrary {
   /** Classpath folder of the standard library. */
   public static final String STANDARD_ROOT = "weaver/std/";
+
   /**
    * Separates a variant's name from its atom's: {@code NormalizeDirection@unguarded} is the
    * unguarded variant of {@code NormalizeDirection}, used instead of it when a weave asks for the
-   * variant {@code unguarded}. Variants trade accuracy for speed; they never stand on their own
-   * in the coercion search.
+   * variant {@code unguarded}. Variants trade accuracy for speed; they never stand on their own in
+   * the coercion search.
    */
   public static final String VARIANT = "@";
+
   /**
    * The variant the weaver itself asks for in the vertex stage (a coercion's version that reads
    * mesh attributes instead of varyings); not one a user chooses.
    */
   public static final String VERTEX_STAGE_VARIANT = "vertex-stage";
+
   /** File extensions read as atom files in a folder. */
   public static final List<String> EXTENSIONS = List.of(".atom", ".glsl");
 
@@ -90,8 +93,8 @@ public final class AtomLibrary {
    * The standard library (when asked) plus atom files given as text, for tools that hold files in
    * memory (an editor, a test). {@code registries} extend the type registry first.
    */
-  public static Loaded fromSources(List<SourceFile> registries, List<SourceFile> files,
-      boolean withStandardAtoms) {
+  public static Loaded fromSources(
+      List<SourceFile> registries, List<SourceFile> files, boolean withStandardAtoms) {
     Diagnostics diagnostics = new Diagnostics();
     TypeRegistry types = standardTypes(diagnostics);
     for (SourceFile r : registries) types.read(r, diagnostics);
@@ -100,20 +103,25 @@ public final class AtomLibrary {
 
   private static TypeRegistry standardTypes(Diagnostics diagnostics) {
     TypeRegistry types = new TypeRegistry();
-    types.read(new SourceFile("classpath:weaver/types.registry", resource("weaver/types.registry")),
+    types.read(
+        new SourceFile("classpath:weaver/types.registry", resource("weaver/types.registry")),
         diagnostics);
     return types;
   }
 
-  private static Loaded build(TypeRegistry types, List<SourceFile> extra, boolean withStandardAtoms,
+  private static Loaded build(
+      TypeRegistry types,
+      List<SourceFile> extra,
+      boolean withStandardAtoms,
       Diagnostics diagnostics) {
     List<SourceFile> files = new ArrayList<>();
     if (withStandardAtoms) {
       for (String name : resource(STANDARD_ROOT + "index.txt").split("\n")) {
         String trimmed = name.trim();
         if (trimmed.isEmpty() || trimmed.startsWith("#")) continue;
-        files.add(new SourceFile("classpath:" + STANDARD_ROOT + trimmed,
-            resource(STANDARD_ROOT + trimmed)));
+        files.add(
+            new SourceFile(
+                "classpath:" + STANDARD_ROOT + trimmed, resource(STANDARD_ROOT + trimmed)));
       }
     }
     files.addAll(extra);
@@ -129,10 +137,12 @@ public final class AtomLibrary {
     return new Loaded(library, diagnostics.list());
   }
 
-  private static void collect(Path folder, TypeRegistry types, List<SourceFile> files,
-      Diagnostics diagnostics) {
+  private static void collect(
+      Path folder, TypeRegistry types, List<SourceFile> files, Diagnostics diagnostics) {
     if (!Files.isDirectory(folder)) {
-      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(folder.toString(), 1, 1),
+      diagnostics.error(
+          DiagnosticCode.FILE_UNREADABLE,
+          new Position(folder.toString(), 1, 1),
           "not a folder of atom files");
       return;
     }
@@ -140,7 +150,9 @@ public final class AtomLibrary {
     try (Stream<Path> walk = Files.walk(folder)) {
       paths = walk.filter(Files::isRegularFile).sorted().toList();
     } catch (IOException e) {
-      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(folder.toString(), 1, 1),
+      diagnostics.error(
+          DiagnosticCode.FILE_UNREADABLE,
+          new Position(folder.toString(), 1, 1),
           "cannot list folder: " + e.getMessage());
       return;
     }
@@ -161,7 +173,8 @@ public final class AtomLibrary {
   }
 
   /** The standard library's files are read from the jar once per process (they cannot change). */
-  private static final Map<String, String> RESOURCES = new java.util.concurrent.ConcurrentHashMap<>();
+  private static final Map<String, String> RESOURCES =
+      new java.util.concurrent.ConcurrentHashMap<>();
 
   static String resource(String name) {
     return RESOURCES.computeIfAbsent(name, AtomLibrary::readResource);
@@ -170,8 +183,10 @@ public final class AtomLibrary {
   private static String readResource(String name) {
     try (InputStream in = AtomLibrary.class.getClassLoader().getResourceAsStream(name)) {
       if (in == null) {
-        throw new IllegalStateException("classpath resource '" + name
-            + "' is missing: is the weaver-atoms jar on the classpath?");
+        throw new IllegalStateException(
+            "classpath resource '"
+                + name
+                + "' is missing: is the weaver-atoms jar on the classpath?");
       }
       return new String(in.readAllBytes(), StandardCharsets.UTF_8);
     } catch (IOException e) {
@@ -182,25 +197,44 @@ public final class AtomLibrary {
   private void addRoutine(Routine routine, Diagnostics diagnostics) {
     Routine before = routines.putIfAbsent(routine.name(), routine);
     if (before != null) {
-      diagnostics.error(DiagnosticCode.ATOM_DUPLICATE, routine.position(), (routine.isStruct()
-          ? "struct '" : "routine '") + routine.name() + "' is already defined at " + before.position());
+      diagnostics.error(
+          DiagnosticCode.ATOM_DUPLICATE,
+          routine.position(),
+          (routine.isStruct() ? "struct '" : "routine '")
+              + routine.name()
+              + "' is already defined at "
+              + before.position());
     }
   }
 
   private void addAtom(Atom atom, Diagnostics diagnostics) {
     Atom before = atoms.putIfAbsent(atom.name(), atom);
     if (before != null) {
-      diagnostics.error(DiagnosticCode.ATOM_DUPLICATE, atom.position(), "atom '" + atom.name()
-          + "' is already defined at " + before.position());
+      diagnostics.error(
+          DiagnosticCode.ATOM_DUPLICATE,
+          atom.position(),
+          "atom '" + atom.name() + "' is already defined at " + before.position());
       return;
     }
     for (Global g : atom.globals()) {
       Global known = globals.putIfAbsent(g.name(), g);
       if (known != null && (!known.type().equals(g.type()) || known.kind() != g.kind())) {
-        diagnostics.error(DiagnosticCode.ATOM_GLOBAL_CONFLICT, g.position(), "global '" + g.name()
-            + "' is declared here as " + g.kind().directive() + " " + g.type() + " but at "
-            + known.position() + " as " + known.kind().directive() + " " + known.type()
-            + "; a global means one thing everywhere");
+        diagnostics.error(
+            DiagnosticCode.ATOM_GLOBAL_CONFLICT,
+            g.position(),
+            "global '"
+                + g.name()
+                + "' is declared here as "
+                + g.kind().directive()
+                + " "
+                + g.type()
+                + " but at "
+                + known.position()
+                + " as "
+                + known.kind().directive()
+                + " "
+                + known.type()
+                + "; a global means one thing everywhere");
       }
     }
     if (atom.isCoercion()) coercions.add(atom);
@@ -210,10 +244,17 @@ public final class AtomLibrary {
     for (Atom atom : atoms.values()) {
       checkUses(atom.name(), atom.routines(), atom.structs(), atom.position(), diagnostics);
       for (Port p : atom.params()) {
-        if (p.defaultGlobal() != null && atom.global(p.defaultGlobal()) == null
+        if (p.defaultGlobal() != null
+            && atom.global(p.defaultGlobal()) == null
             && !globals.containsKey(p.defaultGlobal())) {
-          diagnostics.error(DiagnosticCode.ATOM_UNKNOWN_DEFAULT, p.position(), "default '"
-              + p.defaultGlobal() + "' of param '" + p.name() + "' is no declared global");
+          diagnostics.error(
+              DiagnosticCode.ATOM_UNKNOWN_DEFAULT,
+              p.position(),
+              "default '"
+                  + p.defaultGlobal()
+                  + "' of param '"
+                  + p.name()
+                  + "' is no declared global");
         }
       }
       if (atom.stage() == Stage.FRAGMENT) checkFragmentReads(atom, diagnostics);
@@ -226,16 +267,23 @@ public final class AtomLibrary {
   }
 
   /**
-   * A routine or struct keeps its name in the woven shader, so no global may take it, and no
-   * port of an atom that uses it: renaming the port would rename the call or the type too.
+   * A routine or struct keeps its name in the woven shader, so no global may take it, and no port
+   * of an atom that uses it: renaming the port would rename the call or the type too.
    */
   private void checkRoutineNames(Atom atom, Diagnostics diagnostics) {
     for (Global g : atom.globals()) {
       Routine r = routines.get(g.name());
       if (r != null) {
-        diagnostics.error(DiagnosticCode.ATOM_RESERVED_NAME, g.position(), "global '" + g.name()
-            + "' has the name of the " + (r.isStruct() ? "struct" : "routine") + " defined at "
-            + r.position() + "; both keep their names in the woven shader");
+        diagnostics.error(
+            DiagnosticCode.ATOM_RESERVED_NAME,
+            g.position(),
+            "global '"
+                + g.name()
+                + "' has the name of the "
+                + (r.isStruct() ? "struct" : "routine")
+                + " defined at "
+                + r.position()
+                + "; both keep their names in the woven shader");
       }
     }
     Set<String> used = new HashSet<>(atom.routines());
@@ -244,41 +292,64 @@ public final class AtomLibrary {
     ports.addAll(atom.returns());
     for (Port p : ports) {
       if (used.contains(p.name())) {
-        diagnostics.error(DiagnosticCode.ATOM_RESERVED_NAME, p.position(), "port '" + p.name() + "' of '"
-            + atom.name() + "' has the name of a routine or struct it uses; renaming the port would"
-            + " rename its uses too");
+        diagnostics.error(
+            DiagnosticCode.ATOM_RESERVED_NAME,
+            p.position(),
+            "port '"
+                + p.name()
+                + "' of '"
+                + atom.name()
+                + "' has the name of a routine or struct it uses; renaming the port would"
+                + " rename its uses too");
       }
     }
   }
 
   /**
-   * A fragment atom can read no mesh attribute, neither through a param's default nor in its
-   * body (any global of the library named in a body is declared by the woven shader).
+   * A fragment atom can read no mesh attribute, neither through a param's default nor in its body
+   * (any global of the library named in a body is declared by the woven shader).
    */
   private void checkFragmentReads(Atom atom, Diagnostics diagnostics) {
     for (Port p : atom.params()) {
       Global g = p.defaultGlobal() == null ? null : globals.get(p.defaultGlobal());
       if (g != null && atom.global(g.name()) == null && g.kind() == GlobalKind.ATTRIBUTE) {
-        diagnostics.error(DiagnosticCode.ATOM_WRONG_STAGE, p.position(), "the default of param '"
-            + p.name() + "' of fragment atom '" + atom.name() + "' is the mesh attribute '" + g.name()
-            + "' (" + g.position() + "), which only vertex atoms can read");
+        diagnostics.error(
+            DiagnosticCode.ATOM_WRONG_STAGE,
+            p.position(),
+            "the default of param '"
+                + p.name()
+                + "' of fragment atom '"
+                + atom.name()
+                + "' is the mesh attribute '"
+                + g.name()
+                + "' ("
+                + g.position()
+                + "), which only vertex atoms can read");
       }
     }
     for (String id : atom.bodyLocals()) {
       Global g = globals.get(id);
       if (g != null && atom.global(id) == null && g.kind() == GlobalKind.ATTRIBUTE) {
-        diagnostics.error(DiagnosticCode.ATOM_WRONG_STAGE, atom.position(), "the body of fragment atom '"
-            + atom.name() + "' names the mesh attribute '" + id + "' (" + g.position() + "), which"
-            + " only vertex atoms can read");
+        diagnostics.error(
+            DiagnosticCode.ATOM_WRONG_STAGE,
+            atom.position(),
+            "the body of fragment atom '"
+                + atom.name()
+                + "' names the mesh attribute '"
+                + id
+                + "' ("
+                + g.position()
+                + "), which"
+                + " only vertex atoms can read");
       }
     }
   }
 
   /**
-   * A global named like a built-in function hides the function from every body of a woven
-   * shader that declares it (the standard library's {@code tan} does, harmlessly): an error when
-   * any body calls that function. Reported where the library's user wrote something: at the
-   * global, or at the calling atom when the global is the standard library's.
+   * A global named like a built-in function hides the function from every body of a woven shader
+   * that declares it (the standard library's {@code tan} does, harmlessly): an error when any body
+   * calls that function. Reported where the library's user wrote something: at the global, or at
+   * the calling atom when the global is the standard library's.
    */
   private void checkHiddenBuiltins(Diagnostics diagnostics) {
     List<Global> builtins = new ArrayList<>();
@@ -290,39 +361,58 @@ public final class AtomLibrary {
     Map<String, String> callerNames = new LinkedHashMap<>();
     for (Atom a : atoms.values()) {
       for (String c : Identifiers.calls(a.body())) {
-        if (callers.putIfAbsent(c, a.position()) == null) callerNames.put(c, "atom '" + a.name() + "'");
+        if (callers.putIfAbsent(c, a.position()) == null)
+          callerNames.put(c, "atom '" + a.name() + "'");
       }
     }
     for (Routine r : routines.values()) {
       for (String c : Identifiers.calls(r.body())) {
-        if (callers.putIfAbsent(c, r.position()) == null) callerNames.put(c, "routine '" + r.name() + "'");
+        if (callers.putIfAbsent(c, r.position()) == null)
+          callerNames.put(c, "routine '" + r.name() + "'");
       }
     }
     for (Global g : builtins) {
       Position call = callers.get(g.name());
       if (call == null) continue;
       boolean standard = g.position().path().startsWith("classpath:");
-      diagnostics.error(DiagnosticCode.ATOM_RESERVED_NAME, standard ? call : g.position(), "global '"
-          + g.name() + "' (" + g.position() + ") is named like a GLSL built-in function, which "
-          + callerNames.get(g.name()) + " (" + call + ") calls; in a woven shader the global would"
-          + " hide the function");
+      diagnostics.error(
+          DiagnosticCode.ATOM_RESERVED_NAME,
+          standard ? call : g.position(),
+          "global '"
+              + g.name()
+              + "' ("
+              + g.position()
+              + ") is named like a GLSL built-in function, which "
+              + callerNames.get(g.name())
+              + " ("
+              + call
+              + ") calls; in a woven shader the global would"
+              + " hide the function");
     }
   }
 
-  private void checkUses(String user, List<String> usedRoutines, List<String> usedStructs,
-      Position at, Diagnostics diagnostics) {
+  private void checkUses(
+      String user,
+      List<String> usedRoutines,
+      List<String> usedStructs,
+      Position at,
+      Diagnostics diagnostics) {
     for (String r : usedRoutines) {
       Routine found = routines.get(r);
       if (found == null || found.isStruct()) {
-        diagnostics.error(DiagnosticCode.ATOM_UNKNOWN_ROUTINE, at, "'" + user + "' uses routine '"
-            + r + "', which no STARTROUTINE defines");
+        diagnostics.error(
+            DiagnosticCode.ATOM_UNKNOWN_ROUTINE,
+            at,
+            "'" + user + "' uses routine '" + r + "', which no STARTROUTINE defines");
       }
     }
     for (String s : usedStructs) {
       Routine found = routines.get(s);
       if (found == null || !found.isStruct()) {
-        diagnostics.error(DiagnosticCode.ATOM_UNKNOWN_STRUCT, at, "'" + user + "' uses struct '"
-            + s + "', which no STARTSTRUCT defines");
+        diagnostics.error(
+            DiagnosticCode.ATOM_UNKNOWN_STRUCT,
+            at,
+            "'" + user + "' uses struct '" + s + "', which no STARTSTRUCT defines");
       }
     }
   }
@@ -363,8 +453,8 @@ public final class AtomLibrary {
   }
 
   /**
-   * The coercions with the given variants: each replaced by its first variant that exists,
-   * variants themselves left out otherwise, in cost-then-name order of the atoms they replace.
+   * The coercions with the given variants: each replaced by its first variant that exists, variants
+   * themselves left out otherwise, in cost-then-name order of the atoms they replace.
    */
   public List<Atom> coercions(List<String> variants) {
     List<Atom> out = new ArrayList<>();

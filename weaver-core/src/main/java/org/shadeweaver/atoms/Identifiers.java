@@ -22,11 +22,13 @@ public final class Identifiers {
   /** The identifiers of {@code text} in call position: followed, after blanks, by {@code (}. */
   public static Set<String> calls(String text) {
     Set<String> out = new LinkedHashSet<>();
-    scan(text, (start, end) -> {
-      int j = end;
-      while (j < text.length() && Character.isWhitespace(text.charAt(j))) j++;
-      if (j < text.length() && text.charAt(j) == '(') out.add(text.substring(start, end));
-    });
+    scan(
+        text,
+        (start, end) -> {
+          int j = end;
+          while (j < text.length() && Character.isWhitespace(text.charAt(j))) j++;
+          if (j < text.length() && text.charAt(j) == '(') out.add(text.substring(start, end));
+        });
     return out;
   }
 
@@ -35,13 +37,15 @@ public final class Identifiers {
     if (renames.isEmpty()) return text;
     StringBuilder out = new StringBuilder(text.length() + 16);
     int[] copied = {0};
-    scan(text, (start, end) -> {
-      String replacement = renames.get(text.substring(start, end));
-      if (replacement != null) {
-        out.append(text, copied[0], start).append(replacement);
-        copied[0] = end;
-      }
-    });
+    scan(
+        text,
+        (start, end) -> {
+          String replacement = renames.get(text.substring(start, end));
+          if (replacement != null) {
+            out.append(text, copied[0], start).append(replacement);
+            copied[0] = end;
+          }
+        });
     out.append(text, copied[0], text.length());
     return out.toString();
   }
@@ -60,14 +64,16 @@ public final class Identifiers {
       } else if (c == '/' && i + 1 < n && text.charAt(i + 1) == '*') {
         int close = text.indexOf("*/", i + 2);
         i = close < 0 ? n : close + 2;
-      } else if (Character.isDigit(c) || (c == '.' && i + 1 < n && Character.isDigit(text.charAt(i + 1)))) {
+      } else if (Character.isDigit(c)
+          || (c == '.' && i + 1 < n && Character.isDigit(text.charAt(i + 1)))) {
         // A number, with its fraction, exponent and suffix: 1.0, .5e-3, 2u, 1.0f, 0x1F.
         i++;
         while (i < n) {
           char d = text.charAt(i);
           if (Character.isLetterOrDigit(d) || d == '.' || d == '_') {
             i++;
-          } else if ((d == '+' || d == '-') && (text.charAt(i - 1) == 'e' || text.charAt(i - 1) == 'E')
+          } else if ((d == '+' || d == '-')
+              && (text.charAt(i - 1) == 'e' || text.charAt(i - 1) == 'E')
               && !text.startsWith("0x", i - 2)) {
             i++;
           } else {

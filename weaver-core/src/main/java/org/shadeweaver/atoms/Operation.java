@@ -8,13 +8,13 @@ public enum Operation {
   /** Does not change with the space: scalar and colour operations. */
   INDEPENDENT("independent"),
   /**
-   * Needs its vectors in one space, but measures no angle or length (sums, differences): any
-   * space works, and the work is affine, so it may run per vertex and be interpolated.
+   * Needs its vectors in one space, but measures no angle or length (sums, differences): any space
+   * works, and the work is affine, so it may run per vertex and be interpolated.
    */
   DEPENDENT("dependent"),
   /**
-   * Measures angles or lengths (dot products, normalization): only spaces with the viewer's
-   * metric, those reached from eye space through unitary transforms.
+   * Measures angles or lengths (dot products, normalization): only spaces with the viewer's metric,
+   * those reached from eye space through unitary transforms.
    */
   METRIC("metric");
 

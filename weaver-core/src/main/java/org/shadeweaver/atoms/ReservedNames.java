@@ -10,13 +10,13 @@ import org.shadeweaver.emit.Profile;
 import org.shadeweaver.types.TypeRegistry;
 
 /**
- * Why a name may not be used in an atom's interface as it is. A woven shader declares every
- * global under its own name, next to the type macros, the GLSL built-ins and what the profile
- * declares itself; ports are renamed by the weaver, but a renamed port takes the body's every use
- * of the name with it. So each name of an atom file is checked at load, against the grammar's
- * words ({@code glsl-keywords.txt}), the built-in functions and the names woven shaders declare
- * (the profiles' reserved words, {@code main}), the reserved prefixes {@code gl_} and {@code __},
- * and the type names of the registry, which are macros in the woven shader.
+ * Why a name may not be used in an atom's interface as it is. A woven shader declares every global
+ * under its own name, next to the type macros, the GLSL built-ins and what the profile declares
+ * itself; ports are renamed by the weaver, but a renamed port takes the body's every use of the
+ * name with it. So each name of an atom file is checked at load, against the grammar's words
+ * ({@code glsl-keywords.txt}), the built-in functions and the names woven shaders declare (the
+ * profiles' reserved words, {@code main}), the reserved prefixes {@code gl_} and {@code __}, and
+ * the type names of the registry, which are macros in the woven shader.
  */
 enum ReservedNames {
   /** Free to use. */
@@ -63,7 +63,8 @@ enum ReservedNames {
     Set<String> out = new HashSet<>();
     out.add("main");
     for (Profile p : Profile.all()) {
-      for (String w : p.reservedWords()) if (!RESERVED_FILE.contains(w) && !KEYWORDS.contains(w)) out.add(w);
+      for (String w : p.reservedWords())
+        if (!RESERVED_FILE.contains(w) && !KEYWORDS.contains(w)) out.add(w);
     }
     return Set.copyOf(out);
   }

@@ -1,7 +1,6 @@
 package org.shadeweaver.emit;
 
 import java.util.List;
-import java.util.Map;
 import org.shadeweaver.atoms.Stage;
 
 /**

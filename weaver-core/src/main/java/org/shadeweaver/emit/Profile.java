@@ -12,15 +12,17 @@ import org.shadeweaver.atoms.Stage;
 
 /**
  * A target language: everything the core leaves open (the version line, how globals and the stage
- * output are declared, the built-ins atoms use that the target renamed, reserved words, where
- * the interface layout puts bindings and locations, how glslang validates it). One class per
- * dialect; atoms are written once, in the AST paper's dialect (GLSL 1.10).
+ * output are declared, the built-ins atoms use that the target renamed, reserved words, where the
+ * interface layout puts bindings and locations, how glslang validates it). One class per dialect;
+ * atoms are written once, in the AST paper's dialect (GLSL 1.10).
  */
 public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
   /** The paper's dialect: {@code varying}, {@code gl_FragColor}, {@code texture2D}. */
   public static final Profile GLSL110 = new Glsl110Profile();
+
   /** The core profile: {@code in}, a declared output, {@code texture}. */
   public static final Profile GLSL330 = new Glsl330Profile();
+
   /**
    * GLSL 450 for SPIR-V: plain uniforms in one std140 block, samplers and varyings with explicit
    * bindings and locations.
@@ -29,20 +31,26 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
 
   /** Descriptor set of every resource, and the bindings of the two stages' uniform blocks. */
   public static final int DESCRIPTOR_SET = 0;
+
   public static final int VERTEX_BLOCK_BINDING = 0;
   public static final int FRAGMENT_BLOCK_BINDING = 1;
+
   /** Samplers are bound from here up, in first-use order. */
   public static final int FIRST_SAMPLER_BINDING = 2;
+
   /**
    * The harness's fixed vertex layout: each mesh attribute global and its location (position,
    * normal, tangent with handedness in w, texture coordinate).
    */
   public static final Map<String, Integer> MESH_ATTRIBUTES =
       Map.of("aPosition", 0, "aNormal", 1, "aTangent", 2, "aTexCoord", 3);
+
   /** The fragment stage's output variable in the profiles that declare one. */
   public static final String OUTPUT_NAME = "fragColor";
+
   /** The names of the two stages' uniform blocks. */
   static final String VERTEX_BLOCK = "VertexUniforms";
+
   static final String FRAGMENT_BLOCK = "FragmentUniforms";
 
   private static final Set<String> RESERVED = loadReserved();
@@ -52,7 +60,10 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
   private final Map<String, String> builtinMacros;
   private final List<String> validatorArguments;
 
-  Profile(String name, String versionLine, Map<String, String> builtinMacros,
+  Profile(
+      String name,
+      String versionLine,
+      Map<String, String> builtinMacros,
       List<String> validatorArguments) {
     this.name = name;
     this.versionLine = versionLine;
@@ -138,9 +149,19 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
 
   /** The built-ins the GLSL 3.30 and 4.50 targets spell differently from GLSL 1.10. */
   static Map<String, String> renamedBuiltins() {
-    return Map.of("texture2D", "texture", "textureCube", "texture", "texture2DProj", "textureProj",
-        "texture2DLod", "textureLod", "textureCubeLod", "textureLod",
-        "texture2DProjLod", "textureProjLod");
+    return Map.of(
+        "texture2D",
+        "texture",
+        "textureCube",
+        "texture",
+        "texture2DProj",
+        "textureProj",
+        "texture2DLod",
+        "textureLod",
+        "textureCubeLod",
+        "textureLod",
+        "texture2DProjLod",
+        "textureProjLod");
   }
 
   private static Set<String> loadReserved() {

@@ -12,20 +12,25 @@ import org.shadeweaver.space.SpaceChoice;
  * std140 offsets. Enough for an application or the renderer to feed the shader.
  *
  * @param uniformBlockSize the std140 size of the fragment uniform block in bytes (Vulkan), else 0
- * @param derived the uniforms the host computes from declared ones (space-free paper, 2.3): name
- *     to expression, such as {@code PointWorldToObject(ExtendPoint(lightPos_w))}
+ * @param derived the uniforms the host computes from declared ones (space-free paper, 2.3): name to
+ *     expression, such as {@code PointWorldToObject(ExtendPoint(lightPos_w))}
  * @param spaceChoice the spaces chosen for space-free nodes and the program's cost, or null
  */
-public record ShaderInterface(String profile, String stage, List<ShaderVariable> variables,
-    int uniformBlockSize, Map<String, String> derived, SpaceChoice spaceChoice) {
+public record ShaderInterface(
+    String profile,
+    String stage,
+    List<ShaderVariable> variables,
+    int uniformBlockSize,
+    Map<String, String> derived,
+    SpaceChoice spaceChoice) {
   public ShaderInterface {
     variables = List.copyOf(variables);
     derived = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(derived));
   }
 
   /** An interface without derived uniforms or a space choice (a hand-written shader's). */
-  public ShaderInterface(String profile, String stage, List<ShaderVariable> variables,
-      int uniformBlockSize) {
+  public ShaderInterface(
+      String profile, String stage, List<ShaderVariable> variables, int uniformBlockSize) {
     this(profile, stage, variables, uniformBlockSize, Map.of(), null);
   }
 
@@ -39,7 +44,9 @@ public record ShaderInterface(String profile, String stage, List<ShaderVariable>
     out.append(",\n  \"derived\": {");
     int i = 0;
     for (var e : derived.entrySet()) {
-      out.append(i++ == 0 ? "" : ", ").append(quote(e.getKey())).append(": ")
+      out.append(i++ == 0 ? "" : ", ")
+          .append(quote(e.getKey()))
+          .append(": ")
           .append(quote(e.getValue()));
     }
     out.append('}');
@@ -92,7 +99,9 @@ public record ShaderInterface(String profile, String stage, List<ShaderVariable>
     out.append(",\n  \"spaces\": {");
     int i = 0;
     for (var e : new java.util.TreeMap<>(spaceChoice.spaces()).entrySet()) {
-      out.append(i++ == 0 ? "" : ", ").append(quote(e.getKey())).append(": ")
+      out.append(i++ == 0 ? "" : ", ")
+          .append(quote(e.getKey()))
+          .append(": ")
           .append(quote(e.getValue()));
     }
     out.append("},\n  \"cost\": ").append(costJson(spaceChoice.cost()));
@@ -108,8 +117,13 @@ public record ShaderInterface(String profile, String stage, List<ShaderVariable>
   }
 
   private static String costJson(Cost c) {
-    return "{\"pixel\": " + c.pixel() + ", \"vertex\": " + c.vertex() + ", \"model\": "
-        + c.model() + "}";
+    return "{\"pixel\": "
+        + c.pixel()
+        + ", \"vertex\": "
+        + c.vertex()
+        + ", \"model\": "
+        + c.model()
+        + "}";
   }
 
   static String quote(String s) {

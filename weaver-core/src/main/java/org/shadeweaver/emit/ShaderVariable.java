@@ -14,8 +14,16 @@ import java.util.List;
  * @param offset std140 byte offset inside the uniform block (Vulkan uniforms), else -1
  * @param introduced true when the weaver made it up because nothing fed an input
  */
-public record ShaderVariable(String name, Role role, String semanticType, String glslType,
-    List<String> requestedBy, int binding, int location, int offset, boolean introduced) {
+public record ShaderVariable(
+    String name,
+    Role role,
+    String semanticType,
+    String glslType,
+    List<String> requestedBy,
+    int binding,
+    int location,
+    int offset,
+    boolean introduced) {
   public ShaderVariable {
     requestedBy = List.copyOf(requestedBy);
   }

@@ -1,18 +1,18 @@
 package org.shadeweaver.emit;
 
 /**
- * std140 storage of GLSL uniform types (OpenGL 4.5 specification, section 7.6.2.2): scalars 4
- * bytes aligned to 4; {@code vec2} 8 aligned to 8; {@code vec3} 12 aligned to 16; {@code vec4}
- * 16; a {@code matCxR} is C column vectors, each stored as a {@code vec4} (stride 16), aligned to
- * 16: {@code mat3} 48 bytes, {@code mat4} 64. The interface layout places uniforms with these
- * rules and the renderer writes the bytes with the same shapes, so the two cannot disagree.
+ * std140 storage of GLSL uniform types (OpenGL 4.5 specification, section 7.6.2.2): scalars 4 bytes
+ * aligned to 4; {@code vec2} 8 aligned to 8; {@code vec3} 12 aligned to 16; {@code vec4} 16; a
+ * {@code matCxR} is C column vectors, each stored as a {@code vec4} (stride 16), aligned to 16:
+ * {@code mat3} 48 bytes, {@code mat4} 64. The interface layout places uniforms with these rules and
+ * the renderer writes the bytes with the same shapes, so the two cannot disagree.
  */
 public final class Std140 {
   private Std140() {}
 
   /**
-   * The shape of a GLSL type: scalar kind ({@code f}, {@code i}, {@code u}, {@code b}), columns
-   * (1 for non-matrices) and rows.
+   * The shape of a GLSL type: scalar kind ({@code f}, {@code i}, {@code u}, {@code b}), columns (1
+   * for non-matrices) and rows.
    */
   public record Shape(char scalar, int columns, int rows) {
     public int components() {

@@ -4,8 +4,8 @@ import java.util.List;
 import org.shadeweaver.atoms.Stage;
 
 /**
- * GLSL 4.50 for SPIR-V (Vulkan): plain uniforms in one std140 block per stage, samplers at
- * explicit bindings of set 0, every varying at an explicit location.
+ * GLSL 4.50 for SPIR-V (Vulkan): plain uniforms in one std140 block per stage, samplers at explicit
+ * bindings of set 0, every varying at an explicit location.
  */
 final class VulkanProfile extends Glsl330Profile {
   VulkanProfile() {
@@ -24,8 +24,13 @@ final class VulkanProfile extends Glsl330Profile {
 
   @Override
   String uniformsOpen(Stage stage, int binding) {
-    return "layout(std140, set = " + DESCRIPTOR_SET + ", binding = " + binding + ") uniform "
-        + (stage == Stage.VERTEX ? VERTEX_BLOCK : FRAGMENT_BLOCK) + " {\n";
+    return "layout(std140, set = "
+        + DESCRIPTOR_SET
+        + ", binding = "
+        + binding
+        + ") uniform "
+        + (stage == Stage.VERTEX ? VERTEX_BLOCK : FRAGMENT_BLOCK)
+        + " {\n";
   }
 
   @Override

@@ -7,20 +7,25 @@ import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.types.SemanticType;
 
 /**
- * A global a woven stage reads (a uniform, sampler, varying or mesh attribute) or writes (a
- * vertex stage's varying), final.
+ * A global a woven stage reads (a uniform, sampler, varying or mesh attribute) or writes (a vertex
+ * stage's varying), final.
  *
  * @param global its declaration (for a written varying, the vertex atom's return as a varying)
  * @param type the type the stage reads it at (a varying after interpolation) or writes it with
  * @param introduced true for a uniform the weaver made up because nothing fed an input
  * @param requestedBy the nodes that link it or read it in their bodies, as node labels
- * @param baseName the declared global this is an instance of (a space-free varying such as
- *     {@code surfaceNormal}, instantiated as {@code surfaceNormal_e}); its own name otherwise
+ * @param baseName the declared global this is an instance of (a space-free varying such as {@code
+ *     surfaceNormal}, instantiated as {@code surfaceNormal_e}); its own name otherwise
  * @param bindings the codes the declared global's type variables took in this instance
  * @param derivation how the host computes a derived uniform from a declared one, or null
  */
-public record WovenGlobal(Global global, SemanticType type, boolean introduced,
-    List<String> requestedBy, String baseName, Map<String, String> bindings,
+public record WovenGlobal(
+    Global global,
+    SemanticType type,
+    boolean introduced,
+    List<String> requestedBy,
+    String baseName,
+    Map<String, String> bindings,
     Derivation derivation) {
   public WovenGlobal {
     requestedBy = List.copyOf(requestedBy);
@@ -45,8 +50,8 @@ public record WovenGlobal(Global global, SemanticType type, boolean introduced,
   }
 
   /** A global read or written as it was declared. */
-  public static WovenGlobal of(Global global, SemanticType type, boolean introduced,
-      List<String> requestedBy) {
+  public static WovenGlobal of(
+      Global global, SemanticType type, boolean introduced, List<String> requestedBy) {
     return new WovenGlobal(global, type, introduced, requestedBy, global.name(), Map.of(), null);
   }
 

@@ -5,9 +5,9 @@ import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.types.SemanticType;
 
 /**
- * One node of a woven stage, final: a use of an atom from the tree, a coercion the weaver
- * inserted, or the terminal that writes the stage output. It knows its stage, its inputs with the
- * values they read, its outputs, and its body with the node's own names.
+ * One node of a woven stage, final: a use of an atom from the tree, a coercion the weaver inserted,
+ * or the terminal that writes the stage output. It knows its stage, its inputs with the values they
+ * read, its outputs, and its body with the node's own names.
  *
  * @param treeId the tree node this came from; null for coercions and the terminal
  * @param coercion the step a coercion node implements; null for other nodes
@@ -53,8 +53,15 @@ public record WovenNode(
    * @param producer the id of the node that computes the value, or 0 for a global
    * @param opaque a sampler: linked by name, never assigned
    */
-  public record Input(String param, String local, SemanticType type, String value,
-      SemanticType valueType, int producer, LinkSource source, boolean opaque) {}
+  public record Input(
+      String param,
+      String local,
+      SemanticType type,
+      String value,
+      SemanticType valueType,
+      int producer,
+      LinkSource source,
+      boolean opaque) {}
 
   /**
    * One return.

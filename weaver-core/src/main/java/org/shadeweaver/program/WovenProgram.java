@@ -7,16 +7,23 @@ import org.shadeweaver.atoms.Stage;
 /**
  * A woven stage before it becomes text, final: nodes in emission order (each coercion after the
  * value it coerces, the terminal last), the globals they read in first-use order, the varyings a
- * vertex stage writes, and the routines and structs they need, dependencies first. Every node
- * knows its stage and every global its frequency, so later passes (space inference, stage
- * splitting) work on this rather than on text.
+ * vertex stage writes, and the routines and structs they need, dependencies first. Every node knows
+ * its stage and every global its frequency, so later passes (space inference, stage splitting) work
+ * on this rather than on text.
  *
  * @param color the identifier the terminal writes to the stage output
  * @param identifiers every identifier of the bodies and routines used, in first-use order (the
  *     writer emits a built-in or type macro only when one of these names it)
  */
-public record WovenProgram(String shaderName, String treePath, Stage stage, List<WovenNode> nodes,
-    List<WovenGlobal> reads, List<WovenGlobal> writes, List<Routine> routines, String color,
+public record WovenProgram(
+    String shaderName,
+    String treePath,
+    Stage stage,
+    List<WovenNode> nodes,
+    List<WovenGlobal> reads,
+    List<WovenGlobal> writes,
+    List<Routine> routines,
+    String color,
     List<String> identifiers) {
   public WovenProgram {
     nodes = List.copyOf(nodes);

@@ -27,7 +27,8 @@ public record CoercionPath(SemanticType from, List<Step> steps, int cost) {
   @Override
   public String toString() {
     StringBuilder out = new StringBuilder(from.toString());
-    for (Step s : steps) out.append(" -[").append(s.coercion().name()).append("]-> ").append(s.result());
+    for (Step s : steps)
+      out.append(" -[").append(s.coercion().name()).append("]-> ").append(s.result());
     return out.toString();
   }
 }

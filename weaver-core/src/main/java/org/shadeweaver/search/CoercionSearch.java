@@ -15,8 +15,8 @@ import org.shadeweaver.types.SemanticType;
 
 /**
  * Finds the best sequence of coercions from a value's type to a type an input accepts (AST paper,
- * section 5.3). The paper explores its coercion tree breadth-first, cheapest child first; this
- * runs a best-first search over types ordered by ({@link SearchOrder}, then the coercions' library
+ * section 5.3). The paper explores its coercion tree breadth-first, cheapest child first; this runs
+ * a best-first search over types ordered by ({@link SearchOrder}, then the coercions' library
  * order), which returns the same path without expanding a type twice. Results are memoized, so a
  * large tree pays for each distinct (from, to) pair once.
  */
@@ -43,7 +43,11 @@ public final class CoercionSearch {
    * A search whose {@code keepsLength} coercions keep a unit vector unit despite their
    * {@code @resets length} (basis changes by a transform the application declared unitary).
    */
-  public CoercionSearch(List<Atom> coercions, SearchOrder order, CostModel model, int maxDepth,
+  public CoercionSearch(
+      List<Atom> coercions,
+      SearchOrder order,
+      CostModel model,
+      int maxDepth,
       Predicate<Atom> keepsLength) {
     this.coercions = List.copyOf(coercions);
     this.order = order;
@@ -57,7 +61,9 @@ public final class CoercionSearch {
     return order;
   }
 
-  /** The best path from {@code from} to a type covered by {@code target}, if one is short enough. */
+  /**
+   * The best path from {@code from} to a type covered by {@code target}, if one is short enough.
+   */
   public Optional<CoercionPath> find(SemanticType from, SemanticType target) {
     return memo.computeIfAbsent(List.of(from, target), k -> search(from, target));
   }
@@ -78,7 +84,9 @@ public final class CoercionSearch {
     return i < 0 ? Integer.MAX_VALUE : i;
   }
 
-  /** A partial path in the search frontier: its last coercion (library index) and what precedes it. */
+  /**
+   * A partial path in the search frontier: its last coercion (library index) and what precedes it.
+   */
   private record Partial(SemanticType type, Partial previous, int coercion, int steps, int cost) {}
 
   private int comparePartials(Partial a, Partial b) {

@@ -1,9 +1,9 @@
 package org.shadeweaver.search;
 
 /**
- * How coercion paths are ranked. {@link #PAPER} is the AST paper's (fewest steps, then lowest
- * cost: "a short coercion path is likely semantically closer"); {@link #CHEAPEST} ranks by lowest
- * total cost, then fewest steps. Remaining ties go to the earlier coercions in library order.
+ * How coercion paths are ranked. {@link #PAPER} is the AST paper's (fewest steps, then lowest cost:
+ * "a short coercion path is likely semantically closer"); {@link #CHEAPEST} ranks by lowest total
+ * cost, then fewest steps. Remaining ties go to the earlier coercions in library order.
  */
 public enum SearchOrder {
   PAPER("paper"),

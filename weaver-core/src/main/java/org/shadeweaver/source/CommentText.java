@@ -1,19 +1,19 @@
 package org.shadeweaver.source;
 
 /**
- * Makes user text (a shader, feature, node or atom name, a file path, an atom's documentation)
- * safe to write inside a GLSL {@code //} comment: the result holds no character that ends the
- * comment early and does not end in a backslash, which would continue the comment onto the next
- * line and swallow the statement there. Anything that writes user text into a comment of the woven
- * shader calls {@link #escape(String)}.
+ * Makes user text (a shader, feature, node or atom name, a file path, an atom's documentation) safe
+ * to write inside a GLSL {@code //} comment: the result holds no character that ends the comment
+ * early and does not end in a backslash, which would continue the comment onto the next line and
+ * swallow the statement there. Anything that writes user text into a comment of the woven shader
+ * calls {@link #escape(String)}.
  */
 public final class CommentText {
   private CommentText() {}
 
   /**
    * {@code text} on one line: each line break (CR, LF, NEL, U+2028, U+2029) and other control
-   * character becomes a space (a tab stays), trailing blanks are dropped, and a trailing
-   * backslash is followed by a full stop. Text that needs none of this is returned as it is.
+   * character becomes a space (a tab stays), trailing blanks are dropped, and a trailing backslash
+   * is followed by a full stop. Text that needs none of this is returned as it is.
    */
   public static String escape(String text) {
     if (text == null) return "";

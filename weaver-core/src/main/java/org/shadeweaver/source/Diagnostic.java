@@ -18,18 +18,24 @@ public record Diagnostic(
   }
 
   /**
-   * The first line alone: {@code path:line:col: error[CODE]: message}. Control characters in
-   * the message (user text such as a name) are shown as {@code ?}, so a diagnostic cannot move a
+   * The first line alone: {@code path:line:col: error[CODE]: message}. Control characters in the
+   * message (user text such as a name) are shown as {@code ?}, so a diagnostic cannot move a
    * terminal's cursor or start a line of its own.
    */
   public String headline() {
-    return position + ": " + severity.label() + "[" + code.code() + "]: " + printable(message, true);
+    return position
+        + ": "
+        + severity.label()
+        + "["
+        + code.code()
+        + "]: "
+        + printable(message, true);
   }
 
   /**
-   * The headline, then the quoted source line and a caret when the position has a line. A long
-   * line is quoted around the column only ({@link Limits#MAX_QUOTED_LINE} characters, cuts
-   * marked {@code ...}), so one diagnostic stays short whatever the line.
+   * The headline, then the quoted source line and a caret when the position has a line. A long line
+   * is quoted around the column only ({@link Limits#MAX_QUOTED_LINE} characters, cuts marked {@code
+   * ...}), so one diagnostic stays short whatever the line.
    */
   public String format() {
     StringBuilder out = new StringBuilder(headline());
@@ -37,8 +43,12 @@ public record Diagnostic(
       String shown = printable(sourceLine.replace('\t', ' '), false);
       int caret = Math.max(1, Math.min(position.column(), shown.length() + 1));
       if (shown.length() > Limits.MAX_QUOTED_LINE) {
-        int start = Math.max(0, Math.min(caret - 1 - Limits.MAX_QUOTED_LINE / 2,
-            shown.length() - Limits.MAX_QUOTED_LINE));
+        int start =
+            Math.max(
+                0,
+                Math.min(
+                    caret - 1 - Limits.MAX_QUOTED_LINE / 2,
+                    shown.length() - Limits.MAX_QUOTED_LINE));
         int end = Math.min(shown.length(), start + Limits.MAX_QUOTED_LINE);
         String head = start > 0 ? "..." : "";
         shown = head + shown.substring(start, end) + (end < shown.length() ? "..." : "");
@@ -55,8 +65,12 @@ public record Diagnostic(
     StringBuilder out = null;
     for (int i = 0; i < text.length(); i++) {
       char c = text.charAt(i);
-      boolean bad = (c < 0x20 && c != '\t' && !(lines && c == '\n')) || c == 0x7F || (c >= 0x80 && c < 0xA0)
-          || c == '\u2028' || c == '\u2029';
+      boolean bad =
+          (c < 0x20 && c != '\t' && !(lines && c == '\n'))
+              || c == 0x7F
+              || (c >= 0x80 && c < 0xA0)
+              || c == '\u2028'
+              || c == '\u2029';
       if (bad && out == null) out = new StringBuilder(text.substring(0, i));
       if (out != null) out.append(bad ? '?' : c);
     }

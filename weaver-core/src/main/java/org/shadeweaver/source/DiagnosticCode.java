@@ -1,10 +1,10 @@
 package org.shadeweaver.source;
 
 /**
- * Every diagnostic the weaver reports, with a stable code grouped by phase: F files, Y types,
- * A atoms, T trees, W weaving, V validation, S scenes, L limits, U command-line usage, I the
- * weaver's own faults. Codes never change meaning; new ones are appended. Each code has a {@link
- * Category}, which says who must act on its errors; the command line's exit code comes from it.
+ * Every diagnostic the weaver reports, with a stable code grouped by phase: F files, Y types, A
+ * atoms, T trees, W weaving, V validation, S scenes, L limits, U command-line usage, I the weaver's
+ * own faults. Codes never change meaning; new ones are appended. Each code has a {@link Category},
+ * which says who must act on its errors; the command line's exit code comes from it.
  */
 public enum DiagnosticCode {
   FILE_UNREADABLE("F001"),
@@ -105,9 +105,9 @@ public enum DiagnosticCode {
   INTERNAL_ERROR("I001", Category.INTERNAL);
 
   /**
-   * Who must act on an error: the author of a tree, atom or scene file (bad input), whoever
-   * typed the command (bad usage), the weaver's maintainers (internal: the weaver's own output or
-   * state is wrong), or whoever installs tools (a required external tool is missing).
+   * Who must act on an error: the author of a tree, atom or scene file (bad input), whoever typed
+   * the command (bad usage), the weaver's maintainers (internal: the weaver's own output or state
+   * is wrong), or whoever installs tools (a required external tool is missing).
    */
   public enum Category {
     BAD_INPUT,

@@ -58,7 +58,8 @@ public final class Diagnostics {
   private boolean full(Severity severity, Position position) {
     if (list.size() < limit) return false;
     if (firstHidden == null) firstHidden = position;
-    if (severity == Severity.ERROR) hiddenErrors++; else hiddenWarnings++;
+    if (severity == Severity.ERROR) hiddenErrors++;
+    else hiddenWarnings++;
     return true;
   }
 
@@ -79,10 +80,20 @@ public final class Diagnostics {
   public List<Diagnostic> list() {
     if (firstHidden == null) return List.copyOf(list);
     List<Diagnostic> out = new ArrayList<>(list);
-    out.add(new Diagnostic(hiddenErrors > 0 ? Severity.ERROR : Severity.WARNING,
-        DiagnosticCode.LIMIT_DIAGNOSTICS, firstHidden, (hiddenErrors + hiddenWarnings)
-        + " more diagnostics not shown (" + hiddenErrors + " errors, " + hiddenWarnings
-        + " warnings), from here on; at most " + limit + " are reported a run", ""));
+    out.add(
+        new Diagnostic(
+            hiddenErrors > 0 ? Severity.ERROR : Severity.WARNING,
+            DiagnosticCode.LIMIT_DIAGNOSTICS,
+            firstHidden,
+            (hiddenErrors + hiddenWarnings)
+                + " more diagnostics not shown ("
+                + hiddenErrors
+                + " errors, "
+                + hiddenWarnings
+                + " warnings), from here on; at most "
+                + limit
+                + " are reported a run",
+            ""));
     return List.copyOf(out);
   }
 }

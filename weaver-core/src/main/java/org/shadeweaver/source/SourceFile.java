@@ -2,10 +2,10 @@ package org.shadeweaver.source;
 
 import java.io.IOException;
 import java.io.InputStream;
+import java.nio.ByteBuffer;
 import java.nio.charset.CharacterCodingException;
 import java.nio.charset.CodingErrorAction;
 import java.nio.charset.StandardCharsets;
-import java.nio.ByteBuffer;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -13,8 +13,8 @@ import java.util.List;
 
 /**
  * The text of one input file, with its lines, so diagnostics can quote the offending line. Lines
- * end at a line feed, a carriage return followed by a line feed, or a carriage return alone, as
- * in editors and in glslang: a carriage return can never hide inside a line.
+ * end at a line feed, a carriage return followed by a line feed, or a carriage return alone, as in
+ * editors and in glslang: a carriage return can never hide inside a line.
  */
 public final class SourceFile {
   private final String path;
@@ -28,10 +28,10 @@ public final class SourceFile {
   }
 
   /**
-   * Reads a file as UTF-8. Returns null and reports a diagnostic when it cannot be read, is
-   * larger than {@link Limits#MAX_FILE_BYTES} (found before more than that is read, so a huge or
-   * endless file costs nothing) or is not text (a NUL byte or malformed UTF-8), so garbage never
-   * reaches a parser.
+   * Reads a file as UTF-8. Returns null and reports a diagnostic when it cannot be read, is larger
+   * than {@link Limits#MAX_FILE_BYTES} (found before more than that is read, so a huge or endless
+   * file costs nothing) or is not text (a NUL byte or malformed UTF-8), so garbage never reaches a
+   * parser.
    */
   public static SourceFile read(Path file, Diagnostics diagnostics) {
     String shown = file.toString();
@@ -39,7 +39,9 @@ public final class SourceFile {
     try (InputStream in = Files.newInputStream(file)) {
       bytes = in.readNBytes(Limits.MAX_FILE_BYTES + 1);
     } catch (IOException e) {
-      diagnostics.error(DiagnosticCode.FILE_UNREADABLE, new Position(shown, 1, 1),
+      diagnostics.error(
+          DiagnosticCode.FILE_UNREADABLE,
+          new Position(shown, 1, 1),
           "cannot read file: " + describe(e));
       return null;
     }
@@ -52,27 +54,37 @@ public final class SourceFile {
    */
   public static SourceFile fromBytes(String path, byte[] bytes, Diagnostics diagnostics) {
     if (bytes.length > Limits.MAX_FILE_BYTES) {
-      diagnostics.error(DiagnosticCode.LIMIT_FILE_SIZE, new Position(path, 1, 1), "file is larger"
-          + " than the limit of " + Limits.MAX_FILE_BYTES + " bytes (16 MiB); nothing of it is read");
+      diagnostics.error(
+          DiagnosticCode.LIMIT_FILE_SIZE,
+          new Position(path, 1, 1),
+          "file is larger"
+              + " than the limit of "
+              + Limits.MAX_FILE_BYTES
+              + " bytes (16 MiB); nothing of it is read");
       return null;
     }
     for (int i = 0; i < bytes.length; i++) {
       if (bytes[i] == 0) {
-        diagnostics.error(DiagnosticCode.FILE_NOT_TEXT, new Position(path, 1, 1),
+        diagnostics.error(
+            DiagnosticCode.FILE_NOT_TEXT,
+            new Position(path, 1, 1),
             "not a text file (NUL byte at offset " + i + ")");
         return null;
       }
     }
     try {
-      String text = StandardCharsets.UTF_8.newDecoder()
-          .onMalformedInput(CodingErrorAction.REPORT)
-          .onUnmappableCharacter(CodingErrorAction.REPORT)
-          .decode(ByteBuffer.wrap(bytes)).toString();
+      String text =
+          StandardCharsets.UTF_8
+              .newDecoder()
+              .onMalformedInput(CodingErrorAction.REPORT)
+              .onUnmappableCharacter(CodingErrorAction.REPORT)
+              .decode(ByteBuffer.wrap(bytes))
+              .toString();
       if (text.startsWith("\uFEFF")) text = text.substring(1);
       return new SourceFile(path, text);
     } catch (CharacterCodingException e) {
-      diagnostics.error(DiagnosticCode.FILE_NOT_TEXT, new Position(path, 1, 1),
-          "not a UTF-8 text file");
+      diagnostics.error(
+          DiagnosticCode.FILE_NOT_TEXT, new Position(path, 1, 1), "not a UTF-8 text file");
       return null;
     }
   }
@@ -102,13 +114,18 @@ public final class SourceFile {
   /**
    * Reports, and returns false for, text longer than {@link Limits#MAX_FILE_BYTES} characters or
    * with a line longer than {@link Limits#MAX_LINE_LENGTH}: a parser calls this first and reads
-   * nothing of such a file. (Text read with {@link #read} was bounded already; text given in
-   * memory is bounded here.)
+   * nothing of such a file. (Text read with {@link #read} was bounded already; text given in memory
+   * is bounded here.)
    */
   public boolean withinLimits(Diagnostics diagnostics) {
     if (text.length() > Limits.MAX_FILE_BYTES) {
-      diagnostics.error(DiagnosticCode.LIMIT_FILE_SIZE, at(1, 1), "text is longer than the limit"
-          + " of " + Limits.MAX_FILE_BYTES + " characters; nothing of it is read");
+      diagnostics.error(
+          DiagnosticCode.LIMIT_FILE_SIZE,
+          at(1, 1),
+          "text is longer than the limit"
+              + " of "
+              + Limits.MAX_FILE_BYTES
+              + " characters; nothing of it is read");
       return false;
     }
     return Limits.checkLines(this, diagnostics);

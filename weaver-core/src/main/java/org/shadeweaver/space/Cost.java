@@ -3,8 +3,8 @@ package org.shadeweaver.space;
 import org.shadeweaver.program.Frequency;
 
 /**
- * What a program costs per pixel, per vertex and per model (space-free paper, section 2.3), in
- * the units of the library's declared costs (about one instruction each).
+ * What a program costs per pixel, per vertex and per model (space-free paper, section 2.3), in the
+ * units of the library's declared costs (about one instruction each).
  */
 public record Cost(long pixel, long vertex, long model) {
   public static final Cost ZERO = new Cost(0, 0, 0);

@@ -5,16 +5,25 @@ import java.util.Comparator;
 /**
  * How candidate programs are ranked (space-free paper, sections 2.3 and 3.2). The default is
  * lexicographic on (pixel, vertex, model): there are many more pixels than vertices, and more
- * vertices than models. A wire-frame renderer, with few pixels per vertex, ranks vertex cost
- * first. The weaver takes any comparator through {@code WeaveRequest.withCostOrder}.
+ * vertices than models. A wire-frame renderer, with few pixels per vertex, ranks vertex cost first.
+ * The weaver takes any comparator through {@code WeaveRequest.withCostOrder}.
  */
 public interface CostOrder extends Comparator<Cost> {
   /** (pixel, vertex, model), lexicographically: the paper's default. */
-  CostOrder LEXICOGRAPHIC = named("lexicographic", Comparator.comparingLong(Cost::pixel)
-      .thenComparingLong(Cost::vertex).thenComparingLong(Cost::model));
+  CostOrder LEXICOGRAPHIC =
+      named(
+          "lexicographic",
+          Comparator.comparingLong(Cost::pixel)
+              .thenComparingLong(Cost::vertex)
+              .thenComparingLong(Cost::model));
+
   /** (vertex, pixel, model): the paper's example of another ordering, for wire-frame renderers. */
-  CostOrder WIREFRAME = named("wireframe", Comparator.comparingLong(Cost::vertex)
-      .thenComparingLong(Cost::pixel).thenComparingLong(Cost::model));
+  CostOrder WIREFRAME =
+      named(
+          "wireframe",
+          Comparator.comparingLong(Cost::vertex)
+              .thenComparingLong(Cost::pixel)
+              .thenComparingLong(Cost::model));
 
   /** The label used on the command line. */
   String label();

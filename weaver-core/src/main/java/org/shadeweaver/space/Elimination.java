@@ -9,13 +9,13 @@ import java.util.TreeSet;
 
 /**
  * Exact minimization of a sum of factors by variable elimination (dynamic programming over an
- * elimination order, min-degree first): eliminating a variable replaces the factors that hold it
- * by one over its neighbours, holding the best value of the variable for each of their values.
- * The work is linear in the number of variables and exponential only in the largest factor made,
- * which stays small for shade trees (a node links to a few parents). Past {@link #MAX_SCOPE}
- * variables in one factor, it falls back to iterated conditional modes from the unary optimum,
- * which is no longer guaranteed optimal; {@link Result#exact} says which happened.
- * A cost that is null means "impossible" (no coercion path) and loses to every cost.
+ * elimination order, min-degree first): eliminating a variable replaces the factors that hold it by
+ * one over its neighbours, holding the best value of the variable for each of their values. The
+ * work is linear in the number of variables and exponential only in the largest factor made, which
+ * stays small for shade trees (a node links to a few parents). Past {@link #MAX_SCOPE} variables in
+ * one factor, it falls back to iterated conditional modes from the unary optimum, which is no
+ * longer guaranteed optimal; {@link Result#exact} says which happened. A cost that is null means
+ * "impossible" (no coercion path) and loses to every cost.
  */
 final class Elimination {
   static final int MAX_SCOPE = 6;
@@ -43,8 +43,8 @@ final class Elimination {
     }
     for (int v = 0; v < n; v++) neighbours.get(v).remove(v);
     // Min-degree order: a set ordered by (degree, variable), updated as edges fill in.
-    TreeSet<long[]> ready = new TreeSet<>((a, b) -> a[0] != b[0] ? Long.compare(a[0], b[0])
-        : Long.compare(a[1], b[1]));
+    TreeSet<long[]> ready =
+        new TreeSet<>((a, b) -> a[0] != b[0] ? Long.compare(a[0], b[0]) : Long.compare(a[1], b[1]));
     long[][] keys = new long[n][];
     for (int v = 0; v < n; v++) {
       keys[v] = new long[] {neighbours.get(v).size(), v};
@@ -106,8 +106,13 @@ final class Elimination {
   }
 
   /** The factor over {@code rest} left by minimizing out {@code x}, and the argmin as a factor. */
-  private static Factor[] eliminate(int x, List<Integer> rest, List<Factor> touching, int[] sizes,
-      CostOrder order, int[] assignment) {
+  private static Factor[] eliminate(
+      int x,
+      List<Integer> rest,
+      List<Factor> touching,
+      int[] sizes,
+      CostOrder order,
+      int[] assignment) {
     int entries = Factor.entries(rest, sizes);
     Cost[] best = new Cost[entries];
     Cost[] arg = new Cost[entries];

@@ -6,8 +6,8 @@ import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.program.WovenProgram;
 
 /**
- * The cost of woven stages: every coercion's declared cost at its node's frequency, and the
- * derived uniforms' at model frequency (once per model, on the host).
+ * The cost of woven stages: every coercion's declared cost at its node's frequency, and the derived
+ * uniforms' at model frequency (once per model, on the host).
  */
 public final class ProgramCost {
   private ProgramCost() {}
@@ -21,7 +21,8 @@ public final class ProgramCost {
   private static Cost of(WovenProgram program) {
     Cost total = Cost.ZERO;
     for (WovenGlobal g : program.reads()) {
-      if (g.derivation() != null) total = total.plus(Cost.at(Frequency.MODEL, g.derivation().cost()));
+      if (g.derivation() != null)
+        total = total.plus(Cost.at(Frequency.MODEL, g.derivation().cost()));
     }
     for (WovenNode n : program.nodes()) {
       if (n.coercion() != null) total = total.plus(Cost.at(n.frequency(), n.coercion().cost()));

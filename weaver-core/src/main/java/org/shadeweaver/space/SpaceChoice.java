@@ -18,9 +18,15 @@ import java.util.Set;
  * @param assumptions the unitary transforms the chosen spaces rely on
  * @param exact false when the minimization fell back to local search (a very entangled tree)
  */
-public record SpaceChoice(Map<String, String> spaces, Map<String, List<String>> candidates,
-    Set<String> perVertex, Cost cost, Map<String, String> runnerUp, Cost runnerUpCost,
-    Set<String> assumptions, boolean exact) {
+public record SpaceChoice(
+    Map<String, String> spaces,
+    Map<String, List<String>> candidates,
+    Set<String> perVertex,
+    Cost cost,
+    Map<String, String> runnerUp,
+    Cost runnerUpCost,
+    Set<String> assumptions,
+    boolean exact) {
   public SpaceChoice {
     spaces = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(spaces));
     candidates = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(candidates));

@@ -15,11 +15,11 @@ import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Operation;
 import org.shadeweaver.atoms.Port;
+import org.shadeweaver.program.Frequency;
 import org.shadeweaver.search.CoercionPath;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.tree.Arrow;
 import org.shadeweaver.types.SemanticType;
-import org.shadeweaver.program.Frequency;
 import org.shadeweaver.weave.InputMatcher;
 import org.shadeweaver.weave.StageSpec;
 import org.shadeweaver.weave.VertexStage;
@@ -27,20 +27,21 @@ import org.shadeweaver.weave.VertexStage;
 /**
  * Chooses the space of every space-free node (space-free paper, sections 2 and 3): a node whose
  * params share a basis variable ({@code VEC3_U_$s_NOR}) may run in any space its operation class
- * allows (metric work only where the viewer's metric holds, given the declared unitary
- * transforms), and the weaver picks the assignment of spaces whose coercions cost least in the
- * cost order, per pixel first. The cost is a sum of factors: per node, the coercions that bring
- * its sources (fixed-space parents, default uniforms and varyings) into its space and its
- * results to fixed-space consumers; per link between two space-free nodes, the coercion between
- * their spaces. Each coercion is costed at the frequency it runs at: a space-free varying is
- * transformed in the vertex stage and renormalized per pixel. {@link Elimination} minimizes the
- * sum exactly. Sharing of one coercion product by several consumers is not modelled (each
- * consumer pays), which is what makes the sum separable; the woven program's own cost is
- * measured afterwards, and the gallery's brute-force test checks the choice.
+ * allows (metric work only where the viewer's metric holds, given the declared unitary transforms),
+ * and the weaver picks the assignment of spaces whose coercions cost least in the cost order, per
+ * pixel first. The cost is a sum of factors: per node, the coercions that bring its sources
+ * (fixed-space parents, default uniforms and varyings) into its space and its results to
+ * fixed-space consumers; per link between two space-free nodes, the coercion between their spaces.
+ * Each coercion is costed at the frequency it runs at: a space-free varying is transformed in the
+ * vertex stage and renormalized per pixel. {@link Elimination} minimizes the sum exactly. Sharing
+ * of one coercion product by several consumers is not modelled (each consumer pays), which is what
+ * makes the sum separable; the woven program's own cost is measured afterwards, and the gallery's
+ * brute-force test checks the choice.
  */
 public final class SpaceInference {
   /** The most readers one shared-varying factor spans. */
   private static final int SHARED_SCOPE = 4;
+
   /** Trees up to this many space-free nodes also get the runner-up (one elimination a value). */
   private static final int RUNNER_UP_LIMIT = 16;
 
@@ -52,8 +53,13 @@ public final class SpaceInference {
   private final Function<Global, SemanticType> readType;
   private final List<String> variants;
 
-  public SpaceInference(AtomLibrary library, CoercionSearch search, CoercionSearch vertexSearch,
-      SpaceModel spaces, CostOrder order, Function<Global, SemanticType> readType,
+  public SpaceInference(
+      AtomLibrary library,
+      CoercionSearch search,
+      CoercionSearch vertexSearch,
+      SpaceModel spaces,
+      CostOrder order,
+      Function<Global, SemanticType> readType,
       List<String> variants) {
     this.library = library;
     this.search = search;
@@ -65,12 +71,17 @@ public final class SpaceInference {
   }
 
   /**
-   * What was chosen: the space of each space-free node (tree id to basis code), the model's cost
-   * of that choice and of the best other one (null when there is no other), and whether the
+   * What was chosen: the space of each space-free node (tree id to basis code), the model's cost of
+   * that choice and of the best other one (null when there is no other), and whether the
    * minimization was exact.
    */
-  public record Plan(Map<String, String> spaces, Map<String, List<String>> domains,
-      Set<String> perVertex, Cost cost, Map<String, String> runnerUp, Cost runnerUpCost,
+  public record Plan(
+      Map<String, String> spaces,
+      Map<String, List<String>> domains,
+      Set<String> perVertex,
+      Cost cost,
+      Map<String, String> runnerUp,
+      Cost runnerUpCost,
       boolean exact) {
     public Plan {
       spaces = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(spaces));
@@ -89,8 +100,8 @@ public final class SpaceInference {
     }
 
     /** Tree id to the bindings of its type variables, for the spaces given. */
-    public Map<String, Map<String, String>> bindings(List<StageSpec.StageNode> nodes,
-        Map<String, String> spaces) {
+    public Map<String, Map<String, String>> bindings(
+        List<StageSpec.StageNode> nodes, Map<String, String> spaces) {
       Map<String, Map<String, String>> out = new HashMap<>();
       for (StageSpec.StageNode n : nodes) {
         String space = spaces.get(n.treeNode().id());
@@ -136,15 +147,20 @@ public final class SpaceInference {
     Elimination.Result second = runnerUp(sizes, factors, best);
     Map<String, List<String>> byNode = new LinkedHashMap<>();
     variable.forEach((id, x) -> byNode.put(id, domains.get(x)));
-    return new Plan(chosen, byNode, perVertex, best.cost(),
+    return new Plan(
+        chosen,
+        byNode,
+        perVertex,
+        best.cost(),
         second == null ? null : assignment(variable, domains, second.assignment()),
-        second == null ? null : second.cost(), best.exact());
+        second == null ? null : second.cost(),
+        best.exact());
   }
 
   /**
-   * The best assignment that differs from {@code best} somewhere: the best with one variable
-   * held at another value, over every variable and value (every other assignment differs from
-   * the best at some variable, so this is exactly the second best). Only for small trees.
+   * The best assignment that differs from {@code best} somewhere: the best with one variable held
+   * at another value, over every variable and value (every other assignment differs from the best
+   * at some variable, so this is exactly the second best). Only for small trees.
    */
   private Elimination.Result runnerUp(int[] sizes, List<Factor> factors, Elimination.Result best) {
     if (sizes.length > RUNNER_UP_LIMIT) return null;
@@ -163,8 +179,8 @@ public final class SpaceInference {
     return out;
   }
 
-  private static Map<String, String> assignment(Map<String, Integer> variable,
-      List<List<String>> domains, int[] values) {
+  private static Map<String, String> assignment(
+      Map<String, Integer> variable, List<List<String>> domains, int[] values) {
     Map<String, String> out = new LinkedHashMap<>();
     variable.forEach((id, x) -> out.put(id, domains.get(x).get(values[x])));
     return out;
@@ -175,7 +191,8 @@ public final class SpaceInference {
     Set<String> out = new java.util.LinkedHashSet<>();
     for (List<Port> ports : List.of(atom.params(), atom.returns())) {
       for (Port p : ports) {
-        for (String slot : p.type().slots()) if (slot != null && slot.startsWith("$")) out.add(slot);
+        for (String slot : p.type().slots())
+          if (slot != null && slot.startsWith("$")) out.add(slot);
       }
     }
     return out;
@@ -203,8 +220,11 @@ public final class SpaceInference {
    * varyings or other per-vertex nodes. Decided before the spaces, since it does not depend on
    * them; topological order lets a node follow its parents.
    */
-  private Set<String> perVertex(List<StageSpec.StageNode> nodes, Set<String> free,
-      Map<String, StageSpec.StageNode> byId, Arrows arrows) {
+  private Set<String> perVertex(
+      List<StageSpec.StageNode> nodes,
+      Set<String> free,
+      Map<String, StageSpec.StageNode> byId,
+      Arrows arrows) {
     Set<String> out = new java.util.LinkedHashSet<>();
     for (StageSpec.StageNode n : nodes) {
       String id = n.treeNode().id();
@@ -213,18 +233,26 @@ public final class SpaceInference {
       for (Arrow a : arrows.into(id)) if (!out.contains(a.from().node())) movable = false;
       for (Port p : n.atom().params()) {
         Source s = source(n, p, byId, arrows);
-        if (s == null || s.parent == null && s.global.kind() == GlobalKind.ATTRIBUTE) movable = false;
+        if (s == null || s.parent == null && s.global.kind() == GlobalKind.ATTRIBUTE)
+          movable = false;
       }
-      for (Port r : n.atom().returns()) if (r.type().withoutVariables().storage() == null) movable = false;
+      for (Port r : n.atom().returns())
+        if (r.type().withoutVariables().storage() == null) movable = false;
       if (movable) out.add(id);
     }
     return out;
   }
 
   /** The factors of one space-free node: its inputs, and its results for fixed-space children. */
-  private void addNodeFactors(StageSpec.StageNode n, int x, List<List<String>> domains,
-      Map<String, Integer> variable, Map<String, StageSpec.StageNode> byId, Arrows arrows,
-      Set<String> perVertex, Map<String, Map<Integer, Function<String, Cost>>> shared,
+  private void addNodeFactors(
+      StageSpec.StageNode n,
+      int x,
+      List<List<String>> domains,
+      Map<String, Integer> variable,
+      Map<String, StageSpec.StageNode> byId,
+      Arrows arrows,
+      Set<String> perVertex,
+      Map<String, Map<Integer, Function<String, Cost>>> shared,
       List<Factor> factors) {
     List<String> mine = domains.get(x);
     boolean vertex = perVertex.contains(n.treeNode().id());
@@ -243,23 +271,26 @@ public final class SpaceInference {
           SemanticType from = inSpace(source.type, theirs.get(a));
           for (int b = 0; b < mine.size(); b++) {
             SemanticType target = inSpace(p.type(), mine.get(b));
-            table[a * mine.size() + b] = interpolated
-                ? interpolatedCost(from, target, mine.get(b)).cost() : pathCost(from, target, at);
+            table[a * mine.size() + b] =
+                interpolated
+                    ? interpolatedCost(from, target, mine.get(b)).cost()
+                    : pathCost(from, target, at);
           }
         }
         factors.add(new Factor(List.of(q, x), table));
       } else {
         Cost[] table = new Cost[mine.size()];
         for (int b = 0; b < mine.size(); b++) {
-          table[b] = sourceCost(source, inSpace(p.type(), mine.get(b)), mine.get(b),
-              vertex);
+          table[b] = sourceCost(source, inSpace(p.type(), mine.get(b)), mine.get(b), vertex);
         }
         factors.add(new Factor(List.of(x), table));
-        if (source.global != null && source.global.kind() == GlobalKind.VARYING
+        if (source.global != null
+            && source.global.kind() == GlobalKind.VARYING
             && source.global.type().hasVariables()) {
           // The vertex stage computes the varying once per space, whoever reads it.
           Global g = source.global;
-          shared.computeIfAbsent(g.name(), k -> new LinkedHashMap<>())
+          shared
+              .computeIfAbsent(g.name(), k -> new LinkedHashMap<>())
               .put(x, space -> providerCost(g, space));
         }
       }
@@ -289,11 +320,13 @@ public final class SpaceInference {
     }
   }
 
-  /** Where an input's value comes from, as matching will find it: a parent's output or a default. */
+  /**
+   * Where an input's value comes from, as matching will find it: a parent's output or a default.
+   */
   private record Source(StageSpec.StageNode parent, SemanticType type, Global global) {}
 
-  private Source source(StageSpec.StageNode n, Port p, Map<String, StageSpec.StageNode> byId,
-      Arrows arrows) {
+  private Source source(
+      StageSpec.StageNode n, Port p, Map<String, StageSpec.StageNode> byId, Arrows arrows) {
     List<Arrow> into = arrows.into(n.treeNode().id());
     boolean pinned = into.stream().anyMatch(a -> p.name().equals(a.to().port()));
     Source best = null;
@@ -320,9 +353,9 @@ public final class SpaceInference {
   }
 
   /**
-   * How a per-vertex result reaches a per-pixel input: either interpolated as it is and coerced
-   * per pixel, or first taken to the input's space in the vertex stage (a linear map, so
-   * interpolation keeps it exact) and only renormalized per pixel, whichever costs less.
+   * How a per-vertex result reaches a per-pixel input: either interpolated as it is and coerced per
+   * pixel, or first taken to the input's space in the vertex stage (a linear map, so interpolation
+   * keeps it exact) and only renormalized per pixel, whichever costs less.
    *
    * @param convert the space to convert to in the vertex stage, or null to coerce per pixel
    */
@@ -333,11 +366,14 @@ public final class SpaceInference {
     Cost perPixel = pathCost(interpolated(from), target, Frequency.PIXEL);
     String fromSpace = from.code("basis");
     if (fromSpace == null || fromSpace.equals(space)) return new Arrival(perPixel, null);
-    SemanticType there = typeCache.computeIfAbsent(List.of(from, space, "basis"),
-        k -> from.with("basis", space));
-    Cost converted = Elimination.add(pathCost(from, there, Frequency.VERTEX),
-        pathCost(interpolated(there), target, Frequency.PIXEL));
-    return Elimination.better(converted, perPixel, order) ? new Arrival(converted, space)
+    SemanticType there =
+        typeCache.computeIfAbsent(List.of(from, space, "basis"), k -> from.with("basis", space));
+    Cost converted =
+        Elimination.add(
+            pathCost(from, there, Frequency.VERTEX),
+            pathCost(interpolated(there), target, Frequency.PIXEL));
+    return Elimination.better(converted, perPixel, order)
+        ? new Arrival(converted, space)
         : new Arrival(perPixel, null);
   }
 
@@ -345,8 +381,11 @@ public final class SpaceInference {
    * For the chosen spaces: each per-vertex node's results to take to another space in the vertex
    * stage before interpolation (tree id to spaces), where that is what the cost chose.
    */
-  public Map<String, Set<String>> conversions(List<StageSpec.StageNode> nodes,
-      List<Arrow> allArrows, Map<String, String> chosen, Set<String> perVertex) {
+  public Map<String, Set<String>> conversions(
+      List<StageSpec.StageNode> nodes,
+      List<Arrow> allArrows,
+      Map<String, String> chosen,
+      Set<String> perVertex) {
     Arrows arrows = new Arrows(allArrows);
     Map<String, StageSpec.StageNode> byId = new HashMap<>();
     for (StageSpec.StageNode n : nodes) byId.put(n.treeNode().id(), n);
@@ -369,8 +408,8 @@ public final class SpaceInference {
   }
 
   /**
-   * The cost of bringing a fixed source (parent output or default global) to {@code target}, for
-   * a node that runs per vertex ({@code vertex}) or per pixel.
+   * The cost of bringing a fixed source (parent output or default global) to {@code target}, for a
+   * node that runs per vertex ({@code vertex}) or per pixel.
    */
   private Cost sourceCost(Source source, SemanticType target, String space, boolean vertex) {
     if (source.global == null) return pathCost(source.type, target, Frequency.PIXEL);
@@ -399,9 +438,9 @@ public final class SpaceInference {
   }
 
   /**
-   * What the vertex stage pays to compute a space-free varying in {@code space}: its vertex
-   * atom's inputs coerced from their mesh attributes, less the coercions the clip-space
-   * position already makes from the same attribute (coercion products are shared).
+   * What the vertex stage pays to compute a space-free varying in {@code space}: its vertex atom's
+   * inputs coerced from their mesh attributes, less the coercions the clip-space position already
+   * makes from the same attribute (coercion products are shared).
    */
   private Cost providerCost(Global g, String space) {
     Atom provider = VertexStage.provider(library, g.name(), variants);
@@ -412,8 +451,7 @@ public final class SpaceInference {
       Global attribute = provider.global(p.defaultGlobal());
       if (attribute == null) attribute = library.global(p.defaultGlobal());
       if (attribute == null) return null;
-      Optional<CoercionPath> path =
-          vertexSearch.find(attribute.type(), inSpace(p.type(), space));
+      Optional<CoercionPath> path = vertexSearch.find(attribute.type(), inSpace(p.type(), space));
       if (path.isEmpty()) return null;
       vertex = vertex.plus(Cost.at(Frequency.VERTEX, beyondPosition(attribute, path.get())));
     }
@@ -424,14 +462,17 @@ public final class SpaceInference {
   private int beyondPosition(Global attribute, CoercionPath path) {
     Atom position = library.atom(VertexStage.POSITION_ATOM);
     int shared = 0;
-    if (position != null && !position.params().isEmpty()
+    if (position != null
+        && !position.params().isEmpty()
         && attribute.name().equals(position.params().get(0).defaultGlobal())) {
       Optional<CoercionPath> clip =
           vertexSearch.find(attribute.type(), position.params().get(0).type());
       if (clip.isPresent()) {
         List<CoercionPath.Step> a = path.steps();
         List<CoercionPath.Step> b = clip.get().steps();
-        for (int i = 0; i < Math.min(a.size(), b.size()) && a.get(i).coercion() == b.get(i).coercion(); i++) {
+        for (int i = 0;
+            i < Math.min(a.size(), b.size()) && a.get(i).coercion() == b.get(i).coercion();
+            i++) {
           shared += a.get(i).cost();
         }
       }
@@ -444,8 +485,10 @@ public final class SpaceInference {
    * distinct space they pick once. Past {@link #SHARED_SCOPE} readers, each pays alone (an
    * over-estimate that keeps the factors small).
    */
-  private static void addSharedFactor(Map<Integer, Function<String, Cost>> users,
-      List<List<String>> domains, List<Factor> factors) {
+  private static void addSharedFactor(
+      Map<Integer, Function<String, Cost>> users,
+      List<List<String>> domains,
+      List<Factor> factors) {
     List<Integer> scope = new ArrayList<>(new TreeSet<>(users.keySet()));
     Function<String, Cost> provider = users.values().iterator().next();
     Map<String, Cost> bySpace = new HashMap<>();
@@ -478,8 +521,12 @@ public final class SpaceInference {
   }
 
   /** What the node's variable-typed results cost to bring to its fixed-space children. */
-  private Cost[] childrenCost(StageSpec.StageNode n, List<String> mine,
-      Map<String, Integer> variable, Map<String, StageSpec.StageNode> byId, Arrows arrows,
+  private Cost[] childrenCost(
+      StageSpec.StageNode n,
+      List<String> mine,
+      Map<String, Integer> variable,
+      Map<String, StageSpec.StageNode> byId,
+      Arrows arrows,
       boolean vertex) {
     Cost[] table = null;
     for (Arrow a : arrows.outOf(n.treeNode().id())) {
@@ -515,9 +562,8 @@ public final class SpaceInference {
   }
 
   /**
-   * The cost of the best coercion path at one frequency, found by that stage's search (the
-   * vertex stage's coercions read attributes, the fragment stage's varyings); null when there is
-   * none.
+   * The cost of the best coercion path at one frequency, found by that stage's search (the vertex
+   * stage's coercions read attributes, the fragment stage's varyings); null when there is none.
    */
   private Cost pathCost(SemanticType from, SemanticType to, Frequency frequency) {
     CoercionSearch s = frequency == Frequency.VERTEX ? vertexSearch : search;
@@ -526,15 +572,15 @@ public final class SpaceInference {
   }
 
   /**
-   * A uniform's coercions run once per model on the host when they read no other global that
-   * varies (a tangent frame does); otherwise where the node runs.
+   * A uniform's coercions run once per model on the host when they read no other global that varies
+   * (a tangent frame does); otherwise where the node runs.
    */
   private Cost uniformCost(Global g, SemanticType target, boolean vertex) {
     Frequency at = vertex ? Frequency.VERTEX : Frequency.PIXEL;
     Optional<CoercionPath> path = (vertex ? vertexSearch : search).find(g.type(), target);
     if (path.isEmpty()) return null;
-    return Cost.at(InputMatcher.isHostComputable(path.get()) ? Frequency.MODEL : at,
-        path.get().cost());
+    return Cost.at(
+        InputMatcher.isHostComputable(path.get()) ? Frequency.MODEL : at, path.get().cost());
   }
 
   /** Types in a space, and after interpolation: made once (a type is costly to build). */
@@ -543,11 +589,14 @@ public final class SpaceInference {
   /** {@code type} with its basis variables bound to {@code space}. */
   private SemanticType inSpace(SemanticType type, String space) {
     if (!type.hasVariables()) return type;
-    return typeCache.computeIfAbsent(List.of(type, space), k -> {
-      Map<String, String> b = new HashMap<>();
-      for (String slot : type.slots()) if (slot != null && slot.startsWith("$")) b.put(slot, space);
-      return type.bind(b);
-    });
+    return typeCache.computeIfAbsent(
+        List.of(type, space),
+        k -> {
+          Map<String, String> b = new HashMap<>();
+          for (String slot : type.slots())
+            if (slot != null && slot.startsWith("$")) b.put(slot, space);
+          return type.bind(b);
+        });
   }
 
   private SemanticType interpolated(SemanticType type) {
@@ -559,7 +608,8 @@ public final class SpaceInference {
     Set<String> out = new TreeSet<>();
     for (StageSpec.StageNode n : nodes) {
       String s = plan.spaces().get(n.treeNode().id());
-      if (s != null && n.atom().operation() == Operation.METRIC) out.addAll(spaces.assumptionsFor(s));
+      if (s != null && n.atom().operation() == Operation.METRIC)
+        out.addAll(spaces.assumptionsFor(s));
     }
     return out;
   }

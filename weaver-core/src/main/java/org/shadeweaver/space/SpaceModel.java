@@ -10,18 +10,19 @@ import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.types.SemanticType;
 
 /**
- * What the application says about its spaces (space-free paper, sections 2.1 and 3, Table 1):
- * the spaces a computation may run in (tangent, object, world, eye), the space the picture is
- * seen in (eye: "the colour as the viewer sees it"), and which transforms are unitary (a rigid
- * model matrix, a rigid view, an orthonormal tangent frame). Which transforms exist is the
- * coercion library's business; unitarity is declared, never assumed: the default is the safe
- * one, nothing unitary, so metric work (dot products, normalization) happens in eye space.
+ * What the application says about its spaces (space-free paper, sections 2.1 and 3, Table 1): the
+ * spaces a computation may run in (tangent, object, world, eye), the space the picture is seen in
+ * (eye: "the colour as the viewer sees it"), and which transforms are unitary (a rigid model
+ * matrix, a rigid view, an orthonormal tangent frame). Which transforms exist is the coercion
+ * library's business; unitarity is declared, never assumed: the default is the safe one, nothing
+ * unitary, so metric work (dot products, normalization) happens in eye space.
  *
  * @param unitary transform codes such as {@code O2W}; a transform is unitary with its inverse
  */
 public record SpaceModel(Set<String> unitary) {
   /** The spaces a space-free computation may be placed in, in the order ties prefer. */
   public static final List<String> SPACES = List.of("E", "W", "O", "T");
+
   /** Where the viewer measures angles and lengths. */
   public static final String REFERENCE = "E";
 
@@ -42,8 +43,10 @@ public record SpaceModel(Set<String> unitary) {
 
   /** True for a code {@code X2Y} with X and Y two different spaces of {@link #SPACES}. */
   public static boolean isTransform(String code) {
-    return code.length() == 3 && code.charAt(1) == '2'
-        && SPACES.contains(code.substring(0, 1)) && SPACES.contains(code.substring(2))
+    return code.length() == 3
+        && code.charAt(1) == '2'
+        && SPACES.contains(code.substring(0, 1))
+        && SPACES.contains(code.substring(2))
         && code.charAt(0) != code.charAt(2);
   }
 
@@ -103,8 +106,8 @@ public record SpaceModel(Set<String> unitary) {
   }
 
   /**
-   * True when a basis-change coercion keeps a unit vector unit: its transform is unitary (a
-   * normal goes by the inverse transpose, which for a unitary matrix is the matrix itself).
+   * True when a basis-change coercion keeps a unit vector unit: its transform is unitary (a normal
+   * goes by the inverse transpose, which for a unitary matrix is the matrix itself).
    */
   public boolean keepsLength(Atom coercion) {
     if (coercion.params().size() != 1 || coercion.returns().size() != 1) return false;

@@ -6,12 +6,12 @@ import org.shadeweaver.source.DiagnosticCode;
 
 /**
  * Where the files named by a tree's {@code import} statements may come from. The default, {@link
- * #relative()}, is the weaver's behaviour from the start: a name is resolved against the
- * importing file's folder, and may lead anywhere. {@link #searching} adds folders to look in
- * (the command line's {@code --include}); {@link #confined} is for a tool that weaves trees it
- * did not write: every import must lie inside one of the given roots, links followed, and a
- * refusal never says whether a file outside them exists. Whatever the policy, only {@code .tree}
- * files are imported, so no other kind of file is parsed as a tree and quoted in diagnostics.
+ * #relative()}, is the weaver's behaviour from the start: a name is resolved against the importing
+ * file's folder, and may lead anywhere. {@link #searching} adds folders to look in (the command
+ * line's {@code --include}); {@link #confined} is for a tool that weaves trees it did not write:
+ * every import must lie inside one of the given roots, links followed, and a refusal never says
+ * whether a file outside them exists. Whatever the policy, only {@code .tree} files are imported,
+ * so no other kind of file is parsed as a tree and quoted in diagnostics.
  */
 public interface ImportPolicy {
   /**
@@ -23,7 +23,8 @@ public interface ImportPolicy {
   /** The file to read, or why there is none: a refusal's code and its message. */
   record Resolution(Path file, DiagnosticCode refusal, String reason) {
     public Resolution {
-      if ((file == null) == (refusal == null)) throw new IllegalArgumentException("a file or a refusal");
+      if ((file == null) == (refusal == null))
+        throw new IllegalArgumentException("a file or a refusal");
     }
 
     public static Resolution found(Path file) {

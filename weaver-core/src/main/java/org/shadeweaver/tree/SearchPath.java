@@ -40,15 +40,19 @@ final class SearchPath implements ImportPolicy {
       looked.add(c.toString());
       if (!Files.isRegularFile(c)) continue;
       if (!roots.isEmpty() && !reallyInside(c)) {
-        return Resolution.denied("it leads outside the import roots (" + String.join(", ", rootNames()) + ")");
+        return Resolution.denied(
+            "it leads outside the import roots (" + String.join(", ", rootNames()) + ")");
       }
       return Resolution.found(c);
     }
     if (!roots.isEmpty() && candidates.stream().noneMatch(this::lexicallyInside)) {
-      return Resolution.denied("it is outside the import roots (" + String.join(", ", rootNames()) + ")");
+      return Resolution.denied(
+          "it is outside the import roots (" + String.join(", ", rootNames()) + ")");
     }
-    return Resolution.missing(looked.size() == 1 ? "no such file (" + looked.get(0) + ")"
-        : "no such file (looked for " + String.join("; ", looked) + ")");
+    return Resolution.missing(
+        looked.size() == 1
+            ? "no such file (" + looked.get(0) + ")"
+            : "no such file (looked for " + String.join("; ", looked) + ")");
   }
 
   private boolean lexicallyInside(Path p) {

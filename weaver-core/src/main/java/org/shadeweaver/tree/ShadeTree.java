@@ -7,14 +7,18 @@ import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
 
 /**
- * An abstract shade tree: named atom uses joined by plain dependency arrows, grouped into
- * features. Read from a tree file by {@link TreeParser} or assembled in code with {@link
- * #builder(String)}.
+ * An abstract shade tree: named atom uses joined by plain dependency arrows, grouped into features.
+ * Read from a tree file by {@link TreeParser} or assembled in code with {@link #builder(String)}.
  *
  * @param output the node whose color is the shader's output, or null for the one sink
  */
-public record ShadeTree(String name, String path, List<TreeNode> nodes, List<Arrow> arrows,
-    List<Feature> features, Endpoint output) {
+public record ShadeTree(
+    String name,
+    String path,
+    List<TreeNode> nodes,
+    List<Arrow> arrows,
+    List<Feature> features,
+    Endpoint output) {
   public ShadeTree {
     nodes = List.copyOf(nodes);
     arrows = List.copyOf(arrows);
@@ -70,7 +74,8 @@ public record ShadeTree(String name, String path, List<TreeNode> nodes, List<Arr
 
     private Endpoint endpoint(String text) {
       int dot = text.indexOf('.');
-      return dot < 0 ? new Endpoint(text, null, here)
+      return dot < 0
+          ? new Endpoint(text, null, here)
           : new Endpoint(text.substring(0, dot), text.substring(dot + 1), here);
     }
 

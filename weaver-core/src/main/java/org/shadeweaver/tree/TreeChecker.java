@@ -25,7 +25,9 @@ import org.shadeweaver.source.Position;
  * port is a port of its atom, an {@code @unscoped} atom is used once).
  */
 public final class TreeChecker {
-  /** Above this many candidates, an unknown name gets no "did you mean" (it would cost too much). */
+  /**
+   * Above this many candidates, an unknown name gets no "did you mean" (it would cost too much).
+   */
   private static final int MAX_SUGGESTION_CANDIDATES = 2_000;
 
   private TreeChecker() {}
@@ -39,16 +41,20 @@ public final class TreeChecker {
     for (TreeNode n : tree.nodes()) {
       TreeNode before = byId.putIfAbsent(n.id(), n);
       if (before != null && before != n) {
-        diagnostics.error(DiagnosticCode.TREE_DUPLICATE_NODE, n.position(), "node '" + n.id()
-            + "' is already declared at " + before.position());
+        diagnostics.error(
+            DiagnosticCode.TREE_DUPLICATE_NODE,
+            n.position(),
+            "node '" + n.id() + "' is already declared at " + before.position());
       }
     }
     for (Arrow a : tree.arrows()) {
       known(a.from(), byId, diagnostics);
       known(a.to(), byId, diagnostics);
       if (a.from().node().equals(a.to().node()) && byId.containsKey(a.from().node())) {
-        diagnostics.error(DiagnosticCode.TREE_CYCLE, a.from().position(), "node '"
-            + a.from().node() + "' has an arrow to itself");
+        diagnostics.error(
+            DiagnosticCode.TREE_CYCLE,
+            a.from().position(),
+            "node '" + a.from().node() + "' has an arrow to itself");
       }
     }
     for (Feature f : tree.features()) for (Endpoint e : f.nodes()) known(e, byId, diagnostics);
@@ -71,17 +77,25 @@ public final class TreeChecker {
     if (sinks.isEmpty()) {
       // Every node has an outgoing arrow, so the arrows make a cycle, reported above.
       if (!cycle && !diagnostics.hasErrors()) {
-        diagnostics.error(DiagnosticCode.TREE_NO_OUTPUT, tree.nodes().get(0).position(), "every node"
-            + " has an outgoing arrow; say which is the shader's color with 'output ID'");
+        diagnostics.error(
+            DiagnosticCode.TREE_NO_OUTPUT,
+            tree.nodes().get(0).position(),
+            "every node"
+                + " has an outgoing arrow; say which is the shader's color with 'output ID'");
       }
       return null;
     }
     List<String> names = new ArrayList<>();
     for (TreeNode s : sinks.subList(0, Math.min(sinks.size(), 20))) names.add("'" + s.id() + "'");
     if (sinks.size() > 20) names.add("and " + (sinks.size() - 20) + " more");
-    diagnostics.error(DiagnosticCode.TREE_NO_OUTPUT, sinks.get(1).position(), "several nodes have"
-        + " no outgoing arrow (" + String.join(", ", names) + "); say which is the shader's color"
-        + " with 'output ID'");
+    diagnostics.error(
+        DiagnosticCode.TREE_NO_OUTPUT,
+        sinks.get(1).position(),
+        "several nodes have"
+            + " no outgoing arrow ("
+            + String.join(", ", names)
+            + "); say which is the shader's color"
+            + " with 'output ID'");
     return null;
   }
 
@@ -96,7 +110,8 @@ public final class TreeChecker {
       unsafe("the shader name", tree.name(), top, diagnostics);
     }
     for (Feature f : tree.features()) {
-      if (!safe(f.name())) unsafe("feature name", f.name(), position(f.position(), top), diagnostics);
+      if (!safe(f.name()))
+        unsafe("feature name", f.name(), position(f.position(), top), diagnostics);
     }
     for (TreeNode n : tree.nodes()) {
       if (!safe(n.id())) unsafe("node id", n.id(), n.position(), diagnostics);
@@ -106,7 +121,8 @@ public final class TreeChecker {
 
   private static boolean safe(String text) {
     if (text == null) return true;
-    for (int i = 0; i < text.length(); i++) if (CommentText.breaksComment(text.charAt(i))) return false;
+    for (int i = 0; i < text.length(); i++)
+      if (CommentText.breaksComment(text.charAt(i))) return false;
     return true;
   }
 
@@ -115,36 +131,59 @@ public final class TreeChecker {
   }
 
   private static void unsafe(String what, String text, Position at, Diagnostics diagnostics) {
-    diagnostics.error(DiagnosticCode.TREE_UNSAFE_TEXT, at, what + " '" + CommentText.escape(text)
-        + "' holds a line break or another control character; it is written into comments of the"
-        + " woven shader, where that would end the comment");
+    diagnostics.error(
+        DiagnosticCode.TREE_UNSAFE_TEXT,
+        at,
+        what
+            + " '"
+            + CommentText.escape(text)
+            + "' holds a line break or another control character; it is written into comments of the"
+            + " woven shader, where that would end the comment");
   }
 
   /** Sizes of a tree built in code (a parsed one stopped at them already). */
   private static boolean withinLimits(ShadeTree tree, Position top, Diagnostics diagnostics) {
     if (tree.nodes().size() > Limits.MAX_NODES) {
-      diagnostics.error(DiagnosticCode.LIMIT_NODES, top, "the tree has " + tree.nodes().size()
-          + " nodes; the limit is " + Limits.MAX_NODES);
+      diagnostics.error(
+          DiagnosticCode.LIMIT_NODES,
+          top,
+          "the tree has " + tree.nodes().size() + " nodes; the limit is " + Limits.MAX_NODES);
       return false;
     }
     if (tree.arrows().size() > Limits.MAX_ARROWS) {
-      diagnostics.error(DiagnosticCode.LIMIT_ARROWS, top, "the tree has " + tree.arrows().size()
-          + " arrows; the limit is " + Limits.MAX_ARROWS);
+      diagnostics.error(
+          DiagnosticCode.LIMIT_ARROWS,
+          top,
+          "the tree has " + tree.arrows().size() + " arrows; the limit is " + Limits.MAX_ARROWS);
       return false;
     }
     long members = 0;
     for (Feature f : tree.features()) {
       members += f.nodes().size();
       if (f.name() != null && f.name().length() > Limits.MAX_FEATURE_NAME) {
-        diagnostics.error(DiagnosticCode.LIMIT_FEATURES, position(f.position(), top), "the feature"
-            + " name is " + f.name().length() + " characters long; the limit is " + Limits.MAX_FEATURE_NAME);
+        diagnostics.error(
+            DiagnosticCode.LIMIT_FEATURES,
+            position(f.position(), top),
+            "the feature"
+                + " name is "
+                + f.name().length()
+                + " characters long; the limit is "
+                + Limits.MAX_FEATURE_NAME);
         return false;
       }
     }
     if (tree.features().size() > Limits.MAX_FEATURES || members > Limits.MAX_FEATURE_MEMBERS) {
-      diagnostics.error(DiagnosticCode.LIMIT_FEATURES, top, "the tree has " + tree.features().size()
-          + " features with " + members + " members; the limits are " + Limits.MAX_FEATURES + " and "
-          + Limits.MAX_FEATURE_MEMBERS);
+      diagnostics.error(
+          DiagnosticCode.LIMIT_FEATURES,
+          top,
+          "the tree has "
+              + tree.features().size()
+              + " features with "
+              + members
+              + " members; the limits are "
+              + Limits.MAX_FEATURES
+              + " and "
+              + Limits.MAX_FEATURE_MEMBERS);
       return false;
     }
     return true;
@@ -157,9 +196,18 @@ public final class TreeChecker {
       if (a.to().port() == null) continue;
       Arrow before = pinned.putIfAbsent(a.to().node() + "\n" + a.to().port(), a);
       if (before != null) {
-        diagnostics.error(DiagnosticCode.TREE_PINNED_TWICE, a.to().position(), "param '"
-            + a.to().port() + "' of node '" + a.to().node() + "' is already pinned to '"
-            + before.from() + "' at " + before.to().position() + "; a param reads one value");
+        diagnostics.error(
+            DiagnosticCode.TREE_PINNED_TWICE,
+            a.to().position(),
+            "param '"
+                + a.to().port()
+                + "' of node '"
+                + a.to().node()
+                + "' is already pinned to '"
+                + before.from()
+                + "' at "
+                + before.to().position()
+                + "; a param reads one value");
       }
     }
   }
@@ -243,15 +291,17 @@ public final class TreeChecker {
 
   private static boolean known(Endpoint e, Map<String, TreeNode> byId, Diagnostics diagnostics) {
     if (byId.containsKey(e.node())) return true;
-    diagnostics.error(DiagnosticCode.TREE_UNKNOWN_NODE, e.position(), "unknown node '" + e.node()
-        + "'" + suggestion(e.node(), byId.keySet()));
+    diagnostics.error(
+        DiagnosticCode.TREE_UNKNOWN_NODE,
+        e.position(),
+        "unknown node '" + e.node() + "'" + suggestion(e.node(), byId.keySet()));
     return false;
   }
 
   /**
    * Checks atoms and pinned ports against the library: every atom exists and belongs to the
-   * fragment stage (a tree is the fragment stage), and an {@code @unscoped} atom, whose locals
-   * live in main's scope, is used by one node only.
+   * fragment stage (a tree is the fragment stage), and an {@code @unscoped} atom, whose locals live
+   * in main's scope, is used by one node only.
    */
   public static void checkAtoms(ShadeTree tree, AtomLibrary library, Diagnostics diagnostics) {
     Map<String, Atom> atomOf = new HashMap<>();
@@ -264,23 +314,47 @@ public final class TreeChecker {
           names = new HashSet<>();
           for (Atom a : library.atoms()) names.add(a.name());
         }
-        diagnostics.error(DiagnosticCode.TREE_UNKNOWN_ATOM, n.position(), "node '" + n.id()
-            + "' uses unknown atom '" + n.atom() + "'" + suggestion(n.atom(), names));
+        diagnostics.error(
+            DiagnosticCode.TREE_UNKNOWN_ATOM,
+            n.position(),
+            "node '"
+                + n.id()
+                + "' uses unknown atom '"
+                + n.atom()
+                + "'"
+                + suggestion(n.atom(), names));
         continue;
       }
       atomOf.putIfAbsent(n.id(), atom);
       if (atom.stage() != Stage.FRAGMENT) {
-        diagnostics.error(DiagnosticCode.TREE_WRONG_STAGE, n.position(), "node '" + n.id() + "' uses '"
-            + atom.name() + "', a " + atom.stage().name().toLowerCase(Locale.ROOT) + "-stage atom; a"
-            + " tree is woven as the fragment stage (the weaver adds the vertex stage itself)");
+        diagnostics.error(
+            DiagnosticCode.TREE_WRONG_STAGE,
+            n.position(),
+            "node '"
+                + n.id()
+                + "' uses '"
+                + atom.name()
+                + "', a "
+                + atom.stage().name().toLowerCase(Locale.ROOT)
+                + "-stage atom; a"
+                + " tree is woven as the fragment stage (the weaver adds the vertex stage itself)");
       }
       if (atom.unscoped()) {
         TreeNode first = unscoped.putIfAbsent(atom.name(), n);
         if (first != null) {
-          diagnostics.error(DiagnosticCode.TREE_UNSCOPED_TWICE, n.position(), "node '" + n.id()
-              + "' uses '" + atom.name() + "', which node '" + first.id() + "' (" + first.position()
-              + ") uses already; it is @unscoped, so its locals live in main's scope and a second"
-              + " use would declare them twice");
+          diagnostics.error(
+              DiagnosticCode.TREE_UNSCOPED_TWICE,
+              n.position(),
+              "node '"
+                  + n.id()
+                  + "' uses '"
+                  + atom.name()
+                  + "', which node '"
+                  + first.id()
+                  + "' ("
+                  + first.position()
+                  + ") uses already; it is @unscoped, so its locals live in main's scope and a second"
+                  + " use would declare them twice");
         }
       }
     }
@@ -302,9 +376,15 @@ public final class TreeChecker {
       if (atom == null) continue;
       total += atom.body().length();
       if (total > Limits.MAX_WOVEN_BODIES) {
-        diagnostics.error(DiagnosticCode.LIMIT_WOVEN_SIZE, n.position(), "with node '" + n.id()
-            + "' the atom bodies this tree weaves exceed " + Limits.MAX_WOVEN_BODIES + " characters"
-            + " together (the limit; each node copies its atom's body)");
+        diagnostics.error(
+            DiagnosticCode.LIMIT_WOVEN_SIZE,
+            n.position(),
+            "with node '"
+                + n.id()
+                + "' the atom bodies this tree weaves exceed "
+                + Limits.MAX_WOVEN_BODIES
+                + " characters"
+                + " together (the limit; each node copies its atom's body)");
         return;
       }
     }
@@ -316,10 +396,21 @@ public final class TreeChecker {
     for (Port p : ports) if (p.name().equals(e.port())) return;
     List<String> names = new ArrayList<>();
     for (Port p : ports) names.add(p.name());
-    diagnostics.error(DiagnosticCode.TREE_UNKNOWN_PORT, e.position(), "'" + atom.name() + "' (node '"
-        + e.node() + "') has no " + (input ? "param" : "return") + " '" + e.port() + "'"
-        + (names.isEmpty() ? "" : " (" + (input ? "params" : "returns") + ": "
-        + String.join(", ", names) + ")"));
+    diagnostics.error(
+        DiagnosticCode.TREE_UNKNOWN_PORT,
+        e.position(),
+        "'"
+            + atom.name()
+            + "' (node '"
+            + e.node()
+            + "') has no "
+            + (input ? "param" : "return")
+            + " '"
+            + e.port()
+            + "'"
+            + (names.isEmpty()
+                ? ""
+                : " (" + (input ? "params" : "returns") + ": " + String.join(", ", names) + ")"));
   }
 
   private static String suggestion(String name, Set<String> known) {
@@ -334,7 +425,9 @@ public final class TreeChecker {
         best = k;
       }
     }
-    return best != null && bestDistance <= Math.max(1, name.length() / 3) ? "; did you mean '" + best + "'?" : "";
+    return best != null && bestDistance <= Math.max(1, name.length() / 3)
+        ? "; did you mean '" + best + "'?"
+        : "";
   }
 
   private static int distance(String a, String b) {

@@ -11,12 +11,23 @@ import org.shadeweaver.source.SourceFile;
 
 /**
  * Splits a tree file into tokens; {@code #} starts a comment, newlines end statements. Lines are
- * lexed as the parser reaches them, so memory holds one line's tokens, whatever the file's size.
- * A string ends on its line and holds no control character: its text is written into comments of
- * the woven shader, where a line break would end the comment.
+ * lexed as the parser reaches them, so memory holds one line's tokens, whatever the file's size. A
+ * string ends on its line and holds no control character: its text is written into comments of the
+ * woven shader, where a line break would end the comment.
  */
 final class TreeLexer {
-  enum Kind { IDENT, STRING, ARROW, DOT, LBRACE, RBRACE, EQUALS, NEWLINE, EOF, BAD }
+  enum Kind {
+    IDENT,
+    STRING,
+    ARROW,
+    DOT,
+    LBRACE,
+    RBRACE,
+    EQUALS,
+    NEWLINE,
+    EOF,
+    BAD
+  }
 
   record Token(Kind kind, String text, Position position) {}
 
@@ -44,7 +55,9 @@ final class TreeLexer {
         lexLine(++lineNumber);
       }
     }
-    return ahead == 0 ? pending.peekFirst() : pending.stream().skip(ahead).findFirst().orElseThrow();
+    return ahead == 0
+        ? pending.peekFirst()
+        : pending.stream().skip(ahead).findFirst().orElseThrow();
   }
 
   /** Consumes the next token. */
@@ -64,7 +77,8 @@ final class TreeLexer {
         i++;
       } else if (Character.isLetter(c) || c == '_') {
         int start = i;
-        while (i < line.length() && (Character.isLetterOrDigit(line.charAt(i)) || line.charAt(i) == '_')) i++;
+        while (i < line.length()
+            && (Character.isLetterOrDigit(line.charAt(i)) || line.charAt(i) == '_')) i++;
         pending.add(new Token(Kind.IDENT, line.substring(start, i), at));
       } else if (c == '"') {
         int end = string(line, i, n, at);
@@ -74,7 +88,8 @@ final class TreeLexer {
         pending.add(new Token(Kind.ARROW, "->", at));
         i += 2;
       } else if (c == '.' || c == '{' || c == '}' || c == '=') {
-        Kind kind = c == '.' ? Kind.DOT : c == '{' ? Kind.LBRACE : c == '}' ? Kind.RBRACE : Kind.EQUALS;
+        Kind kind =
+            c == '.' ? Kind.DOT : c == '{' ? Kind.LBRACE : c == '}' ? Kind.RBRACE : Kind.EQUALS;
         pending.add(new Token(kind, String.valueOf(c), at));
         i++;
       } else {
@@ -87,10 +102,10 @@ final class TreeLexer {
   }
 
   /**
-   * Lexes the string opening at {@code i}; returns the index after it, or -1 when it is not
-   * closed on the line (reported; the rest of the line is one bad token). A string holding a
-   * control character is reported at that character and becomes a bad token, which the parser
-   * does not report again.
+   * Lexes the string opening at {@code i}; returns the index after it, or -1 when it is not closed
+   * on the line (reported; the rest of the line is one bad token). A string holding a control
+   * character is reported at that character and becomes a bad token, which the parser does not
+   * report again.
    */
   private int string(String line, int i, int n, Position at) {
     StringBuilder text = new StringBuilder();
@@ -105,9 +120,13 @@ final class TreeLexer {
         j += 2;
       } else if (d == '"') {
         if (control >= 0) {
-          diagnostics.error(DiagnosticCode.TREE_UNSAFE_TEXT, file.at(n, control + 1), String.format(
-              "a string cannot hold the control character U+%04X: its text is written into comments"
-              + " of the woven shader", (int) line.charAt(control)));
+          diagnostics.error(
+              DiagnosticCode.TREE_UNSAFE_TEXT,
+              file.at(n, control + 1),
+              String.format(
+                  "a string cannot hold the control character U+%04X: its text is written into comments"
+                      + " of the woven shader",
+                  (int) line.charAt(control)));
           pending.add(new Token(Kind.BAD, line.substring(i, j + 1), at));
         } else {
           pending.add(new Token(Kind.STRING, text.toString(), at));
@@ -118,7 +137,9 @@ final class TreeLexer {
         j++;
       }
     }
-    diagnostics.error(DiagnosticCode.TREE_UNTERMINATED_STRING, at,
+    diagnostics.error(
+        DiagnosticCode.TREE_UNTERMINATED_STRING,
+        at,
         "unterminated string: a string ends with '\"' on the same line");
     pending.add(new Token(Kind.BAD, line.substring(i), at));
     return -1;

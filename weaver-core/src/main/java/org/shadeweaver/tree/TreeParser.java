@@ -34,18 +34,22 @@ import org.shadeweaver.tree.TreeLexer.Token;
  * A bad statement is reported and skipped to the end of its line, so every error shows at once.
  * Imports are found by an {@link ImportPolicy} (by default relative to the importing file); an
  * imported file's shader and output statements are ignored. Each imported file is read and parsed
- * once, however often it is imported, and the {@link Limits} on sizes, nesting and file counts
- * are checked before the work they bound.
+ * once, however often it is imported, and the {@link Limits} on sizes, nesting and file counts are
+ * checked before the work they bound.
  */
 public final class TreeParser {
   private final Diagnostics diagnostics;
   private final ImportPolicy policy;
   private final List<Path> importing = new ArrayList<>();
+
   /** Every imported file parsed so far, by absolute path: its tree, ids unprefixed. */
   private final Map<Path, ShadeTree> parsed = new HashMap<>();
+
   private long bytesRead;
+
   /** Nodes, arrows, features and feature members built so far in all files of this parse. */
   private final int[] built = new int[4];
+
   private final boolean[] reported = new boolean[4];
   private static final int NODES = 0;
   private static final int ARROWS = 1;
@@ -112,16 +116,20 @@ public final class TreeParser {
         endOfStatement();
       } catch (Syntax e) {
         if (e.token.kind() != Kind.BAD || !diagnosticAlreadyThere(e.token)) {
-          diagnostics.error(DiagnosticCode.TREE_SYNTAX, e.token.position(), "expected " + e.expected
-              + ", found " + describe(e.token));
+          diagnostics.error(
+              DiagnosticCode.TREE_SYNTAX,
+              e.token.position(),
+              "expected " + e.expected + ", found " + describe(e.token));
         }
         while (peek().kind() != Kind.NEWLINE && peek().kind() != Kind.EOF) tokens.advance();
       }
     }
     tokens = saved;
     if (!any) {
-      diagnostics.error(DiagnosticCode.TREE_EMPTY, file.at(1, 1), file.text().isBlank()
-          ? "empty tree file" : "tree file has no statements");
+      diagnostics.error(
+          DiagnosticCode.TREE_EMPTY,
+          file.at(1, 1),
+          file.text().isBlank() ? "empty tree file" : "tree file has no statements");
     }
     return resolve(file, d);
   }
@@ -132,7 +140,9 @@ public final class TreeParser {
       tokens.advance();
       String text = expect(Kind.STRING, "a quoted shader name").text();
       if (d.name != null) {
-        diagnostics.error(DiagnosticCode.TREE_DUPLICATE_STATEMENT, first.position(),
+        diagnostics.error(
+            DiagnosticCode.TREE_DUPLICATE_STATEMENT,
+            first.position(),
             "the shader is already named at " + d.namePosition);
       }
       d.name = text;
@@ -152,9 +162,14 @@ public final class TreeParser {
       Token featureName = expect(Kind.STRING, "a quoted feature name");
       boolean keep = featureName.text().length() <= Limits.MAX_FEATURE_NAME;
       if (!keep) {
-        diagnostics.error(DiagnosticCode.LIMIT_FEATURES, featureName.position(), "the feature name is "
-            + featureName.text().length() + " characters long; the limit is " + Limits.MAX_FEATURE_NAME
-            + " (it is written into the comment of every node of the feature)");
+        diagnostics.error(
+            DiagnosticCode.LIMIT_FEATURES,
+            featureName.position(),
+            "the feature name is "
+                + featureName.text().length()
+                + " characters long; the limit is "
+                + Limits.MAX_FEATURE_NAME
+                + " (it is written into the comment of every node of the feature)");
       }
       keep = keep && count(FEATURES, 1, first.position());
       skipNewlines();
@@ -167,7 +182,8 @@ public final class TreeParser {
           tokens.advance();
           break;
         }
-        if (t.kind() == Kind.EOF) throw new Syntax(t, "'}' to close feature '" + featureName.text() + "'");
+        if (t.kind() == Kind.EOF)
+          throw new Syntax(t, "'}' to close feature '" + featureName.text() + "'");
         Written member = written("a node id or '}'");
         if (keep && count(MEMBERS, 1, member.position())) members.add(member);
       }
@@ -180,7 +196,9 @@ public final class TreeParser {
       tokens.advance();
       Written id = written("a node id");
       if (d.output != null) {
-        diagnostics.error(DiagnosticCode.TREE_DUPLICATE_STATEMENT, first.position(),
+        diagnostics.error(
+            DiagnosticCode.TREE_DUPLICATE_STATEMENT,
+            first.position(),
             "the output is already named at " + d.output.position());
       }
       d.output = id;
@@ -209,15 +227,18 @@ public final class TreeParser {
       if (chain.size() < 2) throw new Syntax(peek(), "'->'");
       if (count(ARROWS, chain.size() - 1, first.position())) d.chains.add(chain);
     } else {
-      throw new Syntax(first, "a statement (shader, node, feature, output, import, merge or an arrow chain)");
+      throw new Syntax(
+          first, "a statement (shader, node, feature, output, import, merge or an arrow chain)");
     }
   }
 
   private void declare(Declared d, TreeNode node) {
     TreeNode before = d.byId.get(node.id());
     if (before != null) {
-      diagnostics.error(DiagnosticCode.TREE_DUPLICATE_NODE, node.position(), "node '" + node.id()
-          + "' is already declared at " + before.position());
+      diagnostics.error(
+          DiagnosticCode.TREE_DUPLICATE_NODE,
+          node.position(),
+          "node '" + node.id() + "' is already declared at " + before.position());
     } else if (count(NODES, 1, node.position())) {
       d.byId.put(node.id(), node);
       d.nodes.add(node);
@@ -225,9 +246,9 @@ public final class TreeParser {
   }
 
   /**
-   * Counts nodes, arrows, features or feature members about to be built; false (reported once
-   * for each) past their limit. Every tree file read for this tree counts, and an imported file's
-   * again for each import of it, so repeated imports stop here instead of growing exponentially.
+   * Counts nodes, arrows, features or feature members about to be built; false (reported once for
+   * each) past their limit. Every tree file read for this tree counts, and an imported file's again
+   * for each import of it, so repeated imports stop here instead of growing exponentially.
    */
   private boolean count(int what, int n, Position at) {
     int limit = LIMITS[what];
@@ -237,33 +258,48 @@ public final class TreeParser {
     }
     if (!reported[what]) {
       reported[what] = true;
-      diagnostics.error(CODES[what], at, "this makes more than " + limit + " " + NAMES[what]
-          + " (the limit, counting every tree file read for this tree, an imported file's again for"
-          + " each import of it); the rest are left out");
+      diagnostics.error(
+          CODES[what],
+          at,
+          "this makes more than "
+              + limit
+              + " "
+              + NAMES[what]
+              + " (the limit, counting every tree file read for this tree, an imported file's again for"
+              + " each import of it); the rest are left out");
     }
     return false;
   }
 
-  private static final int[] LIMITS = {Limits.MAX_NODES, Limits.MAX_ARROWS, Limits.MAX_FEATURES,
-      Limits.MAX_FEATURE_MEMBERS};
-  private static final DiagnosticCode[] CODES = {DiagnosticCode.LIMIT_NODES, DiagnosticCode.LIMIT_ARROWS,
-      DiagnosticCode.LIMIT_FEATURES, DiagnosticCode.LIMIT_FEATURES};
+  private static final int[] LIMITS = {
+    Limits.MAX_NODES, Limits.MAX_ARROWS, Limits.MAX_FEATURES, Limits.MAX_FEATURE_MEMBERS
+  };
+  private static final DiagnosticCode[] CODES = {
+    DiagnosticCode.LIMIT_NODES,
+    DiagnosticCode.LIMIT_ARROWS,
+    DiagnosticCode.LIMIT_FEATURES,
+    DiagnosticCode.LIMIT_FEATURES
+  };
   private static final String[] NAMES = {"nodes", "arrows", "features", "feature members"};
 
   private void importTree(SourceFile file, Declared d, Token pathToken, Token prefix) {
     Position at = pathToken.position();
     Position known = d.prefixes.putIfAbsent(prefix.text(), prefix.position());
     if (known != null) {
-      diagnostics.error(DiagnosticCode.TREE_DUPLICATE_STATEMENT, prefix.position(), "prefix '"
-          + prefix.text() + "' is already used by the import at " + known);
+      diagnostics.error(
+          DiagnosticCode.TREE_DUPLICATE_STATEMENT,
+          prefix.position(),
+          "prefix '" + prefix.text() + "' is already used by the import at " + known);
       return;
     }
     ShadeTree tree = imported(file, pathToken);
     if (tree == null) return;
     int memberCount = 0;
     for (Feature f : tree.features()) memberCount += f.nodes().size();
-    if (!count(NODES, tree.nodes().size(), at) || !count(ARROWS, tree.arrows().size(), at)
-        || !count(FEATURES, tree.features().size(), at) || !count(MEMBERS, memberCount, at)) {
+    if (!count(NODES, tree.nodes().size(), at)
+        || !count(ARROWS, tree.arrows().size(), at)
+        || !count(FEATURES, tree.features().size(), at)
+        || !count(MEMBERS, memberCount, at)) {
       return;
     }
     String p = prefix.text() + ".";
@@ -271,13 +307,16 @@ public final class TreeParser {
       TreeNode node = new TreeNode(p + n.id(), n.atom(), n.position());
       TreeNode before = d.byId.putIfAbsent(node.id(), node);
       if (before != null) {
-        diagnostics.error(DiagnosticCode.TREE_DUPLICATE_NODE, node.position(), "node '" + node.id()
-            + "' is already declared at " + before.position());
+        diagnostics.error(
+            DiagnosticCode.TREE_DUPLICATE_NODE,
+            node.position(),
+            "node '" + node.id() + "' is already declared at " + before.position());
       } else {
         d.nodes.add(node);
       }
     }
-    for (Arrow a : tree.arrows()) d.importedArrows.add(new Arrow(prefixed(p, a.from()), prefixed(p, a.to())));
+    for (Arrow a : tree.arrows())
+      d.importedArrows.add(new Arrow(prefixed(p, a.from()), prefixed(p, a.to())));
     for (Feature f : tree.features()) {
       List<Endpoint> members = new ArrayList<>();
       for (Endpoint e : f.nodes()) members.add(prefixed(p, e));
@@ -286,23 +325,30 @@ public final class TreeParser {
   }
 
   /**
-   * The tree of the file an import names, parsed now or earlier; null after reporting why there
-   * is none (refused by the policy, missing, a cycle, nested too deep, too many files or bytes).
+   * The tree of the file an import names, parsed now or earlier; null after reporting why there is
+   * none (refused by the policy, missing, a cycle, nested too deep, too many files or bytes).
    */
   private ShadeTree imported(SourceFile file, Token pathToken) {
     Position at = pathToken.position();
     String name = pathToken.text();
     if (!name.endsWith(".tree")) {
-      diagnostics.error(DiagnosticCode.TREE_IMPORT_DENIED, at, "cannot import '" + name + "': only"
-          + " tree files (*.tree) are imported");
+      diagnostics.error(
+          DiagnosticCode.TREE_IMPORT_DENIED,
+          at,
+          "cannot import '" + name + "': only" + " tree files (*.tree) are imported");
       return null;
     }
     Path importer;
     try {
       importer = Path.of(file.path());
     } catch (InvalidPathException e) {
-      diagnostics.error(DiagnosticCode.TREE_IMPORT_MISSING, at, "cannot import '" + name + "': the"
-          + " importing tree has no file name to resolve it against");
+      diagnostics.error(
+          DiagnosticCode.TREE_IMPORT_MISSING,
+          at,
+          "cannot import '"
+              + name
+              + "': the"
+              + " importing tree has no file name to resolve it against");
       return null;
     }
     ImportPolicy.Resolution r = policy.resolve(importer, name);
@@ -315,21 +361,37 @@ public final class TreeParser {
     int loop = importing.indexOf(absolute);
     if (loop >= 0) {
       List<String> chain = new ArrayList<>();
-      for (Path p : importing.subList(loop, importing.size())) chain.add(p.getFileName().toString());
+      for (Path p : importing.subList(loop, importing.size()))
+        chain.add(p.getFileName().toString());
       chain.add(absolute.getFileName().toString());
-      diagnostics.error(DiagnosticCode.TREE_IMPORT_CYCLE, at, "import cycle: " + String.join(" -> ", chain));
+      diagnostics.error(
+          DiagnosticCode.TREE_IMPORT_CYCLE, at, "import cycle: " + String.join(" -> ", chain));
       return null;
     }
     ShadeTree done = parsed.get(absolute);
     if (done != null) return done;
     if (importing.size() > Limits.MAX_IMPORT_DEPTH) {
-      diagnostics.error(DiagnosticCode.LIMIT_IMPORT_DEPTH, at, "cannot import '" + name + "': imports"
-          + " are nested more than " + Limits.MAX_IMPORT_DEPTH + " deep (the limit)");
+      diagnostics.error(
+          DiagnosticCode.LIMIT_IMPORT_DEPTH,
+          at,
+          "cannot import '"
+              + name
+              + "': imports"
+              + " are nested more than "
+              + Limits.MAX_IMPORT_DEPTH
+              + " deep (the limit)");
       return null;
     }
     if (parsed.size() >= Limits.MAX_IMPORTED_FILES) {
-      diagnostics.error(DiagnosticCode.LIMIT_IMPORTED_FILES, at, "cannot import '" + name + "': the"
-          + " tree already imports " + Limits.MAX_IMPORTED_FILES + " files (the limit)");
+      diagnostics.error(
+          DiagnosticCode.LIMIT_IMPORTED_FILES,
+          at,
+          "cannot import '"
+              + name
+              + "': the"
+              + " tree already imports "
+              + Limits.MAX_IMPORTED_FILES
+              + " files (the limit)");
       return null;
     }
     if (!fitsInBudget(target, name, at)) return null;
@@ -347,7 +409,9 @@ public final class TreeParser {
     return tree;
   }
 
-  /** True when reading {@code target} keeps this parse's text within {@link Limits#MAX_FILE_BYTES}. */
+  /**
+   * True when reading {@code target} keeps this parse's text within {@link Limits#MAX_FILE_BYTES}.
+   */
   private boolean fitsInBudget(Path target, String name, Position at) {
     long size;
     try {
@@ -356,9 +420,16 @@ public final class TreeParser {
       return true; // SourceFile.read reports it.
     }
     if (bytesRead + size <= Limits.MAX_FILE_BYTES) return true;
-    diagnostics.error(DiagnosticCode.LIMIT_FILE_SIZE, at, "cannot import '" + name + "': the tree"
-        + " and its imports would hold more than " + Limits.MAX_FILE_BYTES + " bytes (16 MiB, the"
-        + " limit for all of them together)");
+    diagnostics.error(
+        DiagnosticCode.LIMIT_FILE_SIZE,
+        at,
+        "cannot import '"
+            + name
+            + "': the tree"
+            + " and its imports would hold more than "
+            + Limits.MAX_FILE_BYTES
+            + " bytes (16 MiB, the"
+            + " limit for all of them together)");
     return false;
   }
 
@@ -375,8 +446,8 @@ public final class TreeParser {
   }
 
   /**
-   * Resolves dotted names now that every node is known (the longest prefix that names a node is
-   * the node, one more name is its port), then applies the merges.
+   * Resolves dotted names now that every node is known (the longest prefix that names a node is the
+   * node, one more name is its port), then applies the merges.
    */
   private ShadeTree resolve(SourceFile file, Declared d) {
     List<Arrow> arrows = new ArrayList<>(d.importedArrows);
@@ -384,7 +455,8 @@ public final class TreeParser {
       List<Endpoint> chain = new ArrayList<>();
       for (Written w : written) chain.add(endpoint(w, d));
       checkChainPins(chain, d);
-      for (int i = 0; i + 1 < chain.size(); i++) arrows.add(new Arrow(chain.get(i), chain.get(i + 1)));
+      for (int i = 0; i + 1 < chain.size(); i++)
+        arrows.add(new Arrow(chain.get(i), chain.get(i + 1)));
     }
     List<Feature> features = new ArrayList<>(d.importedFeatures);
     for (int i = 0; i < d.featureNames.size(); i++) {
@@ -393,16 +465,27 @@ public final class TreeParser {
       features.add(new Feature(d.featureNames.get(i), members, d.featurePositions.get(i)));
     }
     Endpoint output = d.output == null ? null : nodeOnly(d.output, d);
-    ShadeTree tree = new ShadeTree(d.name == null ? baseName(file.path()) : d.name, file.path(),
-        d.nodes, arrows, features, output);
+    ShadeTree tree =
+        new ShadeTree(
+            d.name == null ? baseName(file.path()) : d.name,
+            file.path(),
+            d.nodes,
+            arrows,
+            features,
+            output);
     return d.merges.isEmpty() ? tree : merge(tree, d);
   }
 
   private void checkChainPins(List<Endpoint> chain, Declared d) {
     for (int i = 1; i + 1 < chain.size(); i++) {
       if (chain.get(i).port() != null && d.byId.containsKey(chain.get(i).node())) {
-        diagnostics.error(DiagnosticCode.TREE_SYNTAX, chain.get(i).position(), "a port can only be"
-            + " pinned at the ends of an arrow; split the chain to pin '" + chain.get(i) + "'");
+        diagnostics.error(
+            DiagnosticCode.TREE_SYNTAX,
+            chain.get(i).position(),
+            "a port can only be"
+                + " pinned at the ends of an arrow; split the chain to pin '"
+                + chain.get(i)
+                + "'");
       }
     }
   }
@@ -417,8 +500,10 @@ public final class TreeParser {
       }
     }
     // Unknown: the checker reports the node; a last name stays the port.
-    return n.size() == 1 ? new Endpoint(n.get(0), null, w.position())
-        : new Endpoint(String.join(".", n.subList(0, n.size() - 1)), n.get(n.size() - 1), w.position());
+    return n.size() == 1
+        ? new Endpoint(n.get(0), null, w.position())
+        : new Endpoint(
+            String.join(".", n.subList(0, n.size() - 1)), n.get(n.size() - 1), w.position());
   }
 
   private Endpoint nodeOnly(Written w, Declared d) {
@@ -429,10 +514,10 @@ public final class TreeParser {
   }
 
   /**
-   * Applies the file's merge statements in order: each folds nodes of the same atom into its
-   * first node, which keeps its place. A node merged away is unknown to later statements. Arrows,
-   * features and the output are rewritten once at the end (duplicates dropped), so many merges
-   * cost no more than one.
+   * Applies the file's merge statements in order: each folds nodes of the same atom into its first
+   * node, which keeps its place. A node merged away is unknown to later statements. Arrows,
+   * features and the output are rewritten once at the end (duplicates dropped), so many merges cost
+   * no more than one.
    */
   private ShadeTree merge(ShadeTree tree, Declared d) {
     Map<String, TreeNode> alive = new HashMap<>();
@@ -443,20 +528,34 @@ public final class TreeParser {
       for (Written w : names) ends.add(nodeOnly(w, d));
       TreeNode keep = alive.get(ends.get(0).node());
       if (keep == null) {
-        diagnostics.error(DiagnosticCode.TREE_UNKNOWN_NODE, ends.get(0).position(), "cannot merge unknown"
-            + " node '" + ends.get(0).node() + "'");
+        diagnostics.error(
+            DiagnosticCode.TREE_UNKNOWN_NODE,
+            ends.get(0).position(),
+            "cannot merge unknown" + " node '" + ends.get(0).node() + "'");
         continue;
       }
       Set<String> gone = new HashSet<>();
       for (Endpoint e : ends.subList(1, ends.size())) {
         TreeNode other = alive.get(e.node());
         if (other == null) {
-          diagnostics.error(DiagnosticCode.TREE_UNKNOWN_NODE, e.position(), "cannot merge unknown node '"
-              + e.node() + "'");
+          diagnostics.error(
+              DiagnosticCode.TREE_UNKNOWN_NODE,
+              e.position(),
+              "cannot merge unknown node '" + e.node() + "'");
         } else if (!other.atom().equals(keep.atom())) {
-          diagnostics.error(DiagnosticCode.TREE_MERGE_MISMATCH, e.position(), "cannot merge '" + e.node()
-              + "' (" + other.atom() + ") into '" + keep.id() + "' (" + keep.atom() + "): only nodes of"
-              + " the same atom are one node");
+          diagnostics.error(
+              DiagnosticCode.TREE_MERGE_MISMATCH,
+              e.position(),
+              "cannot merge '"
+                  + e.node()
+                  + "' ("
+                  + other.atom()
+                  + ") into '"
+                  + keep.id()
+                  + "' ("
+                  + keep.atom()
+                  + "): only nodes of"
+                  + " the same atom are one node");
         } else if (other != keep) {
           gone.add(other.id());
         }
@@ -502,7 +601,9 @@ public final class TreeParser {
     return new Endpoint(node, e.port(), e.position());
   }
 
-  /** A node id, possibly dotted (an imported node, a port): {@code a}, {@code p.a}, {@code p.a.x}. */
+  /**
+   * A node id, possibly dotted (an imported node, a port): {@code a}, {@code p.a}, {@code p.a.x}.
+   */
   private Written written(String what) {
     Token id = expect(Kind.IDENT, what);
     List<String> names = new ArrayList<>();
@@ -541,7 +642,10 @@ public final class TreeParser {
   /** A statement keyword, unless it starts an arrow chain from a node that has its name. */
   private boolean isKeyword(Token t, String word) {
     Kind after = tokens.peek(1).kind();
-    return t.kind() == Kind.IDENT && t.text().equals(word) && after != Kind.ARROW && after != Kind.DOT;
+    return t.kind() == Kind.IDENT
+        && t.text().equals(word)
+        && after != Kind.ARROW
+        && after != Kind.DOT;
   }
 
   private static String describe(Token t) {

@@ -4,9 +4,9 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * The first part of a semantic type name: {@code VEC3}, {@code FLOAT}, {@code MAT4}, {@code
- * TEX2D}. Kinds of one family share their axes; the family's {@code any} kind ({@code VEC_}) covers
- * every kind of the family. Interned by the registry, so identity equality is enough.
+ * The first part of a semantic type name: {@code VEC3}, {@code FLOAT}, {@code MAT4}, {@code TEX2D}.
+ * Kinds of one family share their axes; the family's {@code any} kind ({@code VEC_}) covers every
+ * kind of the family. Interned by the registry, so identity equality is enough.
  */
 public final class Kind {
   private final String name;
@@ -16,7 +16,12 @@ public final class Kind {
   private final String storage;
   private final Map<String, String> storageByCode;
 
-  Kind(String name, String family, boolean any, boolean opaque, String storage,
+  Kind(
+      String name,
+      String family,
+      boolean any,
+      boolean opaque,
+      String storage,
       Map<String, String> storageByCode) {
     this.name = name;
     this.family = family;
@@ -45,8 +50,8 @@ public final class Kind {
   }
 
   /**
-   * The GLSL storage type for a type of this kind with the given codes, or null when it has none
-   * (a wildcard kind). A code with its own storage ({@code I} gives {@code ivec3}) wins.
+   * The GLSL storage type for a type of this kind with the given codes, or null when it has none (a
+   * wildcard kind). A code with its own storage ({@code I} gives {@code ivec3}) wins.
    */
   public String storage(List<String> codes) {
     for (String code : codes) {

@@ -6,9 +6,9 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * A semantic type: a kind and one slot per axis of its family, each slot a code, a wildcard
- * ({@code null}) or a variable ({@code $s}, bound later by space inference or by demand). A type
- * with wildcards is the union of the concrete types it covers.
+ * A semantic type: a kind and one slot per axis of its family, each slot a code, a wildcard ({@code
+ * null}) or a variable ({@code $s}, bound later by space inference or by demand). A type with
+ * wildcards is the union of the concrete types it covers.
  */
 public final class SemanticType {
   private final Kind kind;
@@ -37,7 +37,9 @@ public final class SemanticType {
     return axes;
   }
 
-  /** One entry per axis, in registry order: a code, {@code null} for a wildcard, or {@code $var}. */
+  /**
+   * One entry per axis, in registry order: a code, {@code null} for a wildcard, or {@code $var}.
+   */
   public List<String> slots() {
     return slots;
   }
@@ -71,10 +73,10 @@ public final class SemanticType {
   }
 
   /**
-   * True when every value of this type is also a value of {@code other}: the kinds agree (or
-   * {@code other}'s kind is its family's wildcard) and every concrete slot of {@code other} holds
-   * the same code here. A variable in {@code other} accepts anything; a variable here is treated as
-   * a wildcard.
+   * True when every value of this type is also a value of {@code other}: the kinds agree (or {@code
+   * other}'s kind is its family's wildcard) and every concrete slot of {@code other} holds the same
+   * code here. A variable in {@code other} accepts anything; a variable here is treated as a
+   * wildcard.
    */
   public boolean isCoveredBy(SemanticType other) {
     if (kind != other.kind && !(other.kind.isAny() && kind.family().equals(other.kind.family()))) {

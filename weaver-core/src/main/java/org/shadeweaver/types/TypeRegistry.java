@@ -11,9 +11,9 @@ import org.shadeweaver.source.Position;
 import org.shadeweaver.source.SourceFile;
 
 /**
- * The axes, codes and kinds of semantic types, read from registry files ({@code types.registry}
- * in the standard atom library, plus any in a user's atom folders). Adding an axis or a kind is a
- * data change, never a code change.
+ * The axes, codes and kinds of semantic types, read from registry files ({@code types.registry} in
+ * the standard atom library, plus any in a user's atom folders). Adding an axis or a kind is a data
+ * change, never a code change.
  *
  * <pre>
  * axis NAME CODE... : FAMILY...          codes of one property axis, for the listed families
@@ -26,8 +26,10 @@ public final class TypeRegistry {
   private final Map<String, List<Axis>> axesByFamily = new LinkedHashMap<>();
   private final Map<String, Kind> kinds = new LinkedHashMap<>();
   private final Map<String, String> aliases = new HashMap<>();
+
   /** Per family: code to axis index, so a code names its axis wherever it stands. */
   private final Map<String, Map<String, Integer>> codeIndex = new HashMap<>();
+
   private final Map<String, SemanticType> parsed = new java.util.concurrent.ConcurrentHashMap<>();
   private final List<String> droppedByInterpolation = new ArrayList<>();
 
@@ -46,7 +48,9 @@ public final class TypeRegistry {
       } else if (line.startsWith("interpolation-drops ")) {
         droppedByInterpolation.addAll(List.of(line.substring(20).trim().split("\\s+")));
       } else {
-        diagnostics.error(DiagnosticCode.TYPE_REGISTRY_SYNTAX, at,
+        diagnostics.error(
+            DiagnosticCode.TYPE_REGISTRY_SYNTAX,
+            at,
             "expected 'axis' or 'kind', found '" + line.split("\\s+")[0] + "'");
       }
     }
@@ -68,14 +72,16 @@ public final class TypeRegistry {
   private void readAxis(String spec, Position at, Diagnostics diagnostics) {
     int colon = spec.indexOf(':');
     if (colon < 0) {
-      diagnostics.error(DiagnosticCode.TYPE_REGISTRY_SYNTAX, at,
-          "an axis line needs ': FAMILY' after its codes");
+      diagnostics.error(
+          DiagnosticCode.TYPE_REGISTRY_SYNTAX, at, "an axis line needs ': FAMILY' after its codes");
       return;
     }
     String[] head = spec.substring(0, colon).trim().split("\\s+");
     String[] families = spec.substring(colon + 1).trim().split("\\s+");
     if (head.length < 2 || families[0].isEmpty()) {
-      diagnostics.error(DiagnosticCode.TYPE_REGISTRY_SYNTAX, at,
+      diagnostics.error(
+          DiagnosticCode.TYPE_REGISTRY_SYNTAX,
+          at,
           "an axis line reads 'axis NAME CODE... : FAMILY...'");
       return;
     }
@@ -86,14 +92,17 @@ public final class TypeRegistry {
         String source = code.substring(6, code.length() - 1);
         List<String> base = codesOfAxis(source);
         if (base == null) {
-          diagnostics.error(DiagnosticCode.TYPE_REGISTRY_SYNTAX, at, "unknown axis '" + source + "'");
+          diagnostics.error(
+              DiagnosticCode.TYPE_REGISTRY_SYNTAX, at, "unknown axis '" + source + "'");
           return;
         }
         for (String a : base) for (String b : base) if (!a.equals(b)) codes.add(a + "2" + b);
       } else if (code.matches("[A-Z][A-Z0-9]*")) {
         codes.add(code);
       } else {
-        diagnostics.error(DiagnosticCode.TYPE_REGISTRY_SYNTAX, at,
+        diagnostics.error(
+            DiagnosticCode.TYPE_REGISTRY_SYNTAX,
+            at,
             "a code is upper-case letters and digits, not '" + code + "'");
         return;
       }
@@ -104,9 +113,16 @@ public final class TypeRegistry {
       Map<String, Integer> index = codeIndex.computeIfAbsent(family, f -> new HashMap<>());
       for (String code : codes) {
         if (index.containsKey(code)) {
-          diagnostics.error(DiagnosticCode.TYPE_REGISTRY_SYNTAX, at, "code '" + code
-              + "' already belongs to axis '" + axes.get(index.get(code)).name() + "' of family '"
-              + family + "'");
+          diagnostics.error(
+              DiagnosticCode.TYPE_REGISTRY_SYNTAX,
+              at,
+              "code '"
+                  + code
+                  + "' already belongs to axis '"
+                  + axes.get(index.get(code)).name()
+                  + "' of family '"
+                  + family
+                  + "'");
           return;
         }
       }
@@ -125,7 +141,9 @@ public final class TypeRegistry {
   private void readKind(String spec, Position at, Diagnostics diagnostics) {
     String[] words = spec.split("\\s+");
     if (words.length < 2) {
-      diagnostics.error(DiagnosticCode.TYPE_REGISTRY_SYNTAX, at,
+      diagnostics.error(
+          DiagnosticCode.TYPE_REGISTRY_SYNTAX,
+          at,
           "a kind line reads 'kind NAME FAMILY [options]'");
       return;
     }
@@ -149,7 +167,8 @@ public final class TypeRegistry {
       } else if (w.startsWith("alias=")) {
         alias.addAll(List.of(w.substring(6).split(",")));
       } else {
-        diagnostics.error(DiagnosticCode.TYPE_REGISTRY_SYNTAX, at, "unknown kind option '" + w + "'");
+        diagnostics.error(
+            DiagnosticCode.TYPE_REGISTRY_SYNTAX, at, "unknown kind option '" + w + "'");
         return;
       }
     }
@@ -160,8 +179,8 @@ public final class TypeRegistry {
 
   /**
    * The type a varying of type {@code type} has when it reaches the fragment stage: interpolation
-   * does not keep unit length (space-free paper, section 2.2), so the registry's
-   * {@code interpolation-drops} axes become wildcards.
+   * does not keep unit length (space-free paper, section 2.2), so the registry's {@code
+   * interpolation-drops} axes become wildcards.
    */
   public SemanticType afterInterpolation(SemanticType type) {
     SemanticType out = type;
@@ -212,8 +231,16 @@ public final class TypeRegistry {
   private void warnAlias(String text, Position at, Diagnostics diagnostics) {
     String head = text.split("_", -1)[0];
     if (aliases.containsKey(head)) {
-      diagnostics.warning(DiagnosticCode.TYPE_ALIAS, at, "'" + head + "' is the AST paper's name for '"
-          + aliases.get(head) + "'; write '" + aliases.get(head) + "'");
+      diagnostics.warning(
+          DiagnosticCode.TYPE_ALIAS,
+          at,
+          "'"
+              + head
+              + "' is the AST paper's name for '"
+              + aliases.get(head)
+              + "'; write '"
+              + aliases.get(head)
+              + "'");
     }
   }
 
@@ -228,8 +255,16 @@ public final class TypeRegistry {
       warnAlias(text, at, d);
     }
     if (kind == null) {
-      d.error(DiagnosticCode.TYPE_UNKNOWN_KIND, at, "unknown type '" + head + "' in '" + text
-          + "' (kinds: " + String.join(", ", kinds.keySet()) + ")");
+      d.error(
+          DiagnosticCode.TYPE_UNKNOWN_KIND,
+          at,
+          "unknown type '"
+              + head
+              + "' in '"
+              + text
+              + "' (kinds: "
+              + String.join(", ", kinds.keySet())
+              + ")");
       return null;
     }
     List<Axis> axes = axesByFamily.get(kind.family());
@@ -246,24 +281,42 @@ public final class TypeRegistry {
       if (code.startsWith("$")) {
         axis = variableAxis(axes);
         if (axis < 0 || !code.matches("\\$[A-Za-z][A-Za-z0-9]*")) {
-          d.error(DiagnosticCode.TYPE_BAD_VARIABLE, here, "bad type variable '" + code + "' in '"
-              + text + "' (a variable is '$' and a name, standing for a basis)");
+          d.error(
+              DiagnosticCode.TYPE_BAD_VARIABLE,
+              here,
+              "bad type variable '"
+                  + code
+                  + "' in '"
+                  + text
+                  + "' (a variable is '$' and a name, standing for a basis)");
           ok = false;
           continue;
         }
       } else {
         Integer found = index.get(code);
         if (found == null) {
-          d.error(DiagnosticCode.TYPE_UNKNOWN_CODE, here, "unknown code '" + code + "' in '" + text
-              + "'" + codesHint(axes));
+          d.error(
+              DiagnosticCode.TYPE_UNKNOWN_CODE,
+              here,
+              "unknown code '" + code + "' in '" + text + "'" + codesHint(axes));
           ok = false;
           continue;
         }
         axis = found;
       }
       if (slots.get(axis) != null) {
-        d.error(DiagnosticCode.TYPE_AXIS_TWICE, here, "'" + slots.get(axis) + "' and '" + code
-            + "' both give the " + axes.get(axis).name() + " of '" + text + "'");
+        d.error(
+            DiagnosticCode.TYPE_AXIS_TWICE,
+            here,
+            "'"
+                + slots.get(axis)
+                + "' and '"
+                + code
+                + "' both give the "
+                + axes.get(axis).name()
+                + " of '"
+                + text
+                + "'");
         ok = false;
         continue;
       }
@@ -285,7 +338,10 @@ public final class TypeRegistry {
       if (i > 0) out.append("; ");
       out.append(axes.get(i).name()).append(' ');
       List<String> codes = axes.get(i).codes();
-      out.append(codes.size() > 8 ? String.join(" ", codes.subList(0, 8)) + " ..." : String.join(" ", codes));
+      out.append(
+          codes.size() > 8
+              ? String.join(" ", codes.subList(0, 8)) + " ..."
+              : String.join(" ", codes));
     }
     return out.append(')').toString();
   }

@@ -12,9 +12,9 @@ import java.util.stream.Stream;
 import org.shadeweaver.emit.Profile;
 
 /**
- * Runs Khronos glslangValidator (Debian package glslang-tools) over woven GLSL: {@code -S frag}
- * for the GLSL profiles, {@code -V -S frag} for Vulkan, which also makes SPIR-V. The weaver
- * promises legal code, so a rejection is a weaver bug, not a user error.
+ * Runs Khronos glslangValidator (Debian package glslang-tools) over woven GLSL: {@code -S frag} for
+ * the GLSL profiles, {@code -V -S frag} for Vulkan, which also makes SPIR-V. The weaver promises
+ * legal code, so a rejection is a weaver bug, not a user error.
  */
 public final class GlslangValidator {
   /** The outcome of one run. */
@@ -38,8 +38,10 @@ public final class GlslangValidator {
    * the environment variable {@code GLSLANG_VALIDATOR}.
    */
   public GlslangValidator() {
-    this(System.getProperty("weaver.glslang",
-        System.getenv().getOrDefault("GLSLANG_VALIDATOR", "glslangValidator")));
+    this(
+        System.getProperty(
+            "weaver.glslang",
+            System.getenv().getOrDefault("GLSLANG_VALIDATOR", "glslangValidator")));
   }
 
   public GlslangValidator(String executable) {
@@ -89,8 +91,14 @@ public final class GlslangValidator {
       try {
         process = new ProcessBuilder(command).redirectErrorStream(true).start();
       } catch (IOException e) {
-        return new Result(Status.TOOL_MISSING, "cannot run '" + executable + "': " + e.getMessage()
-            + " (install the Debian package glslang-tools)", null);
+        return new Result(
+            Status.TOOL_MISSING,
+            "cannot run '"
+                + executable
+                + "': "
+                + e.getMessage()
+                + " (install the Debian package glslang-tools)",
+            null);
       }
       process.getOutputStream().close();
       String output = new String(process.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
@@ -103,7 +111,8 @@ public final class GlslangValidator {
       byte[] code = spirv && Files.exists(out) ? Files.readAllBytes(out) : null;
       return new Result(Status.ACCEPTED, output, code);
     } catch (IOException e) {
-      return new Result(Status.TOOL_MISSING, "cannot run '" + executable + "': " + e.getMessage(), null);
+      return new Result(
+          Status.TOOL_MISSING, "cannot run '" + executable + "': " + e.getMessage(), null);
     } catch (InterruptedException e) {
       Thread.currentThread().interrupt();
       return new Result(Status.REJECTED, "interrupted", null);

@@ -11,11 +11,15 @@ import java.util.regex.Pattern;
  * reflects what the code uses, so a declared but unread uniform is missing here.
  */
 public record Reflection(Map<String, Entry> uniforms) {
-  /** One reflected uniform: std140 offset (-1 for samplers), GL type code, binding (-1 for block members). */
+  /**
+   * One reflected uniform: std140 offset (-1 for samplers), GL type code, binding (-1 for block
+   * members).
+   */
   public record Entry(String name, int offset, String type, int binding) {}
 
-  private static final Pattern LINE = Pattern.compile(
-      "^(\\w+): offset (-?\\d+), type (\\w+), size \\d+, index -?\\d+, binding (-?\\d+)");
+  private static final Pattern LINE =
+      Pattern.compile(
+          "^(\\w+): offset (-?\\d+), type (\\w+), size \\d+, index -?\\d+, binding (-?\\d+)");
 
   /** Parses the "Uniform reflection:" section of glslang's output. */
   public static Reflection parse(String output) {
@@ -30,8 +34,13 @@ public record Reflection(Map<String, Entry> uniforms) {
       if (!inUniforms) continue;
       Matcher m = LINE.matcher(l);
       if (m.find()) {
-        uniforms.put(m.group(1), new Entry(m.group(1), Integer.parseInt(m.group(2)), m.group(3),
-            Integer.parseInt(m.group(4))));
+        uniforms.put(
+            m.group(1),
+            new Entry(
+                m.group(1),
+                Integer.parseInt(m.group(2)),
+                m.group(3),
+                Integer.parseInt(m.group(4))));
       }
     }
     return new Reflection(Map.copyOf(uniforms));

@@ -17,13 +17,18 @@ public final class FragmentStage {
   private FragmentStage() {}
 
   /**
-   * The spec for {@code sorted} (the tree's nodes the output depends on, in topological order).
-   * A varying is read at the type its vertex atom writes, without unit length after
-   * interpolation unless {@code renormalize} is false (weave --skip-renormalization).
-   * {@code spaces} binds the type variables of space-free nodes (tree id to bindings).
+   * The spec for {@code sorted} (the tree's nodes the output depends on, in topological order). A
+   * varying is read at the type its vertex atom writes, without unit length after interpolation
+   * unless {@code renormalize} is false (weave --skip-renormalization). {@code spaces} binds the
+   * type variables of space-free nodes (tree id to bindings).
    */
-  public static StageSpec spec(ShadeTree tree, List<TreeNode> sorted, AtomLibrary library,
-      Atom terminal, List<String> variants, boolean renormalize,
+  public static StageSpec spec(
+      ShadeTree tree,
+      List<TreeNode> sorted,
+      AtomLibrary library,
+      Atom terminal,
+      List<String> variants,
+      boolean renormalize,
       Map<String, Map<String, String>> spaces) {
     Map<String, List<String>> features = new HashMap<>();
     for (Feature f : tree.features()) {
@@ -34,12 +39,20 @@ public final class FragmentStage {
     }
     List<StageSpec.StageNode> nodes = new ArrayList<>(sorted.size());
     for (TreeNode t : sorted) {
-      nodes.add(StageSpec.StageNode.of(t, library.resolve(t.atom(), variants),
-          features.getOrDefault(t.id(), List.of()), spaces.getOrDefault(t.id(), Map.of())));
+      nodes.add(
+          StageSpec.StageNode.of(
+              t,
+              library.resolve(t.atom(), variants),
+              features.getOrDefault(t.id(), List.of()),
+              spaces.getOrDefault(t.id(), Map.of())));
     }
-    var readType = Value.readType(Stage.FRAGMENT, library.types(), renormalize,
-        g -> VertexStage.writtenType(library, g, variants));
-    return new StageSpec(tree.name(), tree.path(), Stage.FRAGMENT, nodes, tree.arrows(), terminal,
-        readType, false);
+    var readType =
+        Value.readType(
+            Stage.FRAGMENT,
+            library.types(),
+            renormalize,
+            g -> VertexStage.writtenType(library, g, variants));
+    return new StageSpec(
+        tree.name(), tree.path(), Stage.FRAGMENT, nodes, tree.arrows(), terminal, readType, false);
   }
 }

@@ -1,6 +1,5 @@
 package org.shadeweaver.weave;
 
-import org.shadeweaver.program.LinkSource;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
@@ -14,6 +13,7 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Port;
+import org.shadeweaver.program.LinkSource;
 import org.shadeweaver.search.CoercionPath;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.source.DiagnosticCode;
@@ -26,8 +26,8 @@ import org.shadeweaver.types.SemanticType;
  * order. For each input the candidates are the outputs of the node's parents and the coercion
  * products already made from them; the best candidate has the best coercion path (in the search's
  * order), then is a parent this node has not linked yet, then the earliest parent, output and
- * product. Without a candidate the param's default global is linked (coerced if needed), else a
- * new uniform is introduced, so matching always succeeds. Inserted coercions become nodes whose
+ * product. Without a candidate the param's default global is linked (coerced if needed), else a new
+ * uniform is introduced, so matching always succeeds. Inserted coercions become nodes whose
  * products stay available to later inputs.
  */
 public final class InputMatcher {
@@ -45,8 +45,12 @@ public final class InputMatcher {
   private final boolean hoistUniforms;
   private int nextId;
 
-  InputMatcher(AtomLibrary library, CoercionSearch search, NameAllocator names,
-      java.util.function.Function<Global, SemanticType> readType, boolean hoistUniforms,
+  InputMatcher(
+      AtomLibrary library,
+      CoercionSearch search,
+      NameAllocator names,
+      java.util.function.Function<Global, SemanticType> readType,
+      boolean hoistUniforms,
       Diagnostics diagnostics) {
     this.hoistUniforms = hoistUniforms;
     this.library = library;
@@ -57,8 +61,11 @@ public final class InputMatcher {
   }
 
   /** What matching made: the coercion nodes (creation order) and the global values it linked. */
-  record Matched(List<ProgramNode> coercions, Map<String, Value> globals,
-      Map<String, Instance> instances, Map<String, Derivation> derivations) {}
+  record Matched(
+      List<ProgramNode> coercions,
+      Map<String, Value> globals,
+      Map<String, Instance> instances,
+      Map<String, Derivation> derivations) {}
 
   /** A space-free global taken in one space: the declared name and the bindings used. */
   record Instance(String base, Map<String, String> bindings) {}
@@ -89,11 +96,19 @@ public final class InputMatcher {
   }
 
   /** A candidate value with its path, ranked as the class comment says. */
-  private record Choice(Value value, CoercionPath path, Map<String, String> bindings,
-      ProgramNode parent, boolean parentUsed, int parentIndex, int outputIndex, int productIndex) {}
+  private record Choice(
+      Value value,
+      CoercionPath path,
+      Map<String, String> bindings,
+      ProgramNode parent,
+      boolean parentUsed,
+      int parentIndex,
+      int outputIndex,
+      int productIndex) {}
 
   private int compare(Choice a, Choice b) {
-    int byOrder = search.order().compare(a.path.length(), a.path.cost(), b.path.length(), b.path.cost());
+    int byOrder =
+        search.order().compare(a.path.length(), a.path.cost(), b.path.length(), b.path.cost());
     if (byOrder != 0) return byOrder;
     if (a.parentUsed != b.parentUsed) return a.parentUsed ? 1 : -1;
     if (a.parentIndex != b.parentIndex) return Integer.compare(a.parentIndex, b.parentIndex);
@@ -120,8 +135,10 @@ public final class InputMatcher {
       ProgramNode parent = e.getKey();
       boolean used = linkedParents.contains(parent);
       for (int o = 0; o < parent.outputs().size(); o++) {
-        if (e.getValue() != null && !e.getValue().contains(parent.atom().returns().get(o).name())) continue;
-        best = better(best, candidates(parent.outputs().get(o), target, parent, used, parentIndex, o));
+        if (e.getValue() != null && !e.getValue().contains(parent.atom().returns().get(o).name()))
+          continue;
+        best =
+            better(best, candidates(parent.outputs().get(o), target, parent, used, parentIndex, o));
       }
       parentIndex++;
     }
@@ -132,9 +149,20 @@ public final class InputMatcher {
     }
     if (!pinned.isEmpty()) {
       Arrow a = pinned.get(0);
-      diagnostics.error(DiagnosticCode.WEAVE_PIN_UNSATISFIED, a.to().position(), "no output of '"
-          + a.from() + "' can be coerced to param '" + param.name() + "' (" + target + ") of "
-          + node.label() + " in " + CoercionSearch.MAX_DEPTH + " steps");
+      diagnostics.error(
+          DiagnosticCode.WEAVE_PIN_UNSATISFIED,
+          a.to().position(),
+          "no output of '"
+              + a.from()
+              + "' can be coerced to param '"
+              + param.name()
+              + "' ("
+              + target
+              + ") of "
+              + node.label()
+              + " in "
+              + CoercionSearch.MAX_DEPTH
+              + " steps");
       return;
     }
     if (param.defaultGlobal() != null) {
@@ -143,8 +171,11 @@ public final class InputMatcher {
       g = instance(g, node.bindings());
       Value gv = globalValue(g, false);
       Choice viaDefault = candidates(gv, target, null, false, 0, 0);
-      if (viaDefault != null && hoistUniforms && g.kind() == GlobalKind.UNIFORM
-          && !viaDefault.path.steps().isEmpty() && viaDefault.value.source() == null
+      if (viaDefault != null
+          && hoistUniforms
+          && g.kind() == GlobalKind.UNIFORM
+          && !viaDefault.path.steps().isEmpty()
+          && viaDefault.value.source() == null
           && isHostComputable(viaDefault.path)) {
         viaDefault = hoisted(g, viaDefault.path);
       }
@@ -171,28 +202,52 @@ public final class InputMatcher {
   }
 
   /** The best of a value and the products derived from it, or null when none can reach. */
-  private Choice candidates(Value value, SemanticType target, ProgramNode parent, boolean used,
-      int parentIndex, int outputIndex) {
+  private Choice candidates(
+      Value value,
+      SemanticType target,
+      ProgramNode parent,
+      boolean used,
+      int parentIndex,
+      int outputIndex) {
     Choice best = better(null, consider(value, target, parent, used, parentIndex, outputIndex, 0));
     List<Value> products = value.products();
     for (int k = 0; k < products.size(); k++) {
-      best = better(best, consider(products.get(k), target, parent, used, parentIndex, outputIndex, k + 1));
+      best =
+          better(
+              best,
+              consider(products.get(k), target, parent, used, parentIndex, outputIndex, k + 1));
     }
     return best;
   }
 
-  private Choice consider(Value value, SemanticType target, ProgramNode parent, boolean used,
-      int parentIndex, int outputIndex, int productIndex) {
+  private Choice consider(
+      Value value,
+      SemanticType target,
+      ProgramNode parent,
+      boolean used,
+      int parentIndex,
+      int outputIndex,
+      int productIndex) {
     if (value.type().hasVariables()) {
       Map<String, String> bindings = value.type().bindingsToBeCoveredBy(target);
       if (bindings != null) {
-        return new Choice(value, new CoercionPath(value.type(), List.of(), 0), bindings, parent,
-            used, parentIndex, outputIndex, productIndex);
+        return new Choice(
+            value,
+            new CoercionPath(value.type(), List.of(), 0),
+            bindings,
+            parent,
+            used,
+            parentIndex,
+            outputIndex,
+            productIndex);
       }
     }
     Optional<CoercionPath> path = search.find(value.type(), target);
-    return path.map(p -> new Choice(value, p, Map.of(), parent, used, parentIndex, outputIndex,
-        productIndex)).orElse(null);
+    return path.map(
+            p ->
+                new Choice(
+                    value, p, Map.of(), parent, used, parentIndex, outputIndex, productIndex))
+        .orElse(null);
   }
 
   private Choice better(Choice a, Choice b) {
@@ -257,14 +312,19 @@ public final class InputMatcher {
     if (existing == null) {
       List<String> steps = new ArrayList<>();
       for (CoercionPath.Step s : path.steps()) steps.add(s.coercion().name());
-      Global derived = new Global(name, GlobalKind.UNIFORM, type, source.name() + " through "
-          + String.join(", ", steps) + ", computed on the host", source.position());
+      Global derived =
+          new Global(
+              name,
+              GlobalKind.UNIFORM,
+              type,
+              source.name() + " through " + String.join(", ", steps) + ", computed on the host",
+              source.position());
       derivations.put(name, new Derivation(source.name(), steps, path.cost()));
       names.claim(name);
       existing = globalValue(derived, false);
     }
-    return new Choice(existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0,
-        0);
+    return new Choice(
+        existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0);
   }
 
   /** True when no step of the path reads a global that varies over the mesh (a tangent frame). */
@@ -286,8 +346,8 @@ public final class InputMatcher {
     }
     String name = base + "_" + suffix;
     Global clash = library.global(name);
-    if (clash != null && !clash.type().equals(type) || clash == null && !names.isFree(name)
-        && !globals.containsKey(name)) {
+    if (clash != null && !clash.type().equals(type)
+        || clash == null && !names.isFree(name) && !globals.containsKey(name)) {
       name = names.newName(name + "_host", "", false, Set.of());
     }
     return name;
@@ -324,34 +384,65 @@ public final class InputMatcher {
   private void introduceUniform(ProgramNode node, Port param, SemanticType target) {
     SemanticType type = target.withoutVariables();
     if (type.storage() == null) {
-      diagnostics.error(DiagnosticCode.WEAVE_UNLINKABLE, node.treeNode().position(), "nothing feeds param '"
-          + param.name() + "' of " + node.label() + ", and its type " + type + " has no GLSL"
-          + " storage type for a new uniform; add an arrow from a node that makes one");
+      diagnostics.error(
+          DiagnosticCode.WEAVE_UNLINKABLE,
+          node.treeNode().position(),
+          "nothing feeds param '"
+              + param.name()
+              + "' of "
+              + node.label()
+              + ", and its type "
+              + type
+              + " has no GLSL"
+              + " storage type for a new uniform; add an arrow from a node that makes one");
       return;
     }
     Value existing = globals.get(param.name());
     if (existing != null && existing.isIntroduced() && existing.type().equals(type)) {
-      link(node, param, new Choice(existing, new CoercionPath(type, List.of(), 0), Map.of(), null,
-          false, 0, 0, 0), LinkSource.NEW_UNIFORM);
+      link(
+          node,
+          param,
+          new Choice(
+              existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0),
+          LinkSource.NEW_UNIFORM);
       return;
     }
     String name = param.name();
     if (node.localName(name).equals(name)) {
       // The param kept its own name; the uniform takes it, and the local gets the node id.
-      node.setLocalName(name, names.newName(name, String.valueOf(node.id()), false,
-          node.atom().identifiers()));
+      node.setLocalName(
+          name, names.newName(name, String.valueOf(node.id()), false, node.atom().identifiers()));
     } else if (!names.isFree(name)) {
       name = names.newName(name, String.valueOf(node.id()), false, Set.of());
     }
     names.claim(name);
-    Global uniform = new Global(name, GlobalKind.UNIFORM, type,
-        "introduced for param '" + param.name() + "' of " + node.label(), param.position());
+    Global uniform =
+        new Global(
+            name,
+            GlobalKind.UNIFORM,
+            type,
+            "introduced for param '" + param.name() + "' of " + node.label(),
+            param.position());
     Value value = globalValue(uniform, true);
-    diagnostics.warning(DiagnosticCode.WEAVE_NEW_UNIFORM, node.treeNode().position(), "no parent output"
-        + (param.defaultGlobal() == null ? "" : " or default global") + " fits param '"
-        + param.name() + "' (" + type + ") of " + node.label() + "; introduced uniform '" + name + "'");
-    link(node, param, new Choice(value, new CoercionPath(type, List.of(), 0), Map.of(), null, false,
-        0, 0, 0), LinkSource.NEW_UNIFORM);
+    diagnostics.warning(
+        DiagnosticCode.WEAVE_NEW_UNIFORM,
+        node.treeNode().position(),
+        "no parent output"
+            + (param.defaultGlobal() == null ? "" : " or default global")
+            + " fits param '"
+            + param.name()
+            + "' ("
+            + type
+            + ") of "
+            + node.label()
+            + "; introduced uniform '"
+            + name
+            + "'");
+    link(
+        node,
+        param,
+        new Choice(value, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0),
+        LinkSource.NEW_UNIFORM);
   }
 
   private void matchTerminal(ProgramNode terminal, Port param, ProgramNode output) {
@@ -360,8 +451,14 @@ public final class InputMatcher {
       best = better(best, candidates(output.outputs().get(o), param.type(), output, false, 0, o));
     }
     if (best == null) {
-      diagnostics.error(DiagnosticCode.WEAVE_NO_COLOR, output.treeNode().position(), "the output "
-          + output.label() + " makes nothing that converts to a pixel color (" + param.type() + ")");
+      diagnostics.error(
+          DiagnosticCode.WEAVE_NO_COLOR,
+          output.treeNode().position(),
+          "the output "
+              + output.label()
+              + " makes nothing that converts to a pixel color ("
+              + param.type()
+              + ")");
       return;
     }
     link(terminal, param, best, LinkSource.PARENT);

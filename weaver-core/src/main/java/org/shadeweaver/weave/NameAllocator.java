@@ -4,10 +4,10 @@ import java.util.HashSet;
 import java.util.Set;
 
 /**
- * Hands out GLSL identifiers that are unique and never reserved (keywords, built-in functions
- * such as {@code mix}, {@code gl_} names, names with {@code __}). A clash gets the deterministic
- * suffix of its tag, the node id: {@code surfaceNormal} becomes {@code surfaceNormal_3}.
- * After javapoet's NameAllocator.
+ * Hands out GLSL identifiers that are unique and never reserved (keywords, built-in functions such
+ * as {@code mix}, {@code gl_} names, names with {@code __}). A clash gets the deterministic suffix
+ * of its tag, the node id: {@code surfaceNormal} becomes {@code surfaceNormal_3}. After javapoet's
+ * NameAllocator.
  */
 public final class NameAllocator {
   private final Set<String> reserved;
@@ -33,8 +33,8 @@ public final class NameAllocator {
   /**
    * A new name from {@code suggestion}: itself if free and {@code keepIfFree}, else the suggestion
    * with the tag appended, then a counter. A suffixed name is never one of {@code avoid} (the
-   * identifiers of the body the name will live in, where it would clash with a local). The stem
-   * is first made unreserved ({@link #stem}), so the counter always reaches a free name.
+   * identifiers of the body the name will live in, where it would clash with a local). The stem is
+   * first made unreserved ({@link #stem}), so the counter always reaches a free name.
    */
   public String newName(String suggestion, String tag, boolean keepIfFree, Set<String> avoid) {
     if (keepIfFree && isFree(suggestion)) {

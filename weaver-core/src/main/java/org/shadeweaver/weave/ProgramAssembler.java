@@ -1,8 +1,5 @@
 package org.shadeweaver.weave;
 
-import org.shadeweaver.program.WovenProgram;
-import org.shadeweaver.program.WovenNode;
-import org.shadeweaver.program.WovenGlobal;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.HashMap;
@@ -19,18 +16,21 @@ import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Identifiers;
 import org.shadeweaver.atoms.Port;
 import org.shadeweaver.atoms.Routine;
+import org.shadeweaver.program.WovenGlobal;
+import org.shadeweaver.program.WovenNode;
+import org.shadeweaver.program.WovenProgram;
 
 /**
  * Puts the matched nodes in emission order, rewrites each body with its node's names, gathers the
- * globals, routines and structs the program reads (so that only those are emitted), and freezes
- * the result into a {@link WovenProgram}. Coercions of a global come first in main, coercions of
- * a node's return right after that node.
+ * globals, routines and structs the program reads (so that only those are emitted), and freezes the
+ * result into a {@link WovenProgram}. Coercions of a global come first in main, coercions of a
+ * node's return right after that node.
  */
 final class ProgramAssembler {
   private ProgramAssembler() {}
 
-  static WovenProgram assemble(StageSpec spec, List<ProgramNode> sorted,
-      InputMatcher.Matched matched, AtomLibrary library) {
+  static WovenProgram assemble(
+      StageSpec spec, List<ProgramNode> sorted, InputMatcher.Matched matched, AtomLibrary library) {
     List<ProgramNode> order = new ArrayList<>();
     for (Value g : matched.globals().values()) addProducts(g, order);
     for (ProgramNode n : sorted) {
@@ -54,8 +54,10 @@ final class ProgramAssembler {
         Value known = matched.globals().get(id);
         used.put(id, known != null ? known : Value.ofGlobal(g, false, spec.readType()));
       }
-      for (String s : n.atom().structs()) addRoutine(library.routine(s), library, routines, visiting);
-      for (String r : n.atom().routines()) addRoutine(library.routine(r), library, routines, visiting);
+      for (String s : n.atom().structs())
+        addRoutine(library.routine(s), library, routines, visiting);
+      for (String r : n.atom().routines())
+        addRoutine(library.routine(r), library, routines, visiting);
     }
     Map<String, List<String>> requesters = requesters(order, used.keySet());
     List<WovenGlobal> reads = new ArrayList<>();
@@ -63,19 +65,28 @@ final class ProgramAssembler {
       InputMatcher.Instance instance = matched.instances().get(g.name());
       List<String> by = requesters.getOrDefault(g.name(), List.of());
       InputMatcher.Derivation d = matched.derivations().get(g.name());
-      WovenGlobal.Derivation derivation = d == null ? null
-          : new WovenGlobal.Derivation(d.source(), d.coercions(), d.cost());
-      reads.add(instance != null
-          ? new WovenGlobal(g.global(), g.type(), false, by, instance.base(), instance.bindings(),
-              null)
-          : new WovenGlobal(g.global(), g.type(), g.isIntroduced(), by, g.name(), Map.of(),
-              derivation));
+      WovenGlobal.Derivation derivation =
+          d == null ? null : new WovenGlobal.Derivation(d.source(), d.coercions(), d.cost());
+      reads.add(
+          instance != null
+              ? new WovenGlobal(
+                  g.global(), g.type(), false, by, instance.base(), instance.bindings(), null)
+              : new WovenGlobal(
+                  g.global(), g.type(), g.isIntroduced(), by, g.name(), Map.of(), derivation));
     }
     List<WovenNode> nodes = new ArrayList<>(order.size());
     for (ProgramNode n : order) nodes.add(freeze(n, spec));
     String color = sorted.get(sorted.size() - 1).links().get(0).value().name();
-    return new WovenProgram(spec.shaderName(), spec.treePath(), spec.stage(), nodes, reads,
-        written(order), new ArrayList<>(routines), color, identifiers(order, routines));
+    return new WovenProgram(
+        spec.shaderName(),
+        spec.treePath(),
+        spec.stage(),
+        nodes,
+        reads,
+        written(order),
+        new ArrayList<>(routines),
+        color,
+        identifiers(order, routines));
   }
 
   /** A vertex stage writes its varyings: they are outputs, declared apart from what it reads. */
@@ -99,25 +110,44 @@ final class ProgramAssembler {
       Port p = l.param();
       Value v = l.value();
       String local = n.role() == ProgramNode.Role.TERMINAL ? null : n.localName(p.name());
-      inputs.add(new WovenNode.Input(p.name(), local, n.typeOf(p), v.name(), v.type(),
-          v.producer() == null ? 0 : v.producer().id(), l.source(), p.type().isOpaque()));
+      inputs.add(
+          new WovenNode.Input(
+              p.name(),
+              local,
+              n.typeOf(p),
+              v.name(),
+              v.type(),
+              v.producer() == null ? 0 : v.producer().id(),
+              l.source(),
+              p.type().isOpaque()));
     }
     List<WovenNode.Output> outputs = new ArrayList<>();
     for (int i = 0; i < n.atom().returns().size(); i++) {
       Port r = n.atom().returns().get(i);
-      outputs.add(new WovenNode.Output(r.name(), n.localName(r.name()), n.typeOf(r),
-          n.writesGlobal(n.outputs().get(i))));
+      outputs.add(
+          new WovenNode.Output(
+              r.name(), n.localName(r.name()), n.typeOf(r), n.writesGlobal(n.outputs().get(i))));
     }
     WovenNode.Coercion coercion = null;
     if (n.role() == ProgramNode.Role.COERCION) {
-      coercion = new WovenNode.Coercion(n.typeOf(n.atom().params().get(0)), n.step().result(),
-          n.step().cost());
+      coercion =
+          new WovenNode.Coercion(
+              n.typeOf(n.atom().params().get(0)), n.step().result(), n.step().cost());
     }
     WovenNode.Role role = WovenNode.Role.valueOf(n.role().name());
-    return new WovenNode(n.id(), role, n.atom().name(),
+    return new WovenNode(
+        n.id(),
+        role,
+        n.atom().name(),
         n.treeNode() == null || role != WovenNode.Role.ATOM ? null : n.treeNode().id(),
-        spec.stage(), n.features(), n.atom().docs(), inputs, outputs,
-        Identifiers.rename(n.atom().body(), n.localNames()), !n.atom().unscoped(), coercion);
+        spec.stage(),
+        n.features(),
+        n.atom().docs(),
+        inputs,
+        outputs,
+        Identifiers.rename(n.atom().body(), n.localNames()),
+        !n.atom().unscoped(),
+        coercion);
   }
 
   /** For each global, the nodes that link it or read it in their bodies, in emission order. */
@@ -153,8 +183,8 @@ final class ProgramAssembler {
   }
 
   /** Adds a routine after everything it uses; a use cycle is cut where it closes. */
-  private static void addRoutine(Routine r, AtomLibrary library, Set<Routine> out,
-      Set<Routine> visiting) {
+  private static void addRoutine(
+      Routine r, AtomLibrary library, Set<Routine> out, Set<Routine> visiting) {
     if (r == null || out.contains(r) || !visiting.add(r)) return;
     for (String s : r.structs()) addRoutine(library.routine(s), library, out, visiting);
     for (String d : r.routines()) addRoutine(library.routine(d), library, out, visiting);

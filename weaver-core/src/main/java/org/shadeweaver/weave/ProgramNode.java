@@ -13,10 +13,9 @@ import org.shadeweaver.tree.TreeNode;
 import org.shadeweaver.types.SemanticType;
 
 /**
- * One node of the woven program: a use of an atom from the tree, a coercion the weaver inserted,
- * or the terminal that writes the stage output. It owns its body's local names (after
- * alpha-renaming), the links of its inputs, the values of its returns, and the variable bindings
- * of its types.
+ * One node of the woven program: a use of an atom from the tree, a coercion the weaver inserted, or
+ * the terminal that writes the stage output. It owns its body's local names (after alpha-renaming),
+ * the links of its inputs, the values of its returns, and the variable bindings of its types.
  */
 final class ProgramNode {
   /** What put the node into the program. */
@@ -88,7 +87,8 @@ final class ProgramNode {
   /** The identifier that stands for {@code port} in the emitted body. */
   String localName(String port) {
     String name = localNames.get(port);
-    if (name == null) throw new IllegalStateException("no local name for '" + port + "' in node " + id);
+    if (name == null)
+      throw new IllegalStateException("no local name for '" + port + "' in node " + id);
     return name;
   }
 

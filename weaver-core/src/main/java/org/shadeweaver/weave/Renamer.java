@@ -12,8 +12,8 @@ import org.shadeweaver.atoms.Routine;
 
 /**
  * Alpha-renaming (AST paper, section 5.1): every param and return whose name is used by more than
- * one node, or clashes with a global, a routine or a reserved word, gets its node's id appended,
- * in every node that uses it; the others keep their names. Globals are never renamed. Bodies are
+ * one node, or clashes with a global, a routine or a reserved word, gets its node's id appended, in
+ * every node that uses it; the others keep their names. Globals are never renamed. Bodies are
  * rewritten later, on identifier tokens only, from the names chosen here.
  */
 public final class Renamer {

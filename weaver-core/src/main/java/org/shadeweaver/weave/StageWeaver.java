@@ -1,18 +1,18 @@
 package org.shadeweaver.weave;
 
-import org.shadeweaver.program.WovenProgram;
 import java.util.ArrayList;
 import java.util.List;
 import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Stage;
+import org.shadeweaver.program.WovenProgram;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.source.Diagnostics;
 
 /**
  * Weaves one stage (AST paper, section 5) from its spec: instantiate a node per spec node (ids by
  * position, from 1) and the terminal, alpha-rename, match inputs to outputs from the terminal up,
- * assemble. The fragment and the vertex stage both come through here, so moving work between
- * stages is a change of specs, not of pipelines.
+ * assemble. The fragment and the vertex stage both come through here, so moving work between stages
+ * is a change of specs, not of pipelines.
  */
 public final class StageWeaver {
   private final AtomLibrary library;
@@ -20,8 +20,8 @@ public final class StageWeaver {
   private final CoercionSearch vertexSearch;
 
   /** A weaver of stages with each stage's coercion search. */
-  public StageWeaver(AtomLibrary library, CoercionSearch fragmentSearch,
-      CoercionSearch vertexSearch) {
+  public StageWeaver(
+      AtomLibrary library, CoercionSearch fragmentSearch, CoercionSearch vertexSearch) {
     this.library = library;
     this.fragmentSearch = fragmentSearch;
     this.vertexSearch = vertexSearch;
@@ -35,8 +35,9 @@ public final class StageWeaver {
       spec.nodes().get(i).writes().forEach(nodes.get(i)::writeGlobal);
     }
     CoercionSearch search = spec.stage() == Stage.VERTEX ? vertexSearch : fragmentSearch;
-    InputMatcher matcher = new InputMatcher(library, search, names, spec.readType(),
-        spec.hoistUniforms(), diagnostics);
+    InputMatcher matcher =
+        new InputMatcher(
+            library, search, names, spec.readType(), spec.hoistUniforms(), diagnostics);
     InputMatcher.Matched matched = matcher.match(spec.arrows(), nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return null;
     return ProgramAssembler.assemble(spec, nodes, matched, library);

@@ -71,8 +71,14 @@ public final class TopologicalSorter {
       if (needed[n]) {
         sorted.add(nodes.get(n));
       } else {
-        diagnostics.warning(DiagnosticCode.TREE_UNREACHABLE, nodes.get(n).position(), "node '"
-            + nodes.get(n).id() + "' does not lead to the output '" + outputId + "' and is left out");
+        diagnostics.warning(
+            DiagnosticCode.TREE_UNREACHABLE,
+            nodes.get(n).position(),
+            "node '"
+                + nodes.get(n).id()
+                + "' does not lead to the output '"
+                + outputId
+                + "' and is left out");
       }
     }
     // The output must come last even when another needed node is declared after it.
@@ -82,8 +88,12 @@ public final class TopologicalSorter {
   }
 
   /** Walks the unsorted remainder (every node there has a parent there) back to a repeat. */
-  private static void reportCycle(ShadeTree tree, Map<String, Integer> index,
-      List<List<Integer>> parents, int[] indegree, Diagnostics diagnostics) {
+  private static void reportCycle(
+      ShadeTree tree,
+      Map<String, Integer> index,
+      List<List<Integer>> parents,
+      int[] indegree,
+      Diagnostics diagnostics) {
     List<TreeNode> nodes = tree.nodes();
     int start = -1;
     for (int i = 0; i < nodes.size() && start < 0; i++) if (indegree[i] > 0) start = i;
@@ -118,7 +128,9 @@ public final class TopologicalSorter {
         break;
       }
     }
-    diagnostics.error(DiagnosticCode.TREE_CYCLE, at == null ? nodes.get(start).position()
-        : at.from().position(), "the arrows make a cycle: " + text);
+    diagnostics.error(
+        DiagnosticCode.TREE_CYCLE,
+        at == null ? nodes.get(start).position() : at.from().position(),
+        "the arrows make a cycle: " + text);
   }
 }

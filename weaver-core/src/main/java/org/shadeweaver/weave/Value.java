@@ -1,6 +1,5 @@
 package org.shadeweaver.weave;
 
-import org.shadeweaver.program.Frequency;
 import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.List;
@@ -9,13 +8,14 @@ import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Stage;
-import org.shadeweaver.types.TypeRegistry;
+import org.shadeweaver.program.Frequency;
 import org.shadeweaver.types.SemanticType;
+import org.shadeweaver.types.TypeRegistry;
 
 /**
- * Something an input can link to: a node's return, a global (declared by an atom or introduced
- * for an unlinked input), or a coercion product derived from one of those. Products are kept with
- * their root so that later inputs reuse them instead of coercing again.
+ * Something an input can link to: a node's return, a global (declared by an atom or introduced for
+ * an unlinked input), or a coercion product derived from one of those. Products are kept with their
+ * root so that later inputs reuse them instead of coercing again.
  */
 final class Value {
   private final ProgramNode producer;
@@ -28,7 +28,12 @@ final class Value {
   private final Map<Atom, Value> byCoercion = new HashMap<>();
   private SemanticType type;
 
-  private Value(ProgramNode producer, String port, Global global, boolean introduced, Value source,
+  private Value(
+      ProgramNode producer,
+      String port,
+      Global global,
+      boolean introduced,
+      Value source,
       SemanticType type) {
     this.producer = producer;
     this.port = port;
@@ -44,18 +49,24 @@ final class Value {
   }
 
   /** A global with the type its stage reads it at (see {@link #readType}). */
-  static Value ofGlobal(Global global, boolean introduced, java.util.function.Function<Global, SemanticType> readType) {
+  static Value ofGlobal(
+      Global global,
+      boolean introduced,
+      java.util.function.Function<Global, SemanticType> readType) {
     return new Value(null, null, global, introduced, null, readType.apply(global));
   }
 
   /**
    * The type a stage reads a global at. A varying read by the fragment stage has the type the
    * vertex stage writes it with ({@code written}), after interpolation, which drops unit length
-   * (the registry's dropped axes) unless the weave trusts interpolated unit vectors
-   * ({@code renormalize} false, weave --skip-renormalization).
+   * (the registry's dropped axes) unless the weave trusts interpolated unit vectors ({@code
+   * renormalize} false, weave --skip-renormalization).
    */
-  static java.util.function.Function<Global, SemanticType> readType(Stage stage,
-      TypeRegistry types, boolean renormalize, java.util.function.Function<Global, SemanticType> written) {
+  static java.util.function.Function<Global, SemanticType> readType(
+      Stage stage,
+      TypeRegistry types,
+      boolean renormalize,
+      java.util.function.Function<Global, SemanticType> written) {
     if (stage != Stage.FRAGMENT) return Global::type;
     return g -> {
       if (g.kind() != GlobalKind.VARYING) return g.type();

@@ -1,7 +1,5 @@
 package org.shadeweaver.weave;
 
-import org.shadeweaver.program.WovenProgram;
-import org.shadeweaver.program.WovenGlobal;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
@@ -13,6 +11,8 @@ import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Port;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.emit.Profile;
+import org.shadeweaver.program.WovenGlobal;
+import org.shadeweaver.program.WovenProgram;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
@@ -20,52 +20,81 @@ import org.shadeweaver.tree.TreeNode;
 import org.shadeweaver.types.SemanticType;
 
 /**
- * The spec of the vertex stage a fragment program needs: for each varying the fragment stage
- * reads, the vertex-stage atom that returns it (writing the varying directly), plus
- * {@code VertexPosition} for {@code gl_Position}. The same matching links their inputs to mesh
- * attributes and uniforms (their defaults, coerced), so a world-space position computed for one
- * varying serves all. Only what is read is computed. Nodes moved from the fragment stage
- * ({@link PerVertexSplit}) come after the varyings' atoms.
+ * The spec of the vertex stage a fragment program needs: for each varying the fragment stage reads,
+ * the vertex-stage atom that returns it (writing the varying directly), plus {@code VertexPosition}
+ * for {@code gl_Position}. The same matching links their inputs to mesh attributes and uniforms
+ * (their defaults, coerced), so a world-space position computed for one varying serves all. Only
+ * what is read is computed. Nodes moved from the fragment stage ({@link PerVertexSplit}) come after
+ * the varyings' atoms.
  */
 public final class VertexStage {
   /** The vertex atom whose return feeds gl_Position. */
   public static final String POSITION_ATOM = "VertexPosition";
+
   /** The variant a coercion has for the vertex stage, when its usual body reads varyings. */
   public static final String VARIANT = AtomLibrary.VERTEX_STAGE_VARIANT;
 
   private VertexStage() {}
 
   /** The spec, or null after reporting a varying no vertex atom provides. */
-  public static StageSpec spec(WovenProgram fragment, AtomLibrary library, Atom terminal,
-      List<String> variants, PerVertexSplit moved, Diagnostics diagnostics) {
+  public static StageSpec spec(
+      WovenProgram fragment,
+      AtomLibrary library,
+      Atom terminal,
+      List<String> variants,
+      PerVertexSplit moved,
+      Diagnostics diagnostics) {
     List<StageSpec.StageNode> nodes = new ArrayList<>();
     Position here = Position.synthetic("vertex stage");
     for (WovenGlobal v : fragment.reads()) {
       if (v.kind() != GlobalKind.VARYING || moved.varyings().contains(v.name())) continue;
       Atom provider = provider(library, v.baseName(), variants);
       if (provider == null) {
-        diagnostics.error(DiagnosticCode.WEAVE_NO_PROVIDER, v.global().position(),
-            "no vertex-stage atom returns varying '" + v.name() + "' (" + v.type()
-            + "); add one with '@stage vertex' and '@return " + v.name() + ":"
-            + v.global().type() + "'");
+        diagnostics.error(
+            DiagnosticCode.WEAVE_NO_PROVIDER,
+            v.global().position(),
+            "no vertex-stage atom returns varying '"
+                + v.name()
+                + "' ("
+                + v.type()
+                + "); add one with '@stage vertex' and '@return "
+                + v.name()
+                + ":"
+                + v.global().type()
+                + "'");
         continue;
       }
       String port = v.baseName();
-      nodes.add(new StageSpec.StageNode(new TreeNode(v.name(), provider.name(), here), provider,
-          List.of(), v.bindings(), Map.of(port, v.name())));
+      nodes.add(
+          new StageSpec.StageNode(
+              new TreeNode(v.name(), provider.name(), here),
+              provider,
+              List.of(),
+              v.bindings(),
+              Map.of(port, v.name())));
     }
     Atom position = library.atom(POSITION_ATOM);
     if (position == null || position.stage() != Stage.VERTEX) {
-      diagnostics.error(DiagnosticCode.WEAVE_NO_PROVIDER, here, "no vertex-stage atom '"
-          + POSITION_ATOM + "' gives the clip-space position");
+      diagnostics.error(
+          DiagnosticCode.WEAVE_NO_PROVIDER,
+          here,
+          "no vertex-stage atom '" + POSITION_ATOM + "' gives the clip-space position");
       return null;
     }
     if (diagnostics.hasErrors()) return null;
     nodes.addAll(moved.vertexNodes());
-    nodes.add(StageSpec.StageNode.of(new TreeNode("position", POSITION_ATOM, here), position,
-        List.of(), Map.of()));
-    return new StageSpec(fragment.shaderName(), fragment.treePath(), Stage.VERTEX, nodes,
-        moved.vertexArrows(), terminal, Global::type, moved.fragment().hoistUniforms());
+    nodes.add(
+        StageSpec.StageNode.of(
+            new TreeNode("position", POSITION_ATOM, here), position, List.of(), Map.of()));
+    return new StageSpec(
+        fragment.shaderName(),
+        fragment.treePath(),
+        Stage.VERTEX,
+        nodes,
+        moved.vertexArrows(),
+        terminal,
+        Global::type,
+        moved.fragment().hoistUniforms());
   }
 
   /** Reports every attribute the woven vertex stage reads that the mesh layout lacks. */
@@ -74,9 +103,14 @@ public final class VertexStage {
       if (g.kind() != GlobalKind.ATTRIBUTE || Profile.MESH_ATTRIBUTES.containsKey(g.name())) {
         continue;
       }
-      diagnostics.error(DiagnosticCode.WEAVE_NO_ATTRIBUTE, g.global().position(),
-          "the mesh layout has no attribute '" + g.name() + "' (it has "
-          + String.join(", ", new TreeSet<>(Profile.MESH_ATTRIBUTES.keySet())) + ")");
+      diagnostics.error(
+          DiagnosticCode.WEAVE_NO_ATTRIBUTE,
+          g.global().position(),
+          "the mesh layout has no attribute '"
+              + g.name()
+              + "' (it has "
+              + String.join(", ", new TreeSet<>(Profile.MESH_ATTRIBUTES.keySet()))
+              + ")");
     }
   }
 
@@ -98,8 +132,8 @@ public final class VertexStage {
   }
 
   /**
-   * The vertex-stage atom that writes {@code varying}: the first (load order) with a return of
-   * that name, or its variant when one of {@code variants} exists; null when none does.
+   * The vertex-stage atom that writes {@code varying}: the first (load order) with a return of that
+   * name, or its variant when one of {@code variants} exists; null when none does.
    */
   public static Atom provider(AtomLibrary library, String varying, List<String> variants) {
     Atom a = library.vertexProvider(varying);
@@ -107,11 +141,11 @@ public final class VertexStage {
   }
 
   /**
-   * The type a varying leaves the vertex stage with: its provider's return type when that is
-   * more specific than the varying's declared type (a unit vector), else the declared type.
+   * The type a varying leaves the vertex stage with: its provider's return type when that is more
+   * specific than the varying's declared type (a unit vector), else the declared type.
    */
-  public static SemanticType writtenType(AtomLibrary library, Global varying,
-      List<String> variants) {
+  public static SemanticType writtenType(
+      AtomLibrary library, Global varying, List<String> variants) {
     Atom p = provider(library, varying.name(), variants);
     Port r = p == null ? null : p.output(varying.name());
     return r != null && r.type().isCoveredBy(varying.type()) ? r.type() : varying.type();

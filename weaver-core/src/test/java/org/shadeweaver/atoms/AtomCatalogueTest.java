@@ -23,8 +23,9 @@ class AtomCatalogueTest {
       Files.writeString(DOC, current, StandardCharsets.UTF_8);
       fail("rewrote docs/atoms.md (-Dweaver.update=true); review and commit it");
     }
-    fail("docs/atoms.md is stale: run `weaver-cli/weaver atoms --markdown > docs/atoms.md`"
-        + " (or mvn test -Dweaver.update=true) and commit it");
+    fail(
+        "docs/atoms.md is stale: run `weaver-cli/weaver atoms --markdown > docs/atoms.md`"
+            + " (or mvn test -Dweaver.update=true) and commit it");
   }
 
   @Test

@@ -23,8 +23,17 @@ class AtomLibraryTest {
     AtomLibrary.Loaded loaded = AtomLibrary.standard();
     assertEquals(List.of(), loaded.diagnostics());
     AtomLibrary lib = loaded.library();
-    for (String name : List.of("ParallaxHeight", "NormalMap", "Reflect", "Refract", "CubeMap",
-        "Fresnel", "Modulate", "1-x", "+")) {
+    for (String name :
+        List.of(
+            "ParallaxHeight",
+            "NormalMap",
+            "Reflect",
+            "Refract",
+            "CubeMap",
+            "Fresnel",
+            "Modulate",
+            "1-x",
+            "+")) {
       assertTrue(lib.atom(name) != null, name);
     }
     assertTrue(lib.coercions().size() >= 20);
@@ -43,16 +52,34 @@ class AtomLibraryTest {
   @Test
   void thePapersGlobalNamesAreKept() {
     AtomLibrary lib = Fixtures.standard();
-    for (String g : List.of("etaRatio", "fresBias", "fresScale", "fresPower", "evtCubeMap",
-        "vIncoming_w", "nor", "bin", "tan", "matNorO2W", "normalMap", "heightTex", "bumpScale",
-        "bumpBias", "vVew_t", "texCoo")) {
+    for (String g :
+        List.of(
+            "etaRatio",
+            "fresBias",
+            "fresScale",
+            "fresPower",
+            "evtCubeMap",
+            "vIncoming_w",
+            "nor",
+            "bin",
+            "tan",
+            "matNorO2W",
+            "normalMap",
+            "heightTex",
+            "bumpScale",
+            "bumpBias",
+            "vVew_t",
+            "texCoo")) {
       assertTrue(lib.global(g) != null, g);
     }
   }
 
   @Test
   void aConflictingGlobalNamesBothPlaces() {
-    AtomLibrary.Loaded loaded = Fixtures.withAtoms(true, """
+    AtomLibrary.Loaded loaded =
+        Fixtures.withAtoms(
+            true,
+            """
         !!! START Odd
         !!! @uniform etaRatio:VEC3
         !!! @return r:FLOAT
@@ -68,12 +95,16 @@ class AtomLibraryTest {
 
   @Test
   void globalKindsMustAgreeToo() {
-    AtomLibrary.Loaded loaded = Fixtures.withAtoms(false, """
+    AtomLibrary.Loaded loaded =
+        Fixtures.withAtoms(
+            false,
+            """
         !!! START A
         !!! @uniform g:FLOAT
         !!! @return r:FLOAT
         !!! END A
-        """, """
+        """,
+            """
         !!! START B
         !!! @varying g:FLOAT
         !!! @return r:FLOAT
@@ -86,7 +117,10 @@ class AtomLibraryTest {
 
   @Test
   void duplicateAtomsAndRoutinesNameTheFirstDefinition() {
-    AtomLibrary.Loaded loaded = Fixtures.withAtoms(true, """
+    AtomLibrary.Loaded loaded =
+        Fixtures.withAtoms(
+            true,
+            """
         !!! START Modulate
         !!! @return r:FLOAT
         !!! END Modulate
@@ -102,7 +136,10 @@ class AtomLibraryTest {
 
   @Test
   void unknownRoutinesStructsAndDefaultsAreErrors() {
-    AtomLibrary.Loaded loaded = Fixtures.withAtoms(false, """
+    AtomLibrary.Loaded loaded =
+        Fixtures.withAtoms(
+            false,
+            """
         !!! START A
         !!! @routine missing
         !!! @struct Nope
@@ -110,15 +147,21 @@ class AtomLibraryTest {
         !!! @return r:FLOAT
         !!! END A
         """);
-    assertEquals(List.of(DiagnosticCode.ATOM_UNKNOWN_ROUTINE, DiagnosticCode.ATOM_UNKNOWN_STRUCT,
-        DiagnosticCode.ATOM_UNKNOWN_DEFAULT), loaded.diagnostics().stream().map(Diagnostic::code).toList());
+    assertEquals(
+        List.of(
+            DiagnosticCode.ATOM_UNKNOWN_ROUTINE,
+            DiagnosticCode.ATOM_UNKNOWN_STRUCT,
+            DiagnosticCode.ATOM_UNKNOWN_DEFAULT),
+        loaded.diagnostics().stream().map(Diagnostic::code).toList());
   }
 
   @Test
   void foldersAreReadRecursivelyWithTheirRegistry(@TempDir Path dir) throws IOException {
     Files.createDirectories(dir.resolve("sub"));
     Files.writeString(dir.resolve("types.registry"), "axis alpha PRE : vector\n");
-    Files.writeString(dir.resolve("sub/Premultiply.atom"), """
+    Files.writeString(
+        dir.resolve("sub/Premultiply.atom"),
+        """
         !!! START Premultiply
         !!! @coercion cost=1
         !!! @param c:VEC4_RGB
@@ -137,7 +180,8 @@ class AtomLibraryTest {
     Files.write(dir.resolve("garbage.atom"), new byte[] {(byte) 0x89, 'P', 'N', 'G', 0, 1, 2});
     Files.write(dir.resolve("latin1.atom"), new byte[] {'!', '!', '!', ' ', (byte) 0xE9});
     AtomLibrary.Loaded loaded = AtomLibrary.load(List.of(dir));
-    assertEquals(List.of(DiagnosticCode.FILE_NOT_TEXT, DiagnosticCode.FILE_NOT_TEXT),
+    assertEquals(
+        List.of(DiagnosticCode.FILE_NOT_TEXT, DiagnosticCode.FILE_NOT_TEXT),
         loaded.diagnostics().stream().map(Diagnostic::code).toList());
   }
 
@@ -152,15 +196,18 @@ class AtomLibraryTest {
     Path root = Path.of("../atoms/src/main/resources/weaver/std");
     List<String> onDisk;
     try (Stream<Path> walk = Files.walk(root)) {
-      onDisk = walk.filter(p -> p.toString().endsWith(".atom"))
-          .map(p -> root.relativize(p).toString().replace('\\', '/')).sorted().toList();
+      onDisk =
+          walk.filter(p -> p.toString().endsWith(".atom"))
+              .map(p -> root.relativize(p).toString().replace('\\', '/'))
+              .sorted()
+              .toList();
     }
     String index;
     try (InputStream in = getClass().getClassLoader().getResourceAsStream("weaver/std/index.txt")) {
       index = new String(in.readAllBytes(), StandardCharsets.UTF_8);
     }
-    List<String> listed = index.lines().map(String::trim)
-        .filter(l -> !l.isEmpty() && !l.startsWith("#")).toList();
+    List<String> listed =
+        index.lines().map(String::trim).filter(l -> !l.isEmpty() && !l.startsWith("#")).toList();
     // The atoms module's build writes the index (atoms/pom.xml); load order is its sorted order.
     assertEquals(onDisk, listed, "the generated weaver/std/index.txt");
   }

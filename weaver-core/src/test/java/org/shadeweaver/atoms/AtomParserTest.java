@@ -18,7 +18,8 @@ class AtomParserTest {
   private final Diagnostics diagnostics = new Diagnostics();
 
   private AtomParser.Parsed parse(String text) {
-    return new AtomParser(Fixtures.standard().types(), diagnostics).parse(new SourceFile("t.atom", text));
+    return new AtomParser(Fixtures.standard().types(), diagnostics)
+        .parse(new SourceFile("t.atom", text));
   }
 
   private List<DiagnosticCode> codes() {
@@ -27,7 +28,9 @@ class AtomParserTest {
 
   @Test
   void listingOneOfThePaperParses() {
-    AtomParser.Parsed p = parse("""
+    AtomParser.Parsed p =
+        parse(
+            """
         !!! START CubeMapping
         !!! @uniform environmentMap:TEX3D
         !!! @param cubeTexCoord:VEC3_W_VEC_
@@ -49,7 +52,9 @@ class AtomParserTest {
 
   @Test
   void everyDirectiveIsRead() {
-    AtomParser.Parsed p = parse("""
+    AtomParser.Parsed p =
+        parse(
+            """
         //!!! START Everything
         //!!! @doc First line.
         //!!! @doc Second line.
@@ -71,7 +76,8 @@ class AtomParserTest {
     Atom a = p.atoms().get(0);
     assertEquals(List.of("First line.", "Second line."), a.docs());
     assertEquals(Stage.VERTEX, a.stage());
-    assertEquals(List.of(GlobalKind.ATTRIBUTE, GlobalKind.VARYING, GlobalKind.UNIFORM),
+    assertEquals(
+        List.of(GlobalKind.ATTRIBUTE, GlobalKind.VARYING, GlobalKind.UNIFORM),
         a.globals().stream().map(Global::kind).toList());
     assertEquals("mesh position", a.globals().get(0).doc());
     assertEquals(List.of("helper"), a.routines());
@@ -86,7 +92,9 @@ class AtomParserTest {
 
   @Test
   void coercionsCarryACostAndResets() {
-    AtomParser.Parsed p = parse("""
+    AtomParser.Parsed p =
+        parse(
+            """
         !!! START Scale
         !!! @coercion cost=2
         !!! @resets length
@@ -103,7 +111,9 @@ class AtomParserTest {
 
   @Test
   void routinesAndStructsAreBlocksOfTheirOwn() {
-    AtomParser.Parsed p = parse("""
+    AtomParser.Parsed p =
+        parse(
+            """
         !!! STARTSTRUCT Light
         struct Light { vec3 position; };
         !!! ENDSTRUCT Light
@@ -120,7 +130,9 @@ class AtomParserTest {
 
   @Test
   void aMissingEndIsReportedAtTheStartAndParsingGoesOn() {
-    AtomParser.Parsed p = parse("""
+    AtomParser.Parsed p =
+        parse(
+            """
         !!! START A
         !!! @return a:FLOAT
         a = 1.0;
@@ -143,20 +155,26 @@ class AtomParserTest {
 
   @Test
   void mismatchedEndsAndStrayDeclarations() {
-    parse("""
+    parse(
+        """
         !!! @param x:FLOAT
         !!! START A
         !!! @return a:FLOAT
         !!! END B
         !!! END C
         """);
-    assertEquals(List.of(DiagnosticCode.ATOM_OUTSIDE_BLOCK, DiagnosticCode.ATOM_MISMATCHED_END,
-        DiagnosticCode.ATOM_MISMATCHED_END), codes());
+    assertEquals(
+        List.of(
+            DiagnosticCode.ATOM_OUTSIDE_BLOCK,
+            DiagnosticCode.ATOM_MISMATCHED_END,
+            DiagnosticCode.ATOM_MISMATCHED_END),
+        codes());
   }
 
   @Test
   void badDeclarationsArePositionedOnTheirLine() {
-    parse("""
+    parse(
+        """
         !!! START A
         !!! @param 3x:FLOAT
         !!! @param y FLOAT
@@ -169,18 +187,27 @@ class AtomParserTest {
         !!! @param y:FLOAT
         !!! END A
         """);
-    assertEquals(List.of(DiagnosticCode.ATOM_BAD_DECLARATION, DiagnosticCode.ATOM_BAD_DECLARATION,
-        DiagnosticCode.TYPE_UNKNOWN_CODE, DiagnosticCode.ATOM_UNKNOWN_DIRECTIVE,
-        DiagnosticCode.ATOM_BAD_COERCION, DiagnosticCode.ATOM_BAD_DECLARATION,
-        DiagnosticCode.ATOM_DUPLICATE_PORT, DiagnosticCode.ATOM_OPAQUE_RETURN), codes());
-    assertEquals(List.of(2, 3, 4, 5, 6, 7, 10, 8),
+    assertEquals(
+        List.of(
+            DiagnosticCode.ATOM_BAD_DECLARATION,
+            DiagnosticCode.ATOM_BAD_DECLARATION,
+            DiagnosticCode.TYPE_UNKNOWN_CODE,
+            DiagnosticCode.ATOM_UNKNOWN_DIRECTIVE,
+            DiagnosticCode.ATOM_BAD_COERCION,
+            DiagnosticCode.ATOM_BAD_DECLARATION,
+            DiagnosticCode.ATOM_DUPLICATE_PORT,
+            DiagnosticCode.ATOM_OPAQUE_RETURN),
+        codes());
+    assertEquals(
+        List.of(2, 3, 4, 5, 6, 7, 10, 8),
         diagnostics.list().stream().map(d -> d.position().line()).toList());
     assertEquals(22, diagnostics.list().get(2).position().column(), "at the unknown code");
   }
 
   @Test
   void aCoercionHasOneParamAndOneReturn() {
-    parse("""
+    parse(
+        """
         !!! START Bad
         !!! @coercion cost=1
         !!! @param a:FLOAT
@@ -194,7 +221,8 @@ class AtomParserTest {
         !!! @return c:VEC3_U
         !!! END BadReset
         """);
-    assertEquals(List.of(DiagnosticCode.ATOM_BAD_COERCION, DiagnosticCode.ATOM_BAD_COERCION), codes());
+    assertEquals(
+        List.of(DiagnosticCode.ATOM_BAD_COERCION, DiagnosticCode.ATOM_BAD_COERCION), codes());
   }
 
   @Test
@@ -212,7 +240,9 @@ class AtomParserTest {
 
   @Test
   void atomNamesMayBeSymbols() {
-    AtomParser.Parsed p = parse("!!! START 1-x\n!!! @param x:FLOAT\n!!! @return y:FLOAT\ny = 1.0 - x;\n!!! END 1-x\n");
+    AtomParser.Parsed p =
+        parse(
+            "!!! START 1-x\n!!! @param x:FLOAT\n!!! @return y:FLOAT\ny = 1.0 - x;\n!!! END 1-x\n");
     assertEquals("1-x", p.atoms().get(0).name());
     assertNull(p.atoms().get(0).param("nope"));
   }

@@ -11,13 +11,14 @@ class IdentifiersTest {
   void membersSwizzlesLongerNamesCommentsAndNumbersAreLeftAlone() {
     String body = "x = v.x + xOffset * x_1 + v . x + 1.0e-3x; // x stays\n/* x too */ y = x;";
     String renamed = Identifiers.rename(body, Map.of("x", "x_7"));
-    assertEquals("x_7 = v.x + xOffset * x_1 + v . x + 1.0e-3x; // x stays\n/* x too */ y = x_7;",
-        renamed);
+    assertEquals(
+        "x_7 = v.x + xOffset * x_1 + v . x + 1.0e-3x; // x stays\n/* x too */ y = x_7;", renamed);
   }
 
   @Test
   void findsVariablePositionIdentifiersInOrder() {
-    assertEquals(List.of("color", "texture2D", "map", "uv", "vec2"),
+    assertEquals(
+        List.of("color", "texture2D", "map", "uv", "vec2"),
         List.copyOf(Identifiers.in("color = texture2D(map, uv.st) * vec2(0.5).x; // note")));
   }
 

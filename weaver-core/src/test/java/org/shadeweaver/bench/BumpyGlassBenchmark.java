@@ -18,15 +18,17 @@ import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
 
 /**
- * Weave time in-process of the bumpy glass example (its tree built from three effect files:
- * reading them is part of each weave), glsl110, fragment stage. Run by {@code scripts/bench}.
+ * Weave time in-process of the bumpy glass example (its tree built from three effect files: reading
+ * them is part of each weave), glsl110, fragment stage. Run by {@code scripts/bench}.
  */
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
 @Warmup(iterations = 3, time = 1)
 @Measurement(iterations = 5, time = 1)
 // A fixed, pre-touched heap: otherwise heap growth makes later iterations fault in fresh pages.
-@Fork(value = 1, jvmArgsAppend = {"-Xms2g", "-Xmx2g", "-XX:+AlwaysPreTouch"})
+@Fork(
+    value = 1,
+    jvmArgsAppend = {"-Xms2g", "-Xmx2g", "-XX:+AlwaysPreTouch"})
 @State(Scope.Benchmark)
 public class BumpyGlassBenchmark {
   private Weaver weaver;

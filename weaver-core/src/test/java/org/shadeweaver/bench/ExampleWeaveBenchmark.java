@@ -22,20 +22,31 @@ import org.shadeweaver.emit.Profile;
 
 /**
  * Weave time in-process of each example of the gallery (its tree file, and the effect files it
- * imports, read each time), in two settings: {@code glsl110} fragment stage only (what
- * {@link BumpyGlassBenchmark} measures) and {@code vulkan} with the vertex stage (what is
- * rendered). Run by {@code scripts/bench-report}.
+ * imports, read each time), in two settings: {@code glsl110} fragment stage only (what {@link
+ * BumpyGlassBenchmark} measures) and {@code vulkan} with the vertex stage (what is rendered). Run
+ * by {@code scripts/bench-report}.
  */
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
 @Warmup(iterations = 3, time = 1)
 @Measurement(iterations = 5, time = 1)
 // A fixed, pre-touched heap: otherwise heap growth makes later iterations fault in fresh pages.
-@Fork(value = 1, jvmArgsAppend = {"-Xms2g", "-Xmx2g", "-XX:+AlwaysPreTouch"})
+@Fork(
+    value = 1,
+    jvmArgsAppend = {"-Xms2g", "-Xmx2g", "-XX:+AlwaysPreTouch"})
 @State(Scope.Benchmark)
 public class ExampleWeaveBenchmark {
-  @Param({"anisotropic", "blinn-phong", "bump-mapping", "bumpy-glass", "lambert",
-      "parallax-mapping", "parallax-phong", "projective-shadow", "refraction"})
+  @Param({
+    "anisotropic",
+    "blinn-phong",
+    "bump-mapping",
+    "bumpy-glass",
+    "lambert",
+    "parallax-mapping",
+    "parallax-phong",
+    "projective-shadow",
+    "refraction"
+  })
   public String example;
 
   /** {@code glsl110-fragment} or {@code vulkan-both}. */
@@ -48,10 +59,12 @@ public class ExampleWeaveBenchmark {
   @Setup
   public void setUp() throws IOException {
     weaver = new Weaver(AtomLibrary.standard().library());
-    Path tree = Path.of(System.getProperty("weaver.root", "."), "examples", example, example + ".tree");
-    request = stages.equals("vulkan-both")
-        ? WeaveRequest.of(tree).withProfile(Profile.VULKAN).withVertexStage(true)
-        : WeaveRequest.of(tree);
+    Path tree =
+        Path.of(System.getProperty("weaver.root", "."), "examples", example, example + ".tree");
+    request =
+        stages.equals("vulkan-both")
+            ? WeaveRequest.of(tree).withProfile(Profile.VULKAN).withVertexStage(true)
+            : WeaveRequest.of(tree);
   }
 
   @Benchmark

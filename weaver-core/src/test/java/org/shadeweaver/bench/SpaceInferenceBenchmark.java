@@ -18,8 +18,8 @@ import org.openjdk.jmh.annotations.Warmup;
 import org.shadeweaver.SpaceFreeTrees;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.Weaver;
-import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.search.CostModel;
@@ -39,15 +39,17 @@ import org.shadeweaver.weave.TopologicalSorter;
 import org.shadeweaver.weave.VertexStage;
 
 /**
- * Synthetic space-free trees of 10 to 10,000 space-free nodes with a rigid model and view
- * declared: {@code search} times space inference alone (building the factors and variable
- * elimination), {@code spaceFree} the whole weave of both stages. Run by {@code scripts/bench}.
+ * Synthetic space-free trees of 10 to 10,000 space-free nodes with a rigid model and view declared:
+ * {@code search} times space inference alone (building the factors and variable elimination),
+ * {@code spaceFree} the whole weave of both stages. Run by {@code scripts/bench}.
  */
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
 @Warmup(iterations = 3, time = 1)
 @Measurement(iterations = 5, time = 1)
-@Fork(value = 1, jvmArgsAppend = {"-Xms2g", "-Xmx2g", "-XX:+AlwaysPreTouch"})
+@Fork(
+    value = 1,
+    jvmArgsAppend = {"-Xms2g", "-Xmx2g", "-XX:+AlwaysPreTouch"})
 @State(Scope.Benchmark)
 public class SpaceInferenceBenchmark {
   @Param({"10", "100", "1000", "10000"})
@@ -67,19 +69,30 @@ public class SpaceInferenceBenchmark {
     request = WeaveRequest.of("space-free.tree", text).withVertexStage(true).withSpaces(rigid);
     Diagnostics diagnostics = new Diagnostics();
     ShadeTree tree = new TreeParser(diagnostics).parse(new SourceFile("space-free.tree", text));
-    List<TreeNode> sorted = TopologicalSorter.sort(tree,
-        TreeChecker.checkStructure(tree, diagnostics), diagnostics);
-    Atom terminal = StageSpec.terminal("terminal", Stage.FRAGMENT, "color",
-        library.types().parse("VEC4_RGB"), "");
+    List<TreeNode> sorted =
+        TopologicalSorter.sort(tree, TreeChecker.checkStructure(tree, diagnostics), diagnostics);
+    Atom terminal =
+        StageSpec.terminal(
+            "terminal", Stage.FRAGMENT, "color", library.types().parse("VEC4_RGB"), "");
     spec = FragmentStage.spec(tree, sorted, library, terminal, List.of(), true, Map.of());
-    inference = new SpaceInference(library, search(library, rigid, Stage.FRAGMENT),
-        search(library, rigid, Stage.VERTEX), rigid, CostOrder.LEXICOGRAPHIC, spec.readType(),
-        List.of());
+    inference =
+        new SpaceInference(
+            library,
+            search(library, rigid, Stage.FRAGMENT),
+            search(library, rigid, Stage.VERTEX),
+            rigid,
+            CostOrder.LEXICOGRAPHIC,
+            spec.readType(),
+            List.of());
   }
 
   private static CoercionSearch search(AtomLibrary library, SpaceModel spaces, Stage stage) {
-    return new CoercionSearch(VertexStage.coercions(library, List.of(), stage), SearchOrder.PAPER,
-        CostModel.declared(), CoercionSearch.MAX_DEPTH, spaces::keepsLength);
+    return new CoercionSearch(
+        VertexStage.coercions(library, List.of(), stage),
+        SearchOrder.PAPER,
+        CostModel.declared(),
+        CoercionSearch.MAX_DEPTH,
+        spaces::keepsLength);
   }
 
   @Benchmark

@@ -12,9 +12,9 @@ import org.junit.jupiter.api.Named;
 import org.junit.jupiter.params.provider.Arguments;
 
 /**
- * Seed inputs of the fuzz tests, read from the files the other tests use, so they never go
- * stale: the examples, the bad-input folders, the standard library. Paths are relative to the
- * weaver-core module, where Maven runs its tests.
+ * Seed inputs of the fuzz tests, read from the files the other tests use, so they never go stale:
+ * the examples, the bad-input folders, the standard library. Paths are relative to the weaver-core
+ * module, where Maven runs its tests.
  */
 final class Seeds {
   static final Path EXAMPLES = Path.of("../examples");
@@ -31,11 +31,15 @@ final class Seeds {
     for (Path root : roots) {
       if (!Files.isDirectory(root)) continue;
       try (Stream<Path> walk = Files.walk(root)) {
-        walk.filter(Files::isRegularFile).filter(p -> {
-          String n = p.getFileName().toString();
-          for (String e : endings) if (n.endsWith(e)) return true;
-          return false;
-        }).sorted().forEach(out::add);
+        walk.filter(Files::isRegularFile)
+            .filter(
+                p -> {
+                  String n = p.getFileName().toString();
+                  for (String e : endings) if (n.endsWith(e)) return true;
+                  return false;
+                })
+            .sorted()
+            .forEach(out::add);
       } catch (IOException e) {
         throw new UncheckedIOException(e);
       }

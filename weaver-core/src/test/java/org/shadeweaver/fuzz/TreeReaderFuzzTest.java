@@ -20,14 +20,15 @@ import org.shadeweaver.tree.TreeChecker;
 import org.shadeweaver.tree.TreeParser;
 
 /**
- * Fuzzes the tree reader and checker: any bytes as a tree file that sits in {@code examples/}
- * and may import the effect files there (confined to that folder). Seeds: every tree of the
- * examples and the bad-input folder. {@code scripts/fuzz trees} fuzzes.
+ * Fuzzes the tree reader and checker: any bytes as a tree file that sits in {@code examples/} and
+ * may import the effect files there (confined to that folder). Seeds: every tree of the examples
+ * and the bad-input folder. {@code scripts/fuzz trees} fuzzes.
  */
 class TreeReaderFuzzTest {
   private static final AtomicInteger RUNS = new AtomicInteger();
   private static final String PATH = "../examples/fuzz.tree";
-  private static final ImportPolicy POLICY = ImportPolicy.confined(List.of(Path.of("../examples")), List.of());
+  private static final ImportPolicy POLICY =
+      ImportPolicy.confined(List.of(Path.of("../examples")), List.of());
 
   static Stream<Arguments> seeds() {
     return Seeds.named(Seeds.trees());

@@ -30,16 +30,17 @@ import org.shadeweaver.validate.GlslangValidator;
 /**
  * Fuzzes the whole weave: the standard library, plus one fuzzed atom file when the options byte
  * says so, a fuzzed tree, and a fuzzed choice of profile, coercion order, variants and vertex
- * stage. An input is an options byte, then the tree, or, with bit 7 of the options, the atom
- * file, a NUL and the tree (see {@link Seeds#weaveInput}). Without an atom file the standard
- * library is loaded once, which keeps the fuzzer fast where most of the weaver is. Every result
- * must satisfy {@link Invariants}, weaving it again must give the same text, and with the
- * standard library alone what weaves must be legal GLSL.
+ * stage. An input is an options byte, then the tree, or, with bit 7 of the options, the atom file,
+ * a NUL and the tree (see {@link Seeds#weaveInput}). Without an atom file the standard library is
+ * loaded once, which keeps the fuzzer fast where most of the weaver is. Every result must satisfy
+ * {@link Invariants}, weaving it again must give the same text, and with the standard library alone
+ * what weaves must be legal GLSL.
  */
 class WeaveFuzzTest {
   private static final AtomicInteger RUNS = new AtomicInteger();
   private static final String TREE = "../examples/fuzz.tree";
-  private static final ImportPolicy POLICY = ImportPolicy.confined(List.of(Path.of("../examples")), List.of());
+  private static final ImportPolicy POLICY =
+      ImportPolicy.confined(List.of(Path.of("../examples")), List.of());
   private static final String SIMPLE_TREE = "node e = CubeMap\nnode m = Modulate\ne -> m\n";
   private static final int WITH_ATOMS = 128;
   private static final Weaver STANDARD = new Weaver(Fixtures.standard());
@@ -49,13 +50,23 @@ class WeaveFuzzTest {
     List<Arguments> out = new ArrayList<>();
     List<Path> trees = Seeds.trees();
     for (int i = 0; i < trees.size(); i++) {
-      out.add(Arguments.of(Named.of(trees.get(i).toString(),
-          Seeds.weaveInput(i % WITH_ATOMS, null, Seeds.bytes(trees.get(i))))));
+      out.add(
+          Arguments.of(
+              Named.of(
+                  trees.get(i).toString(),
+                  Seeds.weaveInput(i % WITH_ATOMS, null, Seeds.bytes(trees.get(i))))));
     }
-    List<Path> atoms = Seeds.files(List.of(Seeds.BAD_INPUT, Seeds.BAD_ATOMS, Seeds.CLI_TESTS), ".atom");
+    List<Path> atoms =
+        Seeds.files(List.of(Seeds.BAD_INPUT, Seeds.BAD_ATOMS, Seeds.CLI_TESTS), ".atom");
     for (int i = 0; i < atoms.size(); i++) {
-      out.add(Arguments.of(Named.of(atoms.get(i).toString(),
-          Seeds.weaveInput(WITH_ATOMS | (i % WITH_ATOMS), Seeds.bytes(atoms.get(i)), Seeds.utf8(SIMPLE_TREE)))));
+      out.add(
+          Arguments.of(
+              Named.of(
+                  atoms.get(i).toString(),
+                  Seeds.weaveInput(
+                      WITH_ATOMS | (i % WITH_ATOMS),
+                      Seeds.bytes(atoms.get(i)),
+                      Seeds.utf8(SIMPLE_TREE)))));
     }
     return out.stream();
   }
@@ -94,7 +105,8 @@ class WeaveFuzzTest {
     Invariants.outcome(r);
     Invariants.noTextBecameCode(r);
     Invariants.sameText(r, weaver.weave(request));
-    if (weaver == STANDARD && r.succeeded() && (r.glsl().hashCode() & 15) == 0) validate(r, request.profile());
+    if (weaver == STANDARD && r.succeeded() && (r.glsl().hashCode() & 15) == 0)
+      validate(r, request.profile());
   }
 
   /**
@@ -110,14 +122,26 @@ class WeaveFuzzTest {
     }
   }
 
-  /** The options byte: profile (bits 0-1), vertex stage, cheapest order, two variants, no renormalization. */
+  /**
+   * The options byte: profile (bits 0-1), vertex stage, cheapest order, two variants, no
+   * renormalization.
+   */
   static WeaveRequest request(SourceFile tree, int options) {
     List<String> variants = new ArrayList<>();
     if ((options & 16) != 0) variants.add("unguarded");
     if ((options & 32) != 0) variants.add("per-vertex");
-    return new WeaveRequest(tree, null, null, Profile.all().get((options & 3) % 3),
-        (options & 8) != 0 ? SearchOrder.CHEAPEST : SearchOrder.PAPER, (options & 4) != 0, variants,
-        (options & 64) == 0, POLICY, null, null);
+    return new WeaveRequest(
+        tree,
+        null,
+        null,
+        Profile.all().get((options & 3) % 3),
+        (options & 8) != 0 ? SearchOrder.CHEAPEST : SearchOrder.PAPER,
+        (options & 4) != 0,
+        variants,
+        (options & 64) == 0,
+        POLICY,
+        null,
+        null);
   }
 
   @AfterAll

@@ -22,7 +22,8 @@ class DiagnosticsTest {
     assertEquals(DiagnosticCode.LIMIT_DIAGNOSTICS, more.code());
     assertTrue(more.isError());
     assertEquals(Limits.MAX_DIAGNOSTICS + 1, more.position().line(), "at the first left out");
-    assertTrue(more.message().startsWith("901 more diagnostics not shown (900 errors, 1 warnings)"),
+    assertTrue(
+        more.message().startsWith("901 more diagnostics not shown (900 errors, 1 warnings)"),
         more.message());
     assertEquals(1000, d.errorCount());
     assertTrue(d.hasErrors());
@@ -64,8 +65,10 @@ class DiagnosticsTest {
   void everyCodeHasACategory() {
     for (DiagnosticCode c : DiagnosticCode.values()) assertTrue(c.category() != null, c.name());
     assertEquals(DiagnosticCode.Category.INTERNAL, DiagnosticCode.VALIDATION_REJECTED.category());
-    assertEquals(DiagnosticCode.Category.TOOL_MISSING, DiagnosticCode.VALIDATION_TOOL_MISSING.category());
-    assertEquals(DiagnosticCode.Category.BAD_USAGE, DiagnosticCode.USAGE_UNKNOWN_VARIANT.category());
+    assertEquals(
+        DiagnosticCode.Category.TOOL_MISSING, DiagnosticCode.VALIDATION_TOOL_MISSING.category());
+    assertEquals(
+        DiagnosticCode.Category.BAD_USAGE, DiagnosticCode.USAGE_UNKNOWN_VARIANT.category());
     assertEquals(DiagnosticCode.Category.BAD_INPUT, DiagnosticCode.TREE_CYCLE.category());
   }
 }

@@ -43,8 +43,14 @@ class SourceFileTest {
 
   @Test
   void aLongLineIsRefusedWithItsPosition() {
-    SourceFile f = new SourceFile("t.tree", "node a = A\n" + "x".repeat(Limits.MAX_LINE_LENGTH + 1)
-        + "\n" + "y".repeat(Limits.MAX_LINE_LENGTH + 5) + "\n");
+    SourceFile f =
+        new SourceFile(
+            "t.tree",
+            "node a = A\n"
+                + "x".repeat(Limits.MAX_LINE_LENGTH + 1)
+                + "\n"
+                + "y".repeat(Limits.MAX_LINE_LENGTH + 5)
+                + "\n");
     Diagnostics d = new Diagnostics();
     assertFalse(f.withinLimits(d));
     Diagnostic e = d.list().get(0);

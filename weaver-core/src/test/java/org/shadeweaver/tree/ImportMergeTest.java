@@ -38,7 +38,9 @@ class ImportMergeTest {
 
   @Test
   void anImportBringsNodesArrowsAndFeaturesUnderItsPrefix() throws IOException {
-    write("effects/refl.tree", """
+    write(
+        "effects/refl.tree",
+        """
         shader "ignored"
         node r = Reflect
         node e = CubeMap
@@ -46,7 +48,10 @@ class ImportMergeTest {
         feature "Reflection" { r e }
         output e
         """);
-    ShadeTree t = parse("main.tree", """
+    ShadeTree t =
+        parse(
+            "main.tree",
+            """
         import "effects/refl.tree" as refl
         node n = NormalMap
         n -> refl.r
@@ -54,7 +59,8 @@ class ImportMergeTest {
         node out = Modulate
         """);
     assertEquals(List.of(), diagnostics.list());
-    assertEquals(List.of("refl.r", "refl.e", "n", "out"), t.nodes().stream().map(TreeNode::id).toList());
+    assertEquals(
+        List.of("refl.r", "refl.e", "n", "out"), t.nodes().stream().map(TreeNode::id).toList());
     assertEquals("main", t.name(), "the imported shader name is ignored");
     assertNull(t.output());
     assertEquals("refl.r", t.arrows().get(0).from().node());
@@ -62,8 +68,12 @@ class ImportMergeTest {
     assertEquals("refl.r", t.arrows().get(1).to().node());
     assertEquals("refl.e", t.arrows().get(2).from().node());
     assertEquals("colorFromEvt", t.arrows().get(2).from().port());
-    assertEquals(List.of("refl.r", "refl.e"), t.features().get(0).nodes().stream().map(Endpoint::node).toList());
-    assertTrue(t.nodes().get(0).position().path().endsWith("refl.tree"), "positions stay in the imported file");
+    assertEquals(
+        List.of("refl.r", "refl.e"),
+        t.features().get(0).nodes().stream().map(Endpoint::node).toList());
+    assertTrue(
+        t.nodes().get(0).position().path().endsWith("refl.tree"),
+        "positions stay in the imported file");
   }
 
   @Test
@@ -81,10 +91,17 @@ class ImportMergeTest {
     write("a.tree", "import \"b.tree\" as b\nnode x = Fresnel\n");
     write("b.tree", "node y = Fresnel\nimport \"a.tree\" as a\n");
     parse("a.tree", "import \"b.tree\" as b\nnode x = Fresnel\n");
-    parse("c.tree", "node z = Fresnel\nimport \"nowhere.tree\" as n\nimport \"b.tree\" as z2\nimport \"b.tree\" as z2\n");
+    parse(
+        "c.tree",
+        "node z = Fresnel\nimport \"nowhere.tree\" as n\nimport \"b.tree\" as z2\nimport \"b.tree\" as z2\n");
     List<Diagnostic> list = diagnostics.list();
-    assertEquals(List.of(DiagnosticCode.TREE_IMPORT_CYCLE, DiagnosticCode.TREE_IMPORT_MISSING,
-        DiagnosticCode.TREE_IMPORT_CYCLE, DiagnosticCode.TREE_DUPLICATE_STATEMENT), codes());
+    assertEquals(
+        List.of(
+            DiagnosticCode.TREE_IMPORT_CYCLE,
+            DiagnosticCode.TREE_IMPORT_MISSING,
+            DiagnosticCode.TREE_IMPORT_CYCLE,
+            DiagnosticCode.TREE_DUPLICATE_STATEMENT),
+        codes());
     assertTrue(list.get(0).message().contains("a.tree -> b.tree -> a.tree"), list.get(0).message());
     assertEquals(2, list.get(0).position().line());
     assertTrue(list.get(0).position().path().endsWith("b.tree"));
@@ -94,7 +111,10 @@ class ImportMergeTest {
 
   @Test
   void mergeMakesOneNodeWithTheUnionOfArrowsAndFeatures() throws IOException {
-    ShadeTree t = parse("m.tree", """
+    ShadeTree t =
+        parse(
+            "m.tree",
+            """
         node f1 = Fresnel
         node f2 = Fresnel
         node m1 = Modulate
@@ -108,14 +128,19 @@ class ImportMergeTest {
     assertEquals(List.of(), diagnostics.list());
     assertEquals(List.of("f1", "m1", "i"), t.nodes().stream().map(TreeNode::id).toList());
     assertEquals("f1", t.arrows().get(1).from().node());
-    assertEquals(List.of("f1", "i"), t.features().get(1).nodes().stream().map(Endpoint::node).toList());
+    assertEquals(
+        List.of("f1", "i"), t.features().get(1).nodes().stream().map(Endpoint::node).toList());
   }
 
   @Test
   void mergingDifferentAtomsOrUnknownNodesIsAnError() throws IOException {
     parse("m.tree", "node f = Fresnel\nnode c = CubeMap\nmerge f c\nmerge f ghost\nmerge f\n");
-    assertEquals(List.of(DiagnosticCode.TREE_SYNTAX, DiagnosticCode.TREE_MERGE_MISMATCH,
-        DiagnosticCode.TREE_UNKNOWN_NODE), codes());
+    assertEquals(
+        List.of(
+            DiagnosticCode.TREE_SYNTAX,
+            DiagnosticCode.TREE_MERGE_MISMATCH,
+            DiagnosticCode.TREE_UNKNOWN_NODE),
+        codes());
     assertEquals(3, diagnostics.list().get(1).position().line());
     assertEquals(9, diagnostics.list().get(1).position().column());
   }

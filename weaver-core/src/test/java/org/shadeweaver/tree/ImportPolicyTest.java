@@ -48,7 +48,8 @@ class ImportPolicyTest {
   void includeFoldersAreSearchedAfterTheImportingFilesFolder() throws IOException {
     write("lib/effect.tree", "node e = CubeMap\n");
     write("trees/effect.tree", "node local = CubeMap\n");
-    Path main = write("trees/main.tree", "import \"effect.tree\" as a\nimport \"other.tree\" as b\n");
+    Path main =
+        write("trees/main.tree", "import \"effect.tree\" as a\nimport \"other.tree\" as b\n");
     write("lib/other.tree", "node o = CubeMap\n");
     ShadeTree t = parse(main, ImportPolicy.searching(List.of(dir.resolve("lib"))));
     assertEquals(List.of(), errorCodes());
@@ -67,10 +68,17 @@ class ImportPolicyTest {
   @Test
   void aConfinedTreeImportsNothingOutsideItsRootsAndQuotesNothingFromThere() throws IOException {
     Path secret = write("secret/passwords.tree", "root:hunter2\n");
-    Path main = write("trees/main.tree", "node e = CubeMap\nimport \"../secret/passwords.tree\" as s\n"
-        + "import \"" + secret + "\" as t\n");
+    Path main =
+        write(
+            "trees/main.tree",
+            "node e = CubeMap\nimport \"../secret/passwords.tree\" as s\n"
+                + "import \""
+                + secret
+                + "\" as t\n");
     parse(main, ImportPolicy.confined(List.of(dir.resolve("trees")), List.of()));
-    assertEquals(List.of(DiagnosticCode.TREE_IMPORT_DENIED, DiagnosticCode.TREE_IMPORT_DENIED), errorCodes());
+    assertEquals(
+        List.of(DiagnosticCode.TREE_IMPORT_DENIED, DiagnosticCode.TREE_IMPORT_DENIED),
+        errorCodes());
     for (Diagnostic d : diagnostics.list()) {
       assertEquals(main.toString(), d.position().path());
       assertFalse(d.format().contains("hunter2"), d.format());

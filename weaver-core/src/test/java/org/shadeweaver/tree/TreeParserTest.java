@@ -26,7 +26,9 @@ class TreeParserTest {
 
   @Test
   void everyStatement() {
-    ShadeTree t = parse("""
+    ShadeTree t =
+        parse(
+            """
         # a comment
         shader "Two \\"quoted\\" words"   # trailing comment
         node f = Fresnel
@@ -43,12 +45,14 @@ class TreeParserTest {
         """);
     assertEquals(List.of(), diagnostics.list());
     assertEquals("Two \"quoted\" words", t.name());
-    assertEquals(List.of("Fresnel", "1-x", "Modulate"), t.nodes().stream().map(TreeNode::atom).toList());
+    assertEquals(
+        List.of("Fresnel", "1-x", "Modulate"), t.nodes().stream().map(TreeNode::atom).toList());
     assertEquals(3, t.arrows().size());
     assertEquals("fresnelRatio", t.arrows().get(0).from().port());
     assertEquals("x", t.arrows().get(0).to().port());
     assertNull(t.arrows().get(1).to().port());
-    assertEquals(List.of("f", "i", "m"), t.features().get(0).nodes().stream().map(Endpoint::node).toList());
+    assertEquals(
+        List.of("f", "i", "m"), t.features().get(0).nodes().stream().map(Endpoint::node).toList());
     assertEquals("m", t.output().node());
     assertEquals(6, t.arrows().get(0).from().position().line());
     assertEquals(1, t.arrows().get(0).from().position().column());
@@ -68,7 +72,8 @@ class TreeParserTest {
 
   @Test
   void syntaxErrorsAreReportedPerLineAndParsingGoesOn() {
-    parse("""
+    parse(
+        """
         node = Fresnel
         node a Fresnel
         a ->
@@ -78,12 +83,21 @@ class TreeParserTest {
         a -> b.x -> c
         @@@
         """);
-    assertEquals(List.of(DiagnosticCode.TREE_SYNTAX, DiagnosticCode.TREE_SYNTAX,
-        DiagnosticCode.TREE_SYNTAX, DiagnosticCode.TREE_SYNTAX, DiagnosticCode.TREE_SYNTAX,
-        DiagnosticCode.TREE_SYNTAX, DiagnosticCode.TREE_SYNTAX), codes());
-    assertEquals(List.of(1, 2, 3, 4, 6, 7, 8),
+    assertEquals(
+        List.of(
+            DiagnosticCode.TREE_SYNTAX,
+            DiagnosticCode.TREE_SYNTAX,
+            DiagnosticCode.TREE_SYNTAX,
+            DiagnosticCode.TREE_SYNTAX,
+            DiagnosticCode.TREE_SYNTAX,
+            DiagnosticCode.TREE_SYNTAX,
+            DiagnosticCode.TREE_SYNTAX),
+        codes());
+    assertEquals(
+        List.of(1, 2, 3, 4, 6, 7, 8),
         diagnostics.list().stream().map(d -> d.position().line()).sorted().toList());
-    assertTrue(diagnostics.list().stream().anyMatch(d -> d.message().contains("pinned at the ends")));
+    assertTrue(
+        diagnostics.list().stream().anyMatch(d -> d.message().contains("pinned at the ends")));
   }
 
   @Test
@@ -96,9 +110,15 @@ class TreeParserTest {
   @Test
   void duplicatesAreReportedWithTheFirstPlace() {
     parse("shader \"a\"\nshader \"b\"\nnode a = A\nnode a = B\noutput a\noutput a\n");
-    assertEquals(List.of(DiagnosticCode.TREE_DUPLICATE_STATEMENT, DiagnosticCode.TREE_DUPLICATE_NODE,
-        DiagnosticCode.TREE_DUPLICATE_STATEMENT), codes());
-    assertTrue(diagnostics.list().get(1).message().contains("t.tree:3:6"), diagnostics.list().get(1).message());
+    assertEquals(
+        List.of(
+            DiagnosticCode.TREE_DUPLICATE_STATEMENT,
+            DiagnosticCode.TREE_DUPLICATE_NODE,
+            DiagnosticCode.TREE_DUPLICATE_STATEMENT),
+        codes());
+    assertTrue(
+        diagnostics.list().get(1).message().contains("t.tree:3:6"),
+        diagnostics.list().get(1).message());
   }
 
   @Test
@@ -117,7 +137,9 @@ class TreeParserTest {
 
   @Test
   void structureAndAtomChecks() {
-    ShadeTree t = parse("""
+    ShadeTree t =
+        parse(
+            """
         node a = Fresnel
         node b = Modulat
         node c = "1-x"
@@ -129,9 +151,15 @@ class TreeParserTest {
     TreeChecker.checkStructure(t, d);
     TreeChecker.checkAtoms(t, Fixtures.standard(), d);
     List<Diagnostic> list = d.list();
-    assertEquals(List.of(DiagnosticCode.TREE_UNKNOWN_NODE, DiagnosticCode.TREE_UNKNOWN_NODE,
-        DiagnosticCode.TREE_NO_OUTPUT, DiagnosticCode.TREE_UNKNOWN_ATOM, DiagnosticCode.TREE_UNKNOWN_PORT,
-        DiagnosticCode.TREE_UNKNOWN_PORT), list.stream().map(Diagnostic::code).toList());
+    assertEquals(
+        List.of(
+            DiagnosticCode.TREE_UNKNOWN_NODE,
+            DiagnosticCode.TREE_UNKNOWN_NODE,
+            DiagnosticCode.TREE_NO_OUTPUT,
+            DiagnosticCode.TREE_UNKNOWN_ATOM,
+            DiagnosticCode.TREE_UNKNOWN_PORT,
+            DiagnosticCode.TREE_UNKNOWN_PORT),
+        list.stream().map(Diagnostic::code).toList());
     assertTrue(list.get(3).message().contains("did you mean 'Modulate'"), list.get(3).message());
     assertTrue(list.get(4).message().contains("returns: fresnelRatio"), list.get(4).message());
     assertTrue(list.get(5).message().contains("params: x"), list.get(5).message());
@@ -139,11 +167,18 @@ class TreeParserTest {
 
   @Test
   void theBuilderChecksStructure() {
-    ShadeTree ok = ShadeTree.builder("t").node("f", "Fresnel").node("i", "1-x")
-        .arrow("f.fresnelRatio", "i.x").feature("F", "f", "i").build();
+    ShadeTree ok =
+        ShadeTree.builder("t")
+            .node("f", "Fresnel")
+            .node("i", "1-x")
+            .arrow("f.fresnelRatio", "i.x")
+            .feature("F", "f", "i")
+            .build();
     assertEquals("x", ok.arrows().get(0).to().port());
-    IllegalArgumentException e = assertThrows(IllegalArgumentException.class,
-        () -> ShadeTree.builder("t").node("f", "Fresnel").arrow("f", "g").build());
+    IllegalArgumentException e =
+        assertThrows(
+            IllegalArgumentException.class,
+            () -> ShadeTree.builder("t").node("f", "Fresnel").arrow("f", "g").build());
     assertTrue(e.getMessage().contains("unknown node 'g'"), e.getMessage());
   }
 }

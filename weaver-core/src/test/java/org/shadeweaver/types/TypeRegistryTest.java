@@ -108,8 +108,12 @@ class TypeRegistryTest {
     assertNull(types.parse("VEC9_W", new Position("a", 1, 1), d));
     assertNull(types.parse("VEC3_W_O", new Position("a", 1, 1), d));
     assertNull(types.parse("FLOAT_W", new Position("a", 1, 1), d));
-    assertEquals(List.of(DiagnosticCode.TYPE_UNKNOWN_KIND, DiagnosticCode.TYPE_AXIS_TWICE,
-        DiagnosticCode.TYPE_UNKNOWN_CODE), d.list().stream().map(x -> x.code()).toList());
+    assertEquals(
+        List.of(
+            DiagnosticCode.TYPE_UNKNOWN_KIND,
+            DiagnosticCode.TYPE_AXIS_TWICE,
+            DiagnosticCode.TYPE_UNKNOWN_CODE),
+        d.list().stream().map(x -> x.code()).toList());
   }
 
   @Test
@@ -138,8 +142,9 @@ class TypeRegistryTest {
   @Test
   void malformedRegistryLinesArePositioned() {
     Diagnostics d = new Diagnostics();
-    new TypeRegistry().read(new SourceFile("bad.registry", "axis a B : vector\nwhat is this\n"
-        + "axis b C\n"), d);
+    new TypeRegistry()
+        .read(
+            new SourceFile("bad.registry", "axis a B : vector\nwhat is this\n" + "axis b C\n"), d);
     assertEquals(2, d.list().size());
     assertEquals(2, d.list().get(0).position().line());
     assertEquals(3, d.list().get(1).position().line());

@@ -23,10 +23,10 @@ import org.shadeweaver.validate.GlslangValidator;
 
 /**
  * Prepares everything {@code scripts/bench-report} runs through the harness, for every example of
- * the gallery that has a tree, a hand-written {@code reference.frag} and a scene: the woven
- * shaders of both stages for Vulkan by default ({@code paper}) and with each speed-against-accuracy
- * option ({@link #CONFIGS}), the hand-written fragment shader, and a <em>constant</em> fragment shader (the
- * woven declarations, a body that writes one color) used as the baseline of the executed
+ * the gallery that has a tree, a hand-written {@code reference.frag} and a scene: the woven shaders
+ * of both stages for Vulkan by default ({@code paper}) and with each speed-against-accuracy option
+ * ({@link #CONFIGS}), the hand-written fragment shader, and a <em>constant</em> fragment shader
+ * (the woven declarations, a body that writes one color) used as the baseline of the executed
  * instruction counts; the scene's inputs at the scene's size (timing) and at a small size
  * (instruction counting); and {@code manifest.json} with the harness arguments of each render.
  *
@@ -43,7 +43,8 @@ public final class BenchInputs {
     int countSize = args.length > 1 ? Integer.parseInt(args[1]) : 64;
     Files.createDirectories(out);
     Weaver weaver = new Weaver(AtomLibrary.standard().library());
-    StringBuilder json = new StringBuilder("{\n\"constant\": [" + CONSTANT + "],\n\"examples\": [\n");
+    StringBuilder json =
+        new StringBuilder("{\n\"constant\": [" + CONSTANT + "],\n\"examples\": [\n");
     boolean first = true;
     List<Path> dirs;
     try (Stream<Path> s = Files.list(Path.of("examples"))) {
@@ -63,10 +64,13 @@ public final class BenchInputs {
       for (String o : CONFIGS) {
         boolean paper = o.equals("paper");
         Diagnostics diagnostics = new Diagnostics();
-        WeaveResult w = weaver.weave(configure(o, WeaveRequest.of(tree).withProfile(Profile.VULKAN)
-            .withVertexStage(true)));
+        WeaveResult w =
+            weaver.weave(
+                configure(
+                    o, WeaveRequest.of(tree).withProfile(Profile.VULKAN).withVertexStage(true)));
         if (!w.succeeded()) {
-          System.err.println(name + " (" + o + "): " + w.diagnostics().stream().map(Diagnostic::format).toList());
+          System.err.println(
+              name + " (" + o + "): " + w.diagnostics().stream().map(Diagnostic::format).toList());
           ok = false;
           break;
         }
@@ -76,25 +80,36 @@ public final class BenchInputs {
         Path vert = compile(w.vertex().glsl(), Stage.VERTEX, work.resolve(o + ".vert.spv"));
         Scene scene = new SceneParser(diagnostics).read(scenePath);
         if (scene == null || diagnostics.hasErrors() || frag == null || vert == null) {
-          System.err.println(name + ": " + diagnostics.list().stream().map(Diagnostic::format).toList());
+          System.err.println(
+              name + ": " + diagnostics.list().stream().map(Diagnostic::format).toList());
           ok = false;
           break;
         }
-        Scene small = scene.withSize(countSize,
-            Math.max(1, (int) Math.round(countSize * (double) scene.height() / scene.width())));
+        Scene small =
+            scene.withSize(
+                countSize,
+                Math.max(1, (int) Math.round(countSize * (double) scene.height() / scene.width())));
         e.append(",\n  ").append(q(o)).append(": {");
         List<String> shaders = new ArrayList<>(List.of(o));
         if (paper) {
           // The hand-written shader has the woven (paper order) interface: same inputs.
-          Files.copy(reference, work.resolve("reference.frag"), java.nio.file.StandardCopyOption.REPLACE_EXISTING);
-          if (compile(Files.readString(reference), Stage.FRAGMENT, work.resolve("reference.frag.spv")) == null) {
+          Files.copy(
+              reference,
+              work.resolve("reference.frag"),
+              java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+          if (compile(
+                  Files.readString(reference), Stage.FRAGMENT, work.resolve("reference.frag.spv"))
+              == null) {
             ok = false;
             break;
           }
           String glsl = w.glsl();
           int main = glsl.indexOf("void main(void) {");
-          String constant = glsl.substring(0, main) + "void main(void) {\n    fragColor = vec4("
-              + CONSTANT + ");\n}\n";
+          String constant =
+              glsl.substring(0, main)
+                  + "void main(void) {\n    fragColor = vec4("
+                  + CONSTANT
+                  + ");\n}\n";
           Files.writeString(work.resolve("constant.frag"), constant);
           if (compile(constant, Stage.FRAGMENT, work.resolve("constant.frag.spv")) == null) {
             ok = false;
@@ -108,19 +123,26 @@ public final class BenchInputs {
           String size = sc == scene ? "time" : "count";
           Path inputs = work.resolve(o + "-" + size);
           Files.createDirectories(inputs);
-          RenderInputs in = RenderInputs.prepare(sc, w.vertex().shaderInterface(), w.shaderInterface(),
-              inputs, diagnostics);
+          RenderInputs in =
+              RenderInputs.prepare(
+                  sc, w.vertex().shaderInterface(), w.shaderInterface(), inputs, diagnostics);
           if (in == null || diagnostics.hasErrors()) {
-            System.err.println(name + ": " + diagnostics.list().stream().map(Diagnostic::format).toList());
+            System.err.println(
+                name + ": " + diagnostics.list().stream().map(Diagnostic::format).toList());
             ok = false;
             break;
           }
-          e.append(firstSize ? "" : ",").append("\n    ").append(q(size)).append(": {\"width\": ")
-              .append(sc.width()).append(", \"height\": ").append(sc.height());
+          e.append(firstSize ? "" : ",")
+              .append("\n    ")
+              .append(q(size))
+              .append(": {\"width\": ")
+              .append(sc.width())
+              .append(", \"height\": ")
+              .append(sc.height());
           firstSize = false;
           for (String s : shaders) {
-            List<String> a = in.arguments(vert, work.resolve(s + ".frag.spv"),
-                inputs.resolve(s + ".img"));
+            List<String> a =
+                in.arguments(vert, work.resolve(s + ".frag.spv"), inputs.resolve(s + ".img"));
             e.append(",\n      ").append(q(s)).append(": [");
             for (int i = 0; i < a.size(); i++) e.append(i == 0 ? "" : ", ").append(q(a.get(i)));
             e.append("]");
@@ -143,11 +165,11 @@ public final class BenchInputs {
   }
 
   /**
-   * The weaves measured: the default ({@code paper}), and each speed-against-accuracy option of
-   * the weaver alone, and all of them together ({@code fastest}).
+   * The weaves measured: the default ({@code paper}), and each speed-against-accuracy option of the
+   * weaver alone, and all of them together ({@code fastest}).
    */
-  static final List<String> CONFIGS = List.of("paper", "cheapest", "unguarded", "per-vertex",
-      "skip-renormalization", "fastest");
+  static final List<String> CONFIGS =
+      List.of("paper", "cheapest", "unguarded", "per-vertex", "skip-renormalization", "fastest");
 
   static WeaveRequest configure(String config, WeaveRequest r) {
     switch (config) {
@@ -162,7 +184,8 @@ public final class BenchInputs {
       case "skip-renormalization":
         return r.withRenormalizedVaryings(false);
       case "fastest":
-        return r.withOrder(SearchOrder.CHEAPEST).withVariants(List.of("unguarded", "per-vertex"))
+        return r.withOrder(SearchOrder.CHEAPEST)
+            .withVariants(List.of("unguarded", "per-vertex"))
             .withRenormalizedVaryings(false);
       default:
         throw new IllegalArgumentException(config);
@@ -172,8 +195,12 @@ public final class BenchInputs {
   private static Path compile(String glsl, Stage stage, Path file) throws IOException {
     GlslangValidator.Result r = new GlslangValidator().validate(glsl, Profile.VULKAN, stage);
     if (!r.accepted() || r.spirv() == null) {
-      System.err.println(file + ": glslang rejected the " + stage.name().toLowerCase(Locale.ROOT)
-          + " stage: " + r.output());
+      System.err.println(
+          file
+              + ": glslang rejected the "
+              + stage.name().toLowerCase(Locale.ROOT)
+              + " stage: "
+              + r.output());
       return null;
     }
     Files.write(file, r.spirv());

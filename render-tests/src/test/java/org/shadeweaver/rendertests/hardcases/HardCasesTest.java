@@ -32,14 +32,14 @@ import org.shadeweaver.source.Diagnostics;
  * The numerical hard cases of issue 5, rendered on lavapipe under the Khronos validation layer.
  * Groups 1-9 are full-screen sweeps ({@link Cases}): the library's atom bodies (guarded) and the
  * naive formulas (unguarded) at the same float inputs, compared per pixel with a double-precision
- * evaluation of the library's formula. Group 7 adds the mesh tangent generator on degenerate
- * meshes and bump-mapped renders down a sphere's pole; group 10 renders the Blinn-Phong scene at
- * scales 1e-4 and 1e4 against scale 1. The guarded code must have no NaN or Inf pixel and stay
- * within each case's tolerance; the unguarded numbers are reported, not asserted.
+ * evaluation of the library's formula. Group 7 adds the mesh tangent generator on degenerate meshes
+ * and bump-mapped renders down a sphere's pole; group 10 renders the Blinn-Phong scene at scales
+ * 1e-4 and 1e4 against scale 1. The guarded code must have no NaN or Inf pixel and stay within each
+ * case's tolerance; the unguarded numbers are reported, not asserted.
  *
- * <p>Writes {@code render-tests/target/hardcases/report.md}. With {@code -Dweaver.update=true}
- * it also copies it to {@code docs/HARD-CASES.md}; otherwise it checks that the checked-in copy
- * lists the same cases (the numbers may differ in the last digits on another CPU, so they are not
+ * <p>Writes {@code render-tests/target/hardcases/report.md}. With {@code -Dweaver.update=true} it
+ * also copies it to {@code docs/HARD-CASES.md}; otherwise it checks that the checked-in copy lists
+ * the same cases (the numbers may differ in the last digits on another CPU, so they are not
  * compared).
  */
 class HardCasesTest {
@@ -50,7 +50,13 @@ class HardCasesTest {
       new RenderJob.Options(RenderJob.defaultHarness(), 64, 64, 1, true);
 
   /** One report row, keyed by group and order. */
-  record Row(int group, String name, String pixels, String guarded, String unguarded, String cost,
+  record Row(
+      int group,
+      String name,
+      String pixels,
+      String guarded,
+      String unguarded,
+      String cost,
       String note) {}
 
   static final Map<String, Row> ROWS = new ConcurrentHashMap<>();
@@ -84,24 +90,52 @@ class HardCasesTest {
       }
     }
     int[] cost = Sweep.cost(c, work);
-    String costText = cost == null ? "spirv-opt missing"
-        : String.format(Locale.ROOT, "%+d (%d vs %d)", cost[0] - cost[1], cost[0], cost[1]);
-    ROWS.put(key, new Row(c.group(), c.name(), w + "x" + c.height(), cell(guarded), cell(unguarded),
-        costText, c.note()));
-    String where = guarded.worstNonFinite >= 0 ? describe(c, r, guarded.worstNonFinite)
-        : guarded.worst >= 0 ? describe(c, r, guarded.worst) : "";
-    assertEquals(0, guarded.nonFinite, c.id() + ": the library's code gave non-finite pixels, first "
-        + where);
-    assertTrue(guarded.maxScaled <= c.tolerance(), c.id() + ": the library's error "
-        + guarded.maxScaled + " exceeds " + c.tolerance() + " at " + where);
+    String costText =
+        cost == null
+            ? "spirv-opt missing"
+            : String.format(Locale.ROOT, "%+d (%d vs %d)", cost[0] - cost[1], cost[0], cost[1]);
+    ROWS.put(
+        key,
+        new Row(
+            c.group(),
+            c.name(),
+            w + "x" + c.height(),
+            cell(guarded),
+            cell(unguarded),
+            costText,
+            c.note()));
+    String where =
+        guarded.worstNonFinite >= 0
+            ? describe(c, r, guarded.worstNonFinite)
+            : guarded.worst >= 0 ? describe(c, r, guarded.worst) : "";
+    assertEquals(
+        0,
+        guarded.nonFinite,
+        c.id() + ": the library's code gave non-finite pixels, first " + where);
+    assertTrue(
+        guarded.maxScaled <= c.tolerance(),
+        c.id()
+            + ": the library's error "
+            + guarded.maxScaled
+            + " exceeds "
+            + c.tolerance()
+            + " at "
+            + where);
   }
 
   private static String describe(SweepCase c, Sweep.Rendered r, int i) {
     int x = i % c.width();
     int y = i / c.width();
     float[] in = r.inputs()[i];
-    return "pixel (" + x + ", " + y + "): inputs " + Arrays.toString(in) + ", got "
-        + Arrays.toString(r.image().pixel(x, y)) + ", expected "
+    return "pixel ("
+        + x
+        + ", "
+        + y
+        + "): inputs "
+        + Arrays.toString(in)
+        + ", got "
+        + Arrays.toString(r.image().pixel(x, y))
+        + ", expected "
         + Arrays.toString(c.reference().of(in));
   }
 
@@ -115,12 +149,18 @@ class HardCasesTest {
   static double[] tangents(double[] positions, double[] normals, double[] uvs, int[] indices)
       throws ReflectiveOperationException {
     Class<?> k = Class.forName("org.shadeweaver.render.TangentFrames");
-    Method m = k.getDeclaredMethod("compute", double[].class, double[].class, double[].class, int[].class);
+    Method m =
+        k.getDeclaredMethod("compute", double[].class, double[].class, double[].class, int[].class);
     m.setAccessible(true);
     return (double[]) m.invoke(null, positions, normals, uvs, indices);
   }
 
-  record Mesh(String name, double[] positions, double[] normals, double[] uvs, int[] indices,
+  record Mesh(
+      String name,
+      double[] positions,
+      double[] normals,
+      double[] uvs,
+      int[] indices,
       double expectedW) {}
 
   static List<Mesh> degenerateMeshes() {
@@ -130,15 +170,51 @@ class HardCasesTest {
     double[] uv = {0, 0, 1, 0, 1, 1, 0, 1};
     List<Mesh> m = new ArrayList<>();
     m.add(new Mesh("regular quad", quad, up, uv, two, 1));
-    m.add(new Mesh("mirrored UVs (u flipped)", quad, up, new double[] {1, 0, 0, 0, 0, 1, 1, 1}, two, -1));
-    m.add(new Mesh("zero-area UVs (all equal)", quad, up, new double[] {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5}, two, 1));
-    m.add(new Mesh("zero-area UVs (collinear)", quad, up, new double[] {0, 0, 0.5, 0.5, 1, 1, 0.25, 0.25}, two, 1));
-    m.add(new Mesh("UV area 1e-20", quad, up, new double[] {0, 0, 1e-10, 0, 1e-10, 1e-10, 0, 1e-10}, two, 1));
-    // dP/du along +X, and the vertex normals lie along +X too: the tangent is parallel to the normal.
-    m.add(new Mesh("tangent parallel to the normal", quad,
-        new double[] {1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0}, uv, two, Double.NaN));
-    m.add(new Mesh("zero tangent (collapsed positions)",
-        new double[] {0.3, 0.3, 0, 0.3, 0.3, 0, 0.3, 0.3, 0, 0.3, 0.3, 0}, up, uv, two, 1));
+    m.add(
+        new Mesh(
+            "mirrored UVs (u flipped)", quad, up, new double[] {1, 0, 0, 0, 0, 1, 1, 1}, two, -1));
+    m.add(
+        new Mesh(
+            "zero-area UVs (all equal)",
+            quad,
+            up,
+            new double[] {0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5},
+            two,
+            1));
+    m.add(
+        new Mesh(
+            "zero-area UVs (collinear)",
+            quad,
+            up,
+            new double[] {0, 0, 0.5, 0.5, 1, 1, 0.25, 0.25},
+            two,
+            1));
+    m.add(
+        new Mesh(
+            "UV area 1e-20",
+            quad,
+            up,
+            new double[] {0, 0, 1e-10, 0, 1e-10, 1e-10, 0, 1e-10},
+            two,
+            1));
+    // dP/du along +X, and the vertex normals lie along +X too: the tangent is parallel to the
+    // normal.
+    m.add(
+        new Mesh(
+            "tangent parallel to the normal",
+            quad,
+            new double[] {1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0},
+            uv,
+            two,
+            Double.NaN));
+    m.add(
+        new Mesh(
+            "zero tangent (collapsed positions)",
+            new double[] {0.3, 0.3, 0, 0.3, 0.3, 0, 0.3, 0.3, 0, 0.3, 0.3, 0},
+            up,
+            uv,
+            two,
+            1));
     m.add(new Mesh("zero normal", quad, new double[12], uv, two, Double.NaN));
     m.add(new Mesh("huge positions (1e30)", scaled(quad, 1e30), up, uv, two, 1));
     m.add(new Mesh("tiny positions (1e-30)", scaled(quad, 1e-30), up, uv, two, 1));
@@ -166,23 +242,46 @@ class HardCasesTest {
         double[] tv = {t[i * 4], t[i * 4 + 1], t[i * 4 + 2]};
         double[] nv = {m.normals()[i * 3], m.normals()[i * 3 + 1], m.normals()[i * 3 + 2]};
         double w = t[i * 4 + 3];
-        if (!(Double.isFinite(tv[0]) && Double.isFinite(tv[1]) && Double.isFinite(tv[2]) && Double.isFinite(w))) {
+        if (!(Double.isFinite(tv[0])
+            && Double.isFinite(tv[1])
+            && Double.isFinite(tv[2])
+            && Double.isFinite(w))) {
           nonFinite++;
           continue;
         }
         lengthError = Math.max(lengthError, Math.abs(D.length(tv) - 1));
         double nl = D.length(nv);
         if (nl > 0) orthogonality = Math.max(orthogonality, Math.abs(D.dot(tv, nv)) / nl);
-        if (Math.abs(w) != 1 || (!Double.isNaN(m.expectedW()) && w != m.expectedW())) handedness = false;
+        if (Math.abs(w) != 1 || (!Double.isNaN(m.expectedW()) && w != m.expectedW()))
+          handedness = false;
       }
-      ROWS.put(String.format(Locale.ROOT, "07-t%02d", k++), new Row(7, "TangentFrames: " + m.name(),
-          n + " vertices", Stats.num(lengthError) + " | - | " + nonFinite, "-", "-",
-          "max ||T| - 1| and non-finite count; max |T.N| = " + Stats.num(orthogonality)
-              + (handedness ? "; w = " + (Double.isNaN(m.expectedW()) ? "+-1" : (int) m.expectedW()) : "; w WRONG")));
+      ROWS.put(
+          String.format(Locale.ROOT, "07-t%02d", k++),
+          new Row(
+              7,
+              "TangentFrames: " + m.name(),
+              n + " vertices",
+              Stats.num(lengthError) + " | - | " + nonFinite,
+              "-",
+              "-",
+              "max ||T| - 1| and non-finite count; max |T.N| = "
+                  + Stats.num(orthogonality)
+                  + (handedness
+                      ? "; w = " + (Double.isNaN(m.expectedW()) ? "+-1" : (int) m.expectedW())
+                      : "; w WRONG")));
       if (nonFinite > 0 || lengthError > 1e-12 || orthogonality > 1e-12 || !handedness) {
-        failures.append('\n').append(m.name()).append(": non-finite ").append(nonFinite)
-            .append(", ||T|-1| ").append(lengthError).append(", |T.N| ").append(orthogonality)
-            .append(", handedness ").append(handedness ? "ok" : "wrong").append(' ')
+        failures
+            .append('\n')
+            .append(m.name())
+            .append(": non-finite ")
+            .append(nonFinite)
+            .append(", ||T|-1| ")
+            .append(lengthError)
+            .append(", |T.N| ")
+            .append(orthogonality)
+            .append(", handedness ")
+            .append(handedness ? "ok" : "wrong")
+            .append(' ')
             .append(Arrays.toString(t));
       }
     }
@@ -191,8 +290,15 @@ class HardCasesTest {
 
   // ------------------------------------------------------------------ groups 7 and 10: scenes
 
-  record SceneCase(int group, String name, Path tree, Path scene, Path baseline, Path naive,
-      double tolerance, String note) {}
+  record SceneCase(
+      int group,
+      String name,
+      Path tree,
+      Path scene,
+      Path baseline,
+      Path naive,
+      double tolerance,
+      String note) {}
 
   static final Path RESOURCES = Path.of("render-tests/src/test/resources/hardcases");
 
@@ -202,21 +308,45 @@ class HardCasesTest {
     Path naiveBlinn = RESOURCES.resolve("naive-blinn-phong.frag");
     Path naiveBump = RESOURCES.resolve("naive-bump-mapping.frag");
     return List.of(
-        new SceneCase(10, "Blinn-Phong scene at scale 1e-4", blinn, RESOURCES.resolve("scale-1e-4.scene"),
-            RESOURCES.resolve("scale-1.scene"), naiveBlinn, 2e-3,
+        new SceneCase(
+            10,
+            "Blinn-Phong scene at scale 1e-4",
+            blinn,
+            RESOURCES.resolve("scale-1e-4.scene"),
+            RESOURCES.resolve("scale-1.scene"),
+            naiveBlinn,
+            2e-3,
             "examples/blinn-phong/blinn-phong.tree, 64x64, every length times 1e-4; error against "
                 + "the woven render at scale 1 (unguarded: naive-blinn-phong.frag)"),
-        new SceneCase(10, "Blinn-Phong scene at scale 1e4", blinn, RESOURCES.resolve("scale-1e4.scene"),
-            RESOURCES.resolve("scale-1.scene"), naiveBlinn, 2e-3,
+        new SceneCase(
+            10,
+            "Blinn-Phong scene at scale 1e4",
+            blinn,
+            RESOURCES.resolve("scale-1e4.scene"),
+            RESOURCES.resolve("scale-1.scene"),
+            naiveBlinn,
+            2e-3,
             "as above, every length times 1e4"),
-        new SceneCase(7, "bump mapping down a sphere's pole", bump, RESOURCES.resolve("pole-bump.scene"),
-            null, naiveBump, 1.0 / 255,
+        new SceneCase(
+            7,
+            "bump mapping down a sphere's pole",
+            bump,
+            RESOURCES.resolve("pole-bump.scene"),
+            null,
+            naiveBump,
+            1.0 / 255,
             "examples/bump-mapping/bump-mapping.tree on a UV sphere seen along its axis (the pole "
                 + "vertices' tangent frames are degenerate); error of the woven render against "
                 + "examples/bump-mapping/reference.frag on the same inputs (unguarded: "
                 + "naive-bump-mapping.frag)"),
-        new SceneCase(7, "bump mapping down a mirrored sphere's pole", bump,
-            RESOURCES.resolve("pole-bump-mirrored.scene"), null, naiveBump, 1.0 / 255,
+        new SceneCase(
+            7,
+            "bump mapping down a mirrored sphere's pole",
+            bump,
+            RESOURCES.resolve("pole-bump-mirrored.scene"),
+            null,
+            naiveBump,
+            1.0 / 255,
             "as above with model scale -1,1,1 (mirrored geometry, handedness flipped)"));
   }
 
@@ -232,9 +362,11 @@ class HardCasesTest {
     return tests.stream();
   }
 
-  private static RenderJob.Outcome render(Path tree, Path scene, Path reference, Path work) throws IOException {
+  private static RenderJob.Outcome render(Path tree, Path scene, Path reference, Path work)
+      throws IOException {
     Diagnostics diagnostics = new Diagnostics();
-    RenderJob.Outcome o = RenderJob.render(WEAVER, tree, scene, reference, OPTIONS, work, diagnostics);
+    RenderJob.Outcome o =
+        RenderJob.render(WEAVER, tree, scene, reference, OPTIONS, work, diagnostics);
     assertNotNull(o, () -> diagnostics.list().stream().map(Diagnostic::format).toList().toString());
     return o;
   }
@@ -247,16 +379,26 @@ class HardCasesTest {
       expected = render(s.tree(), s.baseline(), null, work.resolve("baseline")).woven().image();
     } else {
       Path reference = s.tree().resolveSibling("reference.frag");
-      expected = render(s.tree(), s.scene(), reference, work.resolve("reference")).reference().image();
+      expected =
+          render(s.tree(), s.scene(), reference, work.resolve("reference")).reference().image();
     }
     Stats guarded = compare(o.woven().image(), expected);
     Stats unguarded = compare(o.reference().image(), expected);
     o.woven().image().writePng(work.resolve("guarded.png"), false);
     o.reference().image().writePng(work.resolve("unguarded.png"), false);
-    ROWS.put(key, new Row(s.group(), s.name(), expected.width() + "x" + expected.height() + " render",
-        cell(guarded), cell(unguarded), "-", s.note()));
+    ROWS.put(
+        key,
+        new Row(
+            s.group(),
+            s.name(),
+            expected.width() + "x" + expected.height() + " render",
+            cell(guarded),
+            cell(unguarded),
+            "-",
+            s.note()));
     assertEquals(0, guarded.nonFinite, s.name() + ": non-finite pixels in the woven render");
-    assertTrue(guarded.maxAbs <= s.tolerance(), s.name() + ": woven render differs by " + guarded.maxAbs);
+    assertTrue(
+        guarded.maxAbs <= s.tolerance(), s.name() + ": woven render differs by " + guarded.maxAbs);
   }
 
   private static Stats compare(RenderedImage a, RenderedImage b) {
@@ -272,14 +414,16 @@ class HardCasesTest {
 
   // ------------------------------------------------------------------ the report
 
-  static final Pattern CASE_LINE = Pattern.compile("^\\| (\\d+) \\| ([^|]+) \\|", Pattern.MULTILINE);
+  static final Pattern CASE_LINE =
+      Pattern.compile("^\\| (\\d+) \\| ([^|]+) \\|", Pattern.MULTILINE);
 
   @AfterAll
   static void writeReport() throws IOException {
     if (ROWS.isEmpty()) return;
     Map<String, Row> sorted = new TreeMap<>(ROWS);
     StringBuilder b = new StringBuilder();
-    b.append("""
+    b.append(
+        """
         # Numerical hard cases
 
         Generated by `render-tests/src/test/java/org/shadeweaver/rendertests/hardcases/HardCasesTest.java`
@@ -313,29 +457,47 @@ class HardCasesTest {
         | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |
         """);
     for (Row r : sorted.values()) {
-      b.append("| ").append(r.group()).append(" | ").append(r.name()).append(" | ").append(r.pixels())
-          .append(" | ").append(r.guarded()).append(" | ")
-          .append(r.unguarded().equals("-") ? "- | - | -" : r.unguarded()).append(" | ")
-          .append(r.cost()).append(" |\n");
+      b.append("| ")
+          .append(r.group())
+          .append(" | ")
+          .append(r.name())
+          .append(" | ")
+          .append(r.pixels())
+          .append(" | ")
+          .append(r.guarded())
+          .append(" | ")
+          .append(r.unguarded().equals("-") ? "- | - | -" : r.unguarded())
+          .append(" | ")
+          .append(r.cost())
+          .append(" |\n");
     }
     b.append("\n## Inputs and notes\n\n");
     for (Row r : sorted.values()) {
-      b.append("- **").append(r.group()).append(". ").append(r.name()).append("**: ").append(r.note())
+      b.append("- **")
+          .append(r.group())
+          .append(". ")
+          .append(r.name())
+          .append("**: ")
+          .append(r.note())
           .append('\n');
     }
     b.append(FIXES);
     Files.createDirectories(WORK);
     Path report = WORK.resolve("report.md");
     Files.writeString(report, b.toString());
-    boolean complete = sorted.size() == Cases.all().size() + sceneCases().size() + degenerateMeshes().size();
+    boolean complete =
+        sorted.size() == Cases.all().size() + sceneCases().size() + degenerateMeshes().size();
     if (Boolean.getBoolean("weaver.update")) {
       if (complete) Files.writeString(DOC, b.toString());
       return;
     }
-    if (!complete) return;   // a run of some of the cases only (-Dtest=...#method): no staleness check
+    if (!complete)
+      return; // a run of some of the cases only (-Dtest=...#method): no staleness check
     assertTrue(Files.exists(DOC), DOC + " is missing; regenerate it with -Dweaver.update=true");
-    assertEquals(caseNames(b.toString()), caseNames(Files.readString(DOC)), DOC
-        + " lists other cases than the test: regenerate it with -Dweaver.update=true");
+    assertEquals(
+        caseNames(b.toString()),
+        caseNames(Files.readString(DOC)),
+        DOC + " lists other cases than the test: regenerate it with -Dweaver.update=true");
   }
 
   private static List<String> caseNames(String markdown) {
@@ -349,7 +511,8 @@ class HardCasesTest {
    * The atoms this suite made the library fix, with the guarded numbers of the same cases before
    * the fix (measured with this test on lavapipe, llvmpipe Mesa 22.3.6, before the atoms changed).
    */
-  static final String FIXES = """
+  static final String FIXES =
+      """
 
       ## Atoms fixed for these cases
 
@@ -372,5 +535,4 @@ class HardCasesTest {
       degenerate frame gives a zero vector, which the normalizations now keep finite), and
       `TangentFrames` (finite unit tangents for every degenerate mesh tried).
       """;
-
 }

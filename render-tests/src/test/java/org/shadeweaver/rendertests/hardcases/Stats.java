@@ -14,8 +14,10 @@ final class Stats {
   int nonFinite;
   double maxAbs;
   double maxUlp;
+
   /** The largest error relative to max(1, |expected|): what a case's tolerance bounds. */
   double maxScaled;
+
   int worst = -1;
   int worstNonFinite = -1;
 
@@ -38,7 +40,8 @@ final class Stats {
 
   private static double error(float[] out, double[] ref, int channels) {
     double e = 0;
-    for (int c = 0; c < channels; c++) e = Math.max(e, Math.abs(out[c] - ref[c]) / Math.max(1, Math.abs(ref[c])));
+    for (int c = 0; c < channels; c++)
+      e = Math.max(e, Math.abs(out[c] - ref[c]) / Math.max(1, Math.abs(ref[c])));
     return Double.isNaN(e) ? Double.POSITIVE_INFINITY : e;
   }
 
@@ -71,7 +74,8 @@ final class Stats {
 
   String ulp() {
     if (pixels == nonFinite) return "-";
-    return maxUlp >= 1e6 ? String.format(Locale.ROOT, "%.1e", maxUlp)
+    return maxUlp >= 1e6
+        ? String.format(Locale.ROOT, "%.1e", maxUlp)
         : String.format(Locale.ROOT, "%.0f", Math.ceil(maxUlp));
   }
 }

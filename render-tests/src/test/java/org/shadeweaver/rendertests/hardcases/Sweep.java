@@ -24,31 +24,33 @@ import org.shadeweaver.render.WeaverRender;
 import org.shadeweaver.validate.GlslangValidator;
 
 /**
- * The full-screen sweep harness of the numerical hard cases: a hand-written GLSL 450 vertex
- * shader draws a full-screen quad, and a fragment shader evaluates the library's atom bodies
- * (taken from the atom files through {@link AtomLibrary}, each wrapped in a function) at inputs
- * read with {@code texelFetch} from float textures, one texel per pixel. The inputs are computed
- * once in Java as floats, so the GPU and the double-precision Java reference see the same bits.
- * The image is twice as wide as the input grid: the left half runs the guarded (library) code,
- * the right half the unguarded (naive) code, at the same inputs.
+ * The full-screen sweep harness of the numerical hard cases: a hand-written GLSL 450 vertex shader
+ * draws a full-screen quad, and a fragment shader evaluates the library's atom bodies (taken from
+ * the atom files through {@link AtomLibrary}, each wrapped in a function) at inputs read with
+ * {@code texelFetch} from float textures, one texel per pixel. The inputs are computed once in Java
+ * as floats, so the GPU and the double-precision Java reference see the same bits. The image is
+ * twice as wide as the input grid: the left half runs the guarded (library) code, the right half
+ * the unguarded (naive) code, at the same inputs.
  */
 final class Sweep {
   static final AtomLibrary LIBRARY = AtomLibrary.standard().library();
 
-  static final String VERTEX = """
+  static final String VERTEX =
+      """
       #version 450
       layout(location = %d) in %s position;
       void main(void) {
         gl_Position = vec4(position, 1.0);
       }
-      """.formatted(Attribute.POSITION.location(), Attribute.POSITION.glslType());
+      """
+          .formatted(Attribute.POSITION.location(), Attribute.POSITION.glslType());
 
   private Sweep() {}
 
   /**
-   * The body of atom {@code name} as a function {@code void atom_NAME(...)}: its params ({@code in},
-   * declaration order), then the globals its body reads ({@code in}, declaration order), then its
-   * returns ({@code out}).
+   * The body of atom {@code name} as a function {@code void atom_NAME(...)}: its params ({@code
+   * in}, declaration order), then the globals its body reads ({@code in}, declaration order), then
+   * its returns ({@code out}).
    */
   static String function(String name) {
     Atom a = LIBRARY.atom(name);
@@ -65,8 +67,17 @@ final class Sweep {
       }
     }
     for (Port p : a.returns()) args.add("out " + p.type().storage() + " " + p.name());
-    return "// atom " + name + " (" + a.position() + "), body verbatim\nvoid " + functionName(name)
-        + "(" + String.join(", ", args) + ") {\n" + a.body() + (a.body().endsWith("\n") ? "" : "\n")
+    return "// atom "
+        + name
+        + " ("
+        + a.position()
+        + "), body verbatim\nvoid "
+        + functionName(name)
+        + "("
+        + String.join(", ", args)
+        + ") {\n"
+        + a.body()
+        + (a.body().endsWith("\n") ? "" : "\n")
         + "}\n";
   }
 
@@ -82,34 +93,53 @@ final class Sweep {
     s.append("#define texture2D texture\n#define textureCube texture\n");
     s.append("#define VARIANT ").append(variant).append('\n');
     for (int i = 0; i < c.inputVectors(); i++) {
-      s.append("layout(set = ").append(HarnessInterface.DESCRIPTOR_SET).append(", binding = ")
-          .append(HarnessInterface.FIRST_SAMPLER_BINDING + i).append(") uniform sampler2D inputTex")
-          .append(i).append(";\n");
+      s.append("layout(set = ")
+          .append(HarnessInterface.DESCRIPTOR_SET)
+          .append(", binding = ")
+          .append(HarnessInterface.FIRST_SAMPLER_BINDING + i)
+          .append(") uniform sampler2D inputTex")
+          .append(i)
+          .append(";\n");
     }
     for (SweepCase.Sampler t : c.samplers()) {
-      s.append("layout(set = ").append(HarnessInterface.DESCRIPTOR_SET).append(", binding = ")
-          .append(t.binding()).append(") uniform ")
-          .append(t.texture().isCube() ? "samplerCube " : "sampler2D ").append(t.name()).append(";\n");
+      s.append("layout(set = ")
+          .append(HarnessInterface.DESCRIPTOR_SET)
+          .append(", binding = ")
+          .append(t.binding())
+          .append(") uniform ")
+          .append(t.texture().isCube() ? "samplerCube " : "sampler2D ")
+          .append(t.name())
+          .append(";\n");
     }
     s.append("layout(location = 0) out vec4 fragColor;\n\n");
     Set<String> routines = new LinkedHashSet<>();
     for (String atom : c.atoms()) routines.addAll(LIBRARY.atom(atom).routines());
     for (String r : routines) s.append(LIBRARY.routine(r).body()).append('\n');
     for (String atom : c.atoms()) s.append(function(atom)).append('\n');
-    if (!c.naive().isBlank()) s.append("// unguarded (naive) code\n").append(c.naive()).append('\n');
+    if (!c.naive().isBlank())
+      s.append("// unguarded (naive) code\n").append(c.naive()).append('\n');
     s.append("void main(void) {\n");
     s.append("    ivec2 px = ivec2(gl_FragCoord.xy);\n");
     s.append("    ivec2 ip = ivec2(px.x % ").append(c.width()).append(", px.y);\n");
     for (int i = 0; i < 4; i++) {
-      s.append("    vec4 in").append(i).append(" = ")
+      s.append("    vec4 in")
+          .append(i)
+          .append(" = ")
           .append(i < c.inputVectors() ? "texelFetch(inputTex" + i + ", ip, 0)" : "vec4(0.0)")
           .append(";\n");
     }
     s.append("    vec4 result = vec4(0.0);\n");
-    s.append("#if VARIANT == 0\n    if (px.x < ").append(c.width()).append(") {\n")
-        .append(indent(c.guarded())).append("    } else {\n").append(indent(c.unguarded()))
-        .append("    }\n#elif VARIANT == 1\n    {\n").append(indent(c.guarded()))
-        .append("    }\n#else\n    {\n").append(indent(c.unguarded())).append("    }\n#endif\n");
+    s.append("#if VARIANT == 0\n    if (px.x < ")
+        .append(c.width())
+        .append(") {\n")
+        .append(indent(c.guarded()))
+        .append("    } else {\n")
+        .append(indent(c.unguarded()))
+        .append("    }\n#elif VARIANT == 1\n    {\n")
+        .append(indent(c.guarded()))
+        .append("    }\n#else\n    {\n")
+        .append(indent(c.unguarded()))
+        .append("    }\n#endif\n");
     s.append("    fragColor = result;\n}\n");
     return s.toString();
   }
@@ -142,13 +172,16 @@ final class Sweep {
       for (int p = 0; p < w * h; p++) System.arraycopy(inputs[p], i * 4, texels, p * 4, 4);
       Path file = work.resolve("input" + i + ".tex");
       new Texture(w, h, 1, texels).write(file);
-      args.addAll(List.of("--texture", (HarnessInterface.FIRST_SAMPLER_BINDING + i) + ":2d:" + file));
+      args.addAll(
+          List.of("--texture", (HarnessInterface.FIRST_SAMPLER_BINDING + i) + ":2d:" + file));
     }
     for (SweepCase.Sampler t : c.samplers()) {
       Path file = work.resolve("tex-" + t.name() + ".tex");
       t.texture().write(file);
-      args.addAll(List.of("--texture", t.binding() + ":" + (t.texture().isCube() ? "cube" : "2d")
-          + ":" + file));
+      args.addAll(
+          List.of(
+              "--texture",
+              t.binding() + ":" + (t.texture().isCube() ? "cube" : "2d") + ":" + file));
     }
     String frag = fragment(c, 0);
     Files.writeString(work.resolve("sweep.frag"), frag);
@@ -157,22 +190,46 @@ final class Sweep {
     Path mesh = work.resolve("quad.bin");
     writeQuad(mesh);
     Path out = work.resolve("sweep.img");
-    List<String> all = new ArrayList<>(List.of("--vert", vs.toString(), "--frag", fs.toString(),
-        "--mesh", mesh.toString(), "--out", out.toString(), "--width", Integer.toString(2 * w),
-        "--height", Integer.toString(h), "--clear", "0,0,0,0", "--validation"));
+    List<String> all =
+        new ArrayList<>(
+            List.of(
+                "--vert",
+                vs.toString(),
+                "--frag",
+                fs.toString(),
+                "--mesh",
+                mesh.toString(),
+                "--out",
+                out.toString(),
+                "--width",
+                Integer.toString(2 * w),
+                "--height",
+                Integer.toString(h),
+                "--clear",
+                "0,0,0,0",
+                "--validation"));
     all.addAll(args);
     WeaverRender.Result r = new WeaverRender(RenderJob.defaultHarness()).run(all, 120);
     if (!r.ok()) {
-      throw new IOException("weaver-render failed (exit " + r.exitCode() + ") for " + c.id() + ":\n"
-          + r.output() + "\n" + frag);
+      throw new IOException(
+          "weaver-render failed (exit "
+              + r.exitCode()
+              + ") for "
+              + c.id()
+              + ":\n"
+              + r.output()
+              + "\n"
+              + frag);
     }
     return new Rendered(RenderedImage.read(out), inputs, frag);
   }
 
   static Path compile(String glsl, String stage, Path out) throws IOException {
-    GlslangValidator.Result r = new GlslangValidator().validate(glsl, List.of("-V", "-S", stage), true);
+    GlslangValidator.Result r =
+        new GlslangValidator().validate(glsl, List.of("-V", "-S", stage), true);
     if (!r.accepted() || r.spirv() == null) {
-      throw new IOException("glslang rejected the " + stage + " shader:\n" + r.output() + "\n" + numbered(glsl));
+      throw new IOException(
+          "glslang rejected the " + stage + " shader:\n" + r.output() + "\n" + numbered(glsl));
     }
     Files.write(out, r.spirv());
     return out;
@@ -181,7 +238,8 @@ final class Sweep {
   private static String numbered(String s) {
     StringBuilder b = new StringBuilder();
     String[] lines = s.split("\n");
-    for (int i = 0; i < lines.length; i++) b.append(i + 1).append(": ").append(lines[i]).append('\n');
+    for (int i = 0; i < lines.length; i++)
+      b.append(i + 1).append(": ").append(lines[i]).append('\n');
     return b.toString();
   }
 
@@ -199,14 +257,15 @@ final class Sweep {
   }
 
   private static void put(float[] vertices, int vertex, Attribute a, float... values) {
-    if (values.length != a.components()) throw new IllegalArgumentException(a + ": " + values.length);
+    if (values.length != a.components())
+      throw new IllegalArgumentException(a + ": " + values.length);
     System.arraycopy(values, 0, vertices, vertex * Mesh.STRIDE + a.offset(), values.length);
   }
 
   /**
    * The guard's cost: each variant's fragment shader alone compiled with glslang, optimized with
-   * {@code spirv-opt -O}, and its instructions inside function bodies counted (labels, function
-   * and parameter declarations left out). Returns {guarded, unguarded}, or null without spirv-opt.
+   * {@code spirv-opt -O}, and its instructions inside function bodies counted (labels, function and
+   * parameter declarations left out). Returns {guarded, unguarded}, or null without spirv-opt.
    */
   static int[] cost(SweepCase c, Path work) throws IOException {
     int[] out = new int[2];
@@ -221,8 +280,10 @@ final class Sweep {
 
   static boolean spirvOpt(Path in, Path out) throws IOException {
     String exe = System.getenv().getOrDefault("SPIRV_OPT", "spirv-opt");
-    ProcessBuilder pb = new ProcessBuilder(exe, "-O", in.toString(), "-o", out.toString())
-        .redirectErrorStream(true).redirectOutput(ProcessBuilder.Redirect.DISCARD);
+    ProcessBuilder pb =
+        new ProcessBuilder(exe, "-O", in.toString(), "-o", out.toString())
+            .redirectErrorStream(true)
+            .redirectOutput(ProcessBuilder.Redirect.DISCARD);
     try {
       Process p = pb.start();
       if (!p.waitFor(60, TimeUnit.SECONDS)) {
@@ -238,7 +299,9 @@ final class Sweep {
     }
   }
 
-  /** Instructions inside functions, without OpFunction, OpFunctionParameter, OpLabel, OpFunctionEnd. */
+  /**
+   * Instructions inside functions, without OpFunction, OpFunctionParameter, OpLabel, OpFunctionEnd.
+   */
   static int countInstructions(byte[] spirv) {
     ByteBuffer b = ByteBuffer.wrap(spirv).order(ByteOrder.LITTLE_ENDIAN);
     int words = spirv.length / 4;
