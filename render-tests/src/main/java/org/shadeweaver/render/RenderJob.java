@@ -8,6 +8,7 @@ import java.util.Collections;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
+import java.util.function.UnaryOperator;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.shadeweaver.WeaveRequest;
@@ -18,7 +19,6 @@ import org.shadeweaver.emit.Profile;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
-import org.shadeweaver.space.CostOrder;
 import org.shadeweaver.space.SpaceModel;
 import org.shadeweaver.validate.GlslangValidator;
 
@@ -39,7 +39,8 @@ public final class RenderJob {
    * @param width the image size, or 0 for the scene's
    * @param unitary transforms declared unitary instead of the scene's {@code unitary} statement, or
    *     null to take the scene's
-   * @param costOrder how space inference ranks programs, or null for the default
+   * @param weaving the weave options the command line gives (variants, coercion order, cost order),
+   *     applied to every weave of the render
    */
   public record Options(
       Path harness,
@@ -48,19 +49,20 @@ public final class RenderJob {
       int frames,
       boolean validation,
       Set<String> unitary,
-      CostOrder costOrder) {
+      UnaryOperator<WeaveRequest> weaving) {
     public Options {
       unitary = unitary == null ? null : Collections.unmodifiableSet(new LinkedHashSet<>(unitary));
+      weaving = weaving == null ? UnaryOperator.identity() : weaving;
     }
 
-    /** The scene's unitary transforms, the default cost order. */
+    /** The scene's unitary transforms and the default weave options. */
     public Options(Path harness, int width, int height, int frames, boolean validation) {
-      this(harness, width, height, frames, validation, null, null);
+      this(harness, width, height, frames, validation, null, UnaryOperator.identity());
     }
 
     /** These options with {@code codes} declared unitary instead of the scene's statement. */
     public Options withUnitary(Set<String> codes) {
-      return new Options(harness, width, height, frames, validation, codes, costOrder);
+      return new Options(harness, width, height, frames, validation, codes, weaving);
     }
   }
 
@@ -164,11 +166,17 @@ public final class RenderJob {
     return referenceFrame == null ? null : new Outcome(wovenFrame, referenceFrame, woven);
   }
 
-  /** The weave a render asks for: both stages, Vulkan, the declared spaces. */
+  /**
+   * The weave a render asks for: the weave options given (variants, coercion order, ...), both
+   * stages, Vulkan, the declared spaces (the scene's, or the options' unitary transforms).
+   */
   public static WeaveRequest request(Path tree, SpaceModel spaces, Options options) {
-    WeaveRequest r =
-        WeaveRequest.of(tree).withProfile(Profile.VULKAN).withVertexStage(true).withSpaces(spaces);
-    return options.costOrder() == null ? r : r.withCostOrder(options.costOrder());
+    return options
+        .weaving()
+        .apply(WeaveRequest.of(tree))
+        .withProfile(Profile.VULKAN)
+        .withVertexStage(true)
+        .withSpaces(spaces);
   }
 
   /** A hand-written fragment shader with the woven vertex stage and the woven inputs. */

@@ -22,7 +22,7 @@ import picocli.CommandLine.ParentCommand;
 final class CheckCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
-  @Mixin SpaceOptions spaces;
+  @Mixin WeaveOptions weaving;
 
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
@@ -38,11 +38,11 @@ final class CheckCommand implements Callable<Integer> {
   public Integer call() {
     Report report = new Report(parent.err);
     AtomLibrary library = options.load(report);
-    if (library == null) return report.finish();
+    if (library == null || !weaving.knownVariants(library, report)) return report.finish();
     report.add(
         new Weaver(library)
             .weave(
-                spaces.apply(WeaveRequest.of(tree)).withImports(ImportPolicy.searching(includes)))
+                weaving.apply(WeaveRequest.of(tree)).withImports(ImportPolicy.searching(includes)))
             .diagnostics());
     return report.finish();
   }

@@ -2,7 +2,6 @@ package org.shadeweaver.cli;
 
 import java.io.IOException;
 import java.nio.file.Path;
-import java.util.LinkedHashSet;
 import java.util.concurrent.Callable;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
@@ -26,7 +25,7 @@ import picocli.CommandLine.ParentCommand;
 final class GoldenCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
-  @Mixin SpaceOptions spaces;
+  @Mixin WeaveOptions weaving;
 
   @Parameters(paramLabel = "DIR", description = "The folder of trees.")
   Path dir;
@@ -49,7 +48,9 @@ final class GoldenCommand implements Callable<Integer> {
   public Integer call() throws IOException {
     Report diagnostics = new Report(parent.err);
     AtomLibrary library = options.load(diagnostics);
-    if (library == null) return diagnostics.finish();
+    if (library == null || !weaving.knownVariants(library, diagnostics)) {
+      return diagnostics.finish();
+    }
     // --unitary replaces every scene's own unitary statement; without it each scene's holds.
     GoldenRun.Report r =
         GoldenRun.run(
@@ -62,8 +63,8 @@ final class GoldenCommand implements Callable<Integer> {
                 0,
                 1,
                 validationLayer,
-                spaces.unitary.isEmpty() ? null : new LinkedHashSet<>(spaces.unitary),
-                spaces.costOrder),
+                weaving.unitaryOrNull(),
+                weaving::apply),
             report);
     // Nothing on stdout unless every image matches: a failing command prints to stderr only.
     for (GoldenRun.Result x : r.results()) {

@@ -3,7 +3,6 @@ package org.shadeweaver.cli;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.LinkedHashSet;
 import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import org.shadeweaver.Weaver;
@@ -30,7 +29,7 @@ import picocli.CommandLine.ParentCommand;
 final class RenderCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
-  @Mixin SpaceOptions spaces;
+  @Mixin WeaveOptions weaving;
 
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
@@ -98,7 +97,9 @@ final class RenderCommand implements Callable<Integer> {
     }
     Report diagnostics = new Report(parent.err);
     AtomLibrary library = options.load(diagnostics);
-    if (library == null) return diagnostics.finish();
+    if (library == null || !weaving.knownVariants(library, diagnostics)) {
+      return diagnostics.finish();
+    }
     Diagnostics d = new Diagnostics();
     Path work = Files.createTempDirectory("weaver-render");
     RenderJob.Options job =
@@ -108,8 +109,8 @@ final class RenderCommand implements Callable<Integer> {
             height,
             frames,
             validationLayer,
-            spaces.unitary.isEmpty() ? null : new LinkedHashSet<>(spaces.unitary),
-            spaces.costOrder);
+            weaving.unitaryOrNull(),
+            weaving::apply);
     RenderJob.Outcome o =
         RenderJob.render(
             new Weaver(library),

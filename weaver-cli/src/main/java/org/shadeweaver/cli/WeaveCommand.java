@@ -7,7 +7,6 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import java.util.TreeSet;
 import java.util.concurrent.Callable;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.WeaveResult;
@@ -17,7 +16,6 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Routine;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.emit.Profile;
-import org.shadeweaver.search.SearchOrder;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
@@ -39,7 +37,7 @@ import picocli.CommandLine.TypeConversionException;
 final class WeaveCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
-  @Mixin SpaceOptions spaces;
+  @Mixin WeaveOptions weaving;
 
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
@@ -59,30 +57,6 @@ final class WeaveCommand implements Callable<Integer> {
 
   @Option(names = "--validate", description = "Check the shader with glslangValidator.")
   boolean validate;
-
-  @Option(
-      names = "--coercion-order",
-      paramLabel = "ORDER",
-      converter = OrderConverter.class,
-      description =
-          "paper (fewest steps, then lowest cost; default) or cheapest (lowest cost, then fewest steps).")
-  SearchOrder order = SearchOrder.PAPER;
-
-  @Option(
-      names = "--variant",
-      paramLabel = "NAME",
-      description =
-          "Use the NAME variant of atoms where one exists (Atom@NAME), trading accuracy for"
-              + " speed: unguarded (numerics without guards), per-vertex (view and light vectors per"
-              + " vertex); repeatable, the first listed wins.")
-  java.util.List<String> variants = new java.util.ArrayList<>();
-
-  @Option(
-      names = "--skip-renormalization",
-      description =
-          "Trust unit varyings as unit after interpolation instead of renormalizing them"
-              + " per pixel (cheaper; interpolation shortens them between vertices).")
-  boolean skipRenormalization;
 
   @Option(
       names = "--interface",
@@ -121,7 +95,7 @@ final class WeaveCommand implements Callable<Integer> {
     if (!distinct(outputs, report)) return report.finish();
     AtomLibrary library = options.load(report);
     if (library == null) return report.finish();
-    if (!knownVariants(library, report)) return report.finish();
+    if (!weaving.knownVariants(library, report)) return report.finish();
     Set<Path> read = new LinkedHashSet<>();
     read.add(tree);
     ImportPolicy searching = ImportPolicy.searching(includes);
@@ -134,13 +108,10 @@ final class WeaveCommand implements Callable<Integer> {
     WeaveResult result =
         new Weaver(library)
             .weave(
-                spaces
+                weaving
                     .apply(WeaveRequest.of(tree))
                     .withProfile(profile)
-                    .withOrder(order)
                     .withVertexStage(vertexFile != null)
-                    .withVariants(variants)
-                    .withRenormalizedVaryings(!skipRenormalization)
                     .withImports(recording));
     report.add(result.diagnostics());
     if (!result.succeeded()) return report.finish();
@@ -234,31 +205,6 @@ final class WeaveCommand implements Callable<Integer> {
     return !d.hasErrors();
   }
 
-  /** Every --variant names a variant some loaded atom has ({@code Atom@NAME}). */
-  private boolean knownVariants(AtomLibrary library, Report report) {
-    Set<String> known = new TreeSet<>();
-    for (Atom a : library.atoms()) {
-      int at = a.name().lastIndexOf(AtomLibrary.VARIANT);
-      if (at >= 0) known.add(a.name().substring(at + AtomLibrary.VARIANT.length()));
-    }
-    known.remove(AtomLibrary.VERTEX_STAGE_VARIANT);
-    Diagnostics d = new Diagnostics();
-    for (String v : variants) {
-      if (!known.contains(v)) {
-        d.error(
-            DiagnosticCode.USAGE_UNKNOWN_VARIANT,
-            Position.synthetic("command line"),
-            "--variant '"
-                + v
-                + "' is no variant of the loaded atoms ("
-                + (known.isEmpty() ? "they have none" : "they have " + String.join(", ", known))
-                + ")");
-      }
-    }
-    report.add(d.list());
-    return !d.hasErrors();
-  }
-
   private void validate(String glsl, Stage stage, Report report) {
     GlslangValidator.Result check = new GlslangValidator().validate(glsl, profile, stage);
     Diagnostics d = new Diagnostics();
@@ -293,17 +239,6 @@ final class WeaveCommand implements Callable<Integer> {
             "unknown profile '" + value + "' (glsl110, glsl330, vulkan)");
       }
       return p;
-    }
-  }
-
-  static final class OrderConverter implements ITypeConverter<SearchOrder> {
-    @Override
-    public SearchOrder convert(String value) {
-      SearchOrder o = SearchOrder.named(value);
-      if (o == null)
-        throw new TypeConversionException(
-            "unknown coercion order '" + value + "' (paper, cheapest)");
-      return o;
     }
   }
 }
