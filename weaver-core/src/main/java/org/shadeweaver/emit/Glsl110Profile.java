@@ -2,17 +2,11 @@ package org.shadeweaver.emit;
 
 import java.util.List;
 import java.util.Map;
-import org.shadeweaver.atoms.Stage;
 
 /** GLSL 1.10, the AST paper's dialect: {@code attribute}, {@code varying}, {@code gl_FragColor}. */
 final class Glsl110Profile extends Profile {
   Glsl110Profile() {
     super("glsl110", "#version 110", Map.of(), List.of("-S", "frag"));
-  }
-
-  @Override
-  public boolean usesBlocks() {
-    return false;
   }
 
   @Override
@@ -33,26 +27,6 @@ final class Glsl110Profile extends Profile {
   @Override
   boolean declaresColorOutput() {
     return false;
-  }
-
-  @Override
-  String uniformsOpen(Stage stage, int binding) {
-    return "";
-  }
-
-  @Override
-  String uniformPrefix() {
-    return "uniform ";
-  }
-
-  @Override
-  String uniformsClose() {
-    return "";
-  }
-
-  @Override
-  String samplerPrefix(int binding) {
-    return "uniform ";
   }
 
   @Override

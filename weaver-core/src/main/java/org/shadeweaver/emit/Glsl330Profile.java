@@ -1,7 +1,6 @@
 package org.shadeweaver.emit;
 
 import java.util.List;
-import org.shadeweaver.atoms.Stage;
 
 /**
  * GLSL 3.30 core: {@code in}/{@code out}, a declared color output, attributes at their mesh
@@ -14,11 +13,6 @@ sealed class Glsl330Profile extends Profile permits VulkanProfile {
 
   Glsl330Profile(String name, String versionLine, List<String> validatorArguments) {
     super(name, versionLine, renamedBuiltins(), validatorArguments);
-  }
-
-  @Override
-  public boolean usesBlocks() {
-    return false;
   }
 
   @Override
@@ -39,26 +33,6 @@ sealed class Glsl330Profile extends Profile permits VulkanProfile {
   @Override
   boolean declaresColorOutput() {
     return true;
-  }
-
-  @Override
-  String uniformsOpen(Stage stage, int binding) {
-    return "";
-  }
-
-  @Override
-  String uniformPrefix() {
-    return "uniform ";
-  }
-
-  @Override
-  String uniformsClose() {
-    return "";
-  }
-
-  @Override
-  String samplerPrefix(int binding) {
-    return "uniform ";
   }
 
   @Override

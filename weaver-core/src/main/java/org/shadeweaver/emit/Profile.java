@@ -95,7 +95,9 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
   }
 
   /** True when plain uniforms live in a std140 block and resources have bindings (Vulkan). */
-  public abstract boolean usesBlocks();
+  public boolean usesBlocks() {
+    return false;
+  }
 
   /** True when vertex attributes are declared at their mesh-layout locations. */
   abstract boolean locatesAttributes();
@@ -109,17 +111,25 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
   /** True when the color output is a declared variable at location 0. */
   abstract boolean declaresColorOutput();
 
-  /** The lines that open a stage's uniforms (a block header), or "". */
-  abstract String uniformsOpen(Stage stage, int binding);
+  /** The lines that open a stage's uniforms (a block header), or "" (plain uniforms). */
+  String uniformsOpen(Stage stage, int binding) {
+    return "";
+  }
 
   /** What precedes a plain uniform's type in its declaration. */
-  abstract String uniformPrefix();
+  String uniformPrefix() {
+    return "uniform ";
+  }
 
   /** The line that closes what {@link #uniformsOpen} opened, or "". */
-  abstract String uniformsClose();
+  String uniformsClose() {
+    return "";
+  }
 
   /** What precedes a sampler's type: {@code uniform}, with a binding where the profile has one. */
-  abstract String samplerPrefix(int binding);
+  String samplerPrefix(int binding) {
+    return "uniform ";
+  }
 
   /** What precedes a stage input's type; {@code location} -1 when it has none. */
   abstract String inputPrefix(boolean attribute, int location, boolean flat);
