@@ -15,13 +15,15 @@ import org.shadeweaver.tree.TreeNode;
 
 /**
  * Kahn's topological sort that, among ready nodes, always takes the one declared first, so the
- * order (and with it every node id and the output) depends only on the tree file. Reports cycles,
- * and drops (with a warning) nodes the output does not depend on.
+ * order (and with it every node id and the output) depends only on the tree file, and drops (with a
+ * warning) nodes the output does not depend on. Cycles are reported earlier, by TreeChecker.
  */
 public final class TopologicalSorter {
   private TopologicalSorter() {}
 
-  /** The nodes the output depends on, the output last; empty after reporting a cycle. */
+  /**
+   * The nodes the output depends on, the output last (the tree is acyclic: TreeChecker says so).
+   */
   public static List<TreeNode> sort(ShadeTree tree, String outputId, Diagnostics diagnostics) {
     List<TreeNode> nodes = tree.nodes();
     Map<String, Integer> index = new HashMap<>();
@@ -50,8 +52,8 @@ public final class TopologicalSorter {
       for (int c : children.get(n)) if (--indegree[c] == 0) ready.add(c);
     }
     if (order.size() < nodes.size()) {
-      reportCycle(tree, index, parents, indegree, diagnostics);
-      return List.of();
+      // TreeChecker.checkStructure reports every cycle, and weaving stops there.
+      throw new IllegalStateException("a cycle reached the sort; the tree checker reports them");
     }
     boolean[] needed = new boolean[nodes.size()];
     Deque<Integer> work = new ArrayDeque<>();
@@ -85,52 +87,5 @@ public final class TopologicalSorter {
     sorted.remove(nodes.get(out));
     sorted.add(nodes.get(out));
     return sorted;
-  }
-
-  /** Walks the unsorted remainder (every node there has a parent there) back to a repeat. */
-  private static void reportCycle(
-      ShadeTree tree,
-      Map<String, Integer> index,
-      List<List<Integer>> parents,
-      int[] indegree,
-      Diagnostics diagnostics) {
-    List<TreeNode> nodes = tree.nodes();
-    int start = -1;
-    for (int i = 0; i < nodes.size() && start < 0; i++) if (indegree[i] > 0) start = i;
-    List<Integer> path = new ArrayList<>();
-    Map<Integer, Integer> seen = new HashMap<>();
-    int n = start;
-    while (!seen.containsKey(n)) {
-      seen.put(n, path.size());
-      path.add(n);
-      int nextNode = -1;
-      for (int c : parents.get(n)) {
-        if (indegree[c] > 0) {
-          nextNode = c;
-          break;
-        }
-      }
-      n = nextNode;
-    }
-    List<Integer> cycle = new ArrayList<>(path.subList(seen.get(n), path.size()));
-    java.util.Collections.reverse(cycle);
-    // Start the message at the node declared first, so it reads in the file's order.
-    java.util.Collections.rotate(cycle, -cycle.indexOf(java.util.Collections.min(cycle)));
-    StringBuilder text = new StringBuilder();
-    for (int c : cycle) text.append("'").append(nodes.get(c).id()).append("' -> ");
-    text.append("'").append(nodes.get(cycle.get(0)).id()).append("'");
-    Arrow at = null;
-    for (Arrow a : tree.arrows()) {
-      Integer from = index.get(a.from().node());
-      Integer to = index.get(a.to().node());
-      if (from != null && to != null && cycle.contains(from) && cycle.contains(to)) {
-        at = a;
-        break;
-      }
-    }
-    diagnostics.error(
-        DiagnosticCode.TREE_CYCLE,
-        at == null ? nodes.get(start).position() : at.from().position(),
-        "the arrows make a cycle: " + text);
   }
 }
