@@ -47,14 +47,13 @@ layout(location = 0) out vec4 fragColor;
 // routine refractOrReflect
 // Snell refraction of unit I about unit N with index ratio eta. Past the critical angle, where
 // the paper's routine returned zero, this returns the total internal reflection instead, so the
-// result is always a unit vector that a lookup or a normalize can take.
+// result is always a unit vector that a lookup or a normalize can take. Written as -dot(I, N)
+// (one negation, and the same dot(I, N) as Fresnel's, so the compiler computes it once) and as
+// one selection without an early return.
 vec3 refractOrReflect(vec3 I, vec3 N, float eta) {
-    float cosI = dot(-I, N);
+    float cosI = -dot(I, N);
     float cosT2 = 1.0 - eta * eta * (1.0 - cosI * cosI);
-    if (cosT2 <= 0.0) {
-        return reflect(I, N);
-    }
-    return eta * I + (eta * cosI - sqrt(cosT2)) * N;
+    return cosT2 > 0.0 ? eta * I + (eta * cosI - sqrt(cosT2)) * N : reflect(I, N);
 }
 
 void main(void) {
