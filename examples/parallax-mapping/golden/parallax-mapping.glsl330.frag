@@ -117,17 +117,16 @@ vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     toEye_t = vUnit_18;
     {
 const int layers = 32;
-float layerDepth = 1.0 / float(layers);
 // Texture shift per layer: the ray goes away from the eye as it goes down.
-vec2 layerShift = toEye_t.xy / max(toEye_t.z, 0.1) * bumpScale * layerDepth;
+vec2 layerShift = toEye_t.xy / max(toEye_t.z, 0.1) * bumpScale / float(layers);
 vec2 previousCoo = marchCoo;
 float previousGap = 0.0;
 bool hit = false;
 occludedCoo = marchCoo;
 for (int i = 0; i <= layers; i++) {
     vec2 sampleCoo = marchCoo - layerShift * float(i);
-    // gap > 0: the ray is still above the height field.
-    float gap = (1.0 - texture2D(heightTex, sampleCoo).a) - layerDepth * float(i);
+    // gap > 0: the ray is still above the height field at layer depth i / layers.
+    float gap = 1.0 - texture2D(heightTex, sampleCoo).a - float(i) / float(layers);
     if (!hit && gap <= 0.0) {
         // previousGap > 0 >= gap, so the denominator is positive (layer 0 hits at once).
         float t = i == 0 ? 1.0 : previousGap / (previousGap - gap);
