@@ -15,6 +15,8 @@
 #define VEC3_W_NOR vec3
 #define VEC3_U_W_NOR vec3
 #define VEC3_U_W_VEC vec3
+#define VEC3_TEX vec3
+#define BOOL bool
 #define VEC4_RGB vec4
 
 uniform MAT4_O2W_NOR matNorO2W;
@@ -39,12 +41,12 @@ void main(void) {
     VEC4_O_NOR nor4Tmp;
     VEC4_O_NOR nor4_o;
     VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_15;
-    VEC3_W_NOR nor3Tmp_15;
+    VEC4_W_NOR nor4Tmp_16;
+    VEC3_W_NOR nor3Tmp_16;
     VEC3_W_NOR n;
     VEC3_U_W_NOR nUnit;
-    VEC3_W_VEC v_18;
-    VEC3_U_W_VEC vUnit_18;
+    VEC3_W_VEC v_19;
+    VEC3_U_W_VEC vUnit_19;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
     VEC3_W_VEC toLight_1;
@@ -61,22 +63,27 @@ void main(void) {
     VEC3_RGB rgbA_4;
     VEC3_RGB rgbB_4;
     VEC3_RGB rgbSum_4;
-    VEC4_TEX lightTexCoo_5;
+    VEC4_TEX lightTexCoo;
+    VEC3_TEX lightCoo;
+    BOOL inLight;
+    VEC3_TEX slideCoo;
+    BOOL onSlide;
     VEC3_RGB projected;
     VEC3_RGB rgbX;
     VEC3_RGB rgbY;
     VEC3_RGB rgbProduct;
-    VEC4_TEX lightTexCoo_7;
+    VEC3_TEX mapCoo;
+    BOOL onMap;
     FLOAT visibility;
     VEC3_RGB rgb;
     FLOAT scale;
     VEC3_RGB rgbScaled;
-    VEC3_RGB albedo_9;
+    VEC3_RGB albedo_10;
     VEC3_RGB ambient;
-    VEC3_RGB rgbA_10;
-    VEC3_RGB rgbB_10;
-    VEC3_RGB rgbSum_10;
-    VEC3_RGB rgb_12;
+    VEC3_RGB rgbA_11;
+    VEC3_RGB rgbB_11;
+    VEC3_RGB rgbSum_11;
+    VEC3_RGB rgb_13;
     VEC4_RGB rgba;
 
     // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
@@ -92,13 +99,13 @@ nor4_w = matNorO2W * nor4_o;
     }
 
     // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
-    nor4Tmp_15 = nor4_w;
+    nor4Tmp_16 = nor4_w;
     {
-nor3Tmp_15 = nor4Tmp_15.xyz;
+nor3Tmp_16 = nor4Tmp_16.xyz;
     }
 
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
-    n = nor3Tmp_15;
+    n = nor3Tmp_16;
     {
 vec3 nAbs = abs(n);
 vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
@@ -107,12 +114,12 @@ nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
     }
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
-    v_18 = vIncoming_w;
+    v_19 = vIncoming_w;
     {
-vec3 vAbs = abs(v_18);
-vec3 vScaled = v_18 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+vec3 vAbs = abs(v_19);
+vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
 float vLength2 = dot(vScaled, vScaled);
-vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // LightVector, node 'phong.light' [Phong illumination]
@@ -156,7 +163,7 @@ diffuse = albedo_2 * lightColor * max(dot(normal_2, toLight_2), 0.0);
     // exponent at 1e-4, so pow stays defined (shininess 0 included).
     normal_3 = nUnit;
     toLight_3 = vUnit;
-    incoming = vUnit_18;
+    incoming = vUnit_19;
     {
 vec3 mirrored = reflect(-toLight_3, normal_3);
 float highlight = pow(clamp(dot(mirrored, -incoming), 0.0, 1.0), max(shininess, 1.0e-4));
@@ -172,21 +179,30 @@ specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * lightColor * highlig
 rgbSum_4 = rgbA_4 + rgbB_4;
     }
 
+    // LightSpaceCoord, node 'projective.coord' [Projective light, Shadow map]
+    // The fragment in the light's texture space, divided by w once for every light-space
+    // lookup (the projective light and the shadow map of the AST paper's Figure 7 share one
+    // node): the varying is bias * lightProj * lightView * world point, so lightCoo.xy is the
+    // point on the light's image in [0,1] and lightCoo.z the light-space depth the shadow map
+    // stores. inLight is true in front of the light (w > 0) and on its image.
+    lightTexCoo = vLightTexCoo;
+    {
+float lightW = lightTexCoo.w;
+lightCoo = lightTexCoo.xyz / max(lightW, 1.0e-6);
+inLight = lightW > 0.0
+    && all(greaterThanEqual(lightCoo.xy, vec2(0.0))) && all(lessThanEqual(lightCoo.xy, vec2(1.0)));
+    }
+
     // ProjectiveLight, node 'projective.projector' [Projective light]
     // Projective light (Segal et al. 1992): the color a slide projector throws on the
-    // surface, looked up in projectorTex at the fragment's homogeneous light-space texture
-    // coordinate (the projective light of the AST paper's Figure 7). Black behind the light
-    // (w <= 0) and outside the slide, so the texture's wrap mode does not matter. The varying
-    // is bias * lightProj * lightView * world point: xy/w in [0,1] on the light's image, z/w
-    // the light-space depth the shadow map stores.
-    lightTexCoo_5 = vLightTexCoo;
+    // surface, looked up in projectorTex at the fragment's light-space texture coordinate
+    // (LightSpaceCoord; the projective light of the AST paper's Figure 7). Black behind the
+    // light and outside the slide, so the texture's wrap mode does not matter.
+    slideCoo = lightCoo;
+    onSlide = inLight;
     {
 // Sampled outside any branch, so the texture's derivatives stay defined.
-float lightW = lightTexCoo_5.w;
-vec2 slideCoo = lightTexCoo_5.xy / max(lightW, 1.0e-6);
-vec3 slide = texture2D(projectorTex, slideCoo).rgb;
-bool onSlide = lightW > 0.0
-    && all(greaterThanEqual(slideCoo, vec2(0.0))) && all(lessThanEqual(slideCoo, vec2(1.0)));
+vec3 slide = texture2D(projectorTex, slideCoo.xy).rgb;
 projected = onSlide ? slide : vec3(0.0);
     }
 
@@ -203,16 +219,14 @@ rgbProduct = rgbX * rgbY;
     // Shadow mapping (Williams 1978): 1 where the fragment is lit, 0 where the shadow map
     // holds a nearer occluder, comparing the fragment's light-space depth less shadowBias with
     // the depth stored in the red channel of shadowMap (the shadow map of the AST paper's
-    // Figure 7). Fragments behind the light (w <= 0) or outside the map count as lit.
-    lightTexCoo_7 = vLightTexCoo;
+    // Figure 7), at the light-space coordinate of LightSpaceCoord. Fragments behind the light
+    // or outside the map count as lit.
+    mapCoo = lightCoo;
+    onMap = inLight;
     {
 // Sampled outside any branch, so the texture's derivatives stay defined.
-float lightW = lightTexCoo_7.w;
-vec3 lightCoo = lightTexCoo_7.xyz / max(lightW, 1.0e-6);
-float occluderDepth = texture2D(shadowMap, lightCoo.xy).r;
-bool onMap = lightW > 0.0
-    && all(greaterThanEqual(lightCoo.xy, vec2(0.0))) && all(lessThanEqual(lightCoo.xy, vec2(1.0)));
-visibility = onMap ? step(lightCoo.z - shadowBias, occluderDepth) : 1.0;
+float occluderDepth = texture2D(shadowMap, mapCoo.xy).r;
+visibility = onMap ? step(mapCoo.z - shadowBias, occluderDepth) : 1.0;
     }
 
     // ScaleRgb, node 'shadow.shadowed' [Shadow map, Phong illumination]
@@ -229,24 +243,24 @@ rgbScaled = rgb * scale;
     // keeps unlit and shadowed parts visible in the Phong illumination of the AST paper's
     // Figures 5 and 7. The albedo defaults to diffuseColor; a texture node above it supplies a
     // texture color instead.
-    albedo_9 = diffuseColor;
+    albedo_10 = diffuseColor;
     {
-ambient = ambientColor * albedo_9;
+ambient = ambientColor * albedo_10;
     }
 
     // AddRgb, node 'sum' [Phong illumination]
     // Adds two opaque colors (light contributions: ambient, diffuse, specular), so the
     // alpha is not summed as "+" on VEC4_RGB would.
-    rgbA_10 = rgbScaled;
-    rgbB_10 = ambient;
+    rgbA_11 = rgbScaled;
+    rgbB_11 = ambient;
     {
-rgbSum_10 = rgbA_10 + rgbB_10;
+rgbSum_11 = rgbA_11 + rgbB_11;
     }
 
     // coercion ColorToRgba: VEC3_RGB -> VEC4_RGB (cost 1)
-    rgb_12 = rgbSum_10;
+    rgb_13 = rgbSum_11;
     {
-rgba = vec4(rgb_12, 1.0);
+rgba = vec4(rgb_13, 1.0);
     }
 
     // Output: the pixel color.
