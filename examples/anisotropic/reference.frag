@@ -6,10 +6,10 @@ layout(std140, set = 0, binding = 1) uniform FragmentUniforms {
     mat4 matO2W;
     vec3 lightPos_w;
     vec3 diffuseColor;
-    vec3 lightColor;
     float roughnessTan;
     float roughnessBin;
     vec3 specularColor;
+    vec3 lightColor;
 };
 
 layout(location = 0) in vec3 nor;

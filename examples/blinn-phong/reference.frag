@@ -5,9 +5,9 @@ layout(std140, set = 0, binding = 1) uniform FragmentUniforms {
     mat4 matNorO2W;
     vec3 lightPos_w;
     vec3 diffuseColor;
-    vec3 lightColor;
     float shininess;
     vec3 specularColor;
+    vec3 lightColor;
 };
 
 layout(location = 0) in vec3 nor;

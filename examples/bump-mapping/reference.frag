@@ -6,9 +6,9 @@ layout(std140, set = 0, binding = 1) uniform FragmentUniforms {
     mat4 matNorO2W;
     vec3 lightPos_w;
     vec3 diffuseColor;
-    vec3 lightColor;
     float shininess;
     vec3 specularColor;
+    vec3 lightColor;
 };
 
 layout(set = 0, binding = 2) uniform sampler2D normalMap;

@@ -24,10 +24,10 @@ layout(std140, set = 0, binding = 1) uniform FragmentUniforms {
     MAT4_O2W matO2W;
     VEC3_W_PNT lightPos_w;  // point light position, world space
     VEC3_RGB diffuseColor;  // diffuse reflectance (albedo)
-    VEC3_RGB lightColor;  // light intensity
     FLOAT roughnessTan;  // Ward roughness (RMS slope) along the tangent
     FLOAT roughnessBin;  // Ward roughness (RMS slope) along the bitangent
     VEC3_RGB specularColor;  // specular reflectance
+    VEC3_RGB lightColor;  // light intensity
 };
 
 layout(location = 0) in VEC3_O_NOR nor;  // normal, object space
@@ -43,33 +43,33 @@ void main(void) {
     VEC4_O_NOR nor4Tmp;
     VEC4_O_NOR nor4_o;
     VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_9;
-    VEC3_W_NOR nor3Tmp_9;
+    VEC4_W_NOR nor4Tmp_10;
+    VEC3_W_NOR nor3Tmp_10;
     VEC3_W_NOR n;
     VEC3_U_W_NOR nUnit;
     VEC3_O_VEC vec3Tmp;
     VEC4_O_VEC vec4Tmp;
     VEC4_O_VEC vec4_o;
     VEC4_W_VEC vec4_w;
-    VEC4_W_VEC vec4Tmp_13;
-    VEC3_W_VEC vec3Tmp_13;
+    VEC4_W_VEC vec4Tmp_14;
+    VEC3_W_VEC vec3Tmp_14;
     VEC3_W_VEC v;
     VEC3_U_W_VEC vUnit;
-    VEC3_O_VEC vec3Tmp_15;
-    VEC4_O_VEC vec4Tmp_15;
-    VEC4_O_VEC vec4_o_16;
-    VEC4_W_VEC vec4_w_16;
-    VEC4_W_VEC vec4Tmp_17;
-    VEC3_W_VEC vec3Tmp_17;
-    VEC3_W_VEC v_18;
-    VEC3_U_W_VEC vUnit_18;
-    VEC3_W_VEC v_20;
-    VEC3_U_W_VEC vUnit_20;
+    VEC3_O_VEC vec3Tmp_16;
+    VEC4_O_VEC vec4Tmp_16;
+    VEC4_O_VEC vec4_o_17;
+    VEC4_W_VEC vec4_w_17;
+    VEC4_W_VEC vec4Tmp_18;
+    VEC3_W_VEC vec3Tmp_18;
+    VEC3_W_VEC v_19;
+    VEC3_U_W_VEC vUnit_19;
+    VEC3_W_VEC v_21;
+    VEC3_U_W_VEC vUnit_21;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
     VEC3_W_VEC toLight_1;
-    VEC3_W_VEC v_19;
-    VEC3_U_W_VEC vUnit_19;
+    VEC3_W_VEC v_20;
+    VEC3_U_W_VEC vUnit_20;
     VEC3_U_W_NOR normal_2;
     VEC3_U_W_VEC toLight_2;
     VEC3_RGB albedo;
@@ -83,6 +83,8 @@ void main(void) {
     VEC3_RGB rgbA;
     VEC3_RGB rgbB;
     VEC3_RGB rgbSum;
+    VEC3_RGB reflected;
+    VEC3_RGB lit;
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
@@ -99,13 +101,13 @@ nor4_w = matNorO2W * nor4_o;
     }
 
     // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
-    nor4Tmp_9 = nor4_w;
+    nor4Tmp_10 = nor4_w;
     {
-nor3Tmp_9 = nor4Tmp_9.xyz;
+nor3Tmp_10 = nor4Tmp_10.xyz;
     }
 
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
-    n = nor3Tmp_9;
+    n = nor3Tmp_10;
     {
 vec3 nAbs = abs(n);
 vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
@@ -126,13 +128,13 @@ vec4_w = matO2W * vec4_o;
     }
 
     // coercion TruncateDirection: VEC4_W_VEC -> VEC3_W_VEC (cost 1)
-    vec4Tmp_13 = vec4_w;
+    vec4Tmp_14 = vec4_w;
     {
-vec3Tmp_13 = vec4Tmp_13.xyz;
+vec3Tmp_14 = vec4Tmp_14.xyz;
     }
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
-    v = vec3Tmp_13;
+    v = vec3Tmp_14;
     {
 vec3 vAbs = abs(v);
 vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
@@ -141,39 +143,39 @@ vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // coercion ExtendDirection: VEC3_O_VEC -> VEC4_O_VEC (cost 1)
-    vec3Tmp_15 = bin;
+    vec3Tmp_16 = bin;
     {
-vec4Tmp_15 = vec4(vec3Tmp_15, 0.0);
+vec4Tmp_16 = vec4(vec3Tmp_16, 0.0);
     }
 
     // coercion DirectionObjectToWorld: VEC4_O_VEC -> VEC4_W_VEC (cost 4)
-    vec4_o_16 = vec4Tmp_15;
+    vec4_o_17 = vec4Tmp_16;
     {
-vec4_w_16 = matO2W * vec4_o_16;
+vec4_w_17 = matO2W * vec4_o_17;
     }
 
     // coercion TruncateDirection: VEC4_W_VEC -> VEC3_W_VEC (cost 1)
-    vec4Tmp_17 = vec4_w_16;
+    vec4Tmp_18 = vec4_w_17;
     {
-vec3Tmp_17 = vec4Tmp_17.xyz;
+vec3Tmp_18 = vec4Tmp_18.xyz;
     }
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
-    v_18 = vec3Tmp_17;
+    v_19 = vec3Tmp_18;
     {
-vec3 vAbs = abs(v_18);
-vec3 vScaled = v_18 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+vec3 vAbs = abs(v_19);
+vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
 float vLength2 = dot(vScaled, vScaled);
-vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
-    v_20 = vIncoming_w;
+    v_21 = vIncoming_w;
     {
-vec3 vAbs = abs(v_20);
-vec3 vScaled = v_20 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+vec3 vAbs = abs(v_21);
+vec3 vScaled = v_21 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
 float vLength2 = dot(vScaled, vScaled);
-vUnit_20 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_21 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // LightVector, node 'diffuse.light' [Lambertian diffuse, Anisotropic specular]
@@ -188,29 +190,31 @@ toLight_1 = lightPos - surfacePos;
     }
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
-    v_19 = toLight_1;
+    v_20 = toLight_1;
     {
-vec3 vAbs = abs(v_19);
-vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+vec3 vAbs = abs(v_20);
+vec3 vScaled = v_20 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
 float vLength2 = dot(vScaled, vScaled);
-vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_20 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'diffuse.diffuse' [Lambertian diffuse]
-    // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
-    // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
-    // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
-    // above it supplies a texture color instead.
+    // Lambertian (diffuse) reflection of a point light, unlit: albedo * max(N.L, 0) (the
+    // space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of the AST
+    // paper's Figures 5-7). Illuminate multiplies the sum of the light's terms by lightColor
+    // once. The albedo defaults to diffuseColor; a texture node above it supplies a texture
+    // color instead.
     normal_2 = nUnit;
-    toLight_2 = vUnit_19;
+    toLight_2 = vUnit_20;
     albedo = diffuseColor;
     {
-diffuse = albedo * lightColor * max(dot(normal_2, toLight_2), 0.0);
+diffuse = albedo * max(dot(normal_2, toLight_2), 0.0);
     }
 
     // WardSpecular, node 'specular.specular' [Anisotropic specular]
-    // Anisotropic specular reflection of a point light by Ward's model (Ward 1992), the
-    // brushed-highlight term of the AST paper's Figure 6: specularColor * lightColor * N.L *
+    // Anisotropic specular reflection of a point light by Ward's model (Ward 1992), unlit
+    // (Illuminate multiplies the sum of the light's terms by lightColor once), the
+    // brushed-highlight term of the AST paper's Figure 6: specularColor * N.L *
     // exp(-((H.T/aT)^2 + (H.B/aB)^2) / (H.N)^2) / (4 pi aT aB sqrt(N.L N.V)), with T and B
     // the surface tangent and bitangent (the highlight stretches across the direction with
     // the larger roughness). Zero unless both the light and the eye are above the surface.
@@ -218,9 +222,9 @@ diffuse = albedo * lightColor * max(dot(normal_2, toLight_2), 0.0);
     // grazing angles stay finite.
     normal_3 = nUnit;
     tangent = vUnit;
-    bitangent = vUnit_18;
-    toLight_3 = vUnit_19;
-    incoming = vUnit_20;
+    bitangent = vUnit_19;
+    toLight_3 = vUnit_20;
+    incoming = vUnit_21;
     {
 vec3 toEye = -incoming;
 float nDotL = dot(normal_3, toLight_3);
@@ -236,7 +240,7 @@ if (nDotL > 0.0 && nDotV > 0.0) {
     float hN = dot(halfway, normal_3);
     float lobe = exp(-(hT * hT + hB * hB) / max(hN * hN, 1.0e-8));
     float ward = lobe / (12.566371 * alphaT * alphaB * sqrt(max(nDotL * nDotV, 1.0e-4)));
-    specular = specularColor * lightColor * (ward * nDotL);
+    specular = specularColor * (ward * nDotL);
 }
     }
 
@@ -249,8 +253,18 @@ if (nDotL > 0.0 && nDotV > 0.0) {
 rgbSum = rgbA + rgbB;
     }
 
+    // Illuminate, node 'lit' [Lambertian diffuse, Anisotropic specular]
+    // The light one point light reflects: its intensity lightColor times the sum of the
+    // unlit reflection terms (Lambert, BlinnSpecular, PhongSpecular and WardSpecular return
+    // reflectance without the light's color), so the color is multiplied once, as a
+    // programmer factors it out of diffuse + specular (a float optimizer may not).
+    reflected = rgbSum;
+    {
+lit = lightColor * reflected;
+    }
+
     // coercion ColorToRgba: VEC3_RGB -> VEC4_RGB (cost 1)
-    rgb = rgbSum;
+    rgb = lit;
     {
 rgba = vec4(rgb, 1.0);
     }

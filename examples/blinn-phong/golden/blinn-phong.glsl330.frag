@@ -18,9 +18,9 @@
 uniform MAT4_O2W_NOR matNorO2W;
 uniform VEC3_W_PNT lightPos_w;  // point light position, world space
 uniform VEC3_RGB diffuseColor;  // diffuse reflectance (albedo)
-uniform VEC3_RGB lightColor;  // light intensity
 uniform FLOAT shininess;  // specular exponent
 uniform VEC3_RGB specularColor;  // specular reflectance
+uniform VEC3_RGB lightColor;  // light intensity
 
 in VEC3_O_NOR nor;  // normal, object space
 in VEC3_W_VEC vIncoming_w;  // eye to surface, world space
@@ -33,12 +33,12 @@ void main(void) {
     VEC4_O_NOR nor4Tmp;
     VEC4_O_NOR nor4_o;
     VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_9;
-    VEC3_W_NOR nor3Tmp_9;
+    VEC4_W_NOR nor4Tmp_10;
+    VEC3_W_NOR nor3Tmp_10;
     VEC3_W_NOR n;
     VEC3_U_W_NOR nUnit;
-    VEC3_W_VEC v_12;
-    VEC3_U_W_VEC vUnit_12;
+    VEC3_W_VEC v_13;
+    VEC3_U_W_VEC vUnit_13;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
     VEC3_W_VEC toLight_1;
@@ -55,6 +55,8 @@ void main(void) {
     VEC3_RGB rgbA;
     VEC3_RGB rgbB;
     VEC3_RGB rgbSum;
+    VEC3_RGB reflected;
+    VEC3_RGB lit;
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
@@ -71,13 +73,13 @@ nor4_w = matNorO2W * nor4_o;
     }
 
     // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
-    nor4Tmp_9 = nor4_w;
+    nor4Tmp_10 = nor4_w;
     {
-nor3Tmp_9 = nor4Tmp_9.xyz;
+nor3Tmp_10 = nor4Tmp_10.xyz;
     }
 
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
-    n = nor3Tmp_9;
+    n = nor3Tmp_10;
     {
 vec3 nAbs = abs(n);
 vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
@@ -86,12 +88,12 @@ nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
     }
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
-    v_12 = vIncoming_w;
+    v_13 = vIncoming_w;
     {
-vec3 vAbs = abs(v_12);
-vec3 vScaled = v_12 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+vec3 vAbs = abs(v_13);
+vec3 vScaled = v_13 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
 float vLength2 = dot(vScaled, vScaled);
-vUnit_12 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_13 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // LightVector, node 'light' [Diffuse, Specular]
@@ -115,33 +117,35 @@ vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'diffuse' [Diffuse]
-    // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
-    // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
-    // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
-    // above it supplies a texture color instead.
+    // Lambertian (diffuse) reflection of a point light, unlit: albedo * max(N.L, 0) (the
+    // space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of the AST
+    // paper's Figures 5-7). Illuminate multiplies the sum of the light's terms by lightColor
+    // once. The albedo defaults to diffuseColor; a texture node above it supplies a texture
+    // color instead.
     normal_2 = nUnit;
     toLight_2 = vUnit;
     albedo = diffuseColor;
     {
-diffuse = albedo * lightColor * max(dot(normal_2, toLight_2), 0.0);
+diffuse = albedo * max(dot(normal_2, toLight_2), 0.0);
     }
 
     // BlinnSpecular, node 'specular' [Specular]
-    // Blinn-Phong specular highlight of a point light: specularColor * lightColor *
+    // Blinn-Phong specular highlight of a point light, unlit: specularColor *
     // max(N.H, 0)^shininess with H the unit halfway vector between the directions to the
-    // light and to the eye (the space-free paper's Listing 3 and Table 2). Zero where the
-    // light is behind the surface (N.L <= 0); where L + V vanishes H falls back to N. The
+    // light and to the eye (the space-free paper's Listing 3 and Table 2); Illuminate
+    // multiplies the sum of the light's terms by lightColor once. Zero where the light is
+    // behind the surface (N.L <= 0); where L + V vanishes H falls back to N. The
     // base of pow is clamped to [0, 1] (rounding puts N.H an ulp above 1, and a huge shininess
     // takes that to Inf) and the exponent at 1e-4, so pow stays defined (shininess 0 included).
     normal_3 = nUnit;
     toLight_3 = vUnit;
-    incoming = vUnit_12;
+    incoming = vUnit_13;
     {
 vec3 halfway = toLight_3 - incoming;
 float halfwayLength2 = dot(halfway, halfway);
 halfway = halfwayLength2 > 1.0e-12 ? halfway * inversesqrt(halfwayLength2) : normal_3;
 float highlight = pow(clamp(dot(normal_3, halfway), 0.0, 1.0), max(shininess, 1.0e-4));
-specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * lightColor * highlight : vec3(0.0);
+specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * highlight : vec3(0.0);
     }
 
     // AddRgb, node 'sum' [Diffuse, Specular]
@@ -153,8 +157,18 @@ specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * lightColor * highlig
 rgbSum = rgbA + rgbB;
     }
 
+    // Illuminate, node 'lit' [Diffuse, Specular]
+    // The light one point light reflects: its intensity lightColor times the sum of the
+    // unlit reflection terms (Lambert, BlinnSpecular, PhongSpecular and WardSpecular return
+    // reflectance without the light's color), so the color is multiplied once, as a
+    // programmer factors it out of diffuse + specular (a float optimizer may not).
+    reflected = rgbSum;
+    {
+lit = lightColor * reflected;
+    }
+
     // coercion ColorToRgba: VEC3_RGB -> VEC4_RGB (cost 1)
-    rgb = rgbSum;
+    rgb = lit;
     {
 rgba = vec4(rgb, 1.0);
     }

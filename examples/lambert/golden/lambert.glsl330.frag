@@ -29,8 +29,8 @@ void main(void) {
     VEC4_O_NOR nor4Tmp;
     VEC4_O_NOR nor4_o;
     VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_7;
-    VEC3_W_NOR nor3Tmp_7;
+    VEC4_W_NOR nor4Tmp_8;
+    VEC3_W_NOR nor3Tmp_8;
     VEC3_W_NOR n;
     VEC3_U_W_NOR nUnit;
     VEC3_W_PNT lightPos;
@@ -42,6 +42,8 @@ void main(void) {
     VEC3_U_W_VEC toLight_2;
     VEC3_RGB albedo;
     VEC3_RGB diffuse;
+    VEC3_RGB reflected;
+    VEC3_RGB lit;
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
@@ -58,13 +60,13 @@ nor4_w = matNorO2W * nor4_o;
     }
 
     // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
-    nor4Tmp_7 = nor4_w;
+    nor4Tmp_8 = nor4_w;
     {
-nor3Tmp_7 = nor4Tmp_7.xyz;
+nor3Tmp_8 = nor4Tmp_8.xyz;
     }
 
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
-    n = nor3Tmp_7;
+    n = nor3Tmp_8;
     {
 vec3 nAbs = abs(n);
 vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
@@ -93,19 +95,30 @@ vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'diffuse' [Lambertian diffuse]
-    // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
-    // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
-    // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
-    // above it supplies a texture color instead.
+    // Lambertian (diffuse) reflection of a point light, unlit: albedo * max(N.L, 0) (the
+    // space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of the AST
+    // paper's Figures 5-7). Illuminate multiplies the sum of the light's terms by lightColor
+    // once. The albedo defaults to diffuseColor; a texture node above it supplies a texture
+    // color instead.
     normal = nUnit;
     toLight_2 = vUnit;
     albedo = diffuseColor;
     {
-diffuse = albedo * lightColor * max(dot(normal, toLight_2), 0.0);
+diffuse = albedo * max(dot(normal, toLight_2), 0.0);
+    }
+
+    // Illuminate, node 'lit' [Lambertian diffuse]
+    // The light one point light reflects: its intensity lightColor times the sum of the
+    // unlit reflection terms (Lambert, BlinnSpecular, PhongSpecular and WardSpecular return
+    // reflectance without the light's color), so the color is multiplied once, as a
+    // programmer factors it out of diffuse + specular (a float optimizer may not).
+    reflected = diffuse;
+    {
+lit = lightColor * reflected;
     }
 
     // coercion ColorToRgba: VEC3_RGB -> VEC4_RGB (cost 1)
-    rgb = diffuse;
+    rgb = lit;
     {
 rgba = vec4(rgb, 1.0);
     }

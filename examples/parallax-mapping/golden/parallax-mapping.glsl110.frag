@@ -24,9 +24,9 @@
 uniform FLOAT bumpScale;  // height scale
 uniform MAT4_O2W_NOR matNorO2W;
 uniform VEC3_W_PNT lightPos_w;  // point light position, world space
-uniform VEC3_RGB lightColor;  // light intensity
 uniform FLOAT shininess;  // specular exponent
 uniform VEC3_RGB specularColor;  // specular reflectance
+uniform VEC3_RGB lightColor;  // light intensity
 
 uniform TEX2D heightTex;  // height in the alpha channel
 uniform TEX2D normalMap;  // tangent-space normals, 0.5-biased
@@ -41,10 +41,10 @@ varying VEC3_O_NOR nor;  // normal, object space
 varying VEC3_W_PNT vPosition_w;  // surface point, world space
 
 void main(void) {
-    VEC3_W_VEC v_16;
-    VEC3_U_W_VEC vUnit_16;
-    VEC3_T_VEC v_18;
-    VEC3_U_T_VEC vUnit_18;
+    VEC3_W_VEC v_17;
+    VEC3_U_W_VEC vUnit_17;
+    VEC3_T_VEC v_19;
+    VEC3_U_T_VEC vUnit_19;
     VEC2_TEX marchCoo;
     VEC3_U_T_VEC toEye_t;
     VEC2_TEX occludedCoo;
@@ -56,14 +56,14 @@ void main(void) {
     VEC4_O_NOR nor4Tmp;
     VEC4_O_NOR nor4_o;
     VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_13;
-    VEC3_W_NOR nor3Tmp_13;
+    VEC4_W_NOR nor4Tmp_14;
+    VEC3_W_NOR nor3Tmp_14;
     VEC3_W_NOR n;
     VEC3_U_W_NOR nUnit;
     VEC2_TEX colorCoo;
     VEC4_RGB texColor;
-    VEC4_RGB rgba_17;
-    VEC3_RGB rgb_17;
+    VEC4_RGB rgba_18;
+    VEC3_RGB rgb_18;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
     VEC3_W_VEC toLight_4;
@@ -80,25 +80,27 @@ void main(void) {
     VEC3_RGB rgbA;
     VEC3_RGB rgbB;
     VEC3_RGB rgbSum;
+    VEC3_RGB reflected;
+    VEC3_RGB lit;
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
-    v_16 = vIncoming_w;
+    v_17 = vIncoming_w;
     {
-vec3 vAbs = abs(v_16);
-vec3 vScaled = v_16 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+vec3 vAbs = abs(v_17);
+vec3 vScaled = v_17 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
 float vLength2 = dot(vScaled, vScaled);
-vUnit_16 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_17 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
-    v_18 = vVew_t;
+    v_19 = vVew_t;
     {
-vec3 vAbs = abs(v_18);
-vec3 vScaled = v_18 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+vec3 vAbs = abs(v_19);
+vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
 float vLength2 = dot(vScaled, vScaled);
-vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // ParallaxOcclusion, node 'parallax' [Parallax occlusion mapping]
@@ -110,7 +112,7 @@ vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     // point. Every layer is sampled, in uniform control flow, so texture derivatives stay
     // defined; grazing views are limited to a slope of 10 so the shift stays bounded.
     marchCoo = texCoo;
-    toEye_t = vUnit_18;
+    toEye_t = vUnit_19;
     {
 const int layers = 32;
 // Texture shift per layer: the ray goes away from the eye as it goes down.
@@ -161,13 +163,13 @@ nor4_w = matNorO2W * nor4_o;
     }
 
     // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
-    nor4Tmp_13 = nor4_w;
+    nor4Tmp_14 = nor4_w;
     {
-nor3Tmp_13 = nor4Tmp_13.xyz;
+nor3Tmp_14 = nor4Tmp_14.xyz;
     }
 
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
-    n = nor3Tmp_13;
+    n = nor3Tmp_14;
     {
 vec3 nAbs = abs(n);
 vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
@@ -185,9 +187,9 @@ texColor = texture2D(diffuseTex, colorCoo);
     }
 
     // coercion ColorToRgb: VEC4_RGB -> VEC3_RGB (cost 1)
-    rgba_17 = texColor;
+    rgba_18 = texColor;
     {
-rgb_17 = rgba_17.rgb;
+rgb_18 = rgba_18.rgb;
     }
 
     // LightVector, node 'light' [Blinn-Phong]
@@ -211,33 +213,35 @@ vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'diffuse' [Blinn-Phong]
-    // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
-    // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
-    // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
-    // above it supplies a texture color instead.
+    // Lambertian (diffuse) reflection of a point light, unlit: albedo * max(N.L, 0) (the
+    // space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of the AST
+    // paper's Figures 5-7). Illuminate multiplies the sum of the light's terms by lightColor
+    // once. The albedo defaults to diffuseColor; a texture node above it supplies a texture
+    // color instead.
     normal_5 = nUnit;
     toLight_5 = vUnit;
-    albedo = rgb_17;
+    albedo = rgb_18;
     {
-diffuse = albedo * lightColor * max(dot(normal_5, toLight_5), 0.0);
+diffuse = albedo * max(dot(normal_5, toLight_5), 0.0);
     }
 
     // BlinnSpecular, node 'specular' [Blinn-Phong]
-    // Blinn-Phong specular highlight of a point light: specularColor * lightColor *
+    // Blinn-Phong specular highlight of a point light, unlit: specularColor *
     // max(N.H, 0)^shininess with H the unit halfway vector between the directions to the
-    // light and to the eye (the space-free paper's Listing 3 and Table 2). Zero where the
-    // light is behind the surface (N.L <= 0); where L + V vanishes H falls back to N. The
+    // light and to the eye (the space-free paper's Listing 3 and Table 2); Illuminate
+    // multiplies the sum of the light's terms by lightColor once. Zero where the light is
+    // behind the surface (N.L <= 0); where L + V vanishes H falls back to N. The
     // base of pow is clamped to [0, 1] (rounding puts N.H an ulp above 1, and a huge shininess
     // takes that to Inf) and the exponent at 1e-4, so pow stays defined (shininess 0 included).
     normal_6 = nUnit;
     toLight_6 = vUnit;
-    incoming = vUnit_16;
+    incoming = vUnit_17;
     {
 vec3 halfway = toLight_6 - incoming;
 float halfwayLength2 = dot(halfway, halfway);
 halfway = halfwayLength2 > 1.0e-12 ? halfway * inversesqrt(halfwayLength2) : normal_6;
 float highlight = pow(clamp(dot(normal_6, halfway), 0.0, 1.0), max(shininess, 1.0e-4));
-specular = dot(normal_6, toLight_6) > 0.0 ? specularColor * lightColor * highlight : vec3(0.0);
+specular = dot(normal_6, toLight_6) > 0.0 ? specularColor * highlight : vec3(0.0);
     }
 
     // AddRgb, node 'sum' [Blinn-Phong]
@@ -249,8 +253,18 @@ specular = dot(normal_6, toLight_6) > 0.0 ? specularColor * lightColor * highlig
 rgbSum = rgbA + rgbB;
     }
 
+    // Illuminate, node 'lit' [Blinn-Phong]
+    // The light one point light reflects: its intensity lightColor times the sum of the
+    // unlit reflection terms (Lambert, BlinnSpecular, PhongSpecular and WardSpecular return
+    // reflectance without the light's color), so the color is multiplied once, as a
+    // programmer factors it out of diffuse + specular (a float optimizer may not).
+    reflected = rgbSum;
+    {
+lit = lightColor * reflected;
+    }
+
     // coercion ColorToRgba: VEC3_RGB -> VEC4_RGB (cost 1)
-    rgb = rgbSum;
+    rgb = lit;
     {
 rgba = vec4(rgb, 1.0);
     }

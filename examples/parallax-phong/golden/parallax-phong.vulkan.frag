@@ -29,9 +29,9 @@ layout(std140, set = 0, binding = 1) uniform FragmentUniforms {
     MAT4_O2W_NOR matNorO2W;
     VEC3_RGB ambientColor;  // ambient light intensity
     VEC3_W_PNT lightPos_w;  // point light position, world space
-    VEC3_RGB lightColor;  // light intensity
     FLOAT shininess;  // specular exponent
     VEC3_RGB specularColor;  // specular reflectance
+    VEC3_RGB lightColor;  // light intensity
 };
 
 layout(set = 0, binding = 2) uniform TEX2D heightTex;  // height in the alpha channel
@@ -49,10 +49,10 @@ layout(location = 6) in VEC3_W_PNT vPosition_w;  // surface point, world space
 layout(location = 0) out vec4 fragColor;
 
 void main(void) {
-    VEC3_W_VEC v_18;
-    VEC3_U_W_VEC vUnit_18;
-    VEC3_T_VEC v_20;
-    VEC3_U_T_VEC vUnit_20;
+    VEC3_W_VEC v_19;
+    VEC3_U_W_VEC vUnit_19;
+    VEC3_T_VEC v_21;
+    VEC3_U_T_VEC vUnit_21;
     VEC2_TEX texCoord;
     VEC3_U_T_VEC view_t;
     VEC2_TEX offsetCoo;
@@ -64,14 +64,14 @@ void main(void) {
     VEC4_O_NOR nor4Tmp;
     VEC4_O_NOR nor4_o;
     VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_15;
-    VEC3_W_NOR nor3Tmp_15;
+    VEC4_W_NOR nor4Tmp_16;
+    VEC3_W_NOR nor3Tmp_16;
     VEC3_W_NOR n;
     VEC3_U_W_NOR nUnit;
     VEC2_TEX colorCoo;
     VEC4_RGB texColor;
-    VEC4_RGB rgba_19;
-    VEC3_RGB rgb_19;
+    VEC4_RGB rgba_20;
+    VEC3_RGB rgb_20;
     VEC3_RGB albedo_4;
     VEC3_RGB ambient;
     VEC3_W_PNT lightPos;
@@ -90,28 +90,30 @@ void main(void) {
     VEC3_RGB rgbA_8;
     VEC3_RGB rgbB_8;
     VEC3_RGB rgbSum_8;
-    VEC3_RGB rgbA_9;
-    VEC3_RGB rgbB_9;
-    VEC3_RGB rgbSum_9;
+    VEC3_RGB reflected;
+    VEC3_RGB lit;
+    VEC3_RGB rgbA_10;
+    VEC3_RGB rgbB_10;
+    VEC3_RGB rgbSum_10;
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
-    v_18 = vIncoming_w;
+    v_19 = vIncoming_w;
     {
-vec3 vAbs = abs(v_18);
-vec3 vScaled = v_18 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+vec3 vAbs = abs(v_19);
+vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
 float vLength2 = dot(vScaled, vScaled);
-vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
-    v_20 = vVew_t;
+    v_21 = vVew_t;
     {
-vec3 vAbs = abs(v_20);
-vec3 vScaled = v_20 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+vec3 vAbs = abs(v_21);
+vec3 vScaled = v_21 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
 float vLength2 = dot(vScaled, vScaled);
-vUnit_20 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_21 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
@@ -119,7 +121,7 @@ vUnit_20 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     // view's z): shifts the texture coordinate along the tangent-space view direction by the
     // height read from the height map (AST paper, appendix lines 72-77).
     texCoord = texCoo;
-    view_t = vUnit_20;
+    view_t = vUnit_21;
     {
 float bump = (texture2D(heightTex, texCoord).a + bumpBias) * bumpScale;
 offsetCoo = bump * view_t.xy + texCoord;
@@ -152,13 +154,13 @@ nor4_w = matNorO2W * nor4_o;
     }
 
     // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
-    nor4Tmp_15 = nor4_w;
+    nor4Tmp_16 = nor4_w;
     {
-nor3Tmp_15 = nor4Tmp_15.xyz;
+nor3Tmp_16 = nor4Tmp_16.xyz;
     }
 
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
-    n = nor3Tmp_15;
+    n = nor3Tmp_16;
     {
 vec3 nAbs = abs(n);
 vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
@@ -176,9 +178,9 @@ texColor = texture2D(diffuseTex, colorCoo);
     }
 
     // coercion ColorToRgb: VEC4_RGB -> VEC3_RGB (cost 1)
-    rgba_19 = texColor;
+    rgba_20 = texColor;
     {
-rgb_19 = rgba_19.rgb;
+rgb_20 = rgba_20.rgb;
     }
 
     // Ambient, node 'texture.ambient' [Texture mapping]
@@ -186,7 +188,7 @@ rgb_19 = rgba_19.rgb;
     // keeps unlit and shadowed parts visible in the Phong illumination of the AST paper's
     // Figures 5 and 7. The albedo defaults to diffuseColor; a texture node above it supplies a
     // texture color instead.
-    albedo_4 = rgb_19;
+    albedo_4 = rgb_20;
     {
 ambient = ambientColor * albedo_4;
     }
@@ -212,34 +214,36 @@ vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'phong.diffuse' [Phong illumination]
-    // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
-    // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
-    // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
-    // above it supplies a texture color instead.
+    // Lambertian (diffuse) reflection of a point light, unlit: albedo * max(N.L, 0) (the
+    // space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of the AST
+    // paper's Figures 5-7). Illuminate multiplies the sum of the light's terms by lightColor
+    // once. The albedo defaults to diffuseColor; a texture node above it supplies a texture
+    // color instead.
     normal_6 = nUnit;
     toLight_6 = vUnit;
-    albedo_6 = rgb_19;
+    albedo_6 = rgb_20;
     {
-diffuse = albedo_6 * lightColor * max(dot(normal_6, toLight_6), 0.0);
+diffuse = albedo_6 * max(dot(normal_6, toLight_6), 0.0);
     }
 
     // PhongSpecular, node 'phong.specular' [Phong illumination]
-    // Phong specular highlight of a point light: specularColor * lightColor *
+    // Phong specular highlight of a point light, unlit: specularColor *
     // max(R.V, 0)^shininess with R the light direction mirrored about the normal and V the
-    // direction to the eye (the Phong illumination of the AST paper's Figures 5 and 7). Zero
-    // where the light is behind the surface (N.L <= 0). The base of pow is clamped to [0, 1]
+    // direction to the eye (the Phong illumination of the AST paper's Figures 5 and 7);
+    // Illuminate multiplies the sum of the light's terms by lightColor once. Zero where the
+    // light is behind the surface (N.L <= 0). The base of pow is clamped to [0, 1]
     // (rounding puts R.V an ulp above 1, and a huge shininess takes that to Inf) and the
     // exponent at 1e-4, so pow stays defined (shininess 0 included).
     normal_7 = nUnit;
     toLight_7 = vUnit;
-    incoming = vUnit_18;
+    incoming = vUnit_19;
     {
 vec3 mirrored = reflect(-toLight_7, normal_7);
 float highlight = pow(clamp(dot(mirrored, -incoming), 0.0, 1.0), max(shininess, 1.0e-4));
-specular = dot(normal_7, toLight_7) > 0.0 ? specularColor * lightColor * highlight : vec3(0.0);
+specular = dot(normal_7, toLight_7) > 0.0 ? specularColor * highlight : vec3(0.0);
     }
 
-    // AddRgb, node 'phong.direct' [Phong illumination]
+    // AddRgb, node 'phong.terms' [Phong illumination]
     // Adds two opaque colors (light contributions: ambient, diffuse, specular), so the
     // alpha is not summed as "+" on VEC4_RGB would.
     rgbA_8 = diffuse;
@@ -248,17 +252,27 @@ specular = dot(normal_7, toLight_7) > 0.0 ? specularColor * lightColor * highlig
 rgbSum_8 = rgbA_8 + rgbB_8;
     }
 
+    // Illuminate, node 'phong.direct' [Phong illumination]
+    // The light one point light reflects: its intensity lightColor times the sum of the
+    // unlit reflection terms (Lambert, BlinnSpecular, PhongSpecular and WardSpecular return
+    // reflectance without the light's color), so the color is multiplied once, as a
+    // programmer factors it out of diffuse + specular (a float optimizer may not).
+    reflected = rgbSum_8;
+    {
+lit = lightColor * reflected;
+    }
+
     // AddRgb, node 'sum' [Phong illumination]
     // Adds two opaque colors (light contributions: ambient, diffuse, specular), so the
     // alpha is not summed as "+" on VEC4_RGB would.
-    rgbA_9 = rgbSum_8;
-    rgbB_9 = ambient;
+    rgbA_10 = lit;
+    rgbB_10 = ambient;
     {
-rgbSum_9 = rgbA_9 + rgbB_9;
+rgbSum_10 = rgbA_10 + rgbB_10;
     }
 
     // coercion ColorToRgba: VEC3_RGB -> VEC4_RGB (cost 1)
-    rgb = rgbSum_9;
+    rgb = rgbSum_10;
     {
 rgba = vec4(rgb, 1.0);
     }

@@ -24,9 +24,9 @@
 uniform MAT4_O2W_NOR matNorO2W;
 uniform VEC3_W_PNT lightPos_w;  // point light position, world space
 uniform VEC3_RGB diffuseColor;  // diffuse reflectance (albedo)
-uniform VEC3_RGB lightColor;  // light intensity
 uniform FLOAT shininess;  // specular exponent
 uniform VEC3_RGB specularColor;  // specular reflectance
+uniform VEC3_RGB lightColor;  // light intensity
 uniform FLOAT shadowBias;  // depth bias against self-shadowing (shadow acne)
 uniform VEC3_RGB ambientColor;  // ambient light intensity
 
@@ -45,12 +45,12 @@ void main(void) {
     VEC4_O_NOR nor4Tmp;
     VEC4_O_NOR nor4_o;
     VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_16;
-    VEC3_W_NOR nor3Tmp_16;
+    VEC4_W_NOR nor4Tmp_17;
+    VEC3_W_NOR nor3Tmp_17;
     VEC3_W_NOR n;
     VEC3_U_W_NOR nUnit;
-    VEC3_W_VEC v_19;
-    VEC3_U_W_VEC vUnit_19;
+    VEC3_W_VEC v_20;
+    VEC3_U_W_VEC vUnit_20;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
     VEC3_W_VEC toLight_1;
@@ -67,6 +67,8 @@ void main(void) {
     VEC3_RGB rgbA_4;
     VEC3_RGB rgbB_4;
     VEC3_RGB rgbSum_4;
+    VEC3_RGB reflected;
+    VEC3_RGB lit;
     VEC4_TEX lightTexCoo;
     VEC3_TEX lightCoo;
     BOOL inLight;
@@ -82,12 +84,12 @@ void main(void) {
     VEC3_RGB rgb;
     FLOAT scale;
     VEC3_RGB rgbScaled;
-    VEC3_RGB albedo_10;
+    VEC3_RGB albedo_11;
     VEC3_RGB ambient;
-    VEC3_RGB rgbA_11;
-    VEC3_RGB rgbB_11;
-    VEC3_RGB rgbSum_11;
-    VEC3_RGB rgb_13;
+    VEC3_RGB rgbA_12;
+    VEC3_RGB rgbB_12;
+    VEC3_RGB rgbSum_12;
+    VEC3_RGB rgb_14;
     VEC4_RGB rgba;
 
     // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
@@ -103,13 +105,13 @@ nor4_w = matNorO2W * nor4_o;
     }
 
     // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
-    nor4Tmp_16 = nor4_w;
+    nor4Tmp_17 = nor4_w;
     {
-nor3Tmp_16 = nor4Tmp_16.xyz;
+nor3Tmp_17 = nor4Tmp_17.xyz;
     }
 
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
-    n = nor3Tmp_16;
+    n = nor3Tmp_17;
     {
 vec3 nAbs = abs(n);
 vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
@@ -118,12 +120,12 @@ nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
     }
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
-    v_19 = vIncoming_w;
+    v_20 = vIncoming_w;
     {
-vec3 vAbs = abs(v_19);
-vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
+vec3 vAbs = abs(v_20);
+vec3 vScaled = v_20 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
 float vLength2 = dot(vScaled, vScaled);
-vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_20 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // LightVector, node 'phong.light' [Phong illumination]
@@ -147,40 +149,52 @@ vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
     }
 
     // Lambert, node 'phong.diffuse' [Phong illumination]
-    // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
-    // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
-    // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
-    // above it supplies a texture color instead.
+    // Lambertian (diffuse) reflection of a point light, unlit: albedo * max(N.L, 0) (the
+    // space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of the AST
+    // paper's Figures 5-7). Illuminate multiplies the sum of the light's terms by lightColor
+    // once. The albedo defaults to diffuseColor; a texture node above it supplies a texture
+    // color instead.
     normal_2 = nUnit;
     toLight_2 = vUnit;
     albedo_2 = diffuseColor;
     {
-diffuse = albedo_2 * lightColor * max(dot(normal_2, toLight_2), 0.0);
+diffuse = albedo_2 * max(dot(normal_2, toLight_2), 0.0);
     }
 
     // PhongSpecular, node 'phong.specular' [Phong illumination]
-    // Phong specular highlight of a point light: specularColor * lightColor *
+    // Phong specular highlight of a point light, unlit: specularColor *
     // max(R.V, 0)^shininess with R the light direction mirrored about the normal and V the
-    // direction to the eye (the Phong illumination of the AST paper's Figures 5 and 7). Zero
-    // where the light is behind the surface (N.L <= 0). The base of pow is clamped to [0, 1]
+    // direction to the eye (the Phong illumination of the AST paper's Figures 5 and 7);
+    // Illuminate multiplies the sum of the light's terms by lightColor once. Zero where the
+    // light is behind the surface (N.L <= 0). The base of pow is clamped to [0, 1]
     // (rounding puts R.V an ulp above 1, and a huge shininess takes that to Inf) and the
     // exponent at 1e-4, so pow stays defined (shininess 0 included).
     normal_3 = nUnit;
     toLight_3 = vUnit;
-    incoming = vUnit_19;
+    incoming = vUnit_20;
     {
 vec3 mirrored = reflect(-toLight_3, normal_3);
 float highlight = pow(clamp(dot(mirrored, -incoming), 0.0, 1.0), max(shininess, 1.0e-4));
-specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * lightColor * highlight : vec3(0.0);
+specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * highlight : vec3(0.0);
     }
 
-    // AddRgb, node 'phong.direct' [Phong illumination]
+    // AddRgb, node 'phong.terms' [Phong illumination]
     // Adds two opaque colors (light contributions: ambient, diffuse, specular), so the
     // alpha is not summed as "+" on VEC4_RGB would.
     rgbA_4 = diffuse;
     rgbB_4 = specular;
     {
 rgbSum_4 = rgbA_4 + rgbB_4;
+    }
+
+    // Illuminate, node 'phong.direct' [Phong illumination]
+    // The light one point light reflects: its intensity lightColor times the sum of the
+    // unlit reflection terms (Lambert, BlinnSpecular, PhongSpecular and WardSpecular return
+    // reflectance without the light's color), so the color is multiplied once, as a
+    // programmer factors it out of diffuse + specular (a float optimizer may not).
+    reflected = rgbSum_4;
+    {
+lit = lightColor * reflected;
     }
 
     // LightSpaceCoord, node 'projective.coord' [Projective light, Shadow map]
@@ -214,7 +228,7 @@ projected = onSlide ? slide : vec3(0.0);
     // Multiplies two colors component by component (a light filtered by a color, as the
     // projected texture filters the Phong light in the AST paper's Figure 7).
     rgbX = projected;
-    rgbY = rgbSum_4;
+    rgbY = lit;
     {
 rgbProduct = rgbX * rgbY;
     }
@@ -247,24 +261,24 @@ rgbScaled = rgb * scale;
     // keeps unlit and shadowed parts visible in the Phong illumination of the AST paper's
     // Figures 5 and 7. The albedo defaults to diffuseColor; a texture node above it supplies a
     // texture color instead.
-    albedo_10 = diffuseColor;
+    albedo_11 = diffuseColor;
     {
-ambient = ambientColor * albedo_10;
+ambient = ambientColor * albedo_11;
     }
 
     // AddRgb, node 'sum' [Phong illumination]
     // Adds two opaque colors (light contributions: ambient, diffuse, specular), so the
     // alpha is not summed as "+" on VEC4_RGB would.
-    rgbA_11 = rgbScaled;
-    rgbB_11 = ambient;
+    rgbA_12 = rgbScaled;
+    rgbB_12 = ambient;
     {
-rgbSum_11 = rgbA_11 + rgbB_11;
+rgbSum_12 = rgbA_12 + rgbB_12;
     }
 
     // coercion ColorToRgba: VEC3_RGB -> VEC4_RGB (cost 1)
-    rgb_13 = rgbSum_11;
+    rgb_14 = rgbSum_12;
     {
-rgba = vec4(rgb_13, 1.0);
+rgba = vec4(rgb_14, 1.0);
     }
 
     // Output: the pixel color.

@@ -114,7 +114,7 @@ final class Cases {
         vec3 L;
         atom_NormalizeDirection(toLight, L);
         vec3 diffuse;
-        atom_Lambert(vec3(0.0, 0.0, 1.0), L, vec3(1.0), vec3(1.0), diffuse);
+        atom_Lambert(vec3(0.0, 0.0, 1.0), L, vec3(1.0), diffuse);
         result = vec4(L, diffuse.r);
         """,
         """
@@ -395,7 +395,7 @@ final class Cases {
         vec3 I;
         atom_NormalizeDirection(in2.xyz, I);
         vec3 s;
-        atom_BlinnSpecular(N, L, I, vec3(1.0), vec3(1.0), in3.x, s);
+        atom_BlinnSpecular(N, L, I, vec3(1.0), in3.x, s);
         result = vec4(s, 0.0);
         """,
         """
@@ -647,7 +647,7 @@ final class Cases {
         vec3 I;
         atom_NormalizeDirection(in2.xyz, I);
         vec3 s;
-        atom_BlinnSpecular(N, L, I, vec3(1.0), vec3(1.0), in3.x, s);
+        atom_BlinnSpecular(N, L, I, vec3(1.0), in3.x, s);
         result = vec4(s, 0.0);
         """,
         """
@@ -705,7 +705,7 @@ final class Cases {
         vec3 I;
         atom_NormalizeDirection(in2.xyz, I);
         vec3 s;
-        atom_PhongSpecular(N, L, I, vec3(1.0), vec3(1.0), in3.x, s);
+        atom_PhongSpecular(N, L, I, vec3(1.0), in3.x, s);
         result = vec4(s, 0.0);
         """,
         """
@@ -789,7 +789,7 @@ final class Cases {
         atom_NormalizeDirection(in1.xyz, I);
         vec3 s;
         atom_WardSpecular(vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), L, I,
-            vec3(1.0), vec3(1.0), in2.x, in2.y, s);
+            vec3(1.0), in2.x, in2.y, s);
         result = vec4(s, 0.0);
         """,
         """
