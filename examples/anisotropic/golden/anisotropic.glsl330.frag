@@ -107,10 +107,8 @@ nor3Tmp_10 = nor4Tmp_10.xyz;
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_10;
     {
-vec3 nAbs = abs(n);
-vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
-float nLength2 = dot(nScaled, nScaled);
-nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
+float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
+nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
     }
 
     // coercion ExtendDirection: VEC3_O_VEC -> VEC4_O_VEC (cost 1)
@@ -134,10 +132,8 @@ vec3Tmp_14 = vec4Tmp_14.xyz;
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = vec3Tmp_14;
     {
-vec3 vAbs = abs(v);
-vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
+vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
     }
 
     // coercion ExtendDirection: VEC3_O_VEC -> VEC4_O_VEC (cost 1)
@@ -161,19 +157,15 @@ vec3Tmp_18 = vec4Tmp_18.xyz;
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_19 = vec3Tmp_18;
     {
-vec3 vAbs = abs(v_19);
-vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v_19.x), abs(v_19.y)), abs(v_19.z));
+vUnit_19 = vMax > 0.0 ? normalize(v_19 / vMax) : v_19;
     }
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_21 = vIncoming_w;
     {
-vec3 vAbs = abs(v_21);
-vec3 vScaled = v_21 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_21 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v_21.x), abs(v_21.y)), abs(v_21.z));
+vUnit_21 = vMax > 0.0 ? normalize(v_21 / vMax) : v_21;
     }
 
     // LightVector, node 'diffuse.light' [Lambertian diffuse, Anisotropic specular]
@@ -190,10 +182,8 @@ toLight_1 = lightPos - surfacePos;
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_20 = toLight_1;
     {
-vec3 vAbs = abs(v_20);
-vec3 vScaled = v_20 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_20 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v_20.x), abs(v_20.y)), abs(v_20.z));
+vUnit_20 = vMax > 0.0 ? normalize(v_20 / vMax) : v_20;
     }
 
     // Lambert, node 'diffuse.diffuse' [Lambertian diffuse]

@@ -78,10 +78,8 @@ void main(void) {
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_15 = vIncoming_w;
     {
-vec3 vAbs = abs(v_15);
-vec3 vScaled = v_15 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_15 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v_15.x), abs(v_15.y)), abs(v_15.z));
+vUnit_15 = vMax > 0.0 ? normalize(v_15 / vMax) : v_15;
     }
 
     // NormalMap, node 'normals' [Bump mapping]
@@ -119,10 +117,8 @@ nor3Tmp_12 = nor4Tmp_12.xyz;
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_12;
     {
-vec3 nAbs = abs(n);
-vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
-float nLength2 = dot(nScaled, nScaled);
-nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
+float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
+nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
     }
 
     // LightVector, node 'light' [Blinn-Phong]
@@ -139,10 +135,8 @@ toLight_2 = lightPos - surfacePos;
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = toLight_2;
     {
-vec3 vAbs = abs(v);
-vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
+vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
     }
 
     // Lambert, node 'diffuse' [Blinn-Phong]

@@ -94,19 +94,15 @@ void main(void) {
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_17 = vIncoming_w;
     {
-vec3 vAbs = abs(v_17);
-vec3 vScaled = v_17 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_17 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v_17.x), abs(v_17.y)), abs(v_17.z));
+vUnit_17 = vMax > 0.0 ? normalize(v_17 / vMax) : v_17;
     }
 
     // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
     v_19 = vVew_t;
     {
-vec3 vAbs = abs(v_19);
-vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v_19.x), abs(v_19.y)), abs(v_19.z));
+vUnit_19 = vMax > 0.0 ? normalize(v_19 / vMax) : v_19;
     }
 
     // ParallaxOcclusion, node 'parallax' [Parallax occlusion mapping]
@@ -177,10 +173,8 @@ nor3Tmp_14 = nor4Tmp_14.xyz;
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_14;
     {
-vec3 nAbs = abs(n);
-vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
-float nLength2 = dot(nScaled, nScaled);
-nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
+float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
+nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
     }
 
     // TextureMap, node 'texture' [Parallax occlusion mapping]
@@ -212,10 +206,8 @@ toLight_4 = lightPos - surfacePos;
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = toLight_4;
     {
-vec3 vAbs = abs(v);
-vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
+vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
     }
 
     // Lambert, node 'diffuse' [Blinn-Phong]

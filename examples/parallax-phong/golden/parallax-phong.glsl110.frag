@@ -95,19 +95,15 @@ void main(void) {
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_19 = vIncoming_w;
     {
-vec3 vAbs = abs(v_19);
-vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v_19.x), abs(v_19.y)), abs(v_19.z));
+vUnit_19 = vMax > 0.0 ? normalize(v_19 / vMax) : v_19;
     }
 
     // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
     v_21 = vVew_t;
     {
-vec3 vAbs = abs(v_21);
-vec3 vScaled = v_21 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_21 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v_21.x), abs(v_21.y)), abs(v_21.z));
+vUnit_21 = vMax > 0.0 ? normalize(v_21 / vMax) : v_21;
     }
 
     // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
@@ -156,10 +152,8 @@ nor3Tmp_16 = nor4Tmp_16.xyz;
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_16;
     {
-vec3 nAbs = abs(n);
-vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
-float nLength2 = dot(nScaled, nScaled);
-nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
+float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
+nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
     }
 
     // TextureMap, node 'texture.texture' [Texture mapping]
@@ -201,10 +195,8 @@ toLight_5 = lightPos - surfacePos;
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = toLight_5;
     {
-vec3 vAbs = abs(v);
-vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
+vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
     }
 
     // Lambert, node 'phong.diffuse' [Phong illumination]

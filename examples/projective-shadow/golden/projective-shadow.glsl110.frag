@@ -109,19 +109,15 @@ nor3Tmp_17 = nor4Tmp_17.xyz;
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_17;
     {
-vec3 nAbs = abs(n);
-vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
-float nLength2 = dot(nScaled, nScaled);
-nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
+float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
+nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
     }
 
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v_20 = vIncoming_w;
     {
-vec3 vAbs = abs(v_20);
-vec3 vScaled = v_20 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_20 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v_20.x), abs(v_20.y)), abs(v_20.z));
+vUnit_20 = vMax > 0.0 ? normalize(v_20 / vMax) : v_20;
     }
 
     // LightVector, node 'phong.light' [Phong illumination]
@@ -138,10 +134,8 @@ toLight_1 = lightPos - surfacePos;
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = toLight_1;
     {
-vec3 vAbs = abs(v);
-vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
+vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
     }
 
     // Lambert, node 'phong.diffuse' [Phong illumination]

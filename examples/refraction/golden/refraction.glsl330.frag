@@ -60,10 +60,8 @@ void main(void) {
     // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
     v = vIncoming_w;
     {
-vec3 vAbs = abs(v);
-vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
+vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
     }
 
     // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
@@ -87,10 +85,8 @@ nor3Tmp_8 = nor4Tmp_8.xyz;
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_8;
     {
-vec3 nAbs = abs(n);
-vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
-float nLength2 = dot(nScaled, nScaled);
-nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
+float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
+nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
     }
 
     // SurfaceNormal, node 'normal' [Refraction]
