@@ -7,15 +7,16 @@
 #define VEC3_W_PNT vec3
 #define VEC3_RGB vec3
 #define FLOAT float
-#define VEC3_O_NOR vec3
-#define VEC3_O_VEC vec3
-#define VEC3_W_VEC vec3
-#define VEC4_O_NOR vec4
-#define VEC4_W_NOR vec4
-#define VEC3_W_NOR vec3
+#define VEC3_BND_O_NOR vec3
+#define VEC3_BND_O_VEC vec3
+#define VEC3_NZ_BND_W_VEC vec3
+#define VEC4_BND_O_NOR vec4
+#define VEC4_BND_W_NOR vec4
+#define VEC3_BND_W_NOR vec3
 #define VEC3_U_W_NOR vec3
-#define VEC4_O_VEC vec4
-#define VEC4_W_VEC vec4
+#define VEC4_BND_O_VEC vec4
+#define VEC4_BND_W_VEC vec4
+#define VEC3_BND_W_VEC vec3
 #define VEC3_U_W_VEC vec3
 #define VEC4_RGB vec4
 
@@ -28,43 +29,43 @@ uniform FLOAT roughnessBin;  // Ward roughness (RMS slope) along the bitangent
 uniform VEC3_RGB specularColor;  // specular reflectance
 uniform VEC3_RGB lightColor;  // light intensity
 
-varying VEC3_O_NOR nor;  // normal, object space
-varying VEC3_O_VEC tan;  // tangent, object space
-varying VEC3_O_VEC bin;  // bitangent, object space
-varying VEC3_W_VEC vIncoming_w;  // eye to surface, world space
+varying VEC3_BND_O_NOR nor;  // normal, object space
+varying VEC3_BND_O_VEC tan;  // tangent, object space
+varying VEC3_BND_O_VEC bin;  // bitangent, object space
+varying VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space
 varying VEC3_W_PNT vPosition_w;  // surface point, world space
 
 void main(void) {
-    VEC3_O_NOR nor3Tmp;
-    VEC4_O_NOR nor4Tmp;
-    VEC4_O_NOR nor4_o;
-    VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_10;
-    VEC3_W_NOR nor3Tmp_10;
-    VEC3_W_NOR n;
+    VEC3_BND_O_NOR nor3Tmp;
+    VEC4_BND_O_NOR nor4Tmp;
+    VEC4_BND_O_NOR nor4_o;
+    VEC4_BND_W_NOR nor4_w;
+    VEC4_BND_W_NOR nor4Tmp_10;
+    VEC3_BND_W_NOR nor3Tmp_10;
+    VEC3_BND_W_NOR n;
     VEC3_U_W_NOR nUnit;
-    VEC3_O_VEC vec3Tmp;
-    VEC4_O_VEC vec4Tmp;
-    VEC4_O_VEC vec4_o;
-    VEC4_W_VEC vec4_w;
-    VEC4_W_VEC vec4Tmp_14;
-    VEC3_W_VEC vec3Tmp_14;
-    VEC3_W_VEC v;
+    VEC3_BND_O_VEC vec3Tmp;
+    VEC4_BND_O_VEC vec4Tmp;
+    VEC4_BND_O_VEC vec4_o;
+    VEC4_BND_W_VEC vec4_w;
+    VEC4_BND_W_VEC vec4Tmp_14;
+    VEC3_BND_W_VEC vec3Tmp_14;
+    VEC3_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
-    VEC3_O_VEC vec3Tmp_16;
-    VEC4_O_VEC vec4Tmp_16;
-    VEC4_O_VEC vec4_o_17;
-    VEC4_W_VEC vec4_w_17;
-    VEC4_W_VEC vec4Tmp_18;
-    VEC3_W_VEC vec3Tmp_18;
-    VEC3_W_VEC v_19;
+    VEC3_BND_O_VEC vec3Tmp_16;
+    VEC4_BND_O_VEC vec4Tmp_16;
+    VEC4_BND_O_VEC vec4_o_17;
+    VEC4_BND_W_VEC vec4_w_17;
+    VEC4_BND_W_VEC vec4Tmp_18;
+    VEC3_BND_W_VEC vec3Tmp_18;
+    VEC3_BND_W_VEC v_19;
     VEC3_U_W_VEC vUnit_19;
-    VEC3_W_VEC v_21;
+    VEC3_NZ_BND_W_VEC v_21;
     VEC3_U_W_VEC vUnit_21;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
-    VEC3_W_VEC toLight_1;
-    VEC3_W_VEC v_20;
+    VEC3_BND_W_VEC toLight_1;
+    VEC3_BND_W_VEC v_20;
     VEC3_U_W_VEC vUnit_20;
     VEC3_U_W_NOR normal_2;
     VEC3_U_W_VEC toLight_2;
@@ -84,104 +85,101 @@ void main(void) {
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
-    // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
+    // coercion ExtendNormal: VEC3_BND_O_NOR -> VEC4_BND_O_NOR (cost 1)
     nor3Tmp = nor;
     {
 nor4Tmp = vec4(nor3Tmp, 0.0);
     }
 
-    // coercion NormalObjectToWorld: VEC4_O_NOR -> VEC4_W_NOR (cost 4)
+    // coercion NormalObjectToWorld: VEC4_BND_O_NOR -> VEC4_BND_W_NOR (cost 4)
     nor4_o = nor4Tmp;
     {
 nor4_w = matNorO2W * nor4_o;
     }
 
-    // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
+    // coercion TruncateNormal: VEC4_BND_W_NOR -> VEC3_BND_W_NOR (cost 1)
     nor4Tmp_10 = nor4_w;
     {
 nor3Tmp_10 = nor4Tmp_10.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
+    // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
     n = nor3Tmp_10;
     {
-float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
-nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
+nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
     }
 
-    // coercion ExtendDirection: VEC3_O_VEC -> VEC4_O_VEC (cost 1)
+    // coercion ExtendDirection: VEC3_BND_O_VEC -> VEC4_BND_O_VEC (cost 1)
     vec3Tmp = tan;
     {
 vec4Tmp = vec4(vec3Tmp, 0.0);
     }
 
-    // coercion DirectionObjectToWorld: VEC4_O_VEC -> VEC4_W_VEC (cost 4)
+    // coercion DirectionObjectToWorld: VEC4_BND_O_VEC -> VEC4_BND_W_VEC (cost 4)
     vec4_o = vec4Tmp;
     {
 vec4_w = matO2W * vec4_o;
     }
 
-    // coercion TruncateDirection: VEC4_W_VEC -> VEC3_W_VEC (cost 1)
+    // coercion TruncateDirection: VEC4_BND_W_VEC -> VEC3_BND_W_VEC (cost 1)
     vec4Tmp_14 = vec4_w;
     {
 vec3Tmp_14 = vec4Tmp_14.xyz;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = vec3Tmp_14;
     {
-float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
-vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
+vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
     }
 
-    // coercion ExtendDirection: VEC3_O_VEC -> VEC4_O_VEC (cost 1)
+    // coercion ExtendDirection: VEC3_BND_O_VEC -> VEC4_BND_O_VEC (cost 1)
     vec3Tmp_16 = bin;
     {
 vec4Tmp_16 = vec4(vec3Tmp_16, 0.0);
     }
 
-    // coercion DirectionObjectToWorld: VEC4_O_VEC -> VEC4_W_VEC (cost 4)
+    // coercion DirectionObjectToWorld: VEC4_BND_O_VEC -> VEC4_BND_W_VEC (cost 4)
     vec4_o_17 = vec4Tmp_16;
     {
 vec4_w_17 = matO2W * vec4_o_17;
     }
 
-    // coercion TruncateDirection: VEC4_W_VEC -> VEC3_W_VEC (cost 1)
+    // coercion TruncateDirection: VEC4_BND_W_VEC -> VEC3_BND_W_VEC (cost 1)
     vec4Tmp_18 = vec4_w_17;
     {
 vec3Tmp_18 = vec4Tmp_18.xyz;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v_19 = vec3Tmp_18;
     {
-float vMax = max(max(abs(v_19.x), abs(v_19.y)), abs(v_19.z));
-vUnit_19 = vMax > 0.0 ? normalize(v_19 / vMax) : v_19;
+vUnit_19 = dot(v_19, v_19) > 0.0 ? normalize(v_19) : v_19;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
     v_21 = vIncoming_w;
     {
-float vMax = max(max(abs(v_21.x), abs(v_21.y)), abs(v_21.z));
-vUnit_21 = vMax > 0.0 ? normalize(v_21 / vMax) : v_21;
+vUnit_21 = normalize(v_21);
     }
 
     // LightVector, node 'diffuse.light' [Lambertian diffuse, Anisotropic specular]
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
-    // normalizes it for the atoms that need a unit vector, once for all of them.
+    // normalizes it for the atoms that need a unit vector, once for all of them. A difference
+    // of two points of the scene may be zero but is not extreme (BND), so the zero-safe
+    // NormalizeBoundedDirection is enough.
     lightPos = lightPos_w;
     surfacePos = vPosition_w;
     {
 toLight_1 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v_20 = toLight_1;
     {
-float vMax = max(max(abs(v_20.x), abs(v_20.y)), abs(v_20.z));
-vUnit_20 = vMax > 0.0 ? normalize(v_20 / vMax) : v_20;
+vUnit_20 = dot(v_20, v_20) > 0.0 ? normalize(v_20) : v_20;
     }
 
     // Lambert, node 'diffuse.diffuse' [Lambertian diffuse]

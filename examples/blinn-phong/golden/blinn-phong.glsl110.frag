@@ -6,13 +6,14 @@
 #define VEC3_W_PNT vec3
 #define VEC3_RGB vec3
 #define FLOAT float
-#define VEC3_O_NOR vec3
-#define VEC3_W_VEC vec3
-#define VEC4_O_NOR vec4
-#define VEC4_W_NOR vec4
-#define VEC3_W_NOR vec3
+#define VEC3_BND_O_NOR vec3
+#define VEC3_NZ_BND_W_VEC vec3
+#define VEC4_BND_O_NOR vec4
+#define VEC4_BND_W_NOR vec4
+#define VEC3_BND_W_NOR vec3
 #define VEC3_U_W_NOR vec3
 #define VEC3_U_W_VEC vec3
+#define VEC3_BND_W_VEC vec3
 #define VEC4_RGB vec4
 
 uniform MAT4_O2W_NOR matNorO2W;
@@ -22,25 +23,25 @@ uniform FLOAT shininess;  // specular exponent
 uniform VEC3_RGB specularColor;  // specular reflectance
 uniform VEC3_RGB lightColor;  // light intensity
 
-varying VEC3_O_NOR nor;  // normal, object space
-varying VEC3_W_VEC vIncoming_w;  // eye to surface, world space
+varying VEC3_BND_O_NOR nor;  // normal, object space
+varying VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space
 varying VEC3_W_PNT vPosition_w;  // surface point, world space
 
 void main(void) {
-    VEC3_O_NOR nor3Tmp;
-    VEC4_O_NOR nor4Tmp;
-    VEC4_O_NOR nor4_o;
-    VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_10;
-    VEC3_W_NOR nor3Tmp_10;
-    VEC3_W_NOR n;
+    VEC3_BND_O_NOR nor3Tmp;
+    VEC4_BND_O_NOR nor4Tmp;
+    VEC4_BND_O_NOR nor4_o;
+    VEC4_BND_W_NOR nor4_w;
+    VEC4_BND_W_NOR nor4Tmp_10;
+    VEC3_BND_W_NOR nor3Tmp_10;
+    VEC3_BND_W_NOR n;
     VEC3_U_W_NOR nUnit;
-    VEC3_W_VEC v_13;
+    VEC3_NZ_BND_W_VEC v_13;
     VEC3_U_W_VEC vUnit_13;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
-    VEC3_W_VEC toLight_1;
-    VEC3_W_VEC v;
+    VEC3_BND_W_VEC toLight_1;
+    VEC3_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
     VEC3_U_W_NOR normal_2;
     VEC3_U_W_VEC toLight_2;
@@ -58,54 +59,53 @@ void main(void) {
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
-    // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
+    // coercion ExtendNormal: VEC3_BND_O_NOR -> VEC4_BND_O_NOR (cost 1)
     nor3Tmp = nor;
     {
 nor4Tmp = vec4(nor3Tmp, 0.0);
     }
 
-    // coercion NormalObjectToWorld: VEC4_O_NOR -> VEC4_W_NOR (cost 4)
+    // coercion NormalObjectToWorld: VEC4_BND_O_NOR -> VEC4_BND_W_NOR (cost 4)
     nor4_o = nor4Tmp;
     {
 nor4_w = matNorO2W * nor4_o;
     }
 
-    // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
+    // coercion TruncateNormal: VEC4_BND_W_NOR -> VEC3_BND_W_NOR (cost 1)
     nor4Tmp_10 = nor4_w;
     {
 nor3Tmp_10 = nor4Tmp_10.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
+    // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
     n = nor3Tmp_10;
     {
-float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
-nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
+nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
     v_13 = vIncoming_w;
     {
-float vMax = max(max(abs(v_13.x), abs(v_13.y)), abs(v_13.z));
-vUnit_13 = vMax > 0.0 ? normalize(v_13 / vMax) : v_13;
+vUnit_13 = normalize(v_13);
     }
 
     // LightVector, node 'light' [Diffuse, Specular]
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
-    // normalizes it for the atoms that need a unit vector, once for all of them.
+    // normalizes it for the atoms that need a unit vector, once for all of them. A difference
+    // of two points of the scene may be zero but is not extreme (BND), so the zero-safe
+    // NormalizeBoundedDirection is enough.
     lightPos = lightPos_w;
     surfacePos = vPosition_w;
     {
 toLight_1 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_1;
     {
-float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
-vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
+vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
     }
 
     // Lambert, node 'diffuse' [Diffuse]

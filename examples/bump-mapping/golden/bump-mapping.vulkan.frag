@@ -9,16 +9,18 @@
 #define VEC3_RGB vec3
 #define FLOAT float
 #define TEX2D sampler2D
-#define VEC3_W_VEC vec3
+#define VEC3_NZ_BND_W_VEC vec3
 #define VEC2_TEX vec2
-#define VEC3_O_VEC vec3
-#define VEC3_O_NOR vec3
+#define VEC3_BND_O_VEC vec3
+#define VEC3_BND_O_NOR vec3
 #define VEC3_U_W_VEC vec3
-#define VEC3_T_NOR vec3
+#define VEC3_BND_T_NOR vec3
+#define VEC3_O_NOR vec3
 #define VEC4_O_NOR vec4
 #define VEC4_W_NOR vec4
 #define VEC3_W_NOR vec3
 #define VEC3_U_W_NOR vec3
+#define VEC3_BND_W_VEC vec3
 #define VEC4_RGB vec4
 
 layout(std140, set = 0, binding = 1) uniform FragmentUniforms {
@@ -32,21 +34,21 @@ layout(std140, set = 0, binding = 1) uniform FragmentUniforms {
 
 layout(set = 0, binding = 2) uniform TEX2D normalMap;  // tangent-space normals, 0.5-biased
 
-layout(location = 0) in VEC3_W_VEC vIncoming_w;  // eye to surface, world space
+layout(location = 0) in VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space
 layout(location = 1) in VEC2_TEX texCoo;  // texture coordinate
-layout(location = 2) in VEC3_O_VEC tan;  // tangent, object space
-layout(location = 3) in VEC3_O_VEC bin;  // bitangent, object space
-layout(location = 4) in VEC3_O_NOR nor;  // normal, object space
+layout(location = 2) in VEC3_BND_O_VEC tan;  // tangent, object space
+layout(location = 3) in VEC3_BND_O_VEC bin;  // bitangent, object space
+layout(location = 4) in VEC3_BND_O_NOR nor;  // normal, object space
 layout(location = 5) in VEC3_W_PNT vPosition_w;  // surface point, world space
 
 layout(location = 0) out vec4 fragColor;
 
 void main(void) {
-    VEC3_W_VEC v_15;
+    VEC3_NZ_BND_W_VEC v_15;
     VEC3_U_W_VEC vUnit_15;
     VEC2_TEX bumpCoords;
-    VEC3_T_NOR vNor_t;
-    VEC3_T_NOR nor3_t;
+    VEC3_BND_T_NOR vNor_t;
+    VEC3_BND_T_NOR nor3_t;
     VEC3_O_NOR nor3_o;
     VEC3_O_NOR nor3Tmp;
     VEC4_O_NOR nor4Tmp;
@@ -58,8 +60,8 @@ void main(void) {
     VEC3_U_W_NOR nUnit;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
-    VEC3_W_VEC toLight_2;
-    VEC3_W_VEC v;
+    VEC3_BND_W_VEC toLight_2;
+    VEC3_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
     VEC3_U_W_NOR normal_3;
     VEC3_U_W_VEC toLight_3;
@@ -77,11 +79,10 @@ void main(void) {
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
     v_15 = vIncoming_w;
     {
-float vMax = max(max(abs(v_15.x), abs(v_15.y)), abs(v_15.z));
-vUnit_15 = vMax > 0.0 ? normalize(v_15 / vMax) : v_15;
+vUnit_15 = normalize(v_15);
     }
 
     // NormalMap, node 'normals' [Bump mapping]
@@ -91,7 +92,7 @@ vUnit_15 = vMax > 0.0 ? normalize(v_15 / vMax) : v_15;
 vNor_t = texture2D(normalMap, bumpCoords).xyz * 2.0 - 1.0;
     }
 
-    // coercion NormalTangentToObject: VEC3_T_NOR -> VEC3_O_NOR (cost 3)
+    // coercion NormalTangentToObject: VEC3_BND_T_NOR -> VEC3_O_NOR (cost 3)
     nor3_t = vNor_t;
     {
 mat3 matNorT2O = mat3(tan, bin, nor);
@@ -127,18 +128,19 @@ nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
-    // normalizes it for the atoms that need a unit vector, once for all of them.
+    // normalizes it for the atoms that need a unit vector, once for all of them. A difference
+    // of two points of the scene may be zero but is not extreme (BND), so the zero-safe
+    // NormalizeBoundedDirection is enough.
     lightPos = lightPos_w;
     surfacePos = vPosition_w;
     {
 toLight_2 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_2;
     {
-float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
-vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
+vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
     }
 
     // Lambert, node 'diffuse' [Blinn-Phong]

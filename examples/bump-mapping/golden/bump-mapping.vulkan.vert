@@ -10,8 +10,9 @@
 #define VEC2_TEX vec2
 #define VEC4_O_VEC vec4
 #define VEC3_O_NOR vec3
-#define VEC3_W_VEC vec3
-#define VEC3_O_VEC vec3
+#define VEC3_NZ_BND_W_VEC vec3
+#define VEC3_BND_O_VEC vec3
+#define VEC3_BND_O_NOR vec3
 #define VEC4_O_PNT vec4
 #define VEC4_W_PNT vec4
 #define VEC4_E_PNT vec4
@@ -29,11 +30,11 @@ layout(location = 3) in VEC2_TEX aTexCoord;  // mesh texture coordinate
 layout(location = 2) in VEC4_O_VEC aTangent;  // mesh tangent, object space, handedness in w
 layout(location = 1) in VEC3_O_NOR aNormal;  // mesh normal, object space
 
-layout(location = 0) out VEC3_W_VEC vIncoming_w;  // eye to surface, world space
+layout(location = 0) out VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space, near to far plane long
 layout(location = 1) out VEC2_TEX texCoo;  // texture coordinate
-layout(location = 2) out VEC3_O_VEC tan;  // tangent, object space
-layout(location = 3) out VEC3_O_VEC bin;  // bitangent, object space
-layout(location = 4) out VEC3_O_NOR nor;  // normal, object space
+layout(location = 2) out VEC3_BND_O_VEC tan;  // tangent, object space
+layout(location = 3) out VEC3_BND_O_VEC bin;  // bitangent, object space
+layout(location = 4) out VEC3_BND_O_NOR nor;  // normal, object space
 layout(location = 5) out VEC3_W_PNT vPosition_w;  // world surface point
 
 void main(void) {
@@ -85,7 +86,10 @@ pnt3_13 = pnt4_13.xyz / pnt4_13.w;
 
     // VaryingIncoming, node 'vIncoming_w'
     // The eye-to-surface direction in world space. Not normalized here: interpolation would
-    // undo it, and the fragment stage normalizes what it needs (space-free paper, 2.2).
+    // undo it, and the fragment stage normalizes what it needs (space-free paper, 2.2). Every
+    // rasterized point lies between the near and far planes, so this vector, at the vertices and
+    // interpolated, is at least the near-plane distance and at most the far-plane distance long:
+    // nonzero and bounded (NZ, BND), and plain normalize is exact for it.
     position_w_1 = pnt3_13;
     {
 vIncoming_w = position_w_1 - eyePos_w;
@@ -98,19 +102,23 @@ texCoo = aTexCoord;
     }
 
     // VaryingTangent, node 'tan'
-    // The object-space tangent of the mesh's tangent frame.
+    // The object-space tangent of the mesh's tangent frame: unit at the vertices (the mesh's
+    // tangent frames are), so bounded (BND); interpolated, it may be zero.
     {
 tan = aTangent.xyz;
     }
 
     // VaryingBitangent, node 'bin'
     // The object-space bitangent: normal x tangent, flipped where the UVs are mirrored (w = -1).
+    // Unit or zero (a zero normal, a tangent along the normal): bounded (BND), may be zero.
     {
 bin = cross(aNormal, aTangent.xyz) * aTangent.w;
     }
 
     // VaryingNormal, node 'nor'
     // The object-space normal, passed on for the fragment stage's tangent frame and lighting.
+    // Mesh normals are unit or zero (a mesh without normals), and so bounded (BND); interpolated,
+    // they may be zero too, so the fragment stage normalizes them zero-safe.
     normal_o = aNormal;
     {
 nor = normal_o;

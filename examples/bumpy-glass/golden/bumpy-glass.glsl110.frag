@@ -6,18 +6,20 @@
 #define MAT4_O2W_NOR mat4
 #define TEX2D sampler2D
 #define TEXCUBE samplerCube
-#define VEC3_W_VEC vec3
-#define VEC3_T_VEC vec3
+#define VEC3_NZ_BND_W_VEC vec3
+#define VEC3_BND_T_VEC vec3
 #define VEC2_TEX vec2
-#define VEC3_O_VEC vec3
-#define VEC3_O_NOR vec3
+#define VEC3_BND_O_VEC vec3
+#define VEC3_BND_O_NOR vec3
 #define VEC3_U_W_VEC vec3
 #define VEC3_U_T_VEC vec3
-#define VEC3_T_NOR vec3
+#define VEC3_BND_T_NOR vec3
+#define VEC3_O_NOR vec3
 #define VEC4_O_NOR vec4
 #define VEC4_W_NOR vec4
 #define VEC3_W_NOR vec3
 #define VEC3_U_W_NOR vec3
+#define VEC3_W_VEC vec3
 #define VEC4_RGB vec4
 
 uniform FLOAT bumpBias;  // height bias
@@ -32,12 +34,12 @@ uniform TEX2D heightTex;  // height in the alpha channel
 uniform TEX2D normalMap;  // tangent-space normals, 0.5-biased
 uniform TEXCUBE evtCubeMap;  // environment map
 
-varying VEC3_W_VEC vIncoming_w;  // eye to surface, world space
-varying VEC3_T_VEC vVew_t;  // surface to eye, tangent space
+varying VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space
+varying VEC3_BND_T_VEC vVew_t;  // surface to eye, tangent space
 varying VEC2_TEX texCoo;  // texture coordinate
-varying VEC3_O_VEC tan;  // tangent, object space
-varying VEC3_O_VEC bin;  // bitangent, object space
-varying VEC3_O_NOR nor;  // normal, object space
+varying VEC3_BND_O_VEC tan;  // tangent, object space
+varying VEC3_BND_O_VEC bin;  // bitangent, object space
+varying VEC3_BND_O_NOR nor;  // normal, object space
 
 // routine refractOrReflect
 // Snell refraction of unit I about unit N with index ratio eta. Past the critical angle, where
@@ -52,16 +54,16 @@ vec3 refractOrReflect(vec3 I, vec3 N, float eta) {
 }
 
 void main(void) {
-    VEC3_W_VEC v;
+    VEC3_NZ_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
-    VEC3_T_VEC v_19;
+    VEC3_BND_T_VEC v_19;
     VEC3_U_T_VEC vUnit_19;
     VEC2_TEX texCoord;
     VEC3_U_T_VEC view_t;
     VEC2_TEX offsetCoo;
     VEC2_TEX bumpCoords;
-    VEC3_T_NOR vNor_t;
-    VEC3_T_NOR nor3_t;
+    VEC3_BND_T_NOR vNor_t;
+    VEC3_BND_T_NOR nor3_t;
     VEC3_O_NOR nor3_o;
     VEC3_O_NOR nor3Tmp;
     VEC4_O_NOR nor4Tmp;
@@ -96,18 +98,16 @@ void main(void) {
     VEC4_RGB b;
     VEC4_RGB sum;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
     v = vIncoming_w;
     {
-float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
-vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
+vUnit = normalize(v);
     }
 
-    // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_T_VEC -> VEC3_U_T_VEC (cost 4)
     v_19 = vVew_t;
     {
-float vMax = max(max(abs(v_19.x), abs(v_19.y)), abs(v_19.z));
-vUnit_19 = vMax > 0.0 ? normalize(v_19 / vMax) : v_19;
+vUnit_19 = dot(v_19, v_19) > 0.0 ? normalize(v_19) : v_19;
     }
 
     // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
@@ -128,7 +128,7 @@ offsetCoo = bump * view_t.xy + texCoord;
 vNor_t = texture2D(normalMap, bumpCoords).xyz * 2.0 - 1.0;
     }
 
-    // coercion NormalTangentToObject: VEC3_T_NOR -> VEC3_O_NOR (cost 3)
+    // coercion NormalTangentToObject: VEC3_BND_T_NOR -> VEC3_O_NOR (cost 3)
     nor3_t = vNor_t;
     {
 mat3 matNorT2O = mat3(tan, bin, nor);

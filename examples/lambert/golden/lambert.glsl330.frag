@@ -5,12 +5,12 @@
 #define MAT4_O2W_NOR mat4
 #define VEC3_W_PNT vec3
 #define VEC3_RGB vec3
-#define VEC3_O_NOR vec3
-#define VEC4_O_NOR vec4
-#define VEC4_W_NOR vec4
-#define VEC3_W_NOR vec3
+#define VEC3_BND_O_NOR vec3
+#define VEC4_BND_O_NOR vec4
+#define VEC4_BND_W_NOR vec4
+#define VEC3_BND_W_NOR vec3
 #define VEC3_U_W_NOR vec3
-#define VEC3_W_VEC vec3
+#define VEC3_BND_W_VEC vec3
 #define VEC3_U_W_VEC vec3
 #define VEC4_RGB vec4
 
@@ -19,24 +19,24 @@ uniform VEC3_W_PNT lightPos_w;  // point light position, world space
 uniform VEC3_RGB diffuseColor;  // diffuse reflectance (albedo)
 uniform VEC3_RGB lightColor;  // light intensity
 
-in VEC3_O_NOR nor;  // normal, object space
+in VEC3_BND_O_NOR nor;  // normal, object space
 in VEC3_W_PNT vPosition_w;  // surface point, world space
 
 layout(location = 0) out vec4 fragColor;
 
 void main(void) {
-    VEC3_O_NOR nor3Tmp;
-    VEC4_O_NOR nor4Tmp;
-    VEC4_O_NOR nor4_o;
-    VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_8;
-    VEC3_W_NOR nor3Tmp_8;
-    VEC3_W_NOR n;
+    VEC3_BND_O_NOR nor3Tmp;
+    VEC4_BND_O_NOR nor4Tmp;
+    VEC4_BND_O_NOR nor4_o;
+    VEC4_BND_W_NOR nor4_w;
+    VEC4_BND_W_NOR nor4Tmp_8;
+    VEC3_BND_W_NOR nor3Tmp_8;
+    VEC3_BND_W_NOR n;
     VEC3_U_W_NOR nUnit;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
-    VEC3_W_VEC toLight_1;
-    VEC3_W_VEC v;
+    VEC3_BND_W_VEC toLight_1;
+    VEC3_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
     VEC3_U_W_NOR normal;
     VEC3_U_W_VEC toLight_2;
@@ -47,47 +47,47 @@ void main(void) {
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
-    // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
+    // coercion ExtendNormal: VEC3_BND_O_NOR -> VEC4_BND_O_NOR (cost 1)
     nor3Tmp = nor;
     {
 nor4Tmp = vec4(nor3Tmp, 0.0);
     }
 
-    // coercion NormalObjectToWorld: VEC4_O_NOR -> VEC4_W_NOR (cost 4)
+    // coercion NormalObjectToWorld: VEC4_BND_O_NOR -> VEC4_BND_W_NOR (cost 4)
     nor4_o = nor4Tmp;
     {
 nor4_w = matNorO2W * nor4_o;
     }
 
-    // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
+    // coercion TruncateNormal: VEC4_BND_W_NOR -> VEC3_BND_W_NOR (cost 1)
     nor4Tmp_8 = nor4_w;
     {
 nor3Tmp_8 = nor4Tmp_8.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
+    // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
     n = nor3Tmp_8;
     {
-float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
-nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
+nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
     }
 
     // LightVector, node 'light' [Lambertian diffuse]
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
-    // normalizes it for the atoms that need a unit vector, once for all of them.
+    // normalizes it for the atoms that need a unit vector, once for all of them. A difference
+    // of two points of the scene may be zero but is not extreme (BND), so the zero-safe
+    // NormalizeBoundedDirection is enough.
     lightPos = lightPos_w;
     surfacePos = vPosition_w;
     {
 toLight_1 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_1;
     {
-float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
-vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
+vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
     }
 
     // Lambert, node 'diffuse' [Lambertian diffuse]

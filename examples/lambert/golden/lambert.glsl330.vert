@@ -7,6 +7,7 @@
 #define MAT4_E2C mat4
 #define VEC3_O_PNT vec3
 #define VEC3_O_NOR vec3
+#define VEC3_BND_O_NOR vec3
 #define VEC3_W_PNT vec3
 #define VEC4_O_PNT vec4
 #define VEC4_W_PNT vec4
@@ -20,7 +21,7 @@ uniform MAT4_E2C matE2C;
 layout(location = 0) in VEC3_O_PNT aPosition;  // mesh position, object space
 layout(location = 1) in VEC3_O_NOR aNormal;  // mesh normal, object space
 
-out VEC3_O_NOR nor;  // normal, object space
+out VEC3_BND_O_NOR nor;  // normal, object space
 out VEC3_W_PNT vPosition_w;  // world surface point
 
 void main(void) {
@@ -71,6 +72,8 @@ pnt3_9 = pnt4_9.xyz / pnt4_9.w;
 
     // VaryingNormal, node 'nor'
     // The object-space normal, passed on for the fragment stage's tangent frame and lighting.
+    // Mesh normals are unit or zero (a mesh without normals), and so bounded (BND); interpolated,
+    // they may be zero too, so the fragment stage normalizes them zero-safe.
     normal_o = aNormal;
     {
 nor = normal_o;

@@ -9,19 +9,21 @@
 #define VEC3_W_PNT vec3
 #define VEC3_RGB vec3
 #define TEX2D sampler2D
-#define VEC3_W_VEC vec3
-#define VEC3_T_VEC vec3
+#define VEC3_NZ_BND_W_VEC vec3
+#define VEC3_BND_T_VEC vec3
 #define VEC2_TEX vec2
-#define VEC3_O_VEC vec3
-#define VEC3_O_NOR vec3
+#define VEC3_BND_O_VEC vec3
+#define VEC3_BND_O_NOR vec3
 #define VEC3_U_W_VEC vec3
 #define VEC3_U_T_VEC vec3
-#define VEC3_T_NOR vec3
+#define VEC3_BND_T_NOR vec3
+#define VEC3_O_NOR vec3
 #define VEC4_O_NOR vec4
 #define VEC4_W_NOR vec4
 #define VEC3_W_NOR vec3
 #define VEC3_U_W_NOR vec3
 #define VEC4_RGB vec4
+#define VEC3_BND_W_VEC vec3
 
 layout(std140, set = 0, binding = 1) uniform FragmentUniforms {
     FLOAT bumpScale;  // height scale
@@ -36,27 +38,27 @@ layout(set = 0, binding = 2) uniform TEX2D heightTex;  // height in the alpha ch
 layout(set = 0, binding = 3) uniform TEX2D normalMap;  // tangent-space normals, 0.5-biased
 layout(set = 0, binding = 4) uniform TEX2D diffuseTex;  // surface color
 
-layout(location = 0) in VEC3_W_VEC vIncoming_w;  // eye to surface, world space
-layout(location = 1) in VEC3_T_VEC vVew_t;  // surface to eye, tangent space
+layout(location = 0) in VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space
+layout(location = 1) in VEC3_BND_T_VEC vVew_t;  // surface to eye, tangent space
 layout(location = 2) in VEC2_TEX texCoo;  // texture coordinate
-layout(location = 3) in VEC3_O_VEC tan;  // tangent, object space
-layout(location = 4) in VEC3_O_VEC bin;  // bitangent, object space
-layout(location = 5) in VEC3_O_NOR nor;  // normal, object space
+layout(location = 3) in VEC3_BND_O_VEC tan;  // tangent, object space
+layout(location = 4) in VEC3_BND_O_VEC bin;  // bitangent, object space
+layout(location = 5) in VEC3_BND_O_NOR nor;  // normal, object space
 layout(location = 6) in VEC3_W_PNT vPosition_w;  // surface point, world space
 
 layout(location = 0) out vec4 fragColor;
 
 void main(void) {
-    VEC3_W_VEC v_17;
+    VEC3_NZ_BND_W_VEC v_17;
     VEC3_U_W_VEC vUnit_17;
-    VEC3_T_VEC v_19;
+    VEC3_BND_T_VEC v_19;
     VEC3_U_T_VEC vUnit_19;
     VEC2_TEX marchCoo;
     VEC3_U_T_VEC toEye_t;
     VEC2_TEX occludedCoo;
     VEC2_TEX bumpCoords;
-    VEC3_T_NOR vNor_t;
-    VEC3_T_NOR nor3_t;
+    VEC3_BND_T_NOR vNor_t;
+    VEC3_BND_T_NOR nor3_t;
     VEC3_O_NOR nor3_o;
     VEC3_O_NOR nor3Tmp;
     VEC4_O_NOR nor4Tmp;
@@ -72,8 +74,8 @@ void main(void) {
     VEC3_RGB rgb_18;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
-    VEC3_W_VEC toLight_4;
-    VEC3_W_VEC v;
+    VEC3_BND_W_VEC toLight_4;
+    VEC3_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
     VEC3_U_W_NOR normal_5;
     VEC3_U_W_VEC toLight_5;
@@ -91,18 +93,16 @@ void main(void) {
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
     v_17 = vIncoming_w;
     {
-float vMax = max(max(abs(v_17.x), abs(v_17.y)), abs(v_17.z));
-vUnit_17 = vMax > 0.0 ? normalize(v_17 / vMax) : v_17;
+vUnit_17 = normalize(v_17);
     }
 
-    // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_T_VEC -> VEC3_U_T_VEC (cost 4)
     v_19 = vVew_t;
     {
-float vMax = max(max(abs(v_19.x), abs(v_19.y)), abs(v_19.z));
-vUnit_19 = vMax > 0.0 ? normalize(v_19 / vMax) : v_19;
+vUnit_19 = dot(v_19, v_19) > 0.0 ? normalize(v_19) : v_19;
     }
 
     // ParallaxOcclusion, node 'parallax' [Parallax occlusion mapping]
@@ -145,7 +145,7 @@ for (int i = 0; i <= layers; i++) {
 vNor_t = texture2D(normalMap, bumpCoords).xyz * 2.0 - 1.0;
     }
 
-    // coercion NormalTangentToObject: VEC3_T_NOR -> VEC3_O_NOR (cost 3)
+    // coercion NormalTangentToObject: VEC3_BND_T_NOR -> VEC3_O_NOR (cost 3)
     nor3_t = vNor_t;
     {
 mat3 matNorT2O = mat3(tan, bin, nor);
@@ -196,18 +196,19 @@ rgb_18 = rgba_18.rgb;
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
-    // normalizes it for the atoms that need a unit vector, once for all of them.
+    // normalizes it for the atoms that need a unit vector, once for all of them. A difference
+    // of two points of the scene may be zero but is not extreme (BND), so the zero-safe
+    // NormalizeBoundedDirection is enough.
     lightPos = lightPos_w;
     surfacePos = vPosition_w;
     {
 toLight_4 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_4;
     {
-float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
-vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
+vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
     }
 
     // Lambert, node 'diffuse' [Blinn-Phong]

@@ -7,19 +7,21 @@
 #define VEC3_RGB vec3
 #define VEC3_W_PNT vec3
 #define TEX2D sampler2D
-#define VEC3_W_VEC vec3
-#define VEC3_T_VEC vec3
+#define VEC3_NZ_BND_W_VEC vec3
+#define VEC3_BND_T_VEC vec3
 #define VEC2_TEX vec2
-#define VEC3_O_VEC vec3
-#define VEC3_O_NOR vec3
+#define VEC3_BND_O_VEC vec3
+#define VEC3_BND_O_NOR vec3
 #define VEC3_U_W_VEC vec3
 #define VEC3_U_T_VEC vec3
-#define VEC3_T_NOR vec3
+#define VEC3_BND_T_NOR vec3
+#define VEC3_O_NOR vec3
 #define VEC4_O_NOR vec4
 #define VEC4_W_NOR vec4
 #define VEC3_W_NOR vec3
 #define VEC3_U_W_NOR vec3
 #define VEC4_RGB vec4
+#define VEC3_BND_W_VEC vec3
 
 uniform FLOAT bumpBias;  // height bias
 uniform FLOAT bumpScale;  // height scale
@@ -34,25 +36,25 @@ uniform TEX2D heightTex;  // height in the alpha channel
 uniform TEX2D normalMap;  // tangent-space normals, 0.5-biased
 uniform TEX2D diffuseTex;  // surface color
 
-varying VEC3_W_VEC vIncoming_w;  // eye to surface, world space
-varying VEC3_T_VEC vVew_t;  // surface to eye, tangent space
+varying VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space
+varying VEC3_BND_T_VEC vVew_t;  // surface to eye, tangent space
 varying VEC2_TEX texCoo;  // texture coordinate
-varying VEC3_O_VEC tan;  // tangent, object space
-varying VEC3_O_VEC bin;  // bitangent, object space
-varying VEC3_O_NOR nor;  // normal, object space
+varying VEC3_BND_O_VEC tan;  // tangent, object space
+varying VEC3_BND_O_VEC bin;  // bitangent, object space
+varying VEC3_BND_O_NOR nor;  // normal, object space
 varying VEC3_W_PNT vPosition_w;  // surface point, world space
 
 void main(void) {
-    VEC3_W_VEC v_19;
+    VEC3_NZ_BND_W_VEC v_19;
     VEC3_U_W_VEC vUnit_19;
-    VEC3_T_VEC v_21;
+    VEC3_BND_T_VEC v_21;
     VEC3_U_T_VEC vUnit_21;
     VEC2_TEX texCoord;
     VEC3_U_T_VEC view_t;
     VEC2_TEX offsetCoo;
     VEC2_TEX bumpCoords;
-    VEC3_T_NOR vNor_t;
-    VEC3_T_NOR nor3_t;
+    VEC3_BND_T_NOR vNor_t;
+    VEC3_BND_T_NOR nor3_t;
     VEC3_O_NOR nor3_o;
     VEC3_O_NOR nor3Tmp;
     VEC4_O_NOR nor4Tmp;
@@ -70,8 +72,8 @@ void main(void) {
     VEC3_RGB ambient;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
-    VEC3_W_VEC toLight_5;
-    VEC3_W_VEC v;
+    VEC3_BND_W_VEC toLight_5;
+    VEC3_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
     VEC3_U_W_NOR normal_6;
     VEC3_U_W_VEC toLight_6;
@@ -92,18 +94,16 @@ void main(void) {
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
     v_19 = vIncoming_w;
     {
-float vMax = max(max(abs(v_19.x), abs(v_19.y)), abs(v_19.z));
-vUnit_19 = vMax > 0.0 ? normalize(v_19 / vMax) : v_19;
+vUnit_19 = normalize(v_19);
     }
 
-    // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_T_VEC -> VEC3_U_T_VEC (cost 4)
     v_21 = vVew_t;
     {
-float vMax = max(max(abs(v_21.x), abs(v_21.y)), abs(v_21.z));
-vUnit_21 = vMax > 0.0 ? normalize(v_21 / vMax) : v_21;
+vUnit_21 = dot(v_21, v_21) > 0.0 ? normalize(v_21) : v_21;
     }
 
     // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
@@ -124,7 +124,7 @@ offsetCoo = bump * view_t.xy + texCoord;
 vNor_t = texture2D(normalMap, bumpCoords).xyz * 2.0 - 1.0;
     }
 
-    // coercion NormalTangentToObject: VEC3_T_NOR -> VEC3_O_NOR (cost 3)
+    // coercion NormalTangentToObject: VEC3_BND_T_NOR -> VEC3_O_NOR (cost 3)
     nor3_t = vNor_t;
     {
 mat3 matNorT2O = mat3(tan, bin, nor);
@@ -185,18 +185,19 @@ ambient = ambientColor * albedo_4;
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
-    // normalizes it for the atoms that need a unit vector, once for all of them.
+    // normalizes it for the atoms that need a unit vector, once for all of them. A difference
+    // of two points of the scene may be zero but is not extreme (BND), so the zero-safe
+    // NormalizeBoundedDirection is enough.
     lightPos = lightPos_w;
     surfacePos = vPosition_w;
     {
 toLight_5 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_5;
     {
-float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
-vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
+vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
     }
 
     // Lambert, node 'phong.diffuse' [Phong illumination]

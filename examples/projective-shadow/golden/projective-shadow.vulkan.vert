@@ -9,7 +9,8 @@
 #define MAT4 mat4
 #define VEC3_O_PNT vec3
 #define VEC3_O_NOR vec3
-#define VEC3_W_VEC vec3
+#define VEC3_BND_O_NOR vec3
+#define VEC3_NZ_BND_W_VEC vec3
 #define VEC4_TEX vec4
 #define VEC4_O_PNT vec4
 #define VEC4_W_PNT vec4
@@ -27,8 +28,8 @@ layout(std140, set = 0, binding = 0) uniform VertexUniforms {
 layout(location = 0) in VEC3_O_PNT aPosition;  // mesh position, object space
 layout(location = 1) in VEC3_O_NOR aNormal;  // mesh normal, object space
 
-layout(location = 0) out VEC3_O_NOR nor;  // normal, object space
-layout(location = 1) out VEC3_W_VEC vIncoming_w;  // eye to surface, world space
+layout(location = 0) out VEC3_BND_O_NOR nor;  // normal, object space
+layout(location = 1) out VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space, near to far plane long
 layout(location = 2) out VEC3_W_PNT vPosition_w;  // world surface point
 layout(location = 3) out VEC4_TEX vLightTexCoo;  // homogeneous light-space texture coordinate
 
@@ -82,6 +83,8 @@ pnt3_11 = pnt4_11.xyz / pnt4_11.w;
 
     // VaryingNormal, node 'nor'
     // The object-space normal, passed on for the fragment stage's tangent frame and lighting.
+    // Mesh normals are unit or zero (a mesh without normals), and so bounded (BND); interpolated,
+    // they may be zero too, so the fragment stage normalizes them zero-safe.
     normal_o = aNormal;
     {
 nor = normal_o;
@@ -89,7 +92,10 @@ nor = normal_o;
 
     // VaryingIncoming, node 'vIncoming_w'
     // The eye-to-surface direction in world space. Not normalized here: interpolation would
-    // undo it, and the fragment stage normalizes what it needs (space-free paper, 2.2).
+    // undo it, and the fragment stage normalizes what it needs (space-free paper, 2.2). Every
+    // rasterized point lies between the near and far planes, so this vector, at the vertices and
+    // interpolated, is at least the near-plane distance and at most the far-plane distance long:
+    // nonzero and bounded (NZ, BND), and plain normalize is exact for it.
     position_w_2 = pnt3_11;
     {
 vIncoming_w = position_w_2 - eyePos_w;

@@ -7,13 +7,14 @@
 #define MAT4_O2W_NOR mat4
 #define FLOAT float
 #define TEXCUBE samplerCube
-#define VEC3_W_VEC vec3
-#define VEC3_O_NOR vec3
+#define VEC3_NZ_BND_W_VEC vec3
+#define VEC3_BND_O_NOR vec3
 #define VEC3_U_W_VEC vec3
-#define VEC4_O_NOR vec4
-#define VEC4_W_NOR vec4
-#define VEC3_W_NOR vec3
+#define VEC4_BND_O_NOR vec4
+#define VEC4_BND_W_NOR vec4
+#define VEC3_BND_W_NOR vec3
 #define VEC3_U_W_NOR vec3
+#define VEC3_W_VEC vec3
 #define VEC4_RGB vec4
 
 uniform MAT4_O2W_NOR matNorO2W;
@@ -21,8 +22,8 @@ uniform FLOAT etaRatio;  // ratio of refraction indices, outside over inside
 
 uniform TEXCUBE evtCubeMap;  // environment map
 
-in VEC3_W_VEC vIncoming_w;  // eye to surface, world space
-in VEC3_O_NOR nor;  // normal, object space
+in VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space
+in VEC3_BND_O_NOR nor;  // normal, object space
 
 layout(location = 0) out vec4 fragColor;
 
@@ -39,15 +40,15 @@ vec3 refractOrReflect(vec3 I, vec3 N, float eta) {
 }
 
 void main(void) {
-    VEC3_W_VEC v;
+    VEC3_NZ_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
-    VEC3_O_NOR nor3Tmp;
-    VEC4_O_NOR nor4Tmp;
-    VEC4_O_NOR nor4_o;
-    VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_8;
-    VEC3_W_NOR nor3Tmp_8;
-    VEC3_W_NOR n;
+    VEC3_BND_O_NOR nor3Tmp;
+    VEC4_BND_O_NOR nor4Tmp;
+    VEC4_BND_O_NOR nor4_o;
+    VEC4_BND_W_NOR nor4_w;
+    VEC4_BND_W_NOR nor4Tmp_8;
+    VEC3_BND_W_NOR nor3Tmp_8;
+    VEC3_BND_W_NOR n;
     VEC3_U_W_NOR nUnit;
     VEC3_U_W_NOR normal;
     VEC3_U_W_NOR surfaceNormal;
@@ -57,36 +58,34 @@ void main(void) {
     VEC3_W_VEC cubetexCoo;
     VEC4_RGB colorFromEvt;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
     v = vIncoming_w;
     {
-float vMax = max(max(abs(v.x), abs(v.y)), abs(v.z));
-vUnit = vMax > 0.0 ? normalize(v / vMax) : v;
+vUnit = normalize(v);
     }
 
-    // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
+    // coercion ExtendNormal: VEC3_BND_O_NOR -> VEC4_BND_O_NOR (cost 1)
     nor3Tmp = nor;
     {
 nor4Tmp = vec4(nor3Tmp, 0.0);
     }
 
-    // coercion NormalObjectToWorld: VEC4_O_NOR -> VEC4_W_NOR (cost 4)
+    // coercion NormalObjectToWorld: VEC4_BND_O_NOR -> VEC4_BND_W_NOR (cost 4)
     nor4_o = nor4Tmp;
     {
 nor4_w = matNorO2W * nor4_o;
     }
 
-    // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
+    // coercion TruncateNormal: VEC4_BND_W_NOR -> VEC3_BND_W_NOR (cost 1)
     nor4Tmp_8 = nor4_w;
     {
 nor3Tmp_8 = nor4Tmp_8.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
+    // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
     n = nor3Tmp_8;
     {
-float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
-nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
+nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
     }
 
     // SurfaceNormal, node 'normal' [Refraction]

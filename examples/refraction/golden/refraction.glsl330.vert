@@ -8,7 +8,8 @@
 #define VEC3_W_PNT vec3
 #define VEC3_O_PNT vec3
 #define VEC3_O_NOR vec3
-#define VEC3_W_VEC vec3
+#define VEC3_NZ_BND_W_VEC vec3
+#define VEC3_BND_O_NOR vec3
 #define VEC4_O_PNT vec4
 #define VEC4_W_PNT vec4
 #define VEC4_E_PNT vec4
@@ -22,8 +23,8 @@ uniform VEC3_W_PNT eyePos_w;  // eye position, world space
 layout(location = 0) in VEC3_O_PNT aPosition;  // mesh position, object space
 layout(location = 1) in VEC3_O_NOR aNormal;  // mesh normal, object space
 
-out VEC3_W_VEC vIncoming_w;  // eye to surface, world space
-out VEC3_O_NOR nor;  // normal, object space
+out VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space, near to far plane long
+out VEC3_BND_O_NOR nor;  // normal, object space
 
 void main(void) {
     VEC3_O_PNT pnt3;
@@ -73,7 +74,10 @@ pnt3_9 = pnt4_9.xyz / pnt4_9.w;
 
     // VaryingIncoming, node 'vIncoming_w'
     // The eye-to-surface direction in world space. Not normalized here: interpolation would
-    // undo it, and the fragment stage normalizes what it needs (space-free paper, 2.2).
+    // undo it, and the fragment stage normalizes what it needs (space-free paper, 2.2). Every
+    // rasterized point lies between the near and far planes, so this vector, at the vertices and
+    // interpolated, is at least the near-plane distance and at most the far-plane distance long:
+    // nonzero and bounded (NZ, BND), and plain normalize is exact for it.
     position_w = pnt3_9;
     {
 vIncoming_w = position_w - eyePos_w;
@@ -81,6 +85,8 @@ vIncoming_w = position_w - eyePos_w;
 
     // VaryingNormal, node 'nor'
     // The object-space normal, passed on for the fragment stage's tangent frame and lighting.
+    // Mesh normals are unit or zero (a mesh without normals), and so bounded (BND); interpolated,
+    // they may be zero too, so the fragment stage normalizes them zero-safe.
     normal_o = aNormal;
     {
 nor = normal_o;

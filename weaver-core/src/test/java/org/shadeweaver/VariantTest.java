@@ -64,8 +64,8 @@ class VariantTest {
         .withVariants(List.of("per-vertex")));
     assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
     assertTrue(r.glsl().contains("// LightVector@per-vertex, node 'light'"), r.glsl());
-    assertTrue(r.glsl().contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC"),
-        "interpolation drops unit length: renormalized per pixel");
+    assertTrue(r.glsl().contains("// coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC"),
+        "interpolation drops unit length: renormalized per pixel, zero-safe");
     assertTrue(r.vertex().glsl().contains("vToLight_w = normalize(lightPos_w - position_w);"));
     org.shadeweaver.validate.GlslangValidator g = new org.shadeweaver.validate.GlslangValidator();
     assertTrue(g.validate(r.glsl(), org.shadeweaver.emit.Profile.VULKAN).accepted());
@@ -79,8 +79,8 @@ class VariantTest {
     WeaveResult r = new Weaver(Fixtures.standard()).weave(WeaveRequest.of("t.tree", tree)
         .withVariants(List.of("per-vertex")).withRenormalizedVaryings(false));
     assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
-    assertFalse(r.glsl().contains("// coercion NormalizeDirection"), r.glsl());
-    assertTrue(r.glsl().contains("varying VEC3_U_W_VEC vToLight_w;"), r.glsl());
+    assertFalse(r.glsl().contains("// coercion NormalizeBoundedDirection"), r.glsl());
+    assertTrue(r.glsl().contains("varying VEC3_U_BND_W_VEC vToLight_w;"), r.glsl());
   }
 
   @Test
@@ -90,12 +90,12 @@ class VariantTest {
     WeaveResult renormalized = w.weave(WeaveRequest.of("t.tree", tree).withVertexStage(true)
         .withVariants(List.of("per-vertex")));
     assertTrue(renormalized.vertex().glsl().contains("vIncoming_w = normalize(position_w - eyePos_w);"));
-    assertTrue(renormalized.glsl().contains("// coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC"));
+    assertTrue(renormalized.glsl().contains("// coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC"));
     WeaveResult trusted = w.weave(WeaveRequest.of("t.tree", tree).withVertexStage(true)
         .withVariants(List.of("per-vertex")).withRenormalizedVaryings(false));
-    assertFalse(trusted.glsl().contains("// coercion NormalizeDirection"), trusted.glsl());
-    assertTrue(trusted.glsl().contains("varying VEC3_U_W_VEC vIncoming_w;"), trusted.glsl());
+    assertFalse(trusted.glsl().contains("// coercion NormalizeBoundedDirection"), trusted.glsl());
+    assertTrue(trusted.glsl().contains("varying VEC3_U_BND_W_VEC vIncoming_w;"), trusted.glsl());
     WeaveResult plain = w.weave(WeaveRequest.of("t.tree", tree).withRenormalizedVaryings(false));
-    assertTrue(plain.glsl().contains("// coercion NormalizeDirection"), "a non-unit varying is never trusted");
+    assertTrue(plain.glsl().contains("// coercion NormalizeNonzeroDirection"), "a non-unit varying is never trusted");
   }
 }

@@ -40,7 +40,7 @@ class VertexStageTest {
         names(r.vertex().shaderInterface()::withRole, ShaderVariable.Role.ATTRIBUTE));
     String vert = r.vertex().glsl();
     assertFalse(vert.contains("aTexCoord"));
-    assertTrue(vert.contains("layout(location = 0) out VEC3_W_VEC vIncoming_w;"), vert);
+    assertTrue(vert.contains("layout(location = 0) out VEC3_NZ_BND_W_VEC vIncoming_w;"), vert);
     assertTrue(vert.contains("gl_Position = vPosition_c;"));
     assertEquals(1, vert.split("// coercion PointObjectToWorld").length - 1, "world position once");
   }

@@ -133,7 +133,8 @@ class WeaverTest {
     WovenNode.Input incoming = link(r, "r", "vIncoming");
     assertEquals(LinkSource.DEFAULT_GLOBAL, incoming.source());
     assertEquals("vIncoming_w", root(r, incoming));
-    assertEquals("NormalizeDirection", byId(r, incoming.producer()).atomName(), "the default is coerced");
+    assertEquals("NormalizeNonzeroDirection", byId(r, incoming.producer()).atomName(),
+        "the default is coerced, by plain normalize: the view vector is nonzero and bounded");
     WovenNode.Input coords = link(r, "n", "bumpCoords");
     assertEquals(LinkSource.DEFAULT_GLOBAL, coords.source());
     assertEquals("texCoo", coords.value());
@@ -221,7 +222,7 @@ class WeaverTest {
         n -> b -> eb -> s
         """);
     assertEquals(1, count(r.glsl(), "// coercion NormalizeNormal"));
-    assertEquals(1, count(r.glsl(), "// coercion NormalizeDirection"));
+    assertEquals(1, count(r.glsl(), "// coercion Normalize\\w*Direction"));
     assertEquals(link(r, "a", "vNormal_w").value(), link(r, "b", "vNormal_w").value());
   }
 

@@ -8,7 +8,8 @@ import org.shadeweaver.render.Texture;
 /**
  * The full-screen sweeps of the numerical hard cases (issue 5), groups 1-9. Each guarded variant
  * runs the library's atom bodies in the order the weaver chains them (a unit-typed param that
- * arrives without unit length goes through NormalizeDirection or NormalizeNormal first); each
+ * arrives without unit length goes first through the normalization the weaver chooses for the
+ * input's type: plain normalize, the zero-safe or the prescaled guard, named in each note); each
  * unguarded variant is the naive or the paper's formula. The references evaluate the library's
  * formula in double at the same float inputs.
  */
@@ -17,22 +18,44 @@ final class Cases {
 
   static List<SweepCase> all() {
     List<SweepCase> c = new ArrayList<>();
-    c.add(normalizeDirection());
-    c.add(lightAtSurface());
-    c.add(fresnelUnnormalized(true));
-    c.add(fresnelUnnormalized(false));
-    c.add(fresnelAtCosines());
-    c.add(refract());
-    c.add(reflect());
-    c.add(halfVector());
-    c.add(tangentFrame());
-    c.add(parallaxHeight());
-    c.add(parallaxOcclusion());
-    c.add(blinnPeak());
-    c.add(phongPeak());
-    c.add(wardPeak());
+    c.add(normalizeDirection().normalization(PRESCALED_ANY));
+    c.add(lightAtSurface().normalization(ZERO_SAFE_LIGHT));
+    c.add(fresnelUnnormalized(true).normalization(PLAIN_VIEW + "; " + PRESCALED_BUMP));
+    c.add(fresnelUnnormalized(false).normalization("none: the atom's body alone"));
+    c.add(fresnelAtCosines().normalization(PLAIN_VIEW + "; " + PRESCALED_BUMP));
+    c.add(refract().normalization("none: the unit inputs are given"));
+    c.add(reflect().normalization(PRESCALED_BUMP + ", here down to |N| = 0"));
+    c.add(halfVector().normalization(ZERO_SAFE_NORMAL + "; " + ZERO_SAFE_LIGHT + "; " + PLAIN_VIEW));
+    c.add(tangentFrame().normalization(PRESCALED_BUMP + ": the zero frames and the 1e-20 tangent of "
+        + "this case are why (the zero-safe guard would leave the normal 1e-20 long, not unit: its "
+        + "squared length underflows to 0)"));
+    c.add(parallaxHeight().normalization(ZERO_SAFE_VIEW_T));
+    c.add(parallaxOcclusion().normalization(ZERO_SAFE_VIEW_T));
+    c.add(blinnPeak().normalization(ZERO_SAFE_NORMAL + "; " + ZERO_SAFE_LIGHT + "; " + PLAIN_VIEW));
+    c.add(phongPeak().normalization(ZERO_SAFE_NORMAL + "; " + ZERO_SAFE_LIGHT + "; " + PLAIN_VIEW));
+    c.add(wardPeak().normalization(ZERO_SAFE_LIGHT + "; " + PLAIN_VIEW));
     return c;
   }
+
+  // Which normalization the weaver chooses for each input of the chains below, and why: the
+  // cheapest whose param the input's type satisfies (types.registry, the magnitude facts).
+  static final String PRESCALED_ANY = "the prescaled guard NormalizeDirection, the weaver's choice "
+      + "for a direction whose type has no magnitude facts (VEC3_VEC: a uniform, a user atom's "
+      + "output); zero, denormal and huge vectors, this case, are what it is for";
+  static final String ZERO_SAFE_LIGHT = "the light vector through the zero-safe guard "
+      + "NormalizeBoundedDirection: LightVector returns VEC3_BND_W_VEC, a difference of two points, "
+      + "which may be zero (the light at the surface point) but is not extreme";
+  static final String PLAIN_VIEW = "the view vector through plain normalize "
+      + "(NormalizeNonzeroDirection): vIncoming_w is VEC3_NZ_BND_W_VEC, at least the near-plane "
+      + "distance long";
+  static final String ZERO_SAFE_NORMAL = "the interpolated normal through the zero-safe guard "
+      + "NormalizeBoundedNormal: VaryingNormal returns VEC3_BND_O_NOR (unit or zero at the vertices)";
+  static final String PRESCALED_BUMP = "the normal through the prescaled guard NormalizeNormal, as "
+      + "for a tangent-space normal taken to object space by the interpolated frame "
+      + "(NormalTangentToObject resets the magnitude facts: the frame may be degenerate)";
+  static final String ZERO_SAFE_VIEW_T = "the tangent-space view vector through the zero-safe guard "
+      + "NormalizeBoundedDirection: VaryingViewTangent returns VEC3_BND_T_VEC (the view vector "
+      + "projected on the mesh's unit or degenerate frame)";
 
   /** Deterministic per-case random numbers. */
   private static Random random(int seed, int x, int y) {
@@ -80,7 +103,7 @@ final class Cases {
 
   static SweepCase lightAtSurface() {
     int w = 32;
-    return new SweepCase(1, "LightVector, NormalizeDirection, Lambert with the light at the surface point",
+    return new SweepCase(1, "LightVector, NormalizeBoundedDirection, Lambert with the light at the surface point",
         w, SCALES.length * 2, 2,
         (x, y) -> {
           Random r = random(2, x, y);
@@ -107,12 +130,12 @@ final class Cases {
           double[] l = D.normalize(D.sub(D.v3(in, 0), D.v3(in, 1)));
           return new double[] {l[0], l[1], l[2], Math.max(l[2], 0)};
         },
-        List.of("LightVector", "NormalizeDirection", "Lambert"), "",
+        List.of("LightVector", "NormalizeBoundedDirection", "Lambert"), "",
         """
         vec3 toLight;
         atom_LightVector(in0.xyz, in1.xyz, toLight);
         vec3 L;
-        atom_NormalizeDirection(toLight, L);
+        atom_NormalizeBoundedDirection(toLight, L);
         vec3 diffuse;
         atom_Lambert(vec3(0.0, 0.0, 1.0), L, vec3(1.0), diffuse);
         result = vec4(L, diffuse.r);
@@ -159,10 +182,10 @@ final class Cases {
           double base = Math.max(1 + D.dot(i, n), 0);
           return D.rgb(D.clamp(in[8] + in[9] * D.pow(base, in[10]), 0, 1));
         },
-        chain ? List.of("NormalizeDirection", "NormalizeNormal", "Fresnel") : List.of("Fresnel"), "",
+        chain ? List.of("NormalizeNonzeroDirection", "NormalizeNormal", "Fresnel") : List.of("Fresnel"), "",
         chain ? """
             vec3 I;
-            atom_NormalizeDirection(in0.xyz, I);
+            atom_NormalizeNonzeroDirection(in0.xyz, I);
             vec3 N;
             atom_NormalizeNormal(in1.xyz, N);
             float f;
@@ -224,10 +247,10 @@ final class Cases {
           double base = Math.max(1 + D.dot(D.normalize(D.v3(in, 0)), D.normalize(D.v3(in, 1))), 0);
           return D.rgb(D.clamp(in[8] + in[9] * D.pow(base, in[10]), 0, 1));
         },
-        List.of("NormalizeDirection", "NormalizeNormal", "Fresnel"), "",
+        List.of("NormalizeNonzeroDirection", "NormalizeNormal", "Fresnel"), "",
         """
         vec3 I;
-        atom_NormalizeDirection(in0.xyz, I);
+        atom_NormalizeNonzeroDirection(in0.xyz, I);
         vec3 N;
         atom_NormalizeNormal(in1.xyz, N);
         float f;
@@ -386,14 +409,14 @@ final class Cases {
           double hl = D.pow(D.clamp(D.dot(n, h), 0, 1), Math.max(in[12], 1e-4));
           return D.rgb(D.dot(n, l) > 0 ? hl : 0);
         },
-        List.of("NormalizeNormal", "NormalizeDirection", "BlinnSpecular"), "",
+        List.of("NormalizeBoundedNormal", "NormalizeBoundedDirection", "NormalizeNonzeroDirection", "BlinnSpecular"), "",
         """
         vec3 N;
-        atom_NormalizeNormal(in0.xyz, N);
+        atom_NormalizeBoundedNormal(in0.xyz, N);
         vec3 L;
-        atom_NormalizeDirection(in1.xyz, L);
+        atom_NormalizeBoundedDirection(in1.xyz, L);
         vec3 I;
-        atom_NormalizeDirection(in2.xyz, I);
+        atom_NormalizeNonzeroDirection(in2.xyz, I);
         vec3 s;
         atom_BlinnSpecular(N, L, I, vec3(1.0), in3.x, s);
         result = vec4(s, 0.0);
@@ -518,10 +541,10 @@ final class Cases {
           double bump = ((double) h + in[7]) * in[6];
           return new double[] {bump * v[0] + in[4], bump * v[1] + in[5]};
         },
-        List.of("NormalizeDirection", "ParallaxHeight"), "",
+        List.of("NormalizeBoundedDirection", "ParallaxHeight"), "",
         """
         vec3 V;
-        atom_NormalizeDirection(in0.xyz, V);
+        atom_NormalizeBoundedDirection(in0.xyz, V);
         vec2 uv;
         atom_ParallaxHeight(in1.xy, V, heightTex, in1.z, in1.w, uv);
         result = vec4(uv, 0.0, 0.0);
@@ -573,10 +596,10 @@ final class Cases {
           }
           return new double[] {ox, oy};
         },
-        List.of("NormalizeDirection", "ParallaxOcclusion"), naive,
+        List.of("NormalizeBoundedDirection", "ParallaxOcclusion"), naive,
         """
         vec3 V;
-        atom_NormalizeDirection(in0.xyz, V);
+        atom_NormalizeBoundedDirection(in0.xyz, V);
         vec2 uv;
         atom_ParallaxOcclusion(in1.xy, V, heightTex, in1.z, uv);
         result = vec4(uv, 0.0, 0.0);
@@ -638,14 +661,14 @@ final class Cases {
           double hl = D.pow(D.clamp(D.dot(n, h), 0, 1), Math.max(in[12], 1e-4));
           return D.rgb(D.dot(n, l) > 0 ? hl : 0);
         },
-        List.of("NormalizeNormal", "NormalizeDirection", "BlinnSpecular"), "",
+        List.of("NormalizeBoundedNormal", "NormalizeBoundedDirection", "NormalizeNonzeroDirection", "BlinnSpecular"), "",
         """
         vec3 N;
-        atom_NormalizeNormal(in0.xyz, N);
+        atom_NormalizeBoundedNormal(in0.xyz, N);
         vec3 L;
-        atom_NormalizeDirection(in1.xyz, L);
+        atom_NormalizeBoundedDirection(in1.xyz, L);
         vec3 I;
-        atom_NormalizeDirection(in2.xyz, I);
+        atom_NormalizeNonzeroDirection(in2.xyz, I);
         vec3 s;
         atom_BlinnSpecular(N, L, I, vec3(1.0), in3.x, s);
         result = vec4(s, 0.0);
@@ -696,14 +719,14 @@ final class Cases {
           double hl = D.pow(D.clamp(D.dot(m, D.neg(i)), 0, 1), Math.max(in[12], 1e-4));
           return D.rgb(D.dot(n, l) > 0 ? hl : 0);
         },
-        List.of("NormalizeNormal", "NormalizeDirection", "PhongSpecular"), "",
+        List.of("NormalizeBoundedNormal", "NormalizeBoundedDirection", "NormalizeNonzeroDirection", "PhongSpecular"), "",
         """
         vec3 N;
-        atom_NormalizeNormal(in0.xyz, N);
+        atom_NormalizeBoundedNormal(in0.xyz, N);
         vec3 L;
-        atom_NormalizeDirection(in1.xyz, L);
+        atom_NormalizeBoundedDirection(in1.xyz, L);
         vec3 I;
-        atom_NormalizeDirection(in2.xyz, I);
+        atom_NormalizeNonzeroDirection(in2.xyz, I);
         vec3 s;
         atom_PhongSpecular(N, L, I, vec3(1.0), in3.x, s);
         result = vec4(s, 0.0);
@@ -781,12 +804,12 @@ final class Cases {
           double ward = lobe / (12.566371 * aT * aB * Math.sqrt(Math.max(nl * nv, 1e-4)));
           return D.rgb(ward * nl);
         },
-        List.of("NormalizeDirection", "WardSpecular"), naive,
+        List.of("NormalizeBoundedDirection", "NormalizeNonzeroDirection", "WardSpecular"), naive,
         """
         vec3 L;
-        atom_NormalizeDirection(in0.xyz, L);
+        atom_NormalizeBoundedDirection(in0.xyz, L);
         vec3 I;
-        atom_NormalizeDirection(in1.xyz, I);
+        atom_NormalizeNonzeroDirection(in1.xyz, I);
         vec3 s;
         atom_WardSpecular(vec3(0.0, 0.0, 1.0), vec3(1.0, 0.0, 0.0), vec3(0.0, 1.0, 0.0), L, I,
             vec3(1.0), in2.x, in2.y, s);

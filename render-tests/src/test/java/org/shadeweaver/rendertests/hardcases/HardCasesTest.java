@@ -205,16 +205,22 @@ class HardCasesTest {
         new SceneCase(10, "Blinn-Phong scene at scale 1e-4", blinn, RESOURCES.resolve("scale-1e-4.scene"),
             RESOURCES.resolve("scale-1.scene"), naiveBlinn, 2e-3,
             "examples/blinn-phong/blinn-phong.tree, 64x64, every length times 1e-4; error against "
-                + "the woven render at scale 1 (unguarded: naive-blinn-phong.frag)"),
+                + "the woven render at scale 1 (unguarded: naive-blinn-phong.frag). Normalization: "
+                + "the woven shader's, zero-safe for the interpolated normal (VEC3_BND_O_NOR) and the "
+                + "light vector (VEC3_BND_W_VEC), plain normalize for the view vector "
+                + "(VEC3_NZ_BND_W_VEC): at 1e-4 the light vector is 1e-4 long, its squared length "
+                + "1e-8, far from underflow, so the zero-safe guard is exact here"),
         new SceneCase(10, "Blinn-Phong scene at scale 1e4", blinn, RESOURCES.resolve("scale-1e4.scene"),
             RESOURCES.resolve("scale-1.scene"), naiveBlinn, 2e-3,
-            "as above, every length times 1e4"),
+            "as above, every length times 1e4 (squared lengths near 1e8, far from overflow)"),
         new SceneCase(7, "bump mapping down a sphere's pole", bump, RESOURCES.resolve("pole-bump.scene"),
             null, naiveBump, 1.0 / 255,
             "examples/bump-mapping/bump-mapping.tree on a UV sphere seen along its axis (the pole "
                 + "vertices' tangent frames are degenerate); error of the woven render against "
                 + "examples/bump-mapping/reference.frag on the same inputs (unguarded: "
-                + "naive-bump-mapping.frag)"),
+                + "naive-bump-mapping.frag). Normalization: the woven shader's, the prescaled guard for "
+                + "the bump normal (through the interpolated frame, no magnitude facts: the pole's "
+                + "frames are degenerate), zero-safe for the light vector, plain for the view vector"),
         new SceneCase(7, "bump mapping down a mirrored sphere's pole", bump,
             RESOURCES.resolve("pole-bump-mirrored.scene"), null, naiveBump, 1.0 / 255,
             "as above with model scale -1,1,1 (mirrored geometry, handedness flipped)"));
@@ -290,10 +296,18 @@ class HardCasesTest {
         **Sweeps** (groups 1-9): a full-screen quad whose fragment shader reads each pixel's inputs
         with `texelFetch` from float textures (so the GPU and Java see the same floats) and runs the
         library's atom bodies, taken verbatim from `atoms/src/main/resources/weaver/std` through
-        `AtomLibrary` and wrapped in functions, chained the way the weaver chains them (a unit-typed
-        param that arrives without unit length goes through NormalizeDirection/NormalizeNormal):
-        that is *guarded*. *Unguarded* is the naive or the paper's formula at the same inputs. Both
-        are compared with the library's formula evaluated in double in Java at the same inputs.
+        `AtomLibrary` and wrapped in functions, chained the way the weaver chains them: that is
+        *guarded*. A unit-typed param that arrives without unit length goes first through the
+        normalization the weaver chooses by the input's type (`types.registry`: the magnitude facts
+        NZ, nonzero, and BND, bounded), the cheapest whose precondition the type proves: plain
+        `normalize` (NormalizeNonzeroDirection, NormalizeNonzeroNormal) for a vector known nonzero
+        and bounded, the zero-safe guard `dot(v, v) > 0 ? normalize(v) : v`
+        (NormalizeBoundedDirection, NormalizeBoundedNormal) for one that may be zero but is not
+        extreme, and the prescaled guard (NormalizeDirection, NormalizeNormal: divided by its
+        largest component first) where the type proves nothing, so that the squared length may
+        underflow or overflow. Each case's note names the normalizations of its chain and why.
+        *Unguarded* is the naive or the paper's formula at the same inputs. Both are compared with
+        the library's formula evaluated in double in Java at the same inputs.
         **abs** is the largest absolute error over the pixels whose channels are all finite,
         **ULP** the largest error in units in the last place of the expected value rounded to float,
         with 1 as the floor (float ULPs above 1, multiples of 2^-23 below: for unit vectors and
@@ -371,6 +385,16 @@ class HardCasesTest {
       denominators bounded), the tangent-space coercions and VaryingBitangent (no division; a
       degenerate frame gives a zero vector, which the normalizations now keep finite), and
       `TangentFrames` (finite unit tangents for every degenerate mesh tried).
+
+      Normalizations chosen by type: the prescaled guard above is now taken only where a vector's
+      type proves nothing of its magnitude (the types' facts NZ and BND, `types.registry`); the
+      view vector goes through plain `normalize`, the light vector and interpolated normals,
+      tangents and tangent-space view vectors through the zero-safe guard, and a normal taken
+      through the interpolated tangent frame (group 7) keeps the prescaled guard. Each note above
+      names the chain's normalizations. The guarded errors stayed as they were or fell (group 1,
+      the light at the surface: 8.6e-8 to 7.9e-8; group 9, Ward: 0.021 to 0.013), with no
+      non-finite pixel, and the chains' guard costs fell (the light at the surface: +19 SPIR-V
+      instructions to +9; Blinn-Phong's half vector: +71 to +34).
       """;
 
 }

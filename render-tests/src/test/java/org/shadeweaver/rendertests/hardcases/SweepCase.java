@@ -43,6 +43,16 @@ record SweepCase(int group, String name, int width, int height, int inputVectors
         guarded, unguarded, channels, tolerance, samplers, note, other);
   }
 
+  /**
+   * The same case with a sentence for the report saying which normalization the weaver chooses
+   * for the chain's inputs, and why (what their types prove).
+   */
+  SweepCase normalization(String why) {
+    return new SweepCase(group, name, width, height, inputVectors, inputs, reference, atoms, naive,
+        guarded, unguarded, channels, tolerance, samplers, note + ". Normalization: " + why,
+        alternative);
+  }
+
   /** The inputs of pixel (x, y) of the input grid: up to 16 floats. */
   interface Inputs {
     float[] at(int x, int y);
