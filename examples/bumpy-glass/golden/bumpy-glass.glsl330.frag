@@ -9,18 +9,20 @@
 #define MAT4_O2W_NOR mat4
 #define TEX2D sampler2D
 #define TEXCUBE samplerCube
-#define VEC3_W_VEC vec3
-#define VEC3_T_VEC vec3
+#define VEC3_NZ_BND_W_VEC vec3
+#define VEC3_BND_T_VEC vec3
 #define VEC2_TEX vec2
-#define VEC3_O_VEC vec3
-#define VEC3_O_NOR vec3
+#define VEC3_BND_O_VEC vec3
+#define VEC3_BND_O_NOR vec3
 #define VEC3_U_W_VEC vec3
 #define VEC3_U_T_VEC vec3
-#define VEC3_T_NOR vec3
+#define VEC3_BND_T_NOR vec3
+#define VEC3_O_NOR vec3
 #define VEC4_O_NOR vec4
 #define VEC4_W_NOR vec4
 #define VEC3_W_NOR vec3
 #define VEC3_U_W_NOR vec3
+#define VEC3_W_VEC vec3
 #define VEC4_RGB vec4
 
 uniform FLOAT bumpBias;  // height bias
@@ -35,39 +37,38 @@ uniform TEX2D heightTex;  // height in the alpha channel
 uniform TEX2D normalMap;  // tangent-space normals, 0.5-biased
 uniform TEXCUBE evtCubeMap;  // environment map
 
-in VEC3_W_VEC vIncoming_w;  // eye to surface, world space
-in VEC3_T_VEC vVew_t;  // surface to eye, tangent space
+in VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space
+in VEC3_BND_T_VEC vVew_t;  // surface to eye, tangent space
 in VEC2_TEX texCoo;  // texture coordinate
-in VEC3_O_VEC tan;  // tangent, object space
-in VEC3_O_VEC bin;  // bitangent, object space
-in VEC3_O_NOR nor;  // normal, object space
+in VEC3_BND_O_VEC tan;  // tangent, object space
+in VEC3_BND_O_VEC bin;  // bitangent, object space
+in VEC3_BND_O_NOR nor;  // normal, object space
 
 layout(location = 0) out vec4 fragColor;
 
 // routine refractOrReflect
 // Snell refraction of unit I about unit N with index ratio eta. Past the critical angle, where
 // the paper's routine returned zero, this returns the total internal reflection instead, so the
-// result is always a unit vector that a lookup or a normalize can take.
+// result is always a unit vector that a lookup or a normalize can take. Written as -dot(I, N)
+// (one negation, and the same dot(I, N) as Fresnel's, so the compiler computes it once) and as
+// one selection without an early return.
 vec3 refractOrReflect(vec3 I, vec3 N, float eta) {
-    float cosI = dot(-I, N);
+    float cosI = -dot(I, N);
     float cosT2 = 1.0 - eta * eta * (1.0 - cosI * cosI);
-    if (cosT2 <= 0.0) {
-        return reflect(I, N);
-    }
-    return eta * I + (eta * cosI - sqrt(cosT2)) * N;
+    return cosT2 > 0.0 ? eta * I + (eta * cosI - sqrt(cosT2)) * N : reflect(I, N);
 }
 
 void main(void) {
-    VEC3_W_VEC v;
+    VEC3_NZ_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
-    VEC3_T_VEC v_19;
+    VEC3_BND_T_VEC v_19;
     VEC3_U_T_VEC vUnit_19;
     VEC2_TEX texCoord;
     VEC3_U_T_VEC view_t;
     VEC2_TEX offsetCoo;
     VEC2_TEX bumpCoords;
-    VEC3_T_NOR vNor_t;
-    VEC3_T_NOR nor3_t;
+    VEC3_BND_T_NOR vNor_t;
+    VEC3_BND_T_NOR nor3_t;
     VEC3_O_NOR nor3_o;
     VEC3_O_NOR nor3Tmp;
     VEC4_O_NOR nor4Tmp;
@@ -102,22 +103,16 @@ void main(void) {
     VEC4_RGB b;
     VEC4_RGB sum;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
     v = vIncoming_w;
     {
-vec3 vAbs = abs(v);
-vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit = normalize(v);
     }
 
-    // coercion NormalizeDirection: VEC3_T_VEC -> VEC3_U_T_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_T_VEC -> VEC3_U_T_VEC (cost 4)
     v_19 = vVew_t;
     {
-vec3 vAbs = abs(v_19);
-vec3 vScaled = v_19 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_19 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_19 = dot(v_19, v_19) > 0.0 ? normalize(v_19) : v_19;
     }
 
     // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
@@ -138,7 +133,7 @@ offsetCoo = bump * view_t.xy + texCoord;
 vNor_t = texture2D(normalMap, bumpCoords).xyz * 2.0 - 1.0;
     }
 
-    // coercion NormalTangentToObject: VEC3_T_NOR -> VEC3_O_NOR (cost 3)
+    // coercion NormalTangentToObject: VEC3_BND_T_NOR -> VEC3_O_NOR (cost 3)
     nor3_t = vNor_t;
     {
 mat3 matNorT2O = mat3(tan, bin, nor);
@@ -166,10 +161,8 @@ nor3Tmp_17 = nor4Tmp_17.xyz;
     // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
     n = nor3Tmp_17;
     {
-vec3 nAbs = abs(n);
-vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
-float nLength2 = dot(nScaled, nScaled);
-nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
+float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
+nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
     }
 
     // Reflect, node 'reflection.refl' [Reflection]

@@ -5,12 +5,12 @@
 #define MAT4_O2W_NOR mat4
 #define VEC3_W_PNT vec3
 #define VEC3_RGB vec3
-#define VEC3_O_NOR vec3
-#define VEC4_O_NOR vec4
-#define VEC4_W_NOR vec4
-#define VEC3_W_NOR vec3
+#define VEC3_BND_O_NOR vec3
+#define VEC4_BND_O_NOR vec4
+#define VEC4_BND_W_NOR vec4
+#define VEC3_BND_W_NOR vec3
 #define VEC3_U_W_NOR vec3
-#define VEC3_W_VEC vec3
+#define VEC3_BND_W_VEC vec3
 #define VEC3_U_W_VEC vec3
 #define VEC4_RGB vec4
 
@@ -19,91 +19,100 @@ uniform VEC3_W_PNT lightPos_w;  // point light position, world space
 uniform VEC3_RGB diffuseColor;  // diffuse reflectance (albedo)
 uniform VEC3_RGB lightColor;  // light intensity
 
-varying VEC3_O_NOR nor;  // normal, object space
+varying VEC3_BND_O_NOR nor;  // normal, object space
 varying VEC3_W_PNT vPosition_w;  // surface point, world space
 
 void main(void) {
-    VEC3_O_NOR nor3Tmp;
-    VEC4_O_NOR nor4Tmp;
-    VEC4_O_NOR nor4_o;
-    VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_7;
-    VEC3_W_NOR nor3Tmp_7;
-    VEC3_W_NOR n;
+    VEC3_BND_O_NOR nor3Tmp;
+    VEC4_BND_O_NOR nor4Tmp;
+    VEC4_BND_O_NOR nor4_o;
+    VEC4_BND_W_NOR nor4_w;
+    VEC4_BND_W_NOR nor4Tmp_8;
+    VEC3_BND_W_NOR nor3Tmp_8;
+    VEC3_BND_W_NOR n;
     VEC3_U_W_NOR nUnit;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
-    VEC3_W_VEC toLight_1;
-    VEC3_W_VEC v;
+    VEC3_BND_W_VEC toLight_1;
+    VEC3_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
     VEC3_U_W_NOR normal;
     VEC3_U_W_VEC toLight_2;
     VEC3_RGB albedo;
     VEC3_RGB diffuse;
+    VEC3_RGB reflected;
+    VEC3_RGB lit;
     VEC3_RGB rgb;
     VEC4_RGB rgba;
 
-    // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
+    // coercion ExtendNormal: VEC3_BND_O_NOR -> VEC4_BND_O_NOR (cost 1)
     nor3Tmp = nor;
     {
 nor4Tmp = vec4(nor3Tmp, 0.0);
     }
 
-    // coercion NormalObjectToWorld: VEC4_O_NOR -> VEC4_W_NOR (cost 4)
+    // coercion NormalObjectToWorld: VEC4_BND_O_NOR -> VEC4_BND_W_NOR (cost 4)
     nor4_o = nor4Tmp;
     {
 nor4_w = matNorO2W * nor4_o;
     }
 
-    // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
-    nor4Tmp_7 = nor4_w;
+    // coercion TruncateNormal: VEC4_BND_W_NOR -> VEC3_BND_W_NOR (cost 1)
+    nor4Tmp_8 = nor4_w;
     {
-nor3Tmp_7 = nor4Tmp_7.xyz;
+nor3Tmp_8 = nor4Tmp_8.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
-    n = nor3Tmp_7;
+    // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
+    n = nor3Tmp_8;
     {
-vec3 nAbs = abs(n);
-vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
-float nLength2 = dot(nScaled, nScaled);
-nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
+nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
     }
 
     // LightVector, node 'light' [Lambertian diffuse]
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
-    // normalizes it for the atoms that need a unit vector, once for all of them.
+    // normalizes it for the atoms that need a unit vector, once for all of them. A difference
+    // of two points of the scene may be zero but is not extreme (BND), so the zero-safe
+    // NormalizeBoundedDirection is enough.
     lightPos = lightPos_w;
     surfacePos = vPosition_w;
     {
 toLight_1 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_1;
     {
-vec3 vAbs = abs(v);
-vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
     }
 
     // Lambert, node 'diffuse' [Lambertian diffuse]
-    // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
-    // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
-    // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
-    // above it supplies a texture color instead.
+    // Lambertian (diffuse) reflection of a point light, unlit: albedo * max(N.L, 0) (the
+    // space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of the AST
+    // paper's Figures 5-7). Illuminate multiplies the sum of the light's terms by lightColor
+    // once. The albedo defaults to diffuseColor; a texture node above it supplies a texture
+    // color instead.
     normal = nUnit;
     toLight_2 = vUnit;
     albedo = diffuseColor;
     {
-diffuse = albedo * lightColor * max(dot(normal, toLight_2), 0.0);
+diffuse = albedo * max(dot(normal, toLight_2), 0.0);
+    }
+
+    // Illuminate, node 'lit' [Lambertian diffuse]
+    // The light one point light reflects: its intensity lightColor times the sum of the
+    // unlit reflection terms (Lambert, BlinnSpecular, PhongSpecular and WardSpecular return
+    // reflectance without the light's color), so the color is multiplied once, as a
+    // programmer factors it out of diffuse + specular (a float optimizer may not).
+    reflected = diffuse;
+    {
+lit = lightColor * reflected;
     }
 
     // coercion ColorToRgba: VEC3_RGB -> VEC4_RGB (cost 1)
-    rgb = diffuse;
+    rgb = lit;
     {
 rgba = vec4(rgb, 1.0);
     }

@@ -9,50 +9,53 @@
 #define VEC3_RGB vec3
 #define FLOAT float
 #define TEX2D sampler2D
-#define VEC3_O_NOR vec3
-#define VEC3_W_VEC vec3
+#define VEC3_BND_O_NOR vec3
+#define VEC3_NZ_BND_W_VEC vec3
 #define VEC4_TEX vec4
-#define VEC4_O_NOR vec4
-#define VEC4_W_NOR vec4
-#define VEC3_W_NOR vec3
+#define VEC4_BND_O_NOR vec4
+#define VEC4_BND_W_NOR vec4
+#define VEC3_BND_W_NOR vec3
 #define VEC3_U_W_NOR vec3
 #define VEC3_U_W_VEC vec3
+#define VEC3_BND_W_VEC vec3
+#define VEC3_TEX vec3
+#define BOOL bool
 #define VEC4_RGB vec4
 
 uniform MAT4_O2W_NOR matNorO2W;
 uniform VEC3_W_PNT lightPos_w;  // point light position, world space
 uniform VEC3_RGB diffuseColor;  // diffuse reflectance (albedo)
-uniform VEC3_RGB lightColor;  // light intensity
 uniform FLOAT shininess;  // specular exponent
 uniform VEC3_RGB specularColor;  // specular reflectance
+uniform VEC3_RGB lightColor;  // light intensity
 uniform FLOAT shadowBias;  // depth bias against self-shadowing (shadow acne)
 uniform VEC3_RGB ambientColor;  // ambient light intensity
 
 uniform TEX2D projectorTex;  // the slide the light projects
 uniform TEX2D shadowMap;  // depth seen from the light, in the red channel
 
-in VEC3_O_NOR nor;  // normal, object space
-in VEC3_W_VEC vIncoming_w;  // eye to surface, world space
+in VEC3_BND_O_NOR nor;  // normal, object space
+in VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space
 in VEC3_W_PNT vPosition_w;  // surface point, world space
 in VEC4_TEX vLightTexCoo;  // homogeneous light-space texture coordinate
 
 layout(location = 0) out vec4 fragColor;
 
 void main(void) {
-    VEC3_O_NOR nor3Tmp;
-    VEC4_O_NOR nor4Tmp;
-    VEC4_O_NOR nor4_o;
-    VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_15;
-    VEC3_W_NOR nor3Tmp_15;
-    VEC3_W_NOR n;
+    VEC3_BND_O_NOR nor3Tmp;
+    VEC4_BND_O_NOR nor4Tmp;
+    VEC4_BND_O_NOR nor4_o;
+    VEC4_BND_W_NOR nor4_w;
+    VEC4_BND_W_NOR nor4Tmp_17;
+    VEC3_BND_W_NOR nor3Tmp_17;
+    VEC3_BND_W_NOR n;
     VEC3_U_W_NOR nUnit;
-    VEC3_W_VEC v_18;
-    VEC3_U_W_VEC vUnit_18;
+    VEC3_NZ_BND_W_VEC v_20;
+    VEC3_U_W_VEC vUnit_20;
     VEC3_W_PNT lightPos;
     VEC3_W_PNT surfacePos;
-    VEC3_W_VEC toLight_1;
-    VEC3_W_VEC v;
+    VEC3_BND_W_VEC toLight_1;
+    VEC3_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
     VEC3_U_W_NOR normal_2;
     VEC3_U_W_VEC toLight_2;
@@ -65,109 +68,111 @@ void main(void) {
     VEC3_RGB rgbA_4;
     VEC3_RGB rgbB_4;
     VEC3_RGB rgbSum_4;
-    VEC4_TEX lightTexCoo_5;
+    VEC3_RGB reflected;
+    VEC3_RGB lit;
+    VEC4_TEX lightTexCoo;
+    VEC3_TEX lightCoo;
+    BOOL inLight;
+    VEC3_TEX slideCoo;
+    BOOL onSlide;
     VEC3_RGB projected;
     VEC3_RGB rgbX;
     VEC3_RGB rgbY;
     VEC3_RGB rgbProduct;
-    VEC4_TEX lightTexCoo_7;
+    VEC3_TEX mapCoo;
+    BOOL onMap;
     FLOAT visibility;
     VEC3_RGB rgb;
     FLOAT scale;
     VEC3_RGB rgbScaled;
-    VEC3_RGB albedo_9;
+    VEC3_RGB albedo_11;
     VEC3_RGB ambient;
-    VEC3_RGB rgbA_10;
-    VEC3_RGB rgbB_10;
-    VEC3_RGB rgbSum_10;
-    VEC3_RGB rgb_12;
+    VEC3_RGB rgbA_12;
+    VEC3_RGB rgbB_12;
+    VEC3_RGB rgbSum_12;
+    VEC3_RGB rgb_14;
     VEC4_RGB rgba;
 
-    // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
+    // coercion ExtendNormal: VEC3_BND_O_NOR -> VEC4_BND_O_NOR (cost 1)
     nor3Tmp = nor;
     {
 nor4Tmp = vec4(nor3Tmp, 0.0);
     }
 
-    // coercion NormalObjectToWorld: VEC4_O_NOR -> VEC4_W_NOR (cost 4)
+    // coercion NormalObjectToWorld: VEC4_BND_O_NOR -> VEC4_BND_W_NOR (cost 4)
     nor4_o = nor4Tmp;
     {
 nor4_w = matNorO2W * nor4_o;
     }
 
-    // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
-    nor4Tmp_15 = nor4_w;
+    // coercion TruncateNormal: VEC4_BND_W_NOR -> VEC3_BND_W_NOR (cost 1)
+    nor4Tmp_17 = nor4_w;
     {
-nor3Tmp_15 = nor4Tmp_15.xyz;
+nor3Tmp_17 = nor4Tmp_17.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
-    n = nor3Tmp_15;
+    // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
+    n = nor3Tmp_17;
     {
-vec3 nAbs = abs(n);
-vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
-float nLength2 = dot(nScaled, nScaled);
-nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
+nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
-    v_18 = vIncoming_w;
+    // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
+    v_20 = vIncoming_w;
     {
-vec3 vAbs = abs(v_18);
-vec3 vScaled = v_18 / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit_18 = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit_20 = normalize(v_20);
     }
 
     // LightVector, node 'phong.light' [Phong illumination]
     // The direction from the surface point to a point light, world space, not normalized
     // (the space-free paper's L = lightPos - vertexPos, Listings 2 and 3; used by the lit
     // shaders of the AST paper's Figures 5-7 and the space-free paper's Table 2). The weaver
-    // normalizes it for the atoms that need a unit vector, once for all of them.
+    // normalizes it for the atoms that need a unit vector, once for all of them. A difference
+    // of two points of the scene may be zero but is not extreme (BND), so the zero-safe
+    // NormalizeBoundedDirection is enough.
     lightPos = lightPos_w;
     surfacePos = vPosition_w;
     {
 toLight_1 = lightPos - surfacePos;
     }
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_1;
     {
-vec3 vAbs = abs(v);
-vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
     }
 
     // Lambert, node 'phong.diffuse' [Phong illumination]
-    // Lambertian (diffuse) reflection of a point light: albedo * lightColor * max(N.L, 0)
-    // (the space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of
-    // the AST paper's Figures 5-7). The albedo defaults to diffuseColor; a texture node
-    // above it supplies a texture color instead.
+    // Lambertian (diffuse) reflection of a point light, unlit: albedo * max(N.L, 0) (the
+    // space-free paper's Listings 1 and 2 and Table 2; the isotropic diffuse term of the AST
+    // paper's Figures 5-7). Illuminate multiplies the sum of the light's terms by lightColor
+    // once. The albedo defaults to diffuseColor; a texture node above it supplies a texture
+    // color instead.
     normal_2 = nUnit;
     toLight_2 = vUnit;
     albedo_2 = diffuseColor;
     {
-diffuse = albedo_2 * lightColor * max(dot(normal_2, toLight_2), 0.0);
+diffuse = albedo_2 * max(dot(normal_2, toLight_2), 0.0);
     }
 
     // PhongSpecular, node 'phong.specular' [Phong illumination]
-    // Phong specular highlight of a point light: specularColor * lightColor *
+    // Phong specular highlight of a point light, unlit: specularColor *
     // max(R.V, 0)^shininess with R the light direction mirrored about the normal and V the
-    // direction to the eye (the Phong illumination of the AST paper's Figures 5 and 7). Zero
-    // where the light is behind the surface (N.L <= 0). The base of pow is clamped to [0, 1]
+    // direction to the eye (the Phong illumination of the AST paper's Figures 5 and 7);
+    // Illuminate multiplies the sum of the light's terms by lightColor once. Zero where the
+    // light is behind the surface (N.L <= 0). The base of pow is clamped to [0, 1]
     // (rounding puts R.V an ulp above 1, and a huge shininess takes that to Inf) and the
     // exponent at 1e-4, so pow stays defined (shininess 0 included).
     normal_3 = nUnit;
     toLight_3 = vUnit;
-    incoming = vUnit_18;
+    incoming = vUnit_20;
     {
 vec3 mirrored = reflect(-toLight_3, normal_3);
 float highlight = pow(clamp(dot(mirrored, -incoming), 0.0, 1.0), max(shininess, 1.0e-4));
-specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * lightColor * highlight : vec3(0.0);
+specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * highlight : vec3(0.0);
     }
 
-    // AddRgb, node 'phong.direct' [Phong illumination]
+    // AddRgb, node 'phong.terms' [Phong illumination]
     // Adds two opaque colors (light contributions: ambient, diffuse, specular), so the
     // alpha is not summed as "+" on VEC4_RGB would.
     rgbA_4 = diffuse;
@@ -176,21 +181,40 @@ specular = dot(normal_3, toLight_3) > 0.0 ? specularColor * lightColor * highlig
 rgbSum_4 = rgbA_4 + rgbB_4;
     }
 
+    // Illuminate, node 'phong.direct' [Phong illumination]
+    // The light one point light reflects: its intensity lightColor times the sum of the
+    // unlit reflection terms (Lambert, BlinnSpecular, PhongSpecular and WardSpecular return
+    // reflectance without the light's color), so the color is multiplied once, as a
+    // programmer factors it out of diffuse + specular (a float optimizer may not).
+    reflected = rgbSum_4;
+    {
+lit = lightColor * reflected;
+    }
+
+    // LightSpaceCoord, node 'projective.coord' [Projective light, Shadow map]
+    // The fragment in the light's texture space, divided by w once for every light-space
+    // lookup (the projective light and the shadow map of the AST paper's Figure 7 share one
+    // node): the varying is bias * lightProj * lightView * world point, so lightCoo.xy is the
+    // point on the light's image in [0,1] and lightCoo.z the light-space depth the shadow map
+    // stores. inLight is true in front of the light (w > 0) and on its image.
+    lightTexCoo = vLightTexCoo;
+    {
+float lightW = lightTexCoo.w;
+lightCoo = lightTexCoo.xyz / max(lightW, 1.0e-6);
+inLight = lightW > 0.0
+    && all(greaterThanEqual(lightCoo.xy, vec2(0.0))) && all(lessThanEqual(lightCoo.xy, vec2(1.0)));
+    }
+
     // ProjectiveLight, node 'projective.projector' [Projective light]
     // Projective light (Segal et al. 1992): the color a slide projector throws on the
-    // surface, looked up in projectorTex at the fragment's homogeneous light-space texture
-    // coordinate (the projective light of the AST paper's Figure 7). Black behind the light
-    // (w <= 0) and outside the slide, so the texture's wrap mode does not matter. The varying
-    // is bias * lightProj * lightView * world point: xy/w in [0,1] on the light's image, z/w
-    // the light-space depth the shadow map stores.
-    lightTexCoo_5 = vLightTexCoo;
+    // surface, looked up in projectorTex at the fragment's light-space texture coordinate
+    // (LightSpaceCoord; the projective light of the AST paper's Figure 7). Black behind the
+    // light and outside the slide, so the texture's wrap mode does not matter.
+    slideCoo = lightCoo;
+    onSlide = inLight;
     {
 // Sampled outside any branch, so the texture's derivatives stay defined.
-float lightW = lightTexCoo_5.w;
-vec2 slideCoo = lightTexCoo_5.xy / max(lightW, 1.0e-6);
-vec3 slide = texture2D(projectorTex, slideCoo).rgb;
-bool onSlide = lightW > 0.0
-    && all(greaterThanEqual(slideCoo, vec2(0.0))) && all(lessThanEqual(slideCoo, vec2(1.0)));
+vec3 slide = texture2D(projectorTex, slideCoo.xy).rgb;
 projected = onSlide ? slide : vec3(0.0);
     }
 
@@ -198,7 +222,7 @@ projected = onSlide ? slide : vec3(0.0);
     // Multiplies two colors component by component (a light filtered by a color, as the
     // projected texture filters the Phong light in the AST paper's Figure 7).
     rgbX = projected;
-    rgbY = rgbSum_4;
+    rgbY = lit;
     {
 rgbProduct = rgbX * rgbY;
     }
@@ -207,16 +231,14 @@ rgbProduct = rgbX * rgbY;
     // Shadow mapping (Williams 1978): 1 where the fragment is lit, 0 where the shadow map
     // holds a nearer occluder, comparing the fragment's light-space depth less shadowBias with
     // the depth stored in the red channel of shadowMap (the shadow map of the AST paper's
-    // Figure 7). Fragments behind the light (w <= 0) or outside the map count as lit.
-    lightTexCoo_7 = vLightTexCoo;
+    // Figure 7), at the light-space coordinate of LightSpaceCoord. Fragments behind the light
+    // or outside the map count as lit.
+    mapCoo = lightCoo;
+    onMap = inLight;
     {
 // Sampled outside any branch, so the texture's derivatives stay defined.
-float lightW = lightTexCoo_7.w;
-vec3 lightCoo = lightTexCoo_7.xyz / max(lightW, 1.0e-6);
-float occluderDepth = texture2D(shadowMap, lightCoo.xy).r;
-bool onMap = lightW > 0.0
-    && all(greaterThanEqual(lightCoo.xy, vec2(0.0))) && all(lessThanEqual(lightCoo.xy, vec2(1.0)));
-visibility = onMap ? step(lightCoo.z - shadowBias, occluderDepth) : 1.0;
+float occluderDepth = texture2D(shadowMap, mapCoo.xy).r;
+visibility = onMap ? step(mapCoo.z - shadowBias, occluderDepth) : 1.0;
     }
 
     // ScaleRgb, node 'shadow.shadowed' [Shadow map, Phong illumination]
@@ -233,24 +255,24 @@ rgbScaled = rgb * scale;
     // keeps unlit and shadowed parts visible in the Phong illumination of the AST paper's
     // Figures 5 and 7. The albedo defaults to diffuseColor; a texture node above it supplies a
     // texture color instead.
-    albedo_9 = diffuseColor;
+    albedo_11 = diffuseColor;
     {
-ambient = ambientColor * albedo_9;
+ambient = ambientColor * albedo_11;
     }
 
     // AddRgb, node 'sum' [Phong illumination]
     // Adds two opaque colors (light contributions: ambient, diffuse, specular), so the
     // alpha is not summed as "+" on VEC4_RGB would.
-    rgbA_10 = rgbScaled;
-    rgbB_10 = ambient;
+    rgbA_12 = rgbScaled;
+    rgbB_12 = ambient;
     {
-rgbSum_10 = rgbA_10 + rgbB_10;
+rgbSum_12 = rgbA_12 + rgbB_12;
     }
 
     // coercion ColorToRgba: VEC3_RGB -> VEC4_RGB (cost 1)
-    rgb_12 = rgbSum_10;
+    rgb_14 = rgbSum_12;
     {
-rgba = vec4(rgb_12, 1.0);
+rgba = vec4(rgb_14, 1.0);
     }
 
     // Output: the pixel color.

@@ -5,13 +5,14 @@
 #define MAT4_O2W_NOR mat4
 #define FLOAT float
 #define TEXCUBE samplerCube
-#define VEC3_W_VEC vec3
-#define VEC3_O_NOR vec3
+#define VEC3_NZ_BND_W_VEC vec3
+#define VEC3_BND_O_NOR vec3
 #define VEC3_U_W_VEC vec3
-#define VEC4_O_NOR vec4
-#define VEC4_W_NOR vec4
-#define VEC3_W_NOR vec3
+#define VEC4_BND_O_NOR vec4
+#define VEC4_BND_W_NOR vec4
+#define VEC3_BND_W_NOR vec3
 #define VEC3_U_W_NOR vec3
+#define VEC3_W_VEC vec3
 #define VEC4_RGB vec4
 
 uniform MAT4_O2W_NOR matNorO2W;
@@ -19,32 +20,31 @@ uniform FLOAT etaRatio;  // ratio of refraction indices, outside over inside
 
 uniform TEXCUBE evtCubeMap;  // environment map
 
-varying VEC3_W_VEC vIncoming_w;  // eye to surface, world space
-varying VEC3_O_NOR nor;  // normal, object space
+varying VEC3_NZ_BND_W_VEC vIncoming_w;  // eye to surface, world space
+varying VEC3_BND_O_NOR nor;  // normal, object space
 
 // routine refractOrReflect
 // Snell refraction of unit I about unit N with index ratio eta. Past the critical angle, where
 // the paper's routine returned zero, this returns the total internal reflection instead, so the
-// result is always a unit vector that a lookup or a normalize can take.
+// result is always a unit vector that a lookup or a normalize can take. Written as -dot(I, N)
+// (one negation, and the same dot(I, N) as Fresnel's, so the compiler computes it once) and as
+// one selection without an early return.
 vec3 refractOrReflect(vec3 I, vec3 N, float eta) {
-    float cosI = dot(-I, N);
+    float cosI = -dot(I, N);
     float cosT2 = 1.0 - eta * eta * (1.0 - cosI * cosI);
-    if (cosT2 <= 0.0) {
-        return reflect(I, N);
-    }
-    return eta * I + (eta * cosI - sqrt(cosT2)) * N;
+    return cosT2 > 0.0 ? eta * I + (eta * cosI - sqrt(cosT2)) * N : reflect(I, N);
 }
 
 void main(void) {
-    VEC3_W_VEC v;
+    VEC3_NZ_BND_W_VEC v;
     VEC3_U_W_VEC vUnit;
-    VEC3_O_NOR nor3Tmp;
-    VEC4_O_NOR nor4Tmp;
-    VEC4_O_NOR nor4_o;
-    VEC4_W_NOR nor4_w;
-    VEC4_W_NOR nor4Tmp_8;
-    VEC3_W_NOR nor3Tmp_8;
-    VEC3_W_NOR n;
+    VEC3_BND_O_NOR nor3Tmp;
+    VEC4_BND_O_NOR nor4Tmp;
+    VEC4_BND_O_NOR nor4_o;
+    VEC4_BND_W_NOR nor4_w;
+    VEC4_BND_W_NOR nor4Tmp_8;
+    VEC3_BND_W_NOR nor3Tmp_8;
+    VEC3_BND_W_NOR n;
     VEC3_U_W_NOR nUnit;
     VEC3_U_W_NOR normal;
     VEC3_U_W_NOR surfaceNormal;
@@ -54,40 +54,34 @@ void main(void) {
     VEC3_W_VEC cubetexCoo;
     VEC4_RGB colorFromEvt;
 
-    // coercion NormalizeDirection: VEC3_W_VEC -> VEC3_U_W_VEC (cost 9)
+    // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
     v = vIncoming_w;
     {
-vec3 vAbs = abs(v);
-vec3 vScaled = v / max(max(max(vAbs.x, vAbs.y), vAbs.z), 1.17549435e-38);
-float vLength2 = dot(vScaled, vScaled);
-vUnit = vLength2 > 0.0 ? vScaled * inversesqrt(vLength2) : vec3(0.0);
+vUnit = normalize(v);
     }
 
-    // coercion ExtendNormal: VEC3_O_NOR -> VEC4_O_NOR (cost 1)
+    // coercion ExtendNormal: VEC3_BND_O_NOR -> VEC4_BND_O_NOR (cost 1)
     nor3Tmp = nor;
     {
 nor4Tmp = vec4(nor3Tmp, 0.0);
     }
 
-    // coercion NormalObjectToWorld: VEC4_O_NOR -> VEC4_W_NOR (cost 4)
+    // coercion NormalObjectToWorld: VEC4_BND_O_NOR -> VEC4_BND_W_NOR (cost 4)
     nor4_o = nor4Tmp;
     {
 nor4_w = matNorO2W * nor4_o;
     }
 
-    // coercion TruncateNormal: VEC4_W_NOR -> VEC3_W_NOR (cost 1)
+    // coercion TruncateNormal: VEC4_BND_W_NOR -> VEC3_BND_W_NOR (cost 1)
     nor4Tmp_8 = nor4_w;
     {
 nor3Tmp_8 = nor4Tmp_8.xyz;
     }
 
-    // coercion NormalizeNormal: VEC3_W_NOR -> VEC3_U_W_NOR (cost 9)
+    // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
     n = nor3Tmp_8;
     {
-vec3 nAbs = abs(n);
-vec3 nScaled = n / max(max(max(nAbs.x, nAbs.y), nAbs.z), 1.17549435e-38);
-float nLength2 = dot(nScaled, nScaled);
-nUnit = nLength2 > 0.0 ? nScaled * inversesqrt(nLength2) : vec3(0.0);
+nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
     }
 
     // SurfaceNormal, node 'normal' [Refraction]
