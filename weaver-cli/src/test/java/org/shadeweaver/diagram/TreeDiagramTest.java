@@ -157,7 +157,10 @@ class TreeDiagramTest {
     DiagramGraph woven = DiagramGraph.ofProgram(lambert.tree(), lambert.result().program());
     DiagramGraph.Box normalize =
         woven.boxes().stream()
-            .filter(b -> b.lines().get(0).startsWith("Normalize") && b.lines().get(0).endsWith("Direction"))
+            .filter(
+                b ->
+                    b.lines().get(0).startsWith("Normalize")
+                        && b.lines().get(0).endsWith("Direction"))
             .findFirst()
             .orElseThrow();
     assertEquals(List.of(0), normalize.features(), "light -> normalize -> diffuse, one feature");
