@@ -98,6 +98,7 @@ class BadInputTest {
                             e.headline().startsWith(file.toString() + ":")
                                 || e.position().path().startsWith("classpath:"),
                             "positioned in the file: " + e.headline());
+                        assertTrue(e.format().length() < 2_000, "short: " + e.format().length());
                       }
                     }));
   }

@@ -11,6 +11,7 @@ public record Diagnostic(
       throw new IllegalArgumentException("incomplete diagnostic");
     }
     sourceLine = sourceLine == null ? "" : sourceLine;
+    message = shortenWords(message);
   }
 
   public boolean isError() {
@@ -58,6 +59,35 @@ public record Diagnostic(
       out.append(" ".repeat(caret - 1)).append('^');
     }
     return out.toString();
+  }
+
+  /**
+   * {@code message} with every word (a run without spaces, such as a quoted name) longer than
+   * {@link Limits#MAX_MESSAGE_WORD} cut in the middle and marked {@code ...}: a message names user
+   * text, and a name may be as long as a line, so this keeps every diagnostic short.
+   */
+  static String shortenWords(String message) {
+    int keep = Limits.MAX_MESSAGE_WORD / 2;
+    StringBuilder out = null;
+    int i = 0;
+    while (i < message.length()) {
+      int end = i;
+      while (end < message.length() && !Character.isWhitespace(message.charAt(end))) end++;
+      boolean cut = end - i > Limits.MAX_MESSAGE_WORD;
+      if (cut && out == null) out = new StringBuilder(message.substring(0, i));
+      if (out != null) {
+        if (cut) {
+          out.append(message, i, i + keep).append("...").append(message, end - keep, end);
+        } else {
+          out.append(message, i, end);
+        }
+      }
+      int space = end;
+      while (space < message.length() && Character.isWhitespace(message.charAt(space))) space++;
+      if (out != null) out.append(message, end, space);
+      i = space;
+    }
+    return out == null ? message : out.toString();
   }
 
   /** {@code text} with control characters as {@code ?}; line feeds stay when {@code lines}. */

@@ -48,6 +48,9 @@ public final class Limits {
   /** Characters of a source line quoted under a diagnostic, around its column. */
   public static final int MAX_QUOTED_LINE = 160;
 
+  /** Characters of one word (a name, a path) a diagnostic's message shows; longer ones are cut. */
+  public static final int MAX_MESSAGE_WORD = 200;
+
   private Limits() {}
 
   /**
