@@ -539,11 +539,16 @@ public final class SpaceInference {
         if (!o.type().hasVariables()) continue;
         for (Port in : child.atom().params()) {
           if (a.to().port() != null && !a.to().port().equals(in.name())) continue;
-          Optional<CoercionPath> path = search.find(o.type().withoutVariables(), in.type());
-          if (path.isPresent() && (bestPath == null || search.compare(path.get(), bestPath) < 0)) {
-            bestPath = path.get();
-            bestIn = in;
-            bestOut = o;
+          // The result bound to each candidate space: with its basis a wildcard, a result would
+          // never reach a child that names a space (CubeMap's world-space direction).
+          for (String space : mine) {
+            Optional<CoercionPath> path = search.find(inSpace(o.type(), space), in.type());
+            if (path.isPresent()
+                && (bestPath == null || search.compare(path.get(), bestPath) < 0)) {
+              bestPath = path.get();
+              bestIn = in;
+              bestOut = o;
+            }
           }
         }
       }
