@@ -156,10 +156,30 @@ public record PerVertexSplit(
     for (Arrow a : fragment.arrows()) {
       if (!a.from().node().equals(n.treeNode().id())) continue;
       StageSpec.StageNode m = byId.get(a.to().node());
-      if (m == null || m.bindings().isEmpty()) return true;
-      if (!converted.containsAll(m.bindings().values())) return true;
+      if (m == null) return true;
+      if (m.bindings().isEmpty()) {
+        if (!converted.containsAll(fixedSpaces(m, a.to().port()))) return true;
+      } else if (!converted.containsAll(m.bindings().values())) return true;
     }
     return false;
+  }
+
+  /**
+   * The spaces a fixed-space consumer's inputs name (the pinned one's, else every input's): when
+   * each is a space the moved node's results are converted to, the consumer takes a converted copy
+   * (ParallaxOcclusion's tangent-space view vector), and the unconverted varying would be dead. A
+   * consumer that names no space gets {@code ""}, which no conversion matches.
+   */
+  private static Set<String> fixedSpaces(StageSpec.StageNode m, String port) {
+    Set<String> out = new LinkedHashSet<>();
+    for (Port p : m.atom().params()) {
+      if (port != null && !port.equals(p.name())) continue;
+      boolean hasBasis = p.type().axes().stream().anyMatch(x -> x.name().equals("basis"));
+      String code = hasBasis ? p.type().code("basis") : null;
+      if (code != null) out.add(code);
+    }
+    if (out.isEmpty()) out.add("");
+    return out;
   }
 
   /** A moved node's return, also taken to another space in the vertex stage. */
