@@ -110,6 +110,59 @@ class SpaceInferenceTest {
   }
 
   @Test
+  void refractionRefractsInWorldSpaceWhereTheCubeMapIsUnlessTheViewIsNotRigid() throws IOException {
+    String tree = Files.readString(Path.of("../examples/space-free/refraction/refraction.tree"));
+    // The lookup wants a world-space direction: refracting in object space would cost a
+    // per-pixel transform of the result, so a rigid model gains nothing over world space.
+    for (Set<String> unitary : List.of(Set.of("O2W", "W2E"), Set.of("W2E"))) {
+      WeaveResult r = weave("r.tree", tree, unitary);
+      assertEquals(Map.of("incoming", "W", "refr", "W"), r.spaces().spaces(), r.glsl());
+      assertEquals(Set.of("W2E"), r.spaces().assumptions());
+      assertTrue(r.spaces().perVertex().contains("incoming"));
+      assertTrue(!r.glsl().contains("coercion DirectionObjectToWorld"), r.glsl());
+    }
+    for (Set<String> unitary : List.of(Set.<String>of(), Set.of("O2W"))) {
+      WeaveResult r = weave("r.tree", tree, unitary);
+      assertEquals(Map.of("incoming", "E", "refr", "E"), r.spaces().spaces(), r.glsl());
+      // Eye space: the refracted direction goes back to world space per pixel for the lookup.
+      assertTrue(r.glsl().contains("coercion DirectionEyeToWorld"), r.glsl());
+    }
+  }
+
+  @Test
+  void parallaxMappingLightsInTangentSpaceAndNoTransformEntersTheMarch() throws IOException {
+    String tree =
+        Files.readString(Path.of("../examples/space-free/parallax-mapping/parallax-mapping.tree"));
+    WeaveResult all =
+        new Weaver(STANDARD)
+            .weave(
+                WeaveRequest.of("p.tree", tree)
+                    .withProfile(Profile.VULKAN)
+                    .withVertexStage(true)
+                    .withSpaces(new SpaceModel(Set.of("T2O", "O2W", "W2E"))));
+    assertTrue(all.succeeded(), () -> Fixtures.messages(all.diagnostics()));
+    assertEquals(
+        Map.of("view", "O", "light", "O", "diffuse", "T", "specular", "T"),
+        all.spaces().spaces(),
+        all.glsl());
+    // The march reads the view vector already in tangent space, taken there per vertex; the
+    // fragment stage reads no frame, no object-space copy of the view vector, and transforms
+    // nothing (every coercion it has is a normalization or a colour conversion).
+    String frag = all.glsl();
+    assertTrue(frag.contains("in VEC3_T_VEC toEye_view_t;"), frag);
+    assertTrue(!frag.contains("in VEC3_O_VEC"), frag);
+    assertTrue(!frag.contains("ToTangent") && !frag.contains("ToObject"), frag);
+    String march = frag.substring(frag.indexOf("for (int i = 0;"), frag.indexOf("NormalMap, node"));
+    assertTrue(!march.contains("coercion"), march);
+    assertTrue(all.vertex().glsl().contains("DirectionObjectToTangent@vertex-stage"));
+    // Less declared: the lighting follows the metric, the march stays in tangent space.
+    assertEquals("O", weave("p.tree", tree, Set.of("O2W", "W2E")).spaces().spaces().get("diffuse"));
+    assertEquals("W", weave("p.tree", tree, Set.of("W2E")).spaces().spaces().get("specular"));
+    assertEquals("E", weave("p.tree", tree, Set.of()).spaces().spaces().get("diffuse"));
+    assertEquals("E", weave("p.tree", tree, Set.of("T2O")).spaces().spaces().get("diffuse"));
+  }
+
+  @Test
   void aUnitNormalStaysUnitThroughAUnitaryTransformOnly() {
     String tree = "node d = FreeLambert\nnode n = NormalMap\nn -> d\n";
     // Tangent-space normal into world space: renormalized unless T2O and O2W are unitary.

@@ -39,7 +39,8 @@ import org.shadeweaver.space.SpaceModel;
  * examples"). For every {@code examples/space-free/NAME} with {@code NAME.tree}, {@code
  * scene.scene} (a rigid model declaring {@code unitary O2W,W2E}) and {@code expert.vert} + {@code
  * expert.frag} (object space, as an expert lights a rigid model; an example that also declares
- * {@code T2O} lights in tangent space: see {@link SpaceFreeBumpRenderTest}):
+ * {@code T2O} lights in tangent space: see {@link SpaceFreeBumpRenderTest}; refraction and parallax
+ * mapping have spaces of their own: see {@link SpaceFreeTable2RenderTest}):
  *
  * <ol>
  *   <li>the spaces inferred with the scene's declaration are the expert's, object space for every
@@ -81,7 +82,8 @@ class SpaceFreeRenderTest {
             || !Files.exists(scene)
             || !Files.exists(vert)
             || !Files.exists(frag)
-            || declaresTangentFrames(scene)) {
+            || declaresTangentFrames(scene)
+            || SpaceFreeTable2RenderTest.EXAMPLES.contains(n)) {
           continue;
         }
         out.add(
