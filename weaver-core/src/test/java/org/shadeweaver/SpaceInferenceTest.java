@@ -180,6 +180,12 @@ class SpaceInferenceTest {
         trees.put(p.toString(), Files.readString(p));
       }
     }
+    for (String name :
+        List.of("lambert", "blinn-phong", "bump-mapping", "refraction", "parallax-mapping")) {
+      assertTrue(
+          trees.containsKey("../examples/space-free/" + name + "/" + name + ".tree"),
+          () -> name + " is among the trees compared: " + trees.keySet());
+    }
     trees.put("mixed.tree", MIXED);
     trees.put("fixed-and-free.tree", FIXED_AND_FREE);
     int compared = 0;
