@@ -18,8 +18,8 @@ import org.shadeweaver.tree.ShadeTree;
  * interpolation (the default, accurate; false trusts them, cheaper), where the tree's imports may
  * come from (by default relative to the importing file, anywhere; see {@link ImportPolicy}), what
  * the application declares about its spaces, and how space inference ranks costs (space-free
- * paper). Start from {@code of(...)} and change one thing at a time with the {@code with...}
- * methods.
+ * paper), and whether ambiguity warnings are errors ({@code strict}). Start from {@code of(...)}
+ * and change one thing at a time with the {@code with...} methods.
  */
 public record WeaveRequest(
     SourceFile treeSource,
@@ -32,7 +32,8 @@ public record WeaveRequest(
     boolean renormalizeVaryings,
     ImportPolicy imports,
     SpaceModel spaces,
-    CostOrder costOrder) {
+    CostOrder costOrder,
+    boolean strict) {
   public WeaveRequest {
     if ((treeSource == null) == (tree == null) && treeFile == null) {
       throw new IllegalArgumentException("give a tree file, its text, or a tree");
@@ -47,18 +48,31 @@ public record WeaveRequest(
 
   /** Weave the tree file at {@code path}. */
   public static WeaveRequest of(Path path) {
-    return new WeaveRequest(null, null, path, null, null, false, null, true, null, null, null);
+    return new WeaveRequest(
+        null, null, path, null, null, false, null, true, null, null, null, false);
   }
 
   /** Weave tree-file text; {@code path} is only used in diagnostics. */
   public static WeaveRequest of(String path, String text) {
     return new WeaveRequest(
-        new SourceFile(path, text), null, null, null, null, false, null, true, null, null, null);
+        new SourceFile(path, text),
+        null,
+        null,
+        null,
+        null,
+        false,
+        null,
+        true,
+        null,
+        null,
+        null,
+        false);
   }
 
   /** Weave a tree built in code. */
   public static WeaveRequest of(ShadeTree tree) {
-    return new WeaveRequest(null, tree, null, null, null, false, null, true, null, null, null);
+    return new WeaveRequest(
+        null, tree, null, null, null, false, null, true, null, null, null, false);
   }
 
   public WeaveRequest withProfile(Profile p) {
@@ -73,7 +87,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         spaces,
-        costOrder);
+        costOrder,
+        strict);
   }
 
   public WeaveRequest withOrder(SearchOrder o) {
@@ -88,7 +103,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         spaces,
-        costOrder);
+        costOrder,
+        strict);
   }
 
   /** Also weave the vertex stage (for rendering). */
@@ -104,7 +120,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         spaces,
-        costOrder);
+        costOrder,
+        strict);
   }
 
   /** Renormalize interpolated unit varyings (true, the default) or trust them as unit. */
@@ -120,7 +137,8 @@ public record WeaveRequest(
         r,
         imports,
         spaces,
-        costOrder);
+        costOrder,
+        strict);
   }
 
   /** Resolve the tree's imports with this policy (roots to stay inside, folders to search). */
@@ -136,7 +154,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         policy,
         spaces,
-        costOrder);
+        costOrder,
+        strict);
   }
 
   /** Use these atom variants where they exist, the first listed first. */
@@ -152,7 +171,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         spaces,
-        costOrder);
+        costOrder,
+        strict);
   }
 
   /**
@@ -171,7 +191,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         s,
-        costOrder);
+        costOrder,
+        strict);
   }
 
   /** How space inference ranks candidate programs (default: pixel, then vertex, then model). */
@@ -187,6 +208,27 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         spaces,
-        c);
+        c,
+        strict);
+  }
+
+  /**
+   * Make the ambiguity warnings (links the tree leaves implicit, {@link
+   * org.shadeweaver.source.DiagnosticCode#isAmbiguity}) errors, for CI ({@code --strict}).
+   */
+  public WeaveRequest withStrict(boolean s) {
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        order,
+        vertexStage,
+        variants,
+        renormalizeVaryings,
+        imports,
+        spaces,
+        costOrder,
+        s);
   }
 }

@@ -89,6 +89,7 @@ public final class Weaver {
    */
   WeaveResult weave(WeaveRequest request, Map<String, String> forcedSpaces) {
     Diagnostics diagnostics = new Diagnostics();
+    diagnostics.setStrict(request.strict());
     ShadeTree tree = request.tree();
     if (tree == null) {
       SourceFile source =

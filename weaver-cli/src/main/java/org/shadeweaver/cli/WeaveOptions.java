@@ -21,7 +21,8 @@ import picocli.CommandLine.TypeConversionException;
 /**
  * The options of every command that weaves (weave, check, render, golden), declared once: the
  * coercion order, atom variants, renormalization, and what the application declares about its
- * spaces for space-free trees. {@link #apply} puts them on a request.
+ * spaces for space-free trees, and whether ambiguity warnings are errors. {@link #apply} puts them
+ * on a request.
  */
 final class WeaveOptions {
   @Option(
@@ -69,6 +70,14 @@ final class WeaveOptions {
               + " default) or wireframe (vertex first).")
   CostOrder costOrder = CostOrder.LEXICOGRAPHIC;
 
+  @Option(
+      names = "--strict",
+      description =
+          "Make the ambiguity warnings errors (W008-W012: a link decided only by arrow order, an"
+              + " unused parent, one output feeding two params, one default uniform read by"
+              + " several nodes of an atom, an overridden pin), for CI.")
+  boolean strict;
+
   /** The request with these options; the unitary transforms only when given (see below). */
   WeaveRequest apply(WeaveRequest request) {
     WeaveRequest r =
@@ -76,7 +85,8 @@ final class WeaveOptions {
             .withOrder(order)
             .withVariants(variants)
             .withRenormalizedVaryings(!skipRenormalization)
-            .withCostOrder(costOrder);
+            .withCostOrder(costOrder)
+            .withStrict(strict);
     return unitary.isEmpty() ? r : r.withSpaces(new SpaceModel(new LinkedHashSet<>(unitary)));
   }
 

@@ -130,6 +130,7 @@ final class HtmlWriter {
               ? "the default global"
               : "the default global, through " + producer.label();
       case NEW_UNIFORM -> "a uniform the weaver introduced";
+      case CONSTANT -> "a constant the tree binds the default global to";
     };
   }
 

@@ -484,4 +484,28 @@ public final class AtomLibrary {
   public List<Routine> routines() {
     return List.copyOf(routines.values());
   }
+
+  /**
+   * The global an atom reads under {@code name}: one it declares, or a library global that one of
+   * its params defaults to or its body names; null when it reads none of that name. A tree node's
+   * bindings ({@code node fill = LightVector(lightPos_w = fillPos)}) name these.
+   */
+  public Global readGlobal(Atom atom, String name) {
+    Global own = atom.global(name);
+    if (own != null) return own;
+    boolean read = atom.identifiers().contains(name);
+    for (Port p : atom.params()) read |= name.equals(p.defaultGlobal());
+    return read ? global(name) : null;
+  }
+
+  /**
+   * Why {@code name} cannot name a global of a woven shader (a GLSL keyword, a built-in, a type
+   * macro, a reserved prefix, a name the shader declares itself, a routine), or null when it can.
+   */
+  public String nameClash(String name) {
+    ReservedNames clash = ReservedNames.of(name, types);
+    if (clash != ReservedNames.NONE) return clash.describe();
+    if (routines.containsKey(name)) return "a routine of the atom library";
+    return null;
+  }
 }

@@ -7,5 +7,7 @@ public enum LinkSource {
   /** The param's default global. */
   DEFAULT_GLOBAL,
   /** A uniform the weaver introduced because nothing else fitted. */
-  NEW_UNIFORM
+  NEW_UNIFORM,
+  /** A constant the tree binds the param's default global to ({@code shininess = 64}). */
+  CONSTANT
 }

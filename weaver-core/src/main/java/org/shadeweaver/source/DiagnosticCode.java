@@ -102,7 +102,24 @@ public enum DiagnosticCode {
   USAGE_CANNOT_WRITE("U003", Category.BAD_USAGE),
   USAGE_UNKNOWN_VARIANT("U004", Category.BAD_USAGE),
 
-  INTERNAL_ERROR("I001", Category.INTERNAL);
+  INTERNAL_ERROR("I001", Category.INTERNAL),
+
+  /** A node's binding names no global of its atom, or binds it to a name or constant it cannot. */
+  TREE_BAD_BINDING("T021"),
+
+  /**
+   * Ambiguity (AST paper, section 7.2): a warning with the pinned arrow or binding that says the
+   * intent, an error under {@code --strict}. A link decided only by arrow or declaration order.
+   */
+  WEAVE_ORDER_DECIDED("W008", true),
+  /** A parent none of whose outputs the node reads (the computation is left out). */
+  WEAVE_UNUSED_PARENT("W009", true),
+  /** One output feeding two inputs of one node through unpinned arrows. */
+  WEAVE_SHARED_OUTPUT("W010", true),
+  /** A default global (a uniform) feeding several nodes of one atom. */
+  WEAVE_SHARED_DEFAULT("W011", true),
+  /** A pin that another arrow between the same nodes overrides. */
+  WEAVE_PIN_OVERRIDDEN("W012", true);
 
   /**
    * Who must act on an error: the author of a tree, atom or scene file (bad input), whoever typed
@@ -118,14 +135,30 @@ public enum DiagnosticCode {
 
   private final String code;
   private final Category category;
+  private final boolean ambiguity;
 
   DiagnosticCode(String code) {
     this(code, Category.BAD_INPUT);
   }
 
+  DiagnosticCode(String code, boolean ambiguity) {
+    this.code = code;
+    this.category = Category.BAD_INPUT;
+    this.ambiguity = ambiguity;
+  }
+
   DiagnosticCode(String code, Category category) {
     this.code = code;
     this.category = category;
+    this.ambiguity = false;
+  }
+
+  /**
+   * True for the ambiguity warnings (a link the tree leaves implicit), which {@code --strict} makes
+   * errors.
+   */
+  public boolean isAmbiguity() {
+    return ambiguity;
   }
 
   public String code() {

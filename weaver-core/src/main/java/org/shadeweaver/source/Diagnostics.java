@@ -18,6 +18,7 @@ public final class Diagnostics {
   private int hiddenErrors;
   private int hiddenWarnings;
   private Position firstHidden;
+  private boolean strict;
 
   public Diagnostics() {
     this(Limits.MAX_DIAGNOSTICS);
@@ -26,6 +27,14 @@ public final class Diagnostics {
   /** Diagnostics that keep at most {@code limit} (at least 1). */
   public Diagnostics(int limit) {
     this.limit = Math.max(1, limit);
+  }
+
+  /**
+   * Reports the ambiguity warnings ({@link DiagnosticCode#isAmbiguity}) as errors from now on:
+   * {@code --strict}, for CI.
+   */
+  public void setStrict(boolean strict) {
+    this.strict = strict;
   }
 
   /** Registers a file so diagnostics positioned in it can quote its lines. */
@@ -42,6 +51,10 @@ public final class Diagnostics {
   }
 
   public void add(Severity severity, DiagnosticCode code, Position position, String message) {
+    if (strict && severity == Severity.WARNING && code.isAmbiguity()) {
+      severity = Severity.ERROR;
+      message += " (an error under --strict)";
+    }
     if (full(severity, position)) return;
     SourceFile file = sources.get(position.path());
     String line = file == null ? "" : file.line(position.line());

@@ -10,6 +10,8 @@ import java.util.Map;
 import java.util.Set;
 import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.atoms.Global;
+import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Port;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.source.CommentText;
@@ -326,6 +328,7 @@ public final class TreeChecker {
         continue;
       }
       atomOf.putIfAbsent(n.id(), atom);
+      for (TreeNode.Binding b : n.bindings()) checkBinding(n, atom, b, library, diagnostics);
       if (atom.stage() != Stage.FRAGMENT) {
         diagnostics.error(
             DiagnosticCode.TREE_WRONG_STAGE,
@@ -387,6 +390,103 @@ public final class TreeChecker {
                 + " together (the limit; each node copies its atom's body)");
         return;
       }
+    }
+  }
+
+  /**
+   * A binding names a global the node's atom reads; a name binds it to a global of the same kind
+   * and type (a library global of that name must have them), a constant only a float uniform, with
+   * as many components as its GLSL type.
+   */
+  private static void checkBinding(
+      TreeNode n, Atom atom, TreeNode.Binding b, AtomLibrary library, Diagnostics diagnostics) {
+    Global g = library.readGlobal(atom, b.global());
+    String where = "node '" + n.id() + "' (" + atom.name() + ")";
+    if (g == null) {
+      Set<String> read = new java.util.TreeSet<>();
+      for (Global own : atom.globals()) read.add(own.name());
+      for (Port p : atom.params()) if (p.defaultGlobal() != null) read.add(p.defaultGlobal());
+      diagnostics.error(
+          DiagnosticCode.TREE_BAD_BINDING,
+          b.position(),
+          where
+              + " reads no global '"
+              + b.global()
+              + "'"
+              + (read.isEmpty() ? "" : " (its globals: " + String.join(", ", read) + ")"));
+      return;
+    }
+    if (b.name() != null) {
+      String clash = library.nameClash(b.name());
+      Global other = library.global(b.name());
+      if (clash != null) {
+        diagnostics.error(
+            DiagnosticCode.TREE_BAD_BINDING,
+            b.position(),
+            "'" + b.name() + "' cannot name a global of " + where + ": it is " + clash);
+      } else if (other != null && (other.kind() != g.kind() || !other.type().equals(g.type()))) {
+        diagnostics.error(
+            DiagnosticCode.TREE_BAD_BINDING,
+            b.position(),
+            "'"
+                + b.name()
+                + "' is the library's "
+                + other.kind().name().toLowerCase(Locale.ROOT)
+                + " "
+                + other.type()
+                + " ("
+                + other.position()
+                + "), but '"
+                + g.name()
+                + "' of "
+                + where
+                + " is a "
+                + g.kind().name().toLowerCase(Locale.ROOT)
+                + " "
+                + g.type()
+                + "; a global means one thing everywhere");
+      }
+      return;
+    }
+    String storage = g.type().storage();
+    int components =
+        storage == null
+            ? 0
+            : switch (storage) {
+              case "float" -> 1;
+              case "vec2" -> 2;
+              case "vec3" -> 3;
+              case "vec4" -> 4;
+              default -> 0;
+            };
+    if (g.kind() != GlobalKind.UNIFORM || components == 0) {
+      diagnostics.error(
+          DiagnosticCode.TREE_BAD_BINDING,
+          b.position(),
+          "'"
+              + g.name()
+              + "' of "
+              + where
+              + " is a "
+              + g.kind().name().toLowerCase(Locale.ROOT)
+              + " "
+              + g.type()
+              + "; only float uniforms (float, vec2, vec3, vec4) take a constant");
+    } else if (b.constant().size() != components) {
+      diagnostics.error(
+          DiagnosticCode.TREE_BAD_BINDING,
+          b.position(),
+          "'"
+              + g.name()
+              + "' of "
+              + where
+              + " is a "
+              + storage
+              + ", so its constant has "
+              + components
+              + (components == 1 ? " number" : " numbers, such as (1, 0.5, 0.25)")
+              + ", not "
+              + b.constant().size());
     }
   }
 

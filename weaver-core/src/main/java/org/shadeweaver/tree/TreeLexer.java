@@ -24,6 +24,10 @@ final class TreeLexer {
     LBRACE,
     RBRACE,
     EQUALS,
+    LPAREN,
+    RPAREN,
+    COMMA,
+    NUMBER,
     NEWLINE,
     EOF,
     BAD
@@ -87,9 +91,29 @@ final class TreeLexer {
       } else if (c == '-' && i + 1 < line.length() && line.charAt(i + 1) == '>') {
         pending.add(new Token(Kind.ARROW, "->", at));
         i += 2;
-      } else if (c == '.' || c == '{' || c == '}' || c == '=') {
+      } else if (Character.isDigit(c)
+          || (c == '-' || c == '+' || c == '.')
+              && i + 1 < line.length()
+              && (Character.isDigit(line.charAt(i + 1)) || line.charAt(i + 1) == '.')) {
+        // A number of a node's constant binding: 1, -0.5, 2.5e-3 (checked by the parser).
+        int start = i++;
+        while (i < line.length()
+            && (Character.isLetterOrDigit(line.charAt(i))
+                || line.charAt(i) == '.'
+                || (line.charAt(i) == '-' || line.charAt(i) == '+')
+                    && (line.charAt(i - 1) == 'e' || line.charAt(i - 1) == 'E'))) i++;
+        pending.add(new Token(Kind.NUMBER, line.substring(start, i), at));
+      } else if (c == '.' || c == '{' || c == '}' || c == '=' || c == '(' || c == ')' || c == ',') {
         Kind kind =
-            c == '.' ? Kind.DOT : c == '{' ? Kind.LBRACE : c == '}' ? Kind.RBRACE : Kind.EQUALS;
+            switch (c) {
+              case '.' -> Kind.DOT;
+              case '{' -> Kind.LBRACE;
+              case '}' -> Kind.RBRACE;
+              case '(' -> Kind.LPAREN;
+              case ')' -> Kind.RPAREN;
+              case ',' -> Kind.COMMA;
+              default -> Kind.EQUALS;
+            };
         pending.add(new Token(kind, String.valueOf(c), at));
         i++;
       } else {

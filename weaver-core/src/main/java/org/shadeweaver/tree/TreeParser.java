@@ -24,6 +24,7 @@ import org.shadeweaver.tree.TreeLexer.Token;
  * <pre>
  * shader "Name"
  * node ID = Atom            (or a quoted atom name: node sum = "+")
+ * node ID = Atom(g = name, g = 0.5, g = (1, 0, 0))   (the node's globals bound per node)
  * a -> b -> c               (an end may pin a port: fresnel.fresnelRatio -> invert.x)
  * feature "Name" { id id }
  * output ID
@@ -156,7 +157,9 @@ public final class TreeParser {
         throw new Syntax(atom, "an atom name (quote names such as \"+\" or \"1-x\")");
       }
       tokens.advance();
-      declare(d, new TreeNode(id.text(), atom.text(), id.position()));
+      List<TreeNode.Binding> bindings =
+          peek().kind() == Kind.LPAREN ? bindings(id.text()) : List.of();
+      declare(d, new TreeNode(id.text(), atom.text(), id.position(), bindings));
     } else if (isKeyword(first, "feature")) {
       tokens.advance();
       Token featureName = expect(Kind.STRING, "a quoted feature name");
@@ -304,7 +307,7 @@ public final class TreeParser {
     }
     String p = prefix.text() + ".";
     for (TreeNode n : tree.nodes()) {
-      TreeNode node = new TreeNode(p + n.id(), n.atom(), n.position());
+      TreeNode node = new TreeNode(p + n.id(), n.atom(), n.position(), n.bindings());
       TreeNode before = d.byId.putIfAbsent(node.id(), node);
       if (before != null) {
         diagnostics.error(
@@ -556,6 +559,19 @@ public final class TreeParser {
                   + keep.atom()
                   + "): only nodes of"
                   + " the same atom are one node");
+        } else if (!other.bindings().equals(keep.bindings())) {
+          diagnostics.error(
+              DiagnosticCode.TREE_MERGE_MISMATCH,
+              e.position(),
+              "cannot merge '"
+                  + e.node()
+                  + "' into '"
+                  + keep.id()
+                  + "': their bindings differ ("
+                  + other.bindings()
+                  + " and "
+                  + keep.bindings()
+                  + "); one node reads one set of globals");
         } else if (other != keep) {
           gone.add(other.id());
         }
@@ -613,6 +629,68 @@ public final class TreeParser {
       names.add(expect(Kind.IDENT, "a name after '.'").text());
     }
     return new Written(names, id.position());
+  }
+
+  /**
+   * {@code (global = name, global = 1.5, global = (1, 0, 0))} after a node's atom: each global at
+   * most once, each constant a finite number or a list of two to four.
+   */
+  private List<TreeNode.Binding> bindings(String node) {
+    tokens.advance();
+    List<TreeNode.Binding> out = new ArrayList<>();
+    Set<String> seen = new HashSet<>();
+    while (true) {
+      Token global = expect(Kind.IDENT, "a global of the atom to bind");
+      expect(Kind.EQUALS, "'='");
+      Token value = peek();
+      TreeNode.Binding b;
+      if (value.kind() == Kind.IDENT) {
+        tokens.advance();
+        b = new TreeNode.Binding(global.text(), value.text(), null, global.position());
+      } else if (value.kind() == Kind.NUMBER) {
+        b = new TreeNode.Binding(global.text(), null, List.of(number()), global.position());
+      } else if (value.kind() == Kind.LPAREN) {
+        tokens.advance();
+        List<Double> components = new ArrayList<>();
+        components.add(number());
+        while (peek().kind() == Kind.COMMA) {
+          tokens.advance();
+          components.add(number());
+        }
+        Token close = expect(Kind.RPAREN, "',' or ')'");
+        if (components.size() > 4) throw new Syntax(close, "at most four components");
+        b = new TreeNode.Binding(global.text(), null, components, global.position());
+      } else {
+        throw new Syntax(value, "a global's name, a number or a list of numbers such as (1, 0, 0)");
+      }
+      if (!seen.add(global.text())) {
+        diagnostics.error(
+            DiagnosticCode.TREE_DUPLICATE_STATEMENT,
+            global.position(),
+            "global '" + global.text() + "' of node '" + node + "' is already bound");
+      } else {
+        out.add(b);
+      }
+      Token next = peek();
+      if (next.kind() == Kind.RPAREN) {
+        tokens.advance();
+        return out;
+      }
+      if (next.kind() != Kind.COMMA) throw new Syntax(next, "',' or ')'");
+      tokens.advance();
+    }
+  }
+
+  /** A finite number token. */
+  private double number() {
+    Token t = expect(Kind.NUMBER, "a number");
+    try {
+      double v = Double.parseDouble(t.text());
+      if (Double.isFinite(v) && !t.text().matches(".*[^0-9eE.+-].*")) return v;
+    } catch (NumberFormatException e) {
+      // reported below
+    }
+    throw new Syntax(t, "a finite number such as 1, 0.5 or 2.5e-3");
   }
 
   private boolean diagnosticAlreadyThere(Token bad) {

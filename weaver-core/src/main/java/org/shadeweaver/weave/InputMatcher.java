@@ -19,6 +19,7 @@ import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.tree.Arrow;
+import org.shadeweaver.tree.TreeNode;
 import org.shadeweaver.types.SemanticType;
 
 /**
@@ -43,6 +44,8 @@ public final class InputMatcher {
   private final Map<String, Instance> instances = new HashMap<>();
   private final Map<String, Derivation> derivations = new LinkedHashMap<>();
   private final boolean hoistUniforms;
+  private final boolean reportAmbiguity;
+  private final Ambiguity ambiguity;
   private int nextId;
 
   InputMatcher(
@@ -51,7 +54,10 @@ public final class InputMatcher {
       NameAllocator names,
       java.util.function.Function<Global, SemanticType> readType,
       boolean hoistUniforms,
+      boolean reportAmbiguity,
       Diagnostics diagnostics) {
+    this.reportAmbiguity = reportAmbiguity;
+    this.ambiguity = new Ambiguity(library, diagnostics);
     this.hoistUniforms = hoistUniforms;
     this.library = library;
     this.readType = readType;
@@ -65,7 +71,8 @@ public final class InputMatcher {
       List<ProgramNode> coercions,
       Map<String, Value> globals,
       Map<String, Instance> instances,
-      Map<String, Derivation> derivations) {}
+      Map<String, Derivation> derivations,
+      Set<ProgramNode> dead) {}
 
   /** A space-free global taken in one space: the declared name and the bindings used. */
   record Instance(String base, Map<String, String> bindings) {}
@@ -81,18 +88,40 @@ public final class InputMatcher {
     }
     for (Arrow a : arrows) incoming.computeIfAbsent(a.to().node(), k -> new ArrayList<>()).add(a);
     ProgramNode terminal = nodes.get(nodes.size() - 1);
+    // From the terminal up, every consumer of a node is matched before it, so a node that no
+    // live node reads is known dead when its turn comes: it is not matched, nor emitted.
+    Set<ProgramNode> live = java.util.Collections.newSetFromMap(new java.util.IdentityHashMap<>());
+    Set<ProgramNode> dead = new LinkedHashSet<>();
+    live.add(terminal);
+    List<Ambiguity.Unused> unused = new ArrayList<>();
     for (int i = nodes.size() - 1; i >= 0; i--) {
       ProgramNode n = nodes.get(i);
+      if (!live.contains(n) && n.treeNode() != null && !n.writesGlobals()) {
+        dead.add(n);
+        continue;
+      }
       Set<ProgramNode> linkedParents = new LinkedHashSet<>();
+      List<Ambiguity.Decision> decisions = new ArrayList<>();
       for (Port param : n.atom().params()) {
         if (n == terminal) {
           matchTerminal(n, param, nodes.get(nodes.size() - 2));
         } else {
-          matchInput(n, param, linkedParents);
+          decisions.add(matchInput(n, param, linkedParents));
         }
       }
+      for (Link l : n.links()) {
+        if (l.value().root().producer() != null) live.add(l.value().root().producer());
+      }
+      if (reportAmbiguity && n != terminal) {
+        ambiguity.node(
+            n, decisions, incoming.getOrDefault(n.treeNode().id(), List.of()), byTreeId, unused);
+      }
     }
-    return new Matched(coercions, globals, instances, derivations);
+    if (reportAmbiguity) {
+      ambiguity.unusedParents(unused, dead);
+      ambiguity.sharedDefaults(nodes, dead);
+    }
+    return new Matched(coercions, globals, instances, derivations, dead);
   }
 
   /** A candidate value with its path, ranked as the class comment says. */
@@ -117,7 +146,8 @@ public final class InputMatcher {
     return search.compare(a.path, b.path);
   }
 
-  private void matchInput(ProgramNode node, Port param, Set<ProgramNode> linkedParents) {
+  private Ambiguity.Decision matchInput(
+      ProgramNode node, Port param, Set<ProgramNode> linkedParents) {
     SemanticType target = node.typeOf(param);
     List<Arrow> arrows = incoming.getOrDefault(node.treeNode().id(), List.of());
     List<Arrow> pinned = new ArrayList<>();
@@ -129,6 +159,7 @@ public final class InputMatcher {
       usable = pinned;
     }
     Choice best = null;
+    List<Choice> options = new ArrayList<>();
     Map<ProgramNode, Set<String>> parents = parentsOf(usable);
     int parentIndex = 0;
     for (Map.Entry<ProgramNode, Set<String>> e : parents.entrySet()) {
@@ -137,16 +168,50 @@ public final class InputMatcher {
       for (int o = 0; o < parent.outputs().size(); o++) {
         if (e.getValue() != null && !e.getValue().contains(parent.atom().returns().get(o).name()))
           continue;
-        best =
-            better(best, candidates(parent.outputs().get(o), target, parent, used, parentIndex, o));
+        Choice c = candidates(parent.outputs().get(o), target, parent, used, parentIndex, o);
+        if (c != null) options.add(c);
+        best = better(best, c);
       }
       parentIndex++;
     }
+    Global fallback = defaultGlobal(node, param);
+    boolean defaultFits =
+        fallback != null
+            && !param.type().isOpaque()
+            && (isBoundToConstant(node, param)
+                || candidates(
+                        globalValueOf(instance(fallback, node.bindings())),
+                        target,
+                        null,
+                        false,
+                        0,
+                        0)
+                    != null);
     if (best != null) {
       link(node, param, best, LinkSource.PARENT);
       linkedParents.add(best.parent);
-      return;
+      List<Ambiguity.Option> ties = new ArrayList<>();
+      List<Ambiguity.Option> all = new ArrayList<>();
+      for (Choice c : options) {
+        Ambiguity.Option o = new Ambiguity.Option(c.parent, c.outputIndex);
+        all.add(o);
+        if (c.parent == best.parent && c.outputIndex == best.outputIndex) continue;
+        if (c.parentUsed == best.parentUsed
+            && search
+                    .order()
+                    .compare(c.path.length(), c.path.cost(), best.path.length(), best.path.cost())
+                == 0) ties.add(o);
+      }
+      return new Ambiguity.Decision(
+          param,
+          new Ambiguity.Option(best.parent, best.outputIndex),
+          ties,
+          all,
+          !pinned.isEmpty(),
+          defaultFits ? fallback.name() : null);
     }
+    Ambiguity.Decision none =
+        new Ambiguity.Decision(param, null, List.of(), List.of(), !pinned.isEmpty(), null);
     if (!pinned.isEmpty()) {
       Arrow a = pinned.get(0);
       diagnostics.error(
@@ -163,12 +228,23 @@ public final class InputMatcher {
               + " in "
               + CoercionSearch.MAX_DEPTH
               + " steps");
-      return;
+      return none;
+    }
+    if (isBoundToConstant(node, param)) {
+      TreeNode.Binding b = node.bindingOf(param.defaultGlobal());
+      Global g = defaultGlobal(node, param);
+      Value literal =
+          globals.computeIfAbsent(
+              ProgramNode.literal(b.constant()) + " " + g.type(),
+              k -> Value.ofLiteral(ProgramNode.literal(b.constant()), g.type()));
+      Choice viaConstant = candidates(literal, target, null, false, 0, 0);
+      if (viaConstant != null) {
+        link(node, param, viaConstant, LinkSource.CONSTANT);
+        return none;
+      }
     }
     if (param.defaultGlobal() != null) {
-      Global g = node.atom().global(param.defaultGlobal());
-      if (g == null) g = library.global(param.defaultGlobal());
-      g = instance(g, node.bindings());
+      Global g = instance(defaultGlobal(node, param), node.bindings());
       Value gv = globalValue(g, false);
       Choice viaDefault = candidates(gv, target, null, false, 0, 0);
       if (viaDefault != null
@@ -181,10 +257,37 @@ public final class InputMatcher {
       }
       if (viaDefault != null) {
         link(node, param, viaDefault, LinkSource.DEFAULT_GLOBAL);
-        return;
+        return none;
       }
     }
     introduceUniform(node, param, target);
+    return none;
+  }
+
+  /**
+   * The global a param defaults to, as the node reads it: renamed when the tree binds it ({@code
+   * node fill = LightVector(lightPos_w = fillPos)} reads {@code fillPos}); null without a default.
+   */
+  private Global defaultGlobal(ProgramNode node, Port param) {
+    if (param.defaultGlobal() == null) return null;
+    Global g = node.atom().global(param.defaultGlobal());
+    if (g == null) g = library.global(param.defaultGlobal());
+    TreeNode.Binding b = node.bindingOf(param.defaultGlobal());
+    if (g == null || b == null || b.name() == null) return g;
+    Global other = library.global(b.name());
+    return other != null ? other : new Global(b.name(), g.kind(), g.type(), g.doc(), b.position());
+  }
+
+  private static boolean isBoundToConstant(ProgramNode node, Port param) {
+    if (param.defaultGlobal() == null) return false;
+    TreeNode.Binding b = node.bindingOf(param.defaultGlobal());
+    return b != null && b.constant() != null;
+  }
+
+  /** A global's value without registering it (to ask whether it would fit). */
+  private Value globalValueOf(Global g) {
+    Value known = globals.get(g.name());
+    return known != null ? known : Value.ofGlobal(g, false, readType);
   }
 
   private Map<ProgramNode, Set<String>> parentsOf(List<Arrow> arrows) {

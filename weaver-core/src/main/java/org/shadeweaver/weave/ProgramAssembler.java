@@ -34,6 +34,8 @@ final class ProgramAssembler {
     List<ProgramNode> order = new ArrayList<>();
     for (Value g : matched.globals().values()) addProducts(g, order);
     for (ProgramNode n : sorted) {
+      // A node whose outputs nothing reads is left out, with the uniforms only it reads.
+      if (matched.dead().contains(n)) continue;
       order.add(n);
       for (Value v : n.outputs()) addProducts(v, order);
     }
@@ -47,10 +49,21 @@ final class ProgramAssembler {
       }
       for (String id : n.atom().identifiers()) {
         // Ports are locals (or, for samplers, already linked above); the rest may be globals.
-        if (used.containsKey(id) || n.localNames().containsKey(id)) continue;
+        if (n.localNames().containsKey(id)) continue;
         Global g = n.atom().global(id);
         if (g == null) g = library.global(id);
         if (g == null) continue;
+        org.shadeweaver.tree.TreeNode.Binding b = n.bindingOf(id);
+        if (b != null && b.name() == null) continue; // a constant, written into the body
+        if (b != null) {
+          Global other = library.global(b.name());
+          g =
+              other != null
+                  ? other
+                  : new Global(b.name(), g.kind(), g.type(), g.doc(), b.position());
+          id = b.name();
+        }
+        if (used.containsKey(id)) continue;
         Value known = matched.globals().get(id);
         used.put(id, known != null ? known : Value.ofGlobal(g, false, spec.readType()));
       }
@@ -145,7 +158,7 @@ final class ProgramAssembler {
         n.atom().docs(),
         inputs,
         outputs,
-        Identifiers.rename(n.atom().body(), n.localNames()),
+        Identifiers.rename(n.atom().body(), n.bodyRenames()),
         !n.atom().unscoped(),
         coercion);
   }
@@ -159,7 +172,10 @@ final class ProgramAssembler {
         if (l.value().root().global() != null) read.add(l.value().root().name());
       }
       for (String id : n.atom().identifiers()) {
-        if (names.contains(id) && !n.localNames().containsKey(id)) read.add(id);
+        if (n.localNames().containsKey(id)) continue;
+        org.shadeweaver.tree.TreeNode.Binding b = n.bindingOf(id);
+        String name = b == null ? id : b.name();
+        if (name != null && names.contains(name)) read.add(name);
       }
       String label = n.label();
       for (String id : read) found.computeIfAbsent(id, k -> new LinkedHashSet<>()).add(label);

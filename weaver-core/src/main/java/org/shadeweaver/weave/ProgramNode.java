@@ -102,6 +102,49 @@ final class ProgramNode {
     writtenGlobals.add(port);
   }
 
+  /** True when a return writes a global directly (a vertex stage's varying). */
+  boolean writesGlobals() {
+    return !writtenGlobals.isEmpty();
+  }
+
+  /** The tree's binding of a global this node reads ({@code lightPos_w = fillPos}), or null. */
+  TreeNode.Binding bindingOf(String global) {
+    return role == Role.ATOM && treeNode != null ? treeNode.binding(global) : null;
+  }
+
+  /**
+   * Body identifiers to rewrite besides the ports: each bound global its name or constant (a GLSL
+   * literal), unless a port has that name.
+   */
+  Map<String, String> bodyRenames() {
+    if (role != Role.ATOM || treeNode == null || treeNode.bindings().isEmpty()) return localNames;
+    Map<String, String> out = new LinkedHashMap<>(localNames);
+    for (TreeNode.Binding b : treeNode.bindings()) {
+      if (!localNames.containsKey(b.global())) out.put(b.global(), replacement(b, atom));
+    }
+    return out;
+  }
+
+  /** What a bound global's uses become: the other global's name, or the constant as GLSL. */
+  static String replacement(TreeNode.Binding b, Atom atom) {
+    if (b.name() != null) return b.name();
+    return literal(b.constant());
+  }
+
+  /** A constant as a GLSL expression: {@code 0.5}, {@code (-0.5)}, {@code vec3(1.0, 0.8, 0.6)}. */
+  static String literal(List<Double> constant) {
+    if (constant.size() == 1) {
+      String n = TreeNode.Binding.number(constant.get(0));
+      return n.startsWith("-") ? "(" + n + ")" : n;
+    }
+    StringBuilder s = new StringBuilder("vec").append(constant.size()).append('(');
+    for (int i = 0; i < constant.size(); i++) {
+      if (i > 0) s.append(", ");
+      s.append(TreeNode.Binding.number(constant.get(i)));
+    }
+    return s.append(')').toString();
+  }
+
   /** True when {@code value} is a return written straight into a global. */
   boolean writesGlobal(Value value) {
     return value.producer() == this && writtenGlobals.contains(portOf(value));

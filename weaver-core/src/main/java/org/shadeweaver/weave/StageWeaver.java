@@ -37,7 +37,13 @@ public final class StageWeaver {
     CoercionSearch search = spec.stage() == Stage.VERTEX ? vertexSearch : fragmentSearch;
     InputMatcher matcher =
         new InputMatcher(
-            library, search, names, spec.readType(), spec.hoistUniforms(), diagnostics);
+            library,
+            search,
+            names,
+            spec.readType(),
+            spec.hoistUniforms(),
+            spec.stage() == Stage.FRAGMENT,
+            diagnostics);
     InputMatcher.Matched matched = matcher.match(spec.arrows(), nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return null;
     return ProgramAssembler.assemble(spec, nodes, matched, library);

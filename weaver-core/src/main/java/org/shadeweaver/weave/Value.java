@@ -24,6 +24,7 @@ final class Value {
   private final boolean introduced;
   private final Value source;
   private final Value root;
+  private final String literal;
   private final List<Value> products = new ArrayList<>();
   private final Map<Atom, Value> byCoercion = new HashMap<>();
   private SemanticType type;
@@ -35,6 +36,18 @@ final class Value {
       boolean introduced,
       Value source,
       SemanticType type) {
+    this(producer, port, global, introduced, source, type, null);
+  }
+
+  private Value(
+      ProgramNode producer,
+      String port,
+      Global global,
+      boolean introduced,
+      Value source,
+      SemanticType type,
+      String literal) {
+    this.literal = literal;
     this.producer = producer;
     this.port = port;
     this.global = global;
@@ -46,6 +59,16 @@ final class Value {
 
   static Value ofReturn(ProgramNode producer, String port, SemanticType type) {
     return new Value(producer, port, null, false, null, type);
+  }
+
+  /** A constant a tree binds a node's global to, as GLSL ({@code vec3(1.0, 0.8, 0.6)}). */
+  static Value ofLiteral(String glsl, SemanticType type) {
+    return new Value(null, null, null, false, null, type, glsl);
+  }
+
+  /** True for a constant of a node's binding. */
+  boolean isLiteral() {
+    return literal != null;
   }
 
   /** A global with the type its stage reads it at (see {@link #readType}). */
@@ -90,6 +113,7 @@ final class Value {
 
   /** The GLSL identifier that holds this value. */
   String name() {
+    if (literal != null) return literal;
     return global != null ? global.name() : producer.localName(port);
   }
 

@@ -104,7 +104,8 @@ class HostileProperties {
             true,
             null,
             null,
-            null);
+            null,
+            seed % 3 == 0);
     WeaveResult r = WEAVER.weave(request);
     Invariants.diagnostics(r.diagnostics(), java.util.Set.of("../examples/hostile.tree"));
     Invariants.outcome(r);

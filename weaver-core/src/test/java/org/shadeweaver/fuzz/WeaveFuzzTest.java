@@ -123,8 +123,8 @@ class WeaveFuzzTest {
   }
 
   /**
-   * The options byte: profile (bits 0-1), vertex stage, cheapest order, two variants, no
-   * renormalization.
+   * The options byte: profile (bits 0-1; 3 is profile 0 with --strict), vertex stage, cheapest
+   * order, two variants, no renormalization.
    */
   static WeaveRequest request(SourceFile tree, int options) {
     List<String> variants = new ArrayList<>();
@@ -141,7 +141,8 @@ class WeaveFuzzTest {
         (options & 64) == 0,
         POLICY,
         null,
-        null);
+        null,
+        (options & 3) == 3);
   }
 
   @AfterAll
