@@ -52,6 +52,18 @@ public record ShadeTree(
       return this;
     }
 
+    /**
+     * A node whose globals are bound: {@code node("fill", "LightVector", Map.of("lightPos_w",
+     * "fillPos"))} reads the uniform {@code fillPos} where the atom reads {@code lightPos_w}.
+     */
+    public Builder node(String id, String atom, java.util.Map<String, String> bindings) {
+      List<TreeNode.Binding> list = new ArrayList<>();
+      new java.util.TreeMap<>(bindings)
+          .forEach((g, name) -> list.add(new TreeNode.Binding(g, name, null, here)));
+      nodes.add(new TreeNode(id, atom, here, list));
+      return this;
+    }
+
     /** An arrow chain; each element is {@code id} or, at either end, {@code id.port}. */
     public Builder arrow(String... chain) {
       for (int i = 0; i + 1 < chain.length; i++) {
