@@ -82,7 +82,8 @@ class AmbiguityTest {
     assertTrue(unused.message().contains("'fill' is left out"), unused.format());
     assertEquals(6, unused.position().line());
     assertEquals(null, r.program().node("fill"), "the unused parent is not emitted");
-    fixed(tree.replace("key -> diffuse\nfill -> diffuse\n", "key -> diffuse.toLight\noutput lit\n"));
+    fixed(
+        tree.replace("key -> diffuse\nfill -> diffuse\n", "key -> diffuse.toLight\noutput lit\n"));
   }
 
   @Test
