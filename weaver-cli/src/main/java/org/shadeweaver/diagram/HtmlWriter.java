@@ -96,7 +96,7 @@ final class HtmlWriter {
           .append("</td><td>")
           .append(Xml.escape(t.atom()))
           .append(
-              "</td><td colspan=\"3\" class=\"why\">not woven: the output does not depend on it")
+              "</td><td colspan=\"3\" class=\"why\">not woven: no output reads it (see the warnings)")
           .append("</td></tr>\n");
     }
     html.append("</tbody>\n</table>\n");
