@@ -29,7 +29,9 @@ import org.shadeweaver.types.SemanticType;
  * order), then is a parent this node has not linked yet, then the earliest parent, output and
  * product. Without a candidate the param's default global is linked (coerced if needed), else a new
  * uniform is introduced, so matching always succeeds. Inserted coercions become nodes whose
- * products stay available to later inputs.
+ * products stay available to later inputs. A tree node's bindings rename the globals it reads or
+ * make them constants. A node no matched node reads is left out; in the fragment stage each node's
+ * decisions go to {@link Ambiguity}, which reports the links the tree left implicit.
  */
 public final class InputMatcher {
   private final AtomLibrary library;
@@ -174,19 +176,6 @@ public final class InputMatcher {
       }
       parentIndex++;
     }
-    Global fallback = defaultGlobal(node, param);
-    boolean defaultFits =
-        fallback != null
-            && !param.type().isOpaque()
-            && (isBoundToConstant(node, param)
-                || candidates(
-                        globalValueOf(instance(fallback, node.bindings())),
-                        target,
-                        null,
-                        false,
-                        0,
-                        0)
-                    != null);
     if (best != null) {
       link(node, param, best, LinkSource.PARENT);
       linkedParents.add(best.parent);
@@ -208,7 +197,7 @@ public final class InputMatcher {
           ties,
           all,
           !pinned.isEmpty(),
-          defaultFits ? fallback.name() : null);
+          reportAmbiguity ? fittingDefault(node, param, target) : null);
     }
     Ambiguity.Decision none =
         new Ambiguity.Decision(param, null, List.of(), List.of(), !pinned.isEmpty(), null);
@@ -284,10 +273,18 @@ public final class InputMatcher {
     return b != null && b.constant() != null;
   }
 
-  /** A global's value without registering it (to ask whether it would fit). */
-  private Value globalValueOf(Global g) {
-    Value known = globals.get(g.name());
-    return known != null ? known : Value.ofGlobal(g, false, readType);
+  /**
+   * The name of the param's default global (or its binding) when it would fit the param, else null:
+   * what the param would read without a parent, for the warnings.
+   */
+  private String fittingDefault(ProgramNode node, Port param, SemanticType target) {
+    Global g = defaultGlobal(node, param);
+    if (g == null || param.type().isOpaque()) return null;
+    if (isBoundToConstant(node, param)) return node.bindingOf(param.defaultGlobal()).toString();
+    Global read = instance(g, node.bindings());
+    Value known = globals.get(read.name());
+    Value v = known != null ? known : Value.ofGlobal(read, false, readType);
+    return candidates(v, target, null, false, 0, 0) != null ? g.name() : null;
   }
 
   private Map<ProgramNode, Set<String>> parentsOf(List<Arrow> arrows) {

@@ -113,22 +113,17 @@ final class ProgramNode {
   }
 
   /**
-   * Body identifiers to rewrite besides the ports: each bound global its name or constant (a GLSL
-   * literal), unless a port has that name.
+   * The body's renames: the ports' local names, and each bound global to the other global's name or
+   * to its constant as GLSL (unless a port has that name).
    */
   Map<String, String> bodyRenames() {
     if (role != Role.ATOM || treeNode == null || treeNode.bindings().isEmpty()) return localNames;
     Map<String, String> out = new LinkedHashMap<>(localNames);
     for (TreeNode.Binding b : treeNode.bindings()) {
-      if (!localNames.containsKey(b.global())) out.put(b.global(), replacement(b, atom));
+      if (!localNames.containsKey(b.global()))
+        out.put(b.global(), b.name() != null ? b.name() : literal(b.constant()));
     }
     return out;
-  }
-
-  /** What a bound global's uses become: the other global's name, or the constant as GLSL. */
-  static String replacement(TreeNode.Binding b, Atom atom) {
-    if (b.name() != null) return b.name();
-    return literal(b.constant());
   }
 
   /** A constant as a GLSL expression: {@code 0.5}, {@code (-0.5)}, {@code vec3(1.0, 0.8, 0.6)}. */
