@@ -96,7 +96,7 @@ final class HtmlWriter {
           .append("</td><td>")
           .append(Xml.escape(t.atom()))
           .append(
-              "</td><td colspan=\"3\" class=\"why\">not woven: the output does not depend on it")
+              "</td><td colspan=\"3\" class=\"why\">not woven: no output reads it (see the warnings)")
           .append("</td></tr>\n");
     }
     html.append("</tbody>\n</table>\n");
@@ -130,6 +130,7 @@ final class HtmlWriter {
               ? "the default global"
               : "the default global, through " + producer.label();
       case NEW_UNIFORM -> "a uniform the weaver introduced";
+      case CONSTANT -> "a constant the tree binds the default global to";
     };
   }
 
