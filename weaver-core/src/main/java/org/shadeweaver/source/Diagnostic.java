@@ -11,7 +11,7 @@ public record Diagnostic(
       throw new IllegalArgumentException("incomplete diagnostic");
     }
     sourceLine = sourceLine == null ? "" : sourceLine;
-    message = shortenWords(message);
+    message = shorten(message);
   }
 
   public boolean isError() {
@@ -59,6 +59,19 @@ public record Diagnostic(
       out.append(" ".repeat(caret - 1)).append('^');
     }
     return out.toString();
+  }
+
+  /**
+   * {@code message} kept short whatever user text it quotes: every over-long word cut (see {@link
+   * #shortenWords}), then, if it is still over {@link Limits#MAX_MESSAGE} characters (a quoted name
+   * of many words), its middle replaced by {@code ...}.
+   */
+  static String shorten(String message) {
+    String words = shortenWords(message);
+    if (words.length() <= Limits.MAX_MESSAGE) return words;
+    int tail = Limits.MAX_MESSAGE / 4;
+    int head = Limits.MAX_MESSAGE - tail - 3;
+    return words.substring(0, head) + "..." + words.substring(words.length() - tail);
   }
 
   /**

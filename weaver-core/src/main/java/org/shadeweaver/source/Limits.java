@@ -51,6 +51,9 @@ public final class Limits {
   /** Characters of one word (a name, a path) a diagnostic's message shows; longer ones are cut. */
   public static final int MAX_MESSAGE_WORD = 200;
 
+  /** Characters of a diagnostic's whole message; a longer one keeps its start and end. */
+  public static final int MAX_MESSAGE = 800;
+
   private Limits() {}
 
   /**
