@@ -32,6 +32,10 @@
     <!-- ELK asks for guava [15.0,); pinned so builds are repeatable and work offline. -->
     <guava.version>33.8.0-jre</guava.version>
     <jazzer.version>0.30.0</jazzer.version>
+    <!-- JSON (explain, the interface, harness reports) is written and read through Jackson, in the
+         CLI and render modules only: weaver-core has no runtime dependencies. -->
+    <jackson.version>2.17.2</jackson.version>
+    <json-schema-validator.version>1.5.1</json-schema-validator.version>
   </properties>
 
   <dependencyManagement>
@@ -81,6 +85,16 @@
         <groupId>org.eclipse.xtext</groupId>
         <artifactId>org.eclipse.xtext.xbase.lib</artifactId>
         <version>${xtext.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.fasterxml.jackson.core</groupId>
+        <artifactId>jackson-databind</artifactId>
+        <version>${jackson.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.networknt</groupId>
+        <artifactId>json-schema-validator</artifactId>
+        <version>${json-schema-validator.version}</version>
       </dependency>
       <dependency>
         <groupId>com.google.guava</groupId>

@@ -14,6 +14,8 @@ import org.shadeweaver.atoms.Stage;
  * @param color the identifier the terminal writes to the stage output
  * @param identifiers every identifier of the bodies and routines used, in first-use order (the
  *     writer emits a built-in or type macro only when one of these names it)
+ * @param decisions how each input of each atom node and of the terminal was linked and why, in
+ *     matching order (the terminal first)
  */
 public record WovenProgram(
     String shaderName,
@@ -24,13 +26,20 @@ public record WovenProgram(
     List<WovenGlobal> writes,
     List<Routine> routines,
     String color,
-    List<String> identifiers) {
+    List<String> identifiers,
+    List<LinkDecision> decisions) {
   public WovenProgram {
     nodes = List.copyOf(nodes);
     reads = List.copyOf(reads);
     writes = List.copyOf(writes);
     routines = List.copyOf(routines);
     identifiers = List.copyOf(identifiers);
+    decisions = List.copyOf(decisions);
+  }
+
+  /** The link decisions for the inputs of the node with that id, in param order. */
+  public List<LinkDecision> decisionsFor(int nodeId) {
+    return decisions.stream().filter(d -> d.node() == nodeId).toList();
   }
 
   /** The node of that tree id, or null. */

@@ -13,6 +13,7 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Port;
+import org.shadeweaver.program.LinkDecision;
 import org.shadeweaver.program.LinkSource;
 import org.shadeweaver.search.CoercionPath;
 import org.shadeweaver.search.CoercionSearch;
@@ -42,6 +43,7 @@ public final class InputMatcher {
   private final List<ProgramNode> coercions = new ArrayList<>();
   private final Map<String, Instance> instances = new HashMap<>();
   private final Map<String, Derivation> derivations = new LinkedHashMap<>();
+  private final List<LinkDecision> decisions = new ArrayList<>();
   private final boolean hoistUniforms;
   private int nextId;
 
@@ -95,6 +97,11 @@ public final class InputMatcher {
     return new Matched(coercions, globals, instances, derivations);
   }
 
+  /** How each input was linked and why, in matching order (for {@code weaver explain}). */
+  List<LinkDecision> decisions() {
+    return List.copyOf(decisions);
+  }
+
   /** A candidate value with its path, ranked as the class comment says. */
   private record Choice(
       Value value,
@@ -129,6 +136,8 @@ public final class InputMatcher {
       usable = pinned;
     }
     Choice best = null;
+    List<Choice> reached = new ArrayList<>();
+    List<LinkDecision.Candidate> unreachable = new ArrayList<>();
     Map<ProgramNode, Set<String>> parents = parentsOf(usable);
     int parentIndex = 0;
     for (Map.Entry<ProgramNode, Set<String>> e : parents.entrySet()) {
@@ -137,12 +146,14 @@ public final class InputMatcher {
       for (int o = 0; o < parent.outputs().size(); o++) {
         if (e.getValue() != null && !e.getValue().contains(parent.atom().returns().get(o).name()))
           continue;
-        best =
-            better(best, candidates(parent.outputs().get(o), target, parent, used, parentIndex, o));
+        Choice c = candidates(parent.outputs().get(o), target, parent, used, parentIndex, o);
+        note(c, parent, o, reached, unreachable);
+        best = better(best, c);
       }
       parentIndex++;
     }
     if (best != null) {
+      decide(node, param, target, LinkSource.PARENT, best, reached, unreachable, null);
       link(node, param, best, LinkSource.PARENT);
       linkedParents.add(best.parent);
       return;
@@ -180,11 +191,23 @@ public final class InputMatcher {
         viaDefault = hoisted(g, viaDefault.path);
       }
       if (viaDefault != null) {
+        decide(
+            node,
+            param,
+            target,
+            LinkSource.DEFAULT_GLOBAL,
+            viaDefault,
+            reached,
+            unreachable,
+            (parents.isEmpty() ? "no parent feeds it" : "no parent output reaches " + target)
+                + "; the param's default global '"
+                + g.name()
+                + "' does");
         link(node, param, viaDefault, LinkSource.DEFAULT_GLOBAL);
         return;
       }
     }
-    introduceUniform(node, param, target);
+    introduceUniform(node, param, target, unreachable);
   }
 
   private Map<ProgramNode, Set<String>> parentsOf(List<Arrow> arrows) {
@@ -381,7 +404,8 @@ public final class InputMatcher {
     return globals.computeIfAbsent(g.name(), k -> Value.ofGlobal(g, introduced, readType));
   }
 
-  private void introduceUniform(ProgramNode node, Port param, SemanticType target) {
+  private void introduceUniform(
+      ProgramNode node, Port param, SemanticType target, List<LinkDecision.Candidate> unreachable) {
     SemanticType type = target.withoutVariables();
     if (type.storage() == null) {
       diagnostics.error(
@@ -398,13 +422,25 @@ public final class InputMatcher {
       return;
     }
     Value existing = globals.get(param.name());
+    String why =
+        "no parent output"
+            + (param.defaultGlobal() == null ? "" : " or default global")
+            + " reaches "
+            + type;
     if (existing != null && existing.isIntroduced() && existing.type().equals(type)) {
-      link(
+      Choice shared =
+          new Choice(
+              existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0);
+      decide(
           node,
           param,
-          new Choice(
-              existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0),
-          LinkSource.NEW_UNIFORM);
+          target,
+          LinkSource.NEW_UNIFORM,
+          shared,
+          List.of(),
+          unreachable,
+          why + "; shares the uniform introduced for another param of that name");
+      link(node, param, shared, LinkSource.NEW_UNIFORM);
       return;
     }
     String name = param.name();
@@ -438,17 +474,28 @@ public final class InputMatcher {
             + "; introduced uniform '"
             + name
             + "'");
-    link(
+    Choice fresh =
+        new Choice(value, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0);
+    decide(
         node,
         param,
-        new Choice(value, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0),
-        LinkSource.NEW_UNIFORM);
+        target,
+        LinkSource.NEW_UNIFORM,
+        fresh,
+        List.of(),
+        unreachable,
+        why + "; introduced uniform '" + name + "'");
+    link(node, param, fresh, LinkSource.NEW_UNIFORM);
   }
 
   private void matchTerminal(ProgramNode terminal, Port param, ProgramNode output) {
     Choice best = null;
+    List<Choice> reached = new ArrayList<>();
+    List<LinkDecision.Candidate> unreachable = new ArrayList<>();
     for (int o = 0; o < output.outputs().size(); o++) {
-      best = better(best, candidates(output.outputs().get(o), param.type(), output, false, 0, o));
+      Choice c = candidates(output.outputs().get(o), param.type(), output, false, 0, o);
+      note(c, output, o, reached, unreachable);
+      best = better(best, c);
     }
     if (best == null) {
       diagnostics.error(
@@ -461,6 +508,112 @@ public final class InputMatcher {
               + ")");
       return;
     }
+    decide(terminal, param, param.type(), LinkSource.PARENT, best, reached, unreachable, null);
     link(terminal, param, best, LinkSource.PARENT);
+  }
+
+  /** Keeps a parent output's best candidate, or notes that it cannot reach the param. */
+  private static void note(
+      Choice c,
+      ProgramNode parent,
+      int output,
+      List<Choice> reached,
+      List<LinkDecision.Candidate> unreachable) {
+    if (c != null) {
+      reached.add(c);
+      return;
+    }
+    Value v = parent.outputs().get(output);
+    unreachable.add(
+        new LinkDecision.Candidate(
+            treeIdOf(parent), parent.atom().returns().get(output).name(), v.type(), List.of(), 0));
+  }
+
+  /**
+   * Records how an input was linked: the winner, the best candidate of another parent output and
+   * why it lost ({@code reason} given when no parent output won).
+   */
+  private void decide(
+      ProgramNode node,
+      Port param,
+      SemanticType target,
+      LinkSource source,
+      Choice chosen,
+      List<Choice> reached,
+      List<LinkDecision.Candidate> unreachable,
+      String reason) {
+    Choice runnerUp = null;
+    for (Choice c : reached) {
+      if (c.parent == chosen.parent && c.outputIndex == chosen.outputIndex) continue;
+      runnerUp = better(runnerUp, c);
+    }
+    if (reason == null) {
+      reason =
+          runnerUp == null
+              ? "the only parent output that reaches " + target
+              : whyLost(chosen, runnerUp);
+    }
+    decisions.add(
+        new LinkDecision(
+            node.id(),
+            param.name(),
+            target,
+            source,
+            candidate(chosen),
+            runnerUp == null ? null : candidate(runnerUp),
+            reason,
+            unreachable));
+  }
+
+  /** Why {@code loser} ranks after {@code winner}, in the order {@link #compare} ranks them. */
+  private String whyLost(Choice winner, Choice loser) {
+    int ws = winner.path.length(), wc = winner.path.cost();
+    int ls = loser.path.length(), lc = loser.path.cost();
+    if (search.order().compare(ws, wc, ls, lc) != 0) {
+      boolean bySteps =
+          search.order() == org.shadeweaver.search.SearchOrder.PAPER ? ws != ls : wc == lc;
+      return bySteps
+          ? "a longer coercion path (" + ls + " steps against " + ws + ")"
+          : "a costlier coercion path (cost " + lc + " against " + wc + ")";
+    }
+    if (winner.parentUsed != loser.parentUsed) {
+      return "its node already feeds another input of this node";
+    }
+    if (winner.parentIndex != loser.parentIndex) {
+      return "an equally good path from a later parent: only the order of the arrows decided";
+    }
+    if (winner.outputIndex != loser.outputIndex) {
+      return "an equally good path from a later output: only the declaration order decided";
+    }
+    return "an equally good path: the coercion library's order decided";
+  }
+
+  /** A choice as a record: the root value it comes from and every coercion to the param's type. */
+  private static LinkDecision.Candidate candidate(Choice c) {
+    List<LinkDecision.Step> steps = new ArrayList<>();
+    Value v = c.value;
+    while (v.source() != null) {
+      CoercionPath.Step s = v.producer().step();
+      steps.add(
+          0, new LinkDecision.Step(s.coercion().name(), v.source().type(), s.result(), s.cost()));
+      v = v.source();
+    }
+    SemanticType from = c.value.type();
+    for (CoercionPath.Step s : c.path.steps()) {
+      steps.add(new LinkDecision.Step(s.coercion().name(), from, s.result(), s.cost()));
+      from = s.result();
+    }
+    int cost = 0;
+    for (LinkDecision.Step s : steps) cost += s.cost();
+    Value root = c.value.root();
+    if (root.global() != null) {
+      return new LinkDecision.Candidate(null, root.global().name(), root.type(), steps, cost);
+    }
+    return new LinkDecision.Candidate(
+        treeIdOf(root.producer()), root.port(), root.type(), steps, cost);
+  }
+
+  private static String treeIdOf(ProgramNode n) {
+    return n.treeNode() == null ? null : n.treeNode().id();
   }
 }

@@ -16,6 +16,7 @@ import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Identifiers;
 import org.shadeweaver.atoms.Port;
 import org.shadeweaver.atoms.Routine;
+import org.shadeweaver.program.LinkDecision;
 import org.shadeweaver.program.WovenGlobal;
 import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.program.WovenProgram;
@@ -30,7 +31,11 @@ final class ProgramAssembler {
   private ProgramAssembler() {}
 
   static WovenProgram assemble(
-      StageSpec spec, List<ProgramNode> sorted, InputMatcher.Matched matched, AtomLibrary library) {
+      StageSpec spec,
+      List<ProgramNode> sorted,
+      InputMatcher.Matched matched,
+      List<LinkDecision> decisions,
+      AtomLibrary library) {
     List<ProgramNode> order = new ArrayList<>();
     for (Value g : matched.globals().values()) addProducts(g, order);
     for (ProgramNode n : sorted) {
@@ -86,7 +91,8 @@ final class ProgramAssembler {
         written(order),
         new ArrayList<>(routines),
         color,
-        identifiers(order, routines));
+        identifiers(order, routines),
+        decisions);
   }
 
   /** A vertex stage writes its varyings: they are outputs, declared apart from what it reads. */

@@ -40,7 +40,7 @@ public final class StageWeaver {
             library, search, names, spec.readType(), spec.hoistUniforms(), diagnostics);
     InputMatcher.Matched matched = matcher.match(spec.arrows(), nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return null;
-    return ProgramAssembler.assemble(spec, nodes, matched, library);
+    return ProgramAssembler.assemble(spec, nodes, matched, matcher.decisions(), library);
   }
 
   private static List<ProgramNode> instantiate(StageSpec spec) {

@@ -88,6 +88,11 @@ final class Value {
     return byCoercion.get(coercion);
   }
 
+  /** The return of the producer this value is; null for a global or a coercion product's root. */
+  String port() {
+    return port;
+  }
+
   /** The GLSL identifier that holds this value. */
   String name() {
     return global != null ? global.name() : producer.localName(port);
