@@ -202,7 +202,10 @@ public final class InputMatcher {
             (parents.isEmpty() ? "no parent feeds it" : "no parent output reaches " + target)
                 + "; the param's default global '"
                 + g.name()
-                + "' does");
+                + "' does"
+                + (viaDefault.value.global() == null || viaDefault.value.name().equals(g.name())
+                    ? ""
+                    : ", as '" + viaDefault.value.name() + "' computed on the host"));
         link(node, param, viaDefault, LinkSource.DEFAULT_GLOBAL);
         return;
       }
