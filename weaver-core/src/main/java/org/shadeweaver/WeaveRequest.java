@@ -32,7 +32,38 @@ public record WeaveRequest(
     boolean renormalizeVaryings,
     ImportPolicy imports,
     SpaceModel spaces,
-    CostOrder costOrder) {
+    CostOrder costOrder,
+    String output) {
+  /**
+   * A request without an output override ({@code output} null: the tree's own output or sole sink).
+   */
+  public WeaveRequest(
+      SourceFile treeSource,
+      ShadeTree tree,
+      Path treeFile,
+      Profile profile,
+      SearchOrder order,
+      boolean vertexStage,
+      List<String> variants,
+      boolean renormalizeVaryings,
+      ImportPolicy imports,
+      SpaceModel spaces,
+      CostOrder costOrder) {
+    this(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        order,
+        vertexStage,
+        variants,
+        renormalizeVaryings,
+        imports,
+        spaces,
+        costOrder,
+        null);
+  }
+
   public WeaveRequest {
     if ((treeSource == null) == (tree == null) && treeFile == null) {
       throw new IllegalArgumentException("give a tree file, its text, or a tree");
@@ -73,7 +104,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         spaces,
-        costOrder);
+        costOrder,
+        output);
   }
 
   public WeaveRequest withOrder(SearchOrder o) {
@@ -88,7 +120,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         spaces,
-        costOrder);
+        costOrder,
+        output);
   }
 
   /** Also weave the vertex stage (for rendering). */
@@ -104,7 +137,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         spaces,
-        costOrder);
+        costOrder,
+        output);
   }
 
   /** Renormalize interpolated unit varyings (true, the default) or trust them as unit. */
@@ -120,7 +154,8 @@ public record WeaveRequest(
         r,
         imports,
         spaces,
-        costOrder);
+        costOrder,
+        output);
   }
 
   /** Resolve the tree's imports with this policy (roots to stay inside, folders to search). */
@@ -136,7 +171,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         policy,
         spaces,
-        costOrder);
+        costOrder,
+        output);
   }
 
   /** Use these atom variants where they exist, the first listed first. */
@@ -152,7 +188,8 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         spaces,
-        costOrder);
+        costOrder,
+        output);
   }
 
   /**
@@ -171,7 +208,29 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         s,
-        costOrder);
+        costOrder,
+        output);
+  }
+
+  /**
+   * Weave with the node {@code id} as the output instead of the tree's own (a node preview: a value
+   * that is no colour reaches the pixel through a preview atom chosen by its semantic type, see
+   * {@code weaver render --node}); null for the tree's own.
+   */
+  public WeaveRequest withOutput(String id) {
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        order,
+        vertexStage,
+        variants,
+        renormalizeVaryings,
+        imports,
+        spaces,
+        costOrder,
+        id);
   }
 
   /** How space inference ranks candidate programs (default: pixel, then vertex, then model). */
@@ -187,6 +246,7 @@ public record WeaveRequest(
         renormalizeVaryings,
         imports,
         spaces,
-        c);
+        c,
+        output);
   }
 }

@@ -101,8 +101,15 @@ public final class Weaver {
     String outputId = TreeChecker.checkStructure(tree, diagnostics);
     TreeChecker.checkAtoms(tree, library, diagnostics);
     if (diagnostics.hasErrors() || outputId == null) return failed(diagnostics);
+    if (request.output() != null) {
+      outputId = previewed(tree, request.output(), diagnostics);
+      if (outputId == null) return failed(diagnostics);
+    }
 
-    List<TreeNode> sorted = TopologicalSorter.sort(tree, outputId, diagnostics);
+    // A node preview leaves out what its node does not need: no warning for that.
+    List<TreeNode> sorted =
+        TopologicalSorter.sort(
+            tree, outputId, request.output() == null ? diagnostics : new Diagnostics());
     if (diagnostics.hasErrors()) return failed(diagnostics);
 
     StageWeaver stages =
@@ -143,6 +150,18 @@ public final class Weaver {
             varyingLocations(fragmentStage.shaderInterface()),
             choice);
     return WeaveResult.of(fragmentStage, vertexStage, choice, diagnostics.list());
+  }
+
+  /** The node a request previews, when the tree has it; else an error and null. */
+  private static String previewed(ShadeTree tree, String id, Diagnostics diagnostics) {
+    for (TreeNode n : tree.nodes()) if (n.id().equals(id)) return id;
+    List<String> ids = new java.util.ArrayList<>();
+    for (TreeNode n : tree.nodes()) ids.add(n.id());
+    diagnostics.error(
+        org.shadeweaver.source.DiagnosticCode.USAGE_UNKNOWN_NODE,
+        org.shadeweaver.source.Position.synthetic("command line"),
+        "the tree has no node '" + id + "' to preview (it has " + String.join(", ", ids) + ")");
+    return null;
   }
 
   /** Both stages woven with one assignment of spaces; the vertex stage null when it failed. */

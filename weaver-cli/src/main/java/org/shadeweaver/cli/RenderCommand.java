@@ -39,10 +39,29 @@ final class RenderCommand implements Callable<Integer> {
 
   @Option(
       names = {"-o", "--output"},
-      required = true,
       paramLabel = "FILE.png",
-      description = "The image.")
+      description = "The image (required unless --nodes).")
   Path output;
+
+  @Option(
+      names = "--node",
+      paramLabel = "ID",
+      description =
+          "Render the value of node ID instead of the tree's output: a scalar as grey, a colour"
+              + " as itself, a direction or normal as 0.5 + 0.5 v, a texture coordinate as"
+              + " red-green.")
+  String node;
+
+  @Option(
+      names = "--nodes",
+      paramLabel = "DIR",
+      description =
+          "Write one thumbnail per node into DIR (ID.png, "
+              + NodePreviews.THUMBNAIL
+              + "x"
+              + NodePreviews.THUMBNAIL
+              + " unless --size says otherwise); nodes with no preview are listed.")
+  Path nodesDir;
 
   @Option(names = "--size", paramLabel = "WxH", description = "Image size (default: the scene's).")
   String size;
@@ -91,6 +110,14 @@ final class RenderCommand implements Callable<Integer> {
         return Main.USAGE;
       }
     }
+    if ((output == null) == (nodesDir == null)) {
+      parent.err.println("weaver: render writes -o FILE.png or --nodes DIR (one of them)");
+      return Main.USAGE;
+    }
+    if (nodesDir != null && (node != null || reference != null)) {
+      parent.err.println("weaver: --nodes renders every node: no --node or --reference with it");
+      return Main.USAGE;
+    }
     if (referenceVertex != null && reference == null) {
       parent.err.println("weaver: --reference-vertex needs --reference HAND.frag");
       return Main.USAGE;
@@ -99,6 +126,13 @@ final class RenderCommand implements Callable<Integer> {
     AtomLibrary library = options.load(diagnostics);
     if (library == null || !weaving.knownVariants(library, diagnostics)) {
       return diagnostics.finish();
+    }
+    if (nodesDir != null) {
+      return thumbnails(
+          new Weaver(library),
+          width == 0 ? NodePreviews.THUMBNAIL : width,
+          height == 0 ? NodePreviews.THUMBNAIL : height,
+          diagnostics);
     }
     Diagnostics d = new Diagnostics();
     Path work = Files.createTempDirectory("weaver-render");
@@ -110,7 +144,7 @@ final class RenderCommand implements Callable<Integer> {
             frames,
             validationLayer,
             weaving.unitaryOrNull(),
-            weaving::apply);
+            r -> weaving.apply(r).withOutput(node));
     RenderJob.Outcome o =
         RenderJob.render(
             new Weaver(library),
@@ -175,6 +209,45 @@ final class RenderCommand implements Callable<Integer> {
     }
     parent.out.flush();
     return diagnostics.finish();
+  }
+
+  /** {@code --nodes DIR}: one preview per node, each written as it is rendered. */
+  private int thumbnails(Weaver weaver, int width, int height, Report report) throws IOException {
+    Diagnostics d = new Diagnostics();
+    java.util.List<String> ids =
+        NodePreviews.nodesOf(weaver, weaving.apply(org.shadeweaver.WeaveRequest.of(tree)), d);
+    report.add(d.list());
+    if (ids == null) return report.finish();
+    try {
+      Files.createDirectories(nodesDir);
+    } catch (IOException e) {
+      parent.err.println("weaver: cannot create " + nodesDir + ": " + e.getMessage());
+      return Main.USAGE;
+    }
+    Path work = Files.createTempDirectory("weaver-previews");
+    int i = 0;
+    for (String id : ids) {
+      NodePreviews.Preview p =
+          NodePreviews.render(
+              weaver,
+              tree,
+              scene,
+              id,
+              width,
+              height,
+              weaving.unitaryOrNull(),
+              weaving::apply,
+              work.resolve("n" + i++));
+      if (p.image() == null) {
+        parent.out.println("node " + id + ": no preview (" + p.errors().get(0).message() + ")");
+        continue;
+      }
+      Path png = nodesDir.resolve(id + ".png");
+      p.image().writePng(png, false);
+      parent.out.println("node " + id + ": " + png);
+    }
+    parent.out.flush();
+    return report.finish();
   }
 
   private boolean isReference(String path) {

@@ -101,6 +101,8 @@ public enum DiagnosticCode {
   USAGE_SAME_OUTPUT("U002", Category.BAD_USAGE),
   USAGE_CANNOT_WRITE("U003", Category.BAD_USAGE),
   USAGE_UNKNOWN_VARIANT("U004", Category.BAD_USAGE),
+  /** A node preview ({@code weaver render --node}) names no node of the tree. */
+  USAGE_UNKNOWN_NODE("U005", Category.BAD_USAGE),
 
   INTERNAL_ERROR("I001", Category.INTERNAL);
 

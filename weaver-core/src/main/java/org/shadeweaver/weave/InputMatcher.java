@@ -500,6 +500,9 @@ public final class InputMatcher {
       note(c, output, o, reached, unreachable);
       best = better(best, c);
     }
+    if (best == null && terminal.atom().stage() == org.shadeweaver.atoms.Stage.FRAGMENT) {
+      best = preview(output, param.type(), reached, unreachable);
+    }
     if (best == null) {
       diagnostics.error(
           DiagnosticCode.WEAVE_NO_COLOR,
@@ -513,6 +516,49 @@ public final class InputMatcher {
     }
     decide(terminal, param, param.type(), LinkSource.PARENT, best, reached, unreachable, null);
     link(terminal, param, best, LinkSource.PARENT);
+  }
+
+  /**
+   * The preview atoms, in the order ties prefer: an output that is no colour reaches the pixel
+   * through one of them ({@code weaver render --node}, a tree's {@code output} on any node).
+   */
+  public static final List<String> PREVIEW_ATOMS =
+      List.of("PreviewScalar", "PreviewTexCoord", "PreviewNormal", "PreviewDirection");
+
+  /**
+   * The best way to show an output that converts to no colour: coerced to a preview atom's param
+   * (the shortest path in the search's order, then the earlier output and preview atom), the
+   * preview atom then taken as the path's last step. Null when no output reaches any of them.
+   */
+  private Choice preview(
+      ProgramNode output,
+      SemanticType color,
+      List<Choice> reached,
+      List<LinkDecision.Candidate> unreachable) {
+    Choice best = null;
+    for (String name : PREVIEW_ATOMS) {
+      Atom atom = library.atom(name);
+      if (atom == null
+          || atom.params().size() != 1
+          || atom.returns().size() != 1
+          || !atom.returns().get(0).type().isCoveredBy(color)) continue;
+      for (int o = 0; o < output.outputs().size(); o++) {
+        Choice c =
+            candidates(output.outputs().get(o), atom.params().get(0).type(), output, false, 0, o);
+        if (c == null) continue;
+        List<CoercionPath.Step> steps = new ArrayList<>(c.path.steps());
+        steps.add(new CoercionPath.Step(atom, atom.returns().get(0).type(), 1));
+        CoercionPath path = new CoercionPath(c.path.from(), steps, c.path.cost() + 1);
+        best =
+            better(
+                best, new Choice(c.value, path, c.bindings, output, false, 0, o, c.productIndex));
+      }
+    }
+    if (best != null) {
+      reached.add(best);
+      unreachable.clear();
+    }
+    return best;
   }
 
   /** Keeps a parent output's best candidate, or notes that it cannot reach the param. */
