@@ -1,5 +1,6 @@
 package org.shadeweaver.diagram;
 
+import java.util.Base64;
 import java.util.HashMap;
 import java.util.Map;
 import org.shadeweaver.program.WovenNode;
@@ -25,11 +26,22 @@ final class HtmlWriter {
       tr:target td { background: #fff6d5; }
       ul { margin: 0; padding-left: 16px; }
       .why { color: #5f6570; }
+      .page { display: flex; align-items: flex-start; gap: 24px; }
+      .previews { display: flex; flex-wrap: wrap; gap: 8px; max-width: 480px; }
+      .preview { margin: 0; font-size: 11px; text-align: center; width: 136px; }
+      .preview img { display: block; width: 128px; height: 128px; border: 1px solid #c8cdd8;
+        image-rendering: pixelated; margin: 0 auto; }
+      .preview figcaption { font-family: DejaVu Sans Mono, monospace; overflow-wrap: anywhere; }
       """;
 
   private HtmlWriter() {}
 
-  static String write(ShadeTree tree, WovenProgram program, String svg) {
+  /** The page; {@code thumbnails} (tree node id to preview) beside the diagram, when not null. */
+  static String write(
+      ShadeTree tree,
+      WovenProgram program,
+      String svg,
+      Map<String, TreeDiagram.Thumbnail> thumbnails) {
     StringBuilder html = new StringBuilder();
     String name = tree.name() == null ? tree.path() : tree.name();
     html.append("<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>")
@@ -42,12 +54,41 @@ final class HtmlWriter {
         .append("<p><code>")
         .append(Xml.escape(tree.path()))
         .append("</code></p>\n")
-        .append("<figure>\n")
+        .append("<div class=\"page\">\n<figure>\n")
         .append(svg)
         .append("</figure>\n");
+    if (thumbnails != null) previews(html, thumbnails);
+    html.append("</div>\n");
     table(html, tree, program);
     html.append("</body>\n</html>\n");
     return html.toString();
+  }
+
+  /**
+   * Each node's value as the pixel colour, inline as a PNG data URI so the page stays one file: a
+   * scalar grey, a colour itself, a direction or normal 0.5 + 0.5 v, a texture coordinate
+   * red-green.
+   */
+  private static void previews(StringBuilder html, Map<String, TreeDiagram.Thumbnail> thumbnails) {
+    html.append("<section class=\"previews\" aria-label=\"node previews\">\n");
+    for (Map.Entry<String, TreeDiagram.Thumbnail> e : thumbnails.entrySet()) {
+      String id = Xml.escape(e.getKey());
+      html.append("<figure class=\"preview\" data-node=\"").append(id).append("\">");
+      TreeDiagram.Thumbnail t = e.getValue();
+      if (t.png() != null) {
+        html.append("<img alt=\"preview of node ")
+            .append(id)
+            .append("\" src=\"data:image/png;base64,")
+            .append(Base64.getEncoder().encodeToString(t.png()))
+            .append("\">");
+      } else {
+        html.append("<span class=\"why\">no preview: ")
+            .append(Xml.escape(t.missing()))
+            .append("</span>");
+      }
+      html.append("<figcaption>").append(id).append("</figcaption></figure>\n");
+    }
+    html.append("</section>\n");
   }
 
   private static void table(StringBuilder html, ShadeTree tree, WovenProgram program) {

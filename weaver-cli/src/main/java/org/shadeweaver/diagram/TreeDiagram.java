@@ -2,6 +2,7 @@ package org.shadeweaver.diagram;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.program.WovenProgram;
 import org.shadeweaver.tree.ShadeTree;
@@ -60,8 +61,24 @@ public final class TreeDiagram {
 
   /** One HTML page: the diagram inline, then the table of nodes and their links. */
   public String html(View view) {
-    return HtmlWriter.write(tree, program, svg(view));
+    return HtmlWriter.write(tree, program, svg(view), null);
   }
+
+  /**
+   * The page with each node's preview beside the diagram ({@code weaver render --node}): tree node
+   * id to its thumbnail, in the order shown.
+   */
+  public String html(View view, Map<String, Thumbnail> thumbnails) {
+    return HtmlWriter.write(tree, program, svg(view), thumbnails);
+  }
+
+  /**
+   * A node's preview: its PNG bytes, or why it has none.
+   *
+   * @param png the encoded image, or null
+   * @param missing why there is no image (a value with no preview); null when there is one
+   */
+  public record Thumbnail(byte[] png, String missing) {}
 
   private String title() {
     return tree.name() == null ? tree.path() : tree.name();

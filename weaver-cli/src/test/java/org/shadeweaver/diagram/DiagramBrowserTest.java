@@ -44,14 +44,24 @@ class DiagramBrowserTest {
         const r = box.getBoundingClientRect();
         e.setAttribute('data-rendered', [r.left, r.top, r.width, r.height].map(Math.round).join(','));
       }
+      for (const img of document.querySelectorAll('.preview img')) {
+        const r = img.getBoundingClientRect();
+        const box = [r.left + img.clientLeft, r.top + img.clientTop, img.clientWidth, img.clientHeight];
+        img.setAttribute('data-rendered', box.map(Math.round).join(','));
+        img.setAttribute('data-decoded', img.complete + ',' + img.naturalWidth + ',' + img.naturalHeight);
+      }
       const svg = document.querySelector('svg.tree-diagram').getBoundingClientRect();
       document.body.setAttribute('data-svg', [svg.right, svg.bottom].map(Math.ceil).join(','));
+      const page = document.documentElement;
+      document.body.setAttribute('data-page', [page.scrollWidth, page.scrollHeight].join(','));
       </script>
       """;
 
   @Test
   void chromiumDrawsEveryNodeAndEveryFeatureOutline(@TempDir Path dir) throws Exception {
     String chromium = chromium();
+    // The page renders each node's preview with the harness (built by scripts/test).
+    System.setProperty("weaver.render", "../render-tests/harness/build/weaver-render");
     Path page = dir.resolve("bumpy-glass.html");
     ByteArrayOutputStream err = new ByteArrayOutputStream();
     int code =
@@ -91,7 +101,20 @@ class DiagramBrowserTest {
         count(dom, "<tr id=\"node-"),
         "a table row per woven node");
 
-    int[] size = ints(match(dom, "data-svg=\"([\\d,]+)\""));
+    // Every woven tree node has its preview beside the diagram, decoded at 128x128.
+    Map<String, int[]> previews = rendered(dom, "<img alt=\"preview of node ([^\"]+)\"");
+    Set<String> woven = new HashSet<>();
+    for (var n : glass.result().program().nodes()) if (n.treeId() != null) woven.add(n.treeId());
+    assertEquals(woven, previews.keySet(), "a preview per woven node");
+    Map<String, String> decoded = attribute(dom, "data-decoded");
+    for (Map.Entry<String, int[]> e : previews.entrySet()) {
+      int[] r = e.getValue();
+      assertTrue(r[2] == 128 && r[3] == 128, "preview of " + e.getKey() + " shown at 128x128");
+      assertEquals(
+          "true,128,128", decoded.get(e.getKey()), "preview of " + e.getKey() + " decoded");
+    }
+
+    int[] size = ints(match(dom, "data-page=\"([\\d,]+)\""));
     Path png = dir.resolve("bumpy-glass.png");
     run(
         chromium,
@@ -102,6 +125,19 @@ class DiagramBrowserTest {
     BufferedImage image = ImageIO.read(png.toFile());
     assertTrue(image != null, "a PNG screenshot");
     assertNotBlank(image);
+    // The screenshot shows each preview's own pixels where the page put it.
+    Map<String, BufferedImage> pngs = thumbnails(Files.readString(page));
+    for (Map.Entry<String, int[]> e : previews.entrySet()) {
+      BufferedImage thumb = pngs.get(e.getKey());
+      int[] r = e.getValue();
+      int same = 0;
+      for (int k = 0; k < 9; k++) {
+        int tx = 16 + (k % 3) * 48, ty = 16 + (k / 3) * 48;
+        int shown = image.getRGB(r[0] + tx, r[1] + ty) & 0xffffff;
+        if (near(shown, String.format("#%06x", thumb.getRGB(tx, ty) & 0xffffff))) same++;
+      }
+      assertEquals(9, same, "preview of " + e.getKey() + " drawn in the screenshot");
+    }
     for (int f = 0; f < 3; f++) {
       assertTrue(
           pixels(image, FeatureOutlines.color(f)) > 300,
@@ -115,6 +151,30 @@ class DiagramBrowserTest {
     int green = firstRingLeftOf(image, fresnel[0], y, FeatureOutlines.color(2));
     assertTrue(blue >= 8 && blue <= 11, "Reflection ring ~10 px left of Fresnel: " + blue);
     assertTrue(green >= 12 && green <= 15, "Refraction ring ~14 px left of Fresnel: " + green);
+  }
+
+  /** Each preview image on the page, decoded from its data URI, by node id. */
+  private static Map<String, BufferedImage> thumbnails(String html) throws IOException {
+    Map<String, BufferedImage> out = new HashMap<>();
+    Matcher m =
+        Pattern.compile(
+                "<img alt=\"preview of node ([^\"]+)\" src=\"data:image/png;base64,([^\"]+)\"")
+            .matcher(html);
+    while (m.find()) {
+      byte[] png = java.util.Base64.getDecoder().decode(m.group(2));
+      out.put(m.group(1), ImageIO.read(new java.io.ByteArrayInputStream(png)));
+    }
+    return out;
+  }
+
+  /** A preview's attribute value by node id, from the probed DOM. */
+  private static Map<String, String> attribute(String dom, String name) {
+    Map<String, String> found = new HashMap<>();
+    Matcher m =
+        Pattern.compile("<img alt=\"preview of node ([^\"]+)\"[^>]*" + name + "=\"([^\"]+)\"")
+            .matcher(dom);
+    while (m.find()) found.put(m.group(1), m.group(2));
+    return found;
   }
 
   /** The browser: -Dweaver.chromium, else chromium or chromium-browser on PATH; else a failure. */
