@@ -21,6 +21,12 @@
       <artifactId>weaver-core</artifactId>
       <version>0.1.0-SNAPSHOT</version>
     </dependency>
+    <!-- weaver-core returns records and knows no JSON; the tool writes the interface with Jackson. -->
+    <dependency>
+      <groupId>com.fasterxml.jackson.core</groupId>
+      <artifactId>jackson-databind</artifactId>
+      <version>2.17.2</version>
+    </dependency>
   </dependencies>
 
   <build>

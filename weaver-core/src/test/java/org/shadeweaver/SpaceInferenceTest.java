@@ -80,9 +80,10 @@ class SpaceInferenceTest {
     assertTrue(r.glsl().contains("//   node 'diffuse': object space (O), per pixel\n"), r.glsl());
     assertTrue(r.glsl().contains("// Unitary transforms assumed: O2W, W2E\n"), r.glsl());
     assertTrue(r.glsl().contains("in VEC3_O_VEC toLight_light;"), r.glsl());
-    String json = r.shaderInterface().toJson();
-    assertTrue(json.contains("\"spaces\": {\"diffuse\": \"O\", \"light\": \"O\"}"), json);
-    assertTrue(json.contains("\"cost\": {\"pixel\": "), json);
+    // The interface carries the choice (weave --interface writes it as JSON).
+    SpaceChoice carried = r.shaderInterface().spaceChoice();
+    assertEquals(java.util.Map.of("diffuse", "O", "light", "O"), carried.spaces());
+    assertEquals(r.spaces().cost(), carried.cost());
   }
 
   @Test

@@ -90,8 +90,8 @@ class SpaceFreeBumpRenderTest {
     // As the expert's: the fragment stage reads no tangent frame, but the light and view
     // vectors already in tangent space, taken there per vertex.
     ShaderInterface frag = declared.shaderInterface();
-    assertEquals(List.of(), varyings(frag, "_O_NOR", "tan", "bin", "nor"), frag.toJson());
-    assertEquals(2, varyings(frag, "_T_VEC").size(), frag.toJson());
+    assertEquals(List.of(), varyings(frag, "_O_NOR", "tan", "bin", "nor"), frag.toString());
+    assertEquals(2, varyings(frag, "_T_VEC").size(), frag.toString());
     assertTrue(
         declared.vertex().glsl().contains("DirectionObjectToTangent@vertex-stage"),
         declared.vertex().glsl());
@@ -119,7 +119,7 @@ class SpaceFreeBumpRenderTest {
     assertEquals(
         3,
         varyings(rigid.shaderInterface(), "", "tan", "bin", "nor").size(),
-        rigid.shaderInterface().toJson());
+        rigid.shaderInterface().toString());
     assertTrue(rigid.glsl().contains("coercion NormalTangentToObject"), rigid.glsl());
 
     // The tangent frames alone join tangent space to object space, not to the viewer.

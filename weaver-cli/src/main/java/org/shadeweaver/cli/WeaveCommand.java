@@ -150,7 +150,8 @@ final class WeaveCommand implements Callable<Integer> {
     List<Output> out = new ArrayList<>();
     if (output != null) out.add(new Output("-o", output, WeaveResult::glsl));
     if (interfaceFile != null) {
-      out.add(new Output("--interface", interfaceFile, r -> r.shaderInterface().toJson()));
+      out.add(
+          new Output("--interface", interfaceFile, r -> InterfaceJson.write(r.shaderInterface())));
     }
     if (vertexFile != null) out.add(new Output("--vertex", vertexFile, r -> r.vertex().glsl()));
     if (vertexInterfaceFile != null && vertexFile != null) {
@@ -158,7 +159,7 @@ final class WeaveCommand implements Callable<Integer> {
           new Output(
               "--vertex-interface",
               vertexInterfaceFile,
-              r -> r.vertex().shaderInterface().toJson()));
+              r -> InterfaceJson.write(r.vertex().shaderInterface())));
     }
     return out;
   }

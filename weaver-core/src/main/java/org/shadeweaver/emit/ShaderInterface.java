@@ -3,13 +3,14 @@ package org.shadeweaver.emit;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
-import org.shadeweaver.space.Cost;
 import org.shadeweaver.space.SpaceChoice;
 
 /**
  * What a woven shader reads and writes: its uniforms, samplers, varyings and output, with their
  * semantic types, the nodes that asked for them and, for Vulkan, their bindings, locations and
- * std140 offsets. Enough for an application or the renderer to feed the shader.
+ * std140 offsets. Enough for an application or the renderer to feed the shader. A record, not JSON:
+ * weaver-core has no runtime dependencies, and the CLI writes it as JSON ({@code weave
+ * --interface}) through Jackson.
  *
  * @param uniformBlockSize the std140 size of the fragment uniform block in bytes (Vulkan), else 0
  * @param derived the uniforms the host computes from declared ones (space-free paper, 2.3): name to
@@ -39,19 +40,6 @@ public record ShaderInterface(
     return new ShaderInterface(profile, stage, variables, uniformBlockSize, derived, choice);
   }
 
-  /** {@code "derived"}: each derived uniform's expression over the declared uniforms. */
-  private void derivedJson(StringBuilder out) {
-    out.append(",\n  \"derived\": {");
-    int i = 0;
-    for (var e : derived.entrySet()) {
-      out.append(i++ == 0 ? "" : ", ")
-          .append(quote(e.getKey()))
-          .append(": ")
-          .append(quote(e.getValue()));
-    }
-    out.append('}');
-  }
-
   public List<ShaderVariable> withRole(ShaderVariable.Role role) {
     List<ShaderVariable> out = new ArrayList<>();
     for (ShaderVariable v : variables) if (v.role() == role) out.add(v);
@@ -61,89 +49,5 @@ public record ShaderInterface(
   public ShaderVariable variable(String name) {
     for (ShaderVariable v : variables) if (v.name().equals(name)) return v;
     return null;
-  }
-
-  /** The interface as JSON, keys in a fixed order, for tools and the renderer. */
-  public String toJson() {
-    StringBuilder out = new StringBuilder("{\n");
-    out.append("  \"profile\": ").append(quote(profile)).append(",\n");
-    out.append("  \"stage\": ").append(quote(stage)).append(",\n");
-    out.append("  \"uniformBlockSize\": ").append(uniformBlockSize).append(",\n");
-    out.append("  \"variables\": [");
-    for (int i = 0; i < variables.size(); i++) {
-      ShaderVariable v = variables.get(i);
-      out.append(i == 0 ? "\n" : ",\n").append("    {");
-      out.append("\"name\": ").append(quote(v.name()));
-      out.append(", \"role\": ").append(quote(v.role().label()));
-      out.append(", \"semanticType\": ").append(quote(v.semanticType()));
-      out.append(", \"glslType\": ").append(quote(v.glslType()));
-      out.append(", \"binding\": ").append(v.binding());
-      out.append(", \"location\": ").append(v.location());
-      out.append(", \"offset\": ").append(v.offset());
-      out.append(", \"introduced\": ").append(v.introduced());
-      out.append(", \"requestedBy\": [");
-      for (int j = 0; j < v.requestedBy().size(); j++) {
-        out.append(j == 0 ? "" : ", ").append(quote(v.requestedBy().get(j)));
-      }
-      out.append("]}");
-    }
-    out.append(variables.isEmpty() ? "]" : "\n  ]");
-    if (!derived.isEmpty()) derivedJson(out);
-    if (spaceChoice != null) spaceJson(out);
-    out.append("\n}\n");
-    return out.toString();
-  }
-
-  /** {@code "spaces"} (node id to basis code) and {@code "cost"}, with the runner-up's. */
-  private void spaceJson(StringBuilder out) {
-    out.append(",\n  \"spaces\": {");
-    int i = 0;
-    for (var e : new java.util.TreeMap<>(spaceChoice.spaces()).entrySet()) {
-      out.append(i++ == 0 ? "" : ", ")
-          .append(quote(e.getKey()))
-          .append(": ")
-          .append(quote(e.getValue()));
-    }
-    out.append("},\n  \"cost\": ").append(costJson(spaceChoice.cost()));
-    if (spaceChoice.runnerUpCost() != null) {
-      out.append(",\n  \"runnerUpCost\": ").append(costJson(spaceChoice.runnerUpCost()));
-    }
-    out.append(",\n  \"unitaryAssumptions\": [");
-    i = 0;
-    for (String a : new java.util.TreeSet<>(spaceChoice.assumptions())) {
-      out.append(i++ == 0 ? "" : ", ").append(quote(a));
-    }
-    out.append("]");
-  }
-
-  private static String costJson(Cost c) {
-    return "{\"pixel\": "
-        + c.pixel()
-        + ", \"vertex\": "
-        + c.vertex()
-        + ", \"model\": "
-        + c.model()
-        + "}";
-  }
-
-  static String quote(String s) {
-    StringBuilder out = new StringBuilder("\"");
-    for (int i = 0; i < s.length(); i++) {
-      char c = s.charAt(i);
-      switch (c) {
-        case '"' -> out.append("\\\"");
-        case '\\' -> out.append("\\\\");
-        case '\n' -> out.append("\\n");
-        case '\t' -> out.append("\\t");
-        default -> {
-          if (c < 0x20) {
-            out.append(String.format("\\u%04x", (int) c));
-          } else {
-            out.append(c);
-          }
-        }
-      }
-    }
-    return out.append('"').toString();
   }
 }

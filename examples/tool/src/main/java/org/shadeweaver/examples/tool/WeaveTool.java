@@ -1,5 +1,6 @@
 package org.shadeweaver.examples.tool;
 
+import com.fasterxml.jackson.databind.ObjectMapper;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.WeaveResult;
 import org.shadeweaver.Weaver;
@@ -11,12 +12,12 @@ import org.shadeweaver.tree.ShadeTree;
 /**
  * A tool that uses the weaver as a library: it builds the AST paper's bumpy glass tree (Figures
  * 1 and 4) in code, weaves it against the standard atoms, and prints the fragment shader and its
- * interface as JSON. {@code WeaveTool [glsl110|glsl330|vulkan]}, vulkan by default.
+ * interface as JSON (through Jackson). {@code WeaveTool [glsl110|glsl330|vulkan]}, vulkan by default.
  */
 public final class WeaveTool {
   private WeaveTool() {}
 
-  public static void main(String[] args) {
+  public static void main(String[] args) throws Exception {
     Profile profile = Profile.named(args.length > 0 ? args[0] : "vulkan");
     if (profile == null) {
       System.err.println("usage: WeaveTool [glsl110|glsl330|vulkan]");
@@ -49,6 +50,8 @@ public final class WeaveTool {
     if (!result.succeeded()) System.exit(1);
     System.out.print(result.glsl());
     System.out.println();
-    System.out.print(result.shaderInterface().toJson());
+    // The interface is a record (ShaderInterface); Jackson writes records as JSON objects.
+    System.out.println(
+        new ObjectMapper().writerWithDefaultPrettyPrinter().writeValueAsString(result.shaderInterface()));
   }
 }
