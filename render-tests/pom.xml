@@ -19,6 +19,11 @@
       <groupId>org.shadeweaver</groupId>
       <artifactId>weaver-core</artifactId>
     </dependency>
+    <!-- JSON (the harness interface file) is written through Jackson. -->
+    <dependency>
+      <groupId>com.fasterxml.jackson.core</groupId>
+      <artifactId>jackson-databind</artifactId>
+    </dependency>
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>

@@ -1,5 +1,10 @@
 package org.shadeweaver.render;
 
+import static org.shadeweaver.render.JsonLines.field;
+import static org.shadeweaver.render.JsonLines.inline;
+
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
@@ -572,141 +577,93 @@ public final class HarnessInterface {
     return b.append('"').toString();
   }
 
-  /** The JSON the Python scripts read ({@link #JSON}). */
+  /**
+   * The JSON the Python scripts read ({@link #JSON}), through Jackson ({@link JsonLines}): one
+   * entry a line, as the scripts' readers have always seen it.
+   */
   public static String json() {
     StringBuilder j = new StringBuilder("{\n");
-    j.append("  \"generated\": ")
-        .append(jsonString(GENERATED + " Regenerate with: " + REGENERATE))
-        .append(",\n");
-    j.append("  \"byte_order\": \"little\",\n");
-    j.append("  \"vertex\": {\n");
-    j.append("    \"floats\": ").append(VERTEX_FLOATS).append(",\n");
-    j.append("    \"stride\": ").append(VERTEX_STRIDE).append(",\n");
-    j.append("    \"index_bytes\": ").append(INDEX_BYTES).append(",\n");
+    j.append("  ").append(field("generated", GENERATED + " Regenerate with: " + REGENERATE));
+    j.append(",\n  ").append(field("byte_order", "little"));
+    j.append(",\n  \"vertex\": {\n");
+    j.append("    ").append(field("floats", VERTEX_FLOATS)).append(",\n");
+    j.append("    ").append(field("stride", VERTEX_STRIDE)).append(",\n");
+    j.append("    ").append(field("index_bytes", INDEX_BYTES)).append(",\n");
     j.append("    \"attributes\": [\n");
     Attribute[] attributes = Attribute.values();
     for (int i = 0; i < attributes.length; i++) {
       Attribute a = attributes[i];
-      j.append("      {\"name\": ")
-          .append(jsonString(a.key()))
-          .append(", \"global\": ")
-          .append(jsonString(a.global()))
-          .append(", \"location\": ")
-          .append(a.location())
-          .append(", \"components\": ")
-          .append(a.components())
-          .append(", \"offset\": ")
-          .append(a.byteOffset())
-          .append(", \"glsl_type\": ")
-          .append(jsonString(a.glslType()))
-          .append(", \"format\": ")
-          .append(jsonString(a.vulkanFormat()))
-          .append('}')
-          .append(i + 1 < attributes.length ? ",\n" : "\n");
+      ObjectNode o = JsonLines.object();
+      o.put("name", a.key());
+      o.put("global", a.global());
+      o.put("location", a.location());
+      o.put("components", a.components());
+      o.put("offset", a.byteOffset());
+      o.put("glsl_type", a.glslType());
+      o.put("format", a.vulkanFormat());
+      j.append("      ").append(inline(o)).append(i + 1 < attributes.length ? ",\n" : "\n");
     }
     j.append("    ]\n  },\n");
-    j.append("  \"bindings\": {\"descriptor_set\": ")
-        .append(DESCRIPTOR_SET)
-        .append(", \"vertex_uniforms\": ")
-        .append(VERTEX_UNIFORMS_BINDING)
-        .append(", \"fragment_uniforms\": ")
-        .append(FRAGMENT_UNIFORMS_BINDING)
-        .append(", \"first_sampler\": ")
-        .append(FIRST_SAMPLER_BINDING)
-        .append(", \"shadow_uniforms\": ")
-        .append(SHADOW_UNIFORMS_BINDING)
-        .append("},\n");
+    ObjectNode bindings = JsonLines.object();
+    bindings.put("descriptor_set", DESCRIPTOR_SET);
+    bindings.put("vertex_uniforms", VERTEX_UNIFORMS_BINDING);
+    bindings.put("fragment_uniforms", FRAGMENT_UNIFORMS_BINDING);
+    bindings.put("first_sampler", FIRST_SAMPLER_BINDING);
+    bindings.put("shadow_uniforms", SHADOW_UNIFORMS_BINDING);
+    j.append("  ").append(field("bindings", bindings)).append(",\n");
     j.append("  \"files\": {\n");
     for (Header f : headers()) {
-      j.append("    ")
-          .append(jsonString(f.key()))
-          .append(": {\"magic\": ")
-          .append(jsonString(f.magic()))
-          .append(", \"header_bytes\": ")
-          .append(f.headerBytes())
-          .append(", \"fields\": [");
-      for (int i = 0; i < f.fields().size(); i++) {
-        String field = f.fields().get(i);
-        j.append(i > 0 ? ", " : "")
-            .append("{\"name\": ")
-            .append(jsonString(field))
-            .append(", \"offset\": ")
-            .append(f.offset(field))
-            .append('}');
-      }
-      j.append("],\n      \"payload\": ").append(jsonString(f.payload()));
+      // The entry breaks before "payload": its first line the header, its second the payload.
+      ObjectNode head = JsonLines.object();
+      head.put("magic", f.magic());
+      head.put("header_bytes", f.headerBytes());
+      ArrayNode fields = head.putArray("fields");
+      for (String field : f.fields())
+        fields.addObject().put("name", field).put("offset", f.offset(field));
+      ObjectNode rest = JsonLines.object();
+      rest.put("payload", f.payload());
       if (f == MESH) {
-        j.append(", \"vertex_bytes\": ")
-            .append(VERTEX_STRIDE)
-            .append(", \"index_bytes\": ")
-            .append(INDEX_BYTES);
+        rest.put("vertex_bytes", VERTEX_STRIDE);
+        rest.put("index_bytes", INDEX_BYTES);
       } else if (f == TEXTURE) {
-        j.append(", \"texel_bytes\": ")
-            .append(TEXEL_BYTES)
-            .append(", \"layers_2d\": ")
-            .append(TEXTURE_LAYERS_2D)
-            .append(", \"layers_cube\": ")
-            .append(TEXTURE_LAYERS_CUBE);
+        rest.put("texel_bytes", TEXEL_BYTES);
+        rest.put("layers_2d", TEXTURE_LAYERS_2D);
+        rest.put("layers_cube", TEXTURE_LAYERS_CUBE);
       } else {
-        j.append(", \"pixel_bytes\": ").append(TEXEL_BYTES);
+        rest.put("pixel_bytes", TEXEL_BYTES);
       }
-      j.append("},\n");
+      String first = inline(head);
+      String second = inline(rest);
+      j.append("    ")
+          .append(inline(f.key()))
+          .append(": ")
+          .append(first, 0, first.length() - 1)
+          .append(",\n      ")
+          .append(second, 1, second.length())
+          .append(",\n");
     }
-    j.append("    \"uniforms\": {\"magic\": null, \"header_bytes\": 0, \"payload\": ")
-        .append(jsonString("the std140 uniform block's bytes"))
-        .append("},\n");
-    j.append("    \"timings\": {\"frame\": ")
-        .append(jsonString(TIMINGS.frame()))
-        .append(", \"cpu\": ")
-        .append(jsonString(TIMINGS.cpu()))
-        .append(", \"gpu\": ")
-        .append(jsonString(TIMINGS.gpu()))
-        .append(", \"no_gpu\": ")
-        .append(jsonString(TIMINGS.noGpu()))
-        .append(", \"median\": ")
-        .append(jsonString(TIMINGS.median()))
-        .append(", \"decimals\": ")
-        .append(TIMINGS.decimals())
-        .append("}\n");
+    ObjectNode uniforms = JsonLines.object();
+    uniforms.putNull("magic");
+    uniforms.put("header_bytes", 0);
+    uniforms.put("payload", "the std140 uniform block's bytes");
+    j.append("    ").append(field("uniforms", uniforms)).append(",\n");
+    ObjectNode timings = JsonLines.object();
+    timings.put("frame", TIMINGS.frame());
+    timings.put("cpu", TIMINGS.cpu());
+    timings.put("gpu", TIMINGS.gpu());
+    timings.put("no_gpu", TIMINGS.noGpu());
+    timings.put("median", TIMINGS.median());
+    timings.put("decimals", TIMINGS.decimals());
+    j.append("    ").append(field("timings", timings)).append("\n");
     j.append("  },\n");
-    j.append("  \"output_lines\": {");
-    OutputLine[] lines = OutputLine.values();
-    for (int i = 0; i < lines.length; i++) {
-      j.append(i > 0 ? ", " : "")
-          .append(jsonString(lines[i].name().toLowerCase(Locale.ROOT)))
-          .append(": ")
-          .append(jsonString(lines[i].prefix()));
-    }
-    j.append("},\n");
-    j.append("  \"exit_codes\": {");
-    ExitCode[] codes = ExitCode.values();
-    for (int i = 0; i < codes.length; i++) {
-      j.append(i > 0 ? ", " : "")
-          .append(jsonString(codes[i].name().toLowerCase(Locale.ROOT)))
-          .append(": ")
-          .append(codes[i].code());
-    }
-    j.append("}\n}\n");
+    ObjectNode lines = JsonLines.object();
+    for (OutputLine l : OutputLine.values())
+      lines.put(l.name().toLowerCase(Locale.ROOT), l.prefix());
+    j.append("  ").append(field("output_lines", lines)).append(",\n");
+    ObjectNode codes = JsonLines.object();
+    for (ExitCode c : ExitCode.values()) codes.put(c.name().toLowerCase(Locale.ROOT), c.code());
+    j.append("  ").append(field("exit_codes", codes)).append("\n}\n");
     return j.toString();
-  }
-
-  private static String jsonString(String s) {
-    StringBuilder b = new StringBuilder("\"");
-    for (char c : s.toCharArray()) {
-      switch (c) {
-        case '"' -> b.append("\\\"");
-        case '\\' -> b.append("\\\\");
-        case '\n' -> b.append("\\n");
-        default -> {
-          if (c < 0x20 || c > 0x7e) {
-            b.append(String.format(Locale.ROOT, "\\u%04x", (int) c));
-          } else {
-            b.append(c);
-          }
-        }
-      }
-    }
-    return b.append('"').toString();
   }
 
   /** Each generated file (from the repository root) and what it must hold. */

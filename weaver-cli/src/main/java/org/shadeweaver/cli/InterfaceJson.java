@@ -1,12 +1,10 @@
 package org.shadeweaver.cli;
 
-import com.fasterxml.jackson.core.JsonGenerator;
-import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.core.PrettyPrinter;
-import com.fasterxml.jackson.databind.ObjectMapper;
+import static org.shadeweaver.render.JsonLines.field;
+import static org.shadeweaver.render.JsonLines.inline;
+
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
@@ -14,6 +12,7 @@ import java.util.TreeMap;
 import java.util.TreeSet;
 import org.shadeweaver.emit.ShaderInterface;
 import org.shadeweaver.emit.ShaderVariable;
+import org.shadeweaver.render.JsonLines;
 import org.shadeweaver.space.Cost;
 import org.shadeweaver.space.SpaceChoice;
 
@@ -24,17 +23,15 @@ import org.shadeweaver.space.SpaceChoice;
  * of its key, keys in a fixed order.
  */
 final class InterfaceJson {
-  private static final ObjectMapper JSON = new ObjectMapper();
-
   private InterfaceJson() {}
 
   /** The interface as JSON text with a final newline. */
   static String write(ShaderInterface i) {
     List<String> top = new ArrayList<>();
-    top.add(field("profile", JSON.getNodeFactory().textNode(i.profile())));
-    top.add(field("stage", JSON.getNodeFactory().textNode(i.stage())));
-    top.add(field("uniformBlockSize", JSON.getNodeFactory().numberNode(i.uniformBlockSize())));
-    StringBuilder variables = new StringBuilder("\"variables\": [");
+    top.add(field("profile", i.profile()));
+    top.add(field("stage", i.stage()));
+    top.add(field("uniformBlockSize", i.uniformBlockSize()));
+    StringBuilder variables = new StringBuilder(inline("variables")).append(": [");
     for (int k = 0; k < i.variables().size(); k++) {
       variables
           .append(k == 0 ? "\n    " : ",\n    ")
@@ -49,7 +46,7 @@ final class InterfaceJson {
       top.add(field("cost", cost(choice.cost())));
       if (choice.runnerUpCost() != null)
         top.add(field("runnerUpCost", cost(choice.runnerUpCost())));
-      ArrayNode assumptions = JSON.createArrayNode();
+      ArrayNode assumptions = JsonLines.array();
       for (String a : new TreeSet<>(choice.assumptions())) assumptions.add(a);
       top.add(field("unitaryAssumptions", assumptions));
     }
@@ -57,7 +54,7 @@ final class InterfaceJson {
   }
 
   private static ObjectNode variable(ShaderVariable v) {
-    ObjectNode o = JSON.createObjectNode();
+    ObjectNode o = JsonLines.object();
     o.put("name", v.name());
     o.put("role", v.role().label());
     o.put("semanticType", v.semanticType());
@@ -72,76 +69,16 @@ final class InterfaceJson {
   }
 
   private static ObjectNode strings(Map<String, String> map) {
-    ObjectNode o = JSON.createObjectNode();
+    ObjectNode o = JsonLines.object();
     map.forEach(o::put);
     return o;
   }
 
   private static ObjectNode cost(Cost c) {
-    ObjectNode o = JSON.createObjectNode();
+    ObjectNode o = JsonLines.object();
     o.put("pixel", c.pixel());
     o.put("vertex", c.vertex());
     o.put("model", c.model());
     return o;
-  }
-
-  private static String field(String name, Object value) {
-    return inline(JSON.getNodeFactory().textNode(name)) + ": " + inline(value);
-  }
-
-  /** A value on one line: {@code {"a": 1, "b": [2, 3]}}. */
-  private static String inline(Object value) {
-    try {
-      return JSON.writer(new OneLine()).writeValueAsString(value);
-    } catch (JsonProcessingException e) {
-      throw new IllegalStateException("a JSON tree of strings and numbers always serializes", e);
-    }
-  }
-
-  /** Jackson's layout for one line: ": " after a key, ", " between entries, no newlines. */
-  private static final class OneLine implements PrettyPrinter {
-    @Override
-    public void writeRootValueSeparator(JsonGenerator g) throws IOException {}
-
-    @Override
-    public void writeStartObject(JsonGenerator g) throws IOException {
-      g.writeRaw('{');
-    }
-
-    @Override
-    public void writeEndObject(JsonGenerator g, int entries) throws IOException {
-      g.writeRaw('}');
-    }
-
-    @Override
-    public void writeObjectEntrySeparator(JsonGenerator g) throws IOException {
-      g.writeRaw(", ");
-    }
-
-    @Override
-    public void writeObjectFieldValueSeparator(JsonGenerator g) throws IOException {
-      g.writeRaw(": ");
-    }
-
-    @Override
-    public void writeStartArray(JsonGenerator g) throws IOException {
-      g.writeRaw('[');
-    }
-
-    @Override
-    public void writeEndArray(JsonGenerator g, int values) throws IOException {
-      g.writeRaw(']');
-    }
-
-    @Override
-    public void writeArrayValueSeparator(JsonGenerator g) throws IOException {
-      g.writeRaw(", ");
-    }
-
-    @Override
-    public void beforeArrayValues(JsonGenerator g) throws IOException {}
-
-    @Override
-    public void beforeObjectEntries(JsonGenerator g) throws IOException {}
   }
 }
