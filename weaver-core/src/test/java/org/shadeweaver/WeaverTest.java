@@ -339,7 +339,9 @@ class WeaverTest {
 
   @Test
   void theOutputMustGiveAColor() {
-    WeaveResult r = Fixtures.weave(Fixtures.standard(), "node n = NormalMap\n");
+    // A normal map's normal is shown through a preview atom; a projective coordinate has none.
+    assertTrue(Fixtures.weave(Fixtures.standard(), "node n = NormalMap\n").succeeded());
+    WeaveResult r = Fixtures.weave(Fixtures.standard(), "node n = LightSpaceCoord\n");
     assertEquals(DiagnosticCode.WEAVE_NO_COLOR, r.errors().get(0).code());
   }
 

@@ -511,7 +511,7 @@ public final class InputMatcher {
               + output.label()
               + " makes nothing that converts to a pixel color ("
               + param.type()
-              + ")");
+              + ") or has a preview (a scalar, texture coordinate, normal or direction)");
       return;
     }
     decide(terminal, param, param.type(), LinkSource.PARENT, best, reached, unreachable, null);
