@@ -18,8 +18,9 @@ import org.shadeweaver.tree.ShadeTree;
  * interpolation (the default, accurate; false trusts them, cheaper), where the tree's imports may
  * come from (by default relative to the importing file, anywhere; see {@link ImportPolicy}), what
  * the application declares about its spaces, and how space inference ranks costs (space-free
- * paper), and whether ambiguity warnings are errors ({@code strict}). Start from {@code of(...)}
- * and change one thing at a time with the {@code with...} methods.
+ * paper), whether ambiguity warnings are errors ({@code strict}), and which node is the output
+ * ({@code output}: null for the tree's own, another node id for a node preview). Start from {@code
+ * of(...)} and change one thing at a time with the {@code with...} methods.
  */
 public record WeaveRequest(
     SourceFile treeSource,
@@ -33,7 +34,8 @@ public record WeaveRequest(
     ImportPolicy imports,
     SpaceModel spaces,
     CostOrder costOrder,
-    boolean strict) {
+    boolean strict,
+    String output) {
   public WeaveRequest {
     if ((treeSource == null) == (tree == null) && treeFile == null) {
       throw new IllegalArgumentException("give a tree file, its text, or a tree");
@@ -49,7 +51,7 @@ public record WeaveRequest(
   /** Weave the tree file at {@code path}. */
   public static WeaveRequest of(Path path) {
     return new WeaveRequest(
-        null, null, path, null, null, false, null, true, null, null, null, false);
+        null, null, path, null, null, false, null, true, null, null, null, false, null);
   }
 
   /** Weave tree-file text; {@code path} is only used in diagnostics. */
@@ -66,13 +68,14 @@ public record WeaveRequest(
         null,
         null,
         null,
-        false);
+        false,
+        null);
   }
 
   /** Weave a tree built in code. */
   public static WeaveRequest of(ShadeTree tree) {
     return new WeaveRequest(
-        null, tree, null, null, null, false, null, true, null, null, null, false);
+        null, tree, null, null, null, false, null, true, null, null, null, false, null);
   }
 
   public WeaveRequest withProfile(Profile p) {
@@ -88,7 +91,8 @@ public record WeaveRequest(
         imports,
         spaces,
         costOrder,
-        strict);
+        strict,
+        output);
   }
 
   public WeaveRequest withOrder(SearchOrder o) {
@@ -104,7 +108,8 @@ public record WeaveRequest(
         imports,
         spaces,
         costOrder,
-        strict);
+        strict,
+        output);
   }
 
   /** Also weave the vertex stage (for rendering). */
@@ -121,7 +126,8 @@ public record WeaveRequest(
         imports,
         spaces,
         costOrder,
-        strict);
+        strict,
+        output);
   }
 
   /** Renormalize interpolated unit varyings (true, the default) or trust them as unit. */
@@ -138,7 +144,8 @@ public record WeaveRequest(
         imports,
         spaces,
         costOrder,
-        strict);
+        strict,
+        output);
   }
 
   /** Resolve the tree's imports with this policy (roots to stay inside, folders to search). */
@@ -155,7 +162,8 @@ public record WeaveRequest(
         policy,
         spaces,
         costOrder,
-        strict);
+        strict,
+        output);
   }
 
   /** Use these atom variants where they exist, the first listed first. */
@@ -172,7 +180,8 @@ public record WeaveRequest(
         imports,
         spaces,
         costOrder,
-        strict);
+        strict,
+        output);
   }
 
   /**
@@ -192,7 +201,8 @@ public record WeaveRequest(
         imports,
         s,
         costOrder,
-        strict);
+        strict,
+        output);
   }
 
   /** How space inference ranks candidate programs (default: pixel, then vertex, then model). */
@@ -209,7 +219,8 @@ public record WeaveRequest(
         imports,
         spaces,
         c,
-        strict);
+        strict,
+        output);
   }
 
   /**
@@ -229,6 +240,29 @@ public record WeaveRequest(
         imports,
         spaces,
         costOrder,
-        s);
+        s,
+        output);
+  }
+
+  /**
+   * Weave with the node {@code id} as the output instead of the tree's own (a node preview: a value
+   * that is no colour reaches the pixel through a preview atom chosen by its semantic type, see
+   * {@code weaver render --node}); null for the tree's own.
+   */
+  public WeaveRequest withOutput(String id) {
+    return new WeaveRequest(
+        treeSource,
+        tree,
+        treeFile,
+        profile,
+        order,
+        vertexStage,
+        variants,
+        renormalizeVaryings,
+        imports,
+        spaces,
+        costOrder,
+        strict,
+        id);
   }
 }

@@ -46,7 +46,7 @@ public final class StageWeaver {
             diagnostics);
     InputMatcher.Matched matched = matcher.match(spec.arrows(), nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return null;
-    return ProgramAssembler.assemble(spec, nodes, matched, library);
+    return ProgramAssembler.assemble(spec, nodes, matched, matcher.decisions(), library);
   }
 
   private static List<ProgramNode> instantiate(StageSpec spec) {

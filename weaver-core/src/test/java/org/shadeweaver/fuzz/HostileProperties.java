@@ -105,7 +105,8 @@ class HostileProperties {
             null,
             null,
             null,
-            seed % 3 == 0);
+            seed % 3 == 0,
+            null);
     WeaveResult r = WEAVER.weave(request);
     Invariants.diagnostics(r.diagnostics(), java.util.Set.of("../examples/hostile.tree"));
     Invariants.outcome(r);

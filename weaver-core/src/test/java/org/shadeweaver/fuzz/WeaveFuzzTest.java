@@ -142,7 +142,8 @@ class WeaveFuzzTest {
         POLICY,
         null,
         null,
-        (options & 3) == 3);
+        (options & 3) == 3,
+        null);
   }
 
   @AfterAll
