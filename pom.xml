@@ -148,6 +148,21 @@
           <configuration>
             <compilerArgs><arg>-Xlint:all</arg></compilerArgs>
           </configuration>
+          <executions>
+            <!-- Main code only: every public or protected type, method, constructor and field has
+                 a well-formed doc comment (doclint), and any warning, doclint's or -Xlint's, fails
+                 the build. Tests keep plain -Xlint:all. -->
+            <execution>
+              <id>default-compile</id>
+              <configuration>
+                <compilerArgs>
+                  <arg>-Xlint:all</arg>
+                  <arg>-Xdoclint:all/protected</arg>
+                  <arg>-Werror</arg>
+                </compilerArgs>
+              </configuration>
+            </execution>
+          </executions>
         </plugin>
         <plugin>
           <groupId>org.apache.maven.plugins</groupId>

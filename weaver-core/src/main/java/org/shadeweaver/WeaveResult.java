@@ -17,6 +17,8 @@ import org.shadeweaver.space.SpaceChoice;
  * @param program the woven fragment program the text was written from, or null
  * @param vertex the vertex stage, when the request asked for it, else null
  * @param spaces the spaces chosen for space-free nodes and the program's cost, or null
+ * @param shaderInterface the fragment shader's interface, or null
+ * @param diagnostics every diagnostic, errors and warnings, in the order reported
  */
 public record WeaveResult(
     String glsl,
@@ -25,12 +27,25 @@ public record WeaveResult(
     Stage vertex,
     SpaceChoice spaces,
     List<Diagnostic> diagnostics) {
-  /** A woven vertex stage: its GLSL, interface and program. */
+  /**
+   * A woven vertex stage: its GLSL, interface and program.
+   *
+   * @param glsl the vertex shader's text
+   * @param shaderInterface its interface
+   * @param program the woven vertex program
+   */
   public record Stage(String glsl, ShaderInterface shaderInterface, WovenProgram program) {}
 
   /**
    * A result without GLSL always says why: should a phase fail without reporting an error (a weaver
    * bug), an internal error is added, so a failed weave is never silent.
+   *
+   * @param glsl the fragment shader, or null
+   * @param shaderInterface its interface, or null
+   * @param program its woven program, or null
+   * @param vertex the vertex stage, or null
+   * @param spaces what space inference chose, or null
+   * @param diagnostics every diagnostic
    */
   public WeaveResult {
     diagnostics = List.copyOf(diagnostics);
@@ -61,10 +76,12 @@ public record WeaveResult(
         diagnostics);
   }
 
+  /** {@return whether weaving produced GLSL and reported no error} */
   public boolean succeeded() {
     return glsl != null && diagnostics.stream().noneMatch(Diagnostic::isError);
   }
 
+  /** {@return the errors alone, in the order reported} */
   public List<Diagnostic> errors() {
     return diagnostics.stream().filter(Diagnostic::isError).toList();
   }

@@ -52,6 +52,11 @@ public final class Weaver {
   /** One memoizing search per (order, variants) asked for. */
   private final Map<List<Object>, CoercionSearch> searches = new ConcurrentHashMap<>();
 
+  /**
+   * A weaver of trees against {@code library}; it builds both stages' terminals from its types.
+   *
+   * @param library the atoms, already loaded without errors
+   */
   public Weaver(AtomLibrary library) {
     this.library = library;
     this.terminal =
@@ -70,6 +75,7 @@ public final class Weaver {
             "the clip-space position");
   }
 
+  /** {@return the atoms this weaver weaves with} */
   public AtomLibrary library() {
     return library;
   }
@@ -78,6 +84,9 @@ public final class Weaver {
    * The pipeline: parse the tree, check it, sort it, weave the fragment stage, lay out its
    * interface, write its GLSL; then, when asked, the same for the vertex stage that feeds it. Each
    * phase reports into one list of diagnostics, and weaving stops after a phase with errors.
+   *
+   * @param request what to weave and how
+   * @return the shader and its interface, or the diagnostics that stopped it
    */
   public WeaveResult weave(WeaveRequest request) {
     return weave(request, null);
@@ -125,7 +134,7 @@ public final class Weaver {
             request.costOrder(),
             unplanned.readType(),
             request.variants());
-    SpaceInference.Plan plan = inference.plan(unplanned.nodes(), unplanned.arrows());
+    SpaceInference.Plan plan = inference.plan(unplanned.spaceNodes(), unplanned.arrows());
     if (forcedSpaces != null) plan = plan.withSpaces(forcedSpaces);
     Woven chosen =
         weaveStages(stages, inference, unplanned, plan.spaces(), plan, request, diagnostics);
@@ -163,13 +172,14 @@ public final class Weaver {
       Diagnostics diagnostics) {
     StageSpec bound =
         unplanned
-            .withBindings(plan.bindings(unplanned.nodes(), spaces))
+            .withBindings(plan.bindings(unplanned.spaceNodes(), spaces))
             .withHoistedUniforms(!spaces.isEmpty());
     PerVertexSplit split =
         PerVertexSplit.of(
             bound,
             plan.perVertex(),
-            inference.conversions(unplanned.nodes(), unplanned.arrows(), spaces, plan.perVertex()),
+            inference.conversions(
+                unplanned.spaceNodes(), unplanned.arrows(), spaces, plan.perVertex()),
             library,
             request.variants());
     WovenProgram fragment = stages.weave(split.fragment(), names(request), diagnostics);
@@ -216,7 +226,7 @@ public final class Weaver {
         cost,
         plan.runnerUp(),
         runnerUpCost,
-        inference.assumptions(plan, unplanned.nodes()),
+        inference.assumptions(plan, unplanned.spaceNodes()),
         plan.exact());
   }
 

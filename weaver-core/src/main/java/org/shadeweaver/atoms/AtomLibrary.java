@@ -59,28 +59,55 @@ public final class AtomLibrary {
     this.types = types;
   }
 
-  /** A library and what loading it reported. */
+  /**
+   * A library and what loading it reported.
+   *
+   * @param library the atoms loaded, usable only when there are no errors
+   * @param diagnostics every problem the atom files had, warnings included
+   */
   public record Loaded(AtomLibrary library, List<Diagnostic> diagnostics) {
+    /**
+     * Copies the diagnostics.
+     *
+     * @param library the atoms loaded, usable only when there are no errors
+     * @param diagnostics every problem the atom files had, warnings included
+     */
     public Loaded {
       diagnostics = List.copyOf(diagnostics);
     }
 
+    /** {@return whether loading reported an error, so the library must not be used} */
     public boolean hasErrors() {
       return diagnostics.stream().anyMatch(Diagnostic::isError);
     }
   }
 
-  /** The standard library alone. */
+  /**
+   * The standard library alone.
+   *
+   * @return the standard atoms and types, with any problems they have (none, unless a build broke)
+   */
   public static Loaded standard() {
     return load(List.of());
   }
 
-  /** The standard library plus the atom files found (recursively) in each folder. */
+  /**
+   * The standard library plus the atom files found (recursively) in each folder.
+   *
+   * @param folders the user's atom folders, each searched recursively
+   * @return the library and what loading reported
+   */
   public static Loaded load(List<Path> folders) {
     return load(folders, true);
   }
 
-  /** Atom files from folders, with or without the standard library's atoms (its types always). */
+  /**
+   * Atom files from folders, with or without the standard library's atoms (its types always).
+   *
+   * @param folders the user's atom folders, each searched recursively
+   * @param withStandardAtoms whether the standard atoms are loaded, too
+   * @return the library and what loading reported
+   */
   public static Loaded load(List<Path> folders, boolean withStandardAtoms) {
     Diagnostics diagnostics = new Diagnostics();
     TypeRegistry types = standardTypes(diagnostics);
@@ -92,6 +119,11 @@ public final class AtomLibrary {
   /**
    * The standard library (when asked) plus atom files given as text, for tools that hold files in
    * memory (an editor, a test). {@code registries} extend the type registry first.
+   *
+   * @param registries type registry files, read after the standard one
+   * @param files atom files
+   * @param withStandardAtoms whether the standard atoms are loaded, too
+   * @return the library and what loading reported
    */
   public static Loaded fromSources(
       List<SourceFile> registries, List<SourceFile> files, boolean withStandardAtoms) {
@@ -417,15 +449,28 @@ public final class AtomLibrary {
     }
   }
 
+  /**
+   * {@return the type registry the atoms' types were parsed with; trees parse their types with it
+   * too}
+   */
   public TypeRegistry types() {
     return types;
   }
 
+  /**
+   * {@return the atom of that name, or null when the library has none}
+   *
+   * @param name an atom's name, a variant's with its {@code @variant}
+   */
   public Atom atom(String name) {
     return atoms.get(name);
   }
 
-  /** Every atom, in load order. */
+  /**
+   * Every atom, in load order.
+   *
+   * @return the atoms
+   */
   public List<Atom> atoms() {
     return List.copyOf(atoms.values());
   }
@@ -433,7 +478,12 @@ public final class AtomLibrary {
   /** By return name, the first vertex-stage atom (load order, no variant) that returns it. */
   private volatile Map<String, Atom> vertexProviders;
 
-  /** The first vertex-stage atom in load order (variants aside) with a return of that name. */
+  /**
+   * The first vertex-stage atom in load order (variants aside) with a return of that name.
+   *
+   * @param varying a varying's name, as a fragment atom reads it
+   * @return the vertex atom that writes it, or null
+   */
   public Atom vertexProvider(String varying) {
     Map<String, Atom> index = vertexProviders;
     if (index == null) {
@@ -447,7 +497,11 @@ public final class AtomLibrary {
     return index.get(varying);
   }
 
-  /** The coercion atoms, by increasing cost then name: the order the search tries them. */
+  /**
+   * The coercion atoms, by increasing cost then name: the order the search tries them.
+   *
+   * @return the coercions
+   */
   public List<Atom> coercions() {
     return coercions(List.of());
   }
@@ -455,6 +509,9 @@ public final class AtomLibrary {
   /**
    * The coercions with the given variants: each replaced by its first variant that exists, variants
    * themselves left out otherwise, in cost-then-name order of the atoms they replace.
+   *
+   * @param variants the variant names asked for, in order of preference
+   * @return the coercions the search may use
    */
   public List<Atom> coercions(List<String> variants) {
     List<Atom> out = new ArrayList<>();
@@ -464,7 +521,13 @@ public final class AtomLibrary {
     return List.copyOf(out);
   }
 
-  /** The atom a node of atom {@code name} uses with these variants: the first that exists. */
+  /**
+   * The atom a node of atom {@code name} uses with these variants: the first that exists.
+   *
+   * @param name the atom a node names
+   * @param variants the variant names asked for, in order of preference
+   * @return the atom, or null when there is no atom {@code name}
+   */
   public Atom resolve(String name, List<String> variants) {
     for (String v : variants) {
       Atom variant = atoms.get(name + VARIANT + v);
@@ -473,14 +536,25 @@ public final class AtomLibrary {
     return atoms.get(name);
   }
 
+  /**
+   * {@return the global of that name, as the first atom that declared it gives it, or null}
+   *
+   * @param name a global's name
+   */
   public Global global(String name) {
     return globals.get(name);
   }
 
+  /**
+   * {@return the routine or struct of that name, or null}
+   *
+   * @param name a routine's or struct's name
+   */
   public Routine routine(String name) {
     return routines.get(name);
   }
 
+  /** {@return every routine and struct, in load order} */
   public List<Routine> routines() {
     return List.copyOf(routines.values());
   }

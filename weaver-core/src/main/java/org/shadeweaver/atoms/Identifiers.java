@@ -12,14 +12,24 @@ import java.util.Set;
 public final class Identifiers {
   private Identifiers() {}
 
-  /** Every variable-position identifier in {@code text}, in first-appearance order. */
+  /**
+   * Every variable-position identifier in {@code text}, in first-appearance order.
+   *
+   * @param text GLSL source text
+   * @return the identifiers
+   */
   public static Set<String> in(String text) {
     Set<String> out = new LinkedHashSet<>();
     scan(text, (start, end) -> out.add(text.substring(start, end)));
     return out;
   }
 
-  /** The identifiers of {@code text} in call position: followed, after blanks, by {@code (}. */
+  /**
+   * The identifiers of {@code text} in call position: followed, after blanks, by {@code (}.
+   *
+   * @param text GLSL source text
+   * @return the called names, in first-appearance order
+   */
   public static Set<String> calls(String text) {
     Set<String> out = new LinkedHashSet<>();
     scan(
@@ -32,7 +42,13 @@ public final class Identifiers {
     return out;
   }
 
-  /** {@code text} with each variable-position identifier in {@code renames} replaced. */
+  /**
+   * {@code text} with each variable-position identifier in {@code renames} replaced.
+   *
+   * @param text GLSL source text
+   * @param renames old name to new name
+   * @return the renamed text
+   */
   public static String rename(String text, Map<String, String> renames) {
     if (renames.isEmpty()) return text;
     StringBuilder out = new StringBuilder(text.length() + 16);

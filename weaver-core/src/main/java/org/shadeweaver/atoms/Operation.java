@@ -24,11 +24,17 @@ public enum Operation {
     this.label = label;
   }
 
+  /** {@return the word {@code @operation} takes} */
   public String label() {
     return label;
   }
 
-  /** The operation of that label, or null. */
+  /**
+   * The operation of that label, or null.
+   *
+   * @param label {@code independent}, {@code dependent} or {@code metric}
+   * @return the operation, or null for any other word
+   */
   public static Operation named(String label) {
     for (Operation o : values()) if (o.label.equals(label)) return o;
     return null;

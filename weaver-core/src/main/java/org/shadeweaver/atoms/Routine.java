@@ -6,6 +6,13 @@ import org.shadeweaver.source.Position;
 /**
  * A global function or struct shared by atoms ({@code STARTROUTINE}/{@code STARTSTRUCT}), emitted
  * once when a woven atom uses it. A routine may itself use other routines and structs.
+ *
+ * @param name the routine's or struct's name, which keeps its name in the woven shader
+ * @param isStruct whether it is a struct rather than a function
+ * @param body its whole GLSL text
+ * @param routines the routines it calls
+ * @param structs the structs it uses
+ * @param position where its declaration starts
  */
 public record Routine(
     String name,
@@ -14,6 +21,16 @@ public record Routine(
     List<String> routines,
     List<String> structs,
     Position position) {
+  /**
+   * Copies the lists, so a routine cannot change once the library holds it.
+   *
+   * @param name the routine's or struct's name, which keeps its name in the woven shader
+   * @param isStruct whether it is a struct rather than a function
+   * @param body its whole GLSL text
+   * @param routines the routines it calls
+   * @param structs the structs it uses
+   * @param position where its declaration starts
+   */
   public Routine {
     routines = List.copyOf(routines);
     structs = List.copyOf(structs);

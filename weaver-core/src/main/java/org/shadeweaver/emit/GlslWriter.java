@@ -25,12 +25,24 @@ public final class GlslWriter {
   private final Profile profile;
   private final TypeRegistry types;
 
+  /**
+   * A writer for one target, using the registry for the GLSL types of semantic types.
+   *
+   * @param profile the target dialect
+   * @param types the registry the program's types come from
+   */
   public GlslWriter(Profile profile, TypeRegistry types) {
     this.profile = profile;
     this.types = types;
   }
 
-  /** The text of {@code program}, declaring its globals as {@code layout} places them. */
+  /**
+   * The text of {@code program}, declaring its globals as {@code layout} places them.
+   *
+   * @param program the woven stage
+   * @param layout its interface, laid out for the same profile
+   * @return the shader's GLSL text
+   */
   public String write(WovenProgram program, ShaderInterface layout) {
     Map<String, String> macros = new LinkedHashMap<>();
     StringBuilder globals = new StringBuilder();

@@ -22,6 +22,11 @@ public final class InterfaceLayout {
    * Lays out {@code program}: uniforms, samplers, inputs, outputs and the stage output, in that
    * order. {@code outputLocations} gives a vertex stage's varyings the locations the fragment stage
    * reads them at.
+   *
+   * @param program the woven stage
+   * @param profile the target, which decides bindings and locations
+   * @param outputLocations a vertex stage's varying name to location; empty for a fragment stage
+   * @return the interface
    */
   public static ShaderInterface of(
       WovenProgram program, Profile profile, Map<String, Integer> outputLocations) {

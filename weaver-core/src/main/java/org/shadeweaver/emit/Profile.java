@@ -32,7 +32,10 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
   /** Descriptor set of every resource, and the bindings of the two stages' uniform blocks. */
   public static final int DESCRIPTOR_SET = 0;
 
+  /** Binding of the vertex stage's uniform block (Vulkan). */
   public static final int VERTEX_BLOCK_BINDING = 0;
+
+  /** Binding of the fragment stage's uniform block (Vulkan). */
   public static final int FRAGMENT_BLOCK_BINDING = 1;
 
   /** Samplers are bound from here up, in first-use order. */
@@ -71,30 +74,46 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
     this.validatorArguments = validatorArguments;
   }
 
+  /** {@return every profile, in the order the command line lists them} */
   public static List<Profile> all() {
     return List.of(GLSL110, GLSL330, VULKAN);
   }
 
-  /** The profile of that name, or null. */
+  /**
+   * The profile of that name, or null.
+   *
+   * @param name {@code glsl110}, {@code glsl330} or {@code vulkan}
+   * @return the profile, or null for any other name
+   */
   public static Profile named(String name) {
     for (Profile p : all()) if (p.name.equals(name)) return p;
     return null;
   }
 
+  /** {@return the name {@code --profile} takes} */
   public String name() {
     return name;
   }
 
+  /** {@return the first line of every shader of this profile, such as {@code #version 330}} */
   public String versionLine() {
     return versionLine;
   }
 
-  /** Built-ins the atoms' dialect uses that this target spells differently, as macros. */
+  /**
+   * Built-ins the atoms' dialect uses that this target spells differently, as macros.
+   *
+   * @return built-in name to this target's spelling
+   */
   public Map<String, String> builtinMacros() {
     return builtinMacros;
   }
 
-  /** True when plain uniforms live in a std140 block and resources have bindings (Vulkan). */
+  /**
+   * True when plain uniforms live in a std140 block and resources have bindings (Vulkan).
+   *
+   * @return whether uniforms go in a block
+   */
   public boolean usesBlocks() {
     return false;
   }
@@ -105,7 +124,11 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
   /** True when varyings are declared at explicit locations. */
   abstract boolean locatesVaryings();
 
-  /** The variable the fragment stage writes its color to. */
+  /**
+   * The variable the fragment stage writes its color to.
+   *
+   * @return the output variable's name, such as {@code gl_FragColor}
+   */
   public abstract String colorTarget();
 
   /** True when the color output is a declared variable at location 0. */
@@ -137,18 +160,31 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
   /** What precedes a stage output's (a vertex stage's varying) type. */
   abstract String outputPrefix(int location, boolean flat);
 
-  /** glslangValidator's arguments before the file name, for a fragment stage. */
+  /**
+   * glslangValidator's arguments before the file name, for a fragment stage.
+   *
+   * @return the arguments
+   */
   public List<String> validatorArguments() {
     return validatorArguments;
   }
 
-  /** glslangValidator's arguments before the file name, for the given stage. */
+  /**
+   * glslangValidator's arguments before the file name, for the given stage.
+   *
+   * @param stage the stage the file holds
+   * @return the arguments
+   */
   public List<String> validatorArguments(Stage stage) {
     if (stage == Stage.FRAGMENT) return validatorArguments;
     return validatorArguments.stream().map(a -> a.equals("frag") ? "vert" : a).toList();
   }
 
-  /** Names generated code must never take: keywords, built-ins, and this profile's own names. */
+  /**
+   * Names generated code must never take: keywords, built-ins, and this profile's own names.
+   *
+   * @return the reserved names
+   */
   public Set<String> reservedWords() {
     Set<String> out = new HashSet<>(RESERVED);
     out.add(OUTPUT_NAME);

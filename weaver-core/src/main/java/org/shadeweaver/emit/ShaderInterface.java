@@ -15,6 +15,10 @@ import org.shadeweaver.space.SpaceChoice;
  * @param derived the uniforms the host computes from declared ones (space-free paper, 2.3): name to
  *     expression, such as {@code PointWorldToObject(ExtendPoint(lightPos_w))}
  * @param spaceChoice the spaces chosen for space-free nodes and the program's cost, or null
+ * @param profile the profile's name, such as {@code vulkan}
+ * @param stage {@code fragment} or {@code vertex}
+ * @param variables every global, in layout order: uniforms, samplers, inputs, outputs, the stage
+ *     output
  */
 public record ShaderInterface(
     String profile,
@@ -23,18 +27,40 @@ public record ShaderInterface(
     int uniformBlockSize,
     Map<String, String> derived,
     SpaceChoice spaceChoice) {
+  /**
+   * Copies the variables and the derived uniforms, in their order.
+   *
+   * @param profile the profile's name
+   * @param stage {@code fragment} or {@code vertex}
+   * @param variables every global, in layout order
+   * @param uniformBlockSize the std140 size of the uniform block, else 0
+   * @param derived derived uniform name to its expression
+   * @param spaceChoice what space inference chose, or null
+   */
   public ShaderInterface {
     variables = List.copyOf(variables);
     derived = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(derived));
   }
 
-  /** An interface without derived uniforms or a space choice (a hand-written shader's). */
+  /**
+   * An interface without derived uniforms or a space choice (a hand-written shader's).
+   *
+   * @param profile the profile's name
+   * @param stage {@code fragment} or {@code vertex}
+   * @param variables every global, in layout order
+   * @param uniformBlockSize the std140 size of the uniform block, else 0
+   */
   public ShaderInterface(
       String profile, String stage, List<ShaderVariable> variables, int uniformBlockSize) {
     this(profile, stage, variables, uniformBlockSize, Map.of(), null);
   }
 
-  /** This interface with what space inference chose. */
+  /**
+   * This interface with what space inference chose.
+   *
+   * @param choice what space inference chose
+   * @return a copy with the choice
+   */
   public ShaderInterface withSpaceChoice(SpaceChoice choice) {
     return new ShaderInterface(profile, stage, variables, uniformBlockSize, derived, choice);
   }
@@ -52,18 +78,32 @@ public record ShaderInterface(
     out.append('}');
   }
 
+  /**
+   * {@return the variables of one role, in layout order}
+   *
+   * @param role the role wanted
+   */
   public List<ShaderVariable> withRole(ShaderVariable.Role role) {
     List<ShaderVariable> out = new ArrayList<>();
     for (ShaderVariable v : variables) if (v.role() == role) out.add(v);
     return out;
   }
 
+  /**
+   * {@return the variable of that name, or null}
+   *
+   * @param name a global's name as the shader declares it
+   */
   public ShaderVariable variable(String name) {
     for (ShaderVariable v : variables) if (v.name().equals(name)) return v;
     return null;
   }
 
-  /** The interface as JSON, keys in a fixed order, for tools and the renderer. */
+  /**
+   * The interface as JSON, keys in a fixed order, for tools and the renderer.
+   *
+   * @return the JSON text
+   */
   public String toJson() {
     StringBuilder out = new StringBuilder("{\n");
     out.append("  \"profile\": ").append(quote(profile)).append(",\n");

@@ -13,24 +13,42 @@ public final class Std140 {
   /**
    * The shape of a GLSL type: scalar kind ({@code f}, {@code i}, {@code u}, {@code b}), columns (1
    * for non-matrices) and rows.
+   *
+   * @param scalar the scalar kind: {@code f}, {@code i}, {@code u} or {@code b}
+   * @param columns 1 for scalars and vectors, the column count for matrices
+   * @param rows components of a vector, rows of a matrix
    */
   public record Shape(char scalar, int columns, int rows) {
+    /** {@return the number of scalars in the type} */
     public int components() {
       return columns * rows;
     }
 
-    /** Bytes the type occupies in a std140 block. */
+    /**
+     * Bytes the type occupies in a std140 block.
+     *
+     * @return the size in bytes
+     */
     public int size() {
       return columns > 1 ? 16 * columns : 4 * rows;
     }
 
-    /** The std140 base alignment in bytes. */
+    /**
+     * The std140 base alignment in bytes.
+     *
+     * @return the alignment in bytes
+     */
     public int alignment() {
       return columns > 1 || rows >= 3 ? 16 : 4 * rows;
     }
   }
 
-  /** The shape of {@code glslType}, or null for types a uniform block here cannot hold. */
+  /**
+   * The shape of {@code glslType}, or null for types a uniform block here cannot hold.
+   *
+   * @param glslType a GLSL type such as {@code vec3} or {@code mat4}
+   * @return its shape, or null
+   */
   public static Shape shape(String glslType) {
     switch (glslType) {
       case "float":

@@ -5,7 +5,10 @@ package org.shadeweaver.program;
  * vertex (varyings), or per pixel (everything the fragment stage computes).
  */
 public enum Frequency {
+  /** Once per model, on the host: uniforms and derived uniforms. */
   MODEL,
+  /** Once per vertex: the vertex stage and its varyings. */
   VERTEX,
+  /** Once per pixel: the fragment stage. */
   PIXEL
 }

@@ -27,6 +27,17 @@ public record WovenGlobal(
     String baseName,
     Map<String, String> bindings,
     Derivation derivation) {
+  /**
+   * Copies the requesting nodes and the bindings.
+   *
+   * @param global its declaration
+   * @param type the type the stage reads or writes it at
+   * @param introduced true for a uniform the weaver made up
+   * @param requestedBy the nodes that link or read it
+   * @param baseName the declared global this is an instance of
+   * @param bindings the codes its type variables took
+   * @param derivation how the host computes it, or null
+   */
   public WovenGlobal {
     requestedBy = List.copyOf(requestedBy);
     bindings = Map.copyOf(bindings);
@@ -35,13 +46,28 @@ public record WovenGlobal(
   /**
    * A uniform computed once per model on the host (space-free paper, section 2.3): the declared
    * uniform it comes from, the coercions applied to it in order, and what they cost.
+   *
+   * @param source the declared uniform it is computed from
+   * @param coercions the coercion atoms applied, in order
+   * @param cost their total declared cost, paid once per model
    */
   public record Derivation(String source, List<String> coercions, int cost) {
+    /**
+     * Copies the coercions.
+     *
+     * @param source the declared uniform it is computed from
+     * @param coercions the coercion atoms applied, in order
+     * @param cost their total declared cost, paid once per model
+     */
     public Derivation {
       coercions = List.copyOf(coercions);
     }
 
-    /** The derivation as an expression, innermost first: {@code PointWorldToObject(...)}. */
+    /**
+     * The derivation as an expression, innermost first: {@code PointWorldToObject(...)}.
+     *
+     * @return the expression
+     */
     public String expression() {
       String e = source;
       for (String c : coercions) e = c + "(" + e + ")";
@@ -49,25 +75,40 @@ public record WovenGlobal(
     }
   }
 
-  /** A global read or written as it was declared. */
+  /**
+   * A global read or written as it was declared.
+   *
+   * @param global the declaration
+   * @param type the type the stage reads it at
+   * @param introduced true for a uniform the weaver made up
+   * @param requestedBy the nodes that link or read it
+   * @return the global, its own base name, no bindings or derivation
+   */
   public static WovenGlobal of(
       Global global, SemanticType type, boolean introduced, List<String> requestedBy) {
     return new WovenGlobal(global, type, introduced, requestedBy, global.name(), Map.of(), null);
   }
 
+  /** {@return the name the shader declares it by, which atoms share} */
   public String name() {
     return global.name();
   }
 
+  /** {@return whether it is a uniform, a varying or an attribute} */
   public GlobalKind kind() {
     return global.kind();
   }
 
+  /** {@return what it means, written into the shader's comments and its interface} */
   public String doc() {
     return global.doc();
   }
 
-  /** How often the value changes: per model for uniforms, per vertex for the others. */
+  /**
+   * How often the value changes: per model for uniforms, per vertex for the others.
+   *
+   * @return the frequency
+   */
   public Frequency frequency() {
     return kind() == GlobalKind.UNIFORM ? Frequency.MODEL : Frequency.VERTEX;
   }

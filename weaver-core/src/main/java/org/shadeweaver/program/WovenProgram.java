@@ -14,6 +14,13 @@ import org.shadeweaver.atoms.Stage;
  * @param color the identifier the terminal writes to the stage output
  * @param identifiers every identifier of the bodies and routines used, in first-use order (the
  *     writer emits a built-in or type macro only when one of these names it)
+ * @param shaderName the tree's shader name, for the header
+ * @param treePath the tree file's path, for the header
+ * @param stage the stage this is
+ * @param nodes the nodes in emission order
+ * @param reads the globals read, in first-use order
+ * @param writes the varyings a vertex stage writes; none for a fragment stage
+ * @param routines the routines and structs needed, dependencies first
  */
 public record WovenProgram(
     String shaderName,
@@ -25,6 +32,19 @@ public record WovenProgram(
     List<Routine> routines,
     String color,
     List<String> identifiers) {
+  /**
+   * Copies the lists.
+   *
+   * @param shaderName the tree's shader name
+   * @param treePath the tree file's path
+   * @param stage the stage this is
+   * @param nodes the nodes in emission order
+   * @param reads the globals read
+   * @param writes the varyings written
+   * @param routines the routines and structs needed
+   * @param color the identifier the terminal writes
+   * @param identifiers every identifier of the bodies and routines used
+   */
   public WovenProgram {
     nodes = List.copyOf(nodes);
     reads = List.copyOf(reads);
@@ -33,7 +53,12 @@ public record WovenProgram(
     identifiers = List.copyOf(identifiers);
   }
 
-  /** The node of that tree id, or null. */
+  /**
+   * The node of that tree id, or null.
+   *
+   * @param treeId a tree node's id
+   * @return the node
+   */
   public WovenNode node(String treeId) {
     for (WovenNode n : nodes) if (treeId.equals(n.treeId())) return n;
     return null;

@@ -31,10 +31,25 @@ public final class CoercionSearch {
   private final Predicate<Atom> keepsLength;
   private final Map<List<SemanticType>, Optional<CoercionPath>> memo = new ConcurrentHashMap<>();
 
+  /**
+   * A search to the AST paper's depth in which no coercion keeps a unit vector unit.
+   *
+   * @param coercions the coercions to try, in library order (ties go to the earlier)
+   * @param order how paths are ranked
+   * @param model the cost of each coercion
+   */
   public CoercionSearch(List<Atom> coercions, SearchOrder order, CostModel model) {
     this(coercions, order, model, MAX_DEPTH, c -> false);
   }
 
+  /**
+   * A search to {@code maxDepth} steps in which no coercion keeps a unit vector unit.
+   *
+   * @param coercions the coercions to try, in library order (ties go to the earlier)
+   * @param order how paths are ranked
+   * @param model the cost of each coercion
+   * @param maxDepth the most coercions one path may hold
+   */
   public CoercionSearch(List<Atom> coercions, SearchOrder order, CostModel model, int maxDepth) {
     this(coercions, order, model, maxDepth, c -> false);
   }
@@ -42,6 +57,12 @@ public final class CoercionSearch {
   /**
    * A search whose {@code keepsLength} coercions keep a unit vector unit despite their
    * {@code @resets length} (basis changes by a transform the application declared unitary).
+   *
+   * @param coercions the coercions to try, in library order (ties go to the earlier)
+   * @param order how paths are ranked
+   * @param model the cost of each coercion
+   * @param maxDepth the most coercions one path may hold
+   * @param keepsLength which coercions keep the length axis
    */
   public CoercionSearch(
       List<Atom> coercions,
@@ -57,18 +78,30 @@ public final class CoercionSearch {
     for (int i = 0; i < costs.length; i++) costs[i] = model.cost(coercions.get(i));
   }
 
+  /** {@return how this search ranks paths} */
   public SearchOrder order() {
     return order;
   }
 
   /**
    * The best path from {@code from} to a type covered by {@code target}, if one is short enough.
+   *
+   * @param from the type of the value at hand
+   * @param target the type wanted, possibly with wildcards
+   * @return the best path, or empty when none is within the depth; memoized
    */
   public Optional<CoercionPath> find(SemanticType from, SemanticType target) {
     return memo.computeIfAbsent(List.of(from, target), k -> search(from, target));
   }
 
-  /** Ranks two paths: this search's order, then the earlier coercions step by step. */
+  /**
+   * Ranks two paths: this search's order, then the earlier coercions step by step.
+   *
+   * @param a a path
+   * @param b another path
+   * @return negative when {@code a} ranks first, positive when {@code b} does, 0 when they are the
+   *     same
+   */
   public int compare(CoercionPath a, CoercionPath b) {
     int byOrder = order.compare(a.length(), a.cost(), b.length(), b.cost());
     if (byOrder != 0) return byOrder;
@@ -136,12 +169,23 @@ public final class CoercionSearch {
    * fit its param. An axis that is a wildcard in both the param and the return is carried from the
    * value (as is the kind, when both are their family's wildcard kind); {@code @resets} axes become
    * wildcards.
+   *
+   * @param coercion a coercion atom
+   * @param value the type of the value it is given
+   * @return the type it makes, or null
    */
   public static SemanticType apply(Atom coercion, SemanticType value) {
     return apply(coercion, value, false);
   }
 
-  /** As {@link #apply(Atom, SemanticType)}; a unitary basis change keeps the length axis. */
+  /**
+   * As {@link #apply(Atom, SemanticType)}; a unitary basis change keeps the length axis.
+   *
+   * @param coercion a coercion atom
+   * @param value the type of the value it is given
+   * @param keepsLength whether the coercion keeps a unit vector unit
+   * @return the type it makes, or null
+   */
   public static SemanticType apply(Atom coercion, SemanticType value, boolean keepsLength) {
     SemanticType param = coercion.params().get(0).type();
     if (!value.isCoveredBy(param)) return null;

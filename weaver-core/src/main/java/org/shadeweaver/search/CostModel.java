@@ -9,8 +9,14 @@ import org.shadeweaver.atoms.Atom;
  */
 @FunctionalInterface
 public interface CostModel {
+  /**
+   * {@return what one run of the coercion costs; lower is preferred}
+   *
+   * @param coercion a coercion atom
+   */
   int cost(Atom coercion);
 
+  /** {@return the model that takes each atom's declared cost} */
   static CostModel declared() {
     return Atom::cost;
   }

@@ -14,6 +14,9 @@ public final class CommentText {
    * {@code text} on one line: each line break (CR, LF, NEL, U+2028, U+2029) and other control
    * character becomes a space (a tab stays), trailing blanks are dropped, and a trailing backslash
    * is followed by a full stop. Text that needs none of this is returned as it is.
+   *
+   * @param text user text, or null for none
+   * @return the text, safe in a {@code //} comment
    */
   public static String escape(String text) {
     if (text == null) return "";
@@ -34,6 +37,9 @@ public final class CommentText {
    * True when {@code text} can be written into a {@code //} comment as it is: no line break or
    * control character, and no backslash at its end (blanks after it do not count: some
    * preprocessors join a line that ends in a backslash and blanks, too).
+   *
+   * @param text user text
+   * @return whether it is safe as it is
    */
   public static boolean isSafe(String text) {
     for (int i = 0; i < text.length(); i++) if (breaksComment(text.charAt(i))) return false;
@@ -42,7 +48,12 @@ public final class CommentText {
     return end == 0 || text.charAt(end - 1) != '\\';
   }
 
-  /** True for a character that must not appear on a comment line: a line break or a control. */
+  /**
+   * True for a character that must not appear on a comment line: a line break or a control.
+   *
+   * @param c a character
+   * @return whether it must be replaced in a comment
+   */
   public static boolean breaksComment(char c) {
     return (c < 0x20 && c != '\t') || c == 0x7F || c == '\u0085' || c == '\u2028' || c == '\u2029';
   }

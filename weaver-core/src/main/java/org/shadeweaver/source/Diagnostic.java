@@ -3,9 +3,24 @@ package org.shadeweaver.source;
 /**
  * One problem found in the input, printed as {@code path:line:col: error[CODE]: message} followed
  * by the source line and a caret under the column, the form editors and CI annotators parse.
+ *
+ * @param severity whether it stops the pipeline
+ * @param code the stable code, such as {@code T005}
+ * @param position where the problem is
+ * @param message what is wrong, in words; over-long words are shortened
+ * @param sourceLine the line the position is on, quoted under the headline, or "" for none
  */
 public record Diagnostic(
     Severity severity, DiagnosticCode code, Position position, String message, String sourceLine) {
+  /**
+   * Checks that the diagnostic is complete and shortens the message's over-long words.
+   *
+   * @param severity whether it stops the pipeline
+   * @param code the stable code, such as {@code T005}
+   * @param position where the problem is
+   * @param message what is wrong, in words; over-long words are shortened
+   * @param sourceLine the line the position is on, quoted under the headline, or "" for none
+   */
   public Diagnostic {
     if (severity == null || code == null || position == null || message == null) {
       throw new IllegalArgumentException("incomplete diagnostic");
@@ -14,6 +29,7 @@ public record Diagnostic(
     message = shortenWords(message);
   }
 
+  /** {@return whether this diagnostic is an error rather than a warning} */
   public boolean isError() {
     return severity == Severity.ERROR;
   }
@@ -22,6 +38,8 @@ public record Diagnostic(
    * The first line alone: {@code path:line:col: error[CODE]: message}. Control characters in the
    * message (user text such as a name) are shown as {@code ?}, so a diagnostic cannot move a
    * terminal's cursor or start a line of its own.
+   *
+   * @return the headline
    */
   public String headline() {
     return position
@@ -37,6 +55,8 @@ public record Diagnostic(
    * The headline, then the quoted source line and a caret when the position has a line. A long line
    * is quoted around the column only ({@link Limits#MAX_QUOTED_LINE} characters, cuts marked {@code
    * ...}), so one diagnostic stays short whatever the line.
+   *
+   * @return the whole diagnostic, one to three lines
    */
   public String format() {
     StringBuilder out = new StringBuilder(headline());

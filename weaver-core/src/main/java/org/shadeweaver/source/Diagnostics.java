@@ -19,28 +19,59 @@ public final class Diagnostics {
   private int hiddenWarnings;
   private Position firstHidden;
 
+  /** Diagnostics that keep at most {@link Limits#MAX_DIAGNOSTICS}. */
   public Diagnostics() {
     this(Limits.MAX_DIAGNOSTICS);
   }
 
-  /** Diagnostics that keep at most {@code limit} (at least 1). */
+  /**
+   * Diagnostics that keep at most {@code limit} (at least 1).
+   *
+   * @param limit how many diagnostics to keep; the rest are counted
+   */
   public Diagnostics(int limit) {
     this.limit = Math.max(1, limit);
   }
 
-  /** Registers a file so diagnostics positioned in it can quote its lines. */
+  /**
+   * Registers a file so diagnostics positioned in it can quote its lines.
+   *
+   * @param file a file read by a phase
+   */
   public void register(SourceFile file) {
     sources.put(file.path(), file);
   }
 
+  /**
+   * Reports an error: the phase's result is not used, and the pipeline stops after the phase.
+   *
+   * @param code the stable code
+   * @param position where the problem is
+   * @param message what is wrong, in words
+   */
   public void error(DiagnosticCode code, Position position, String message) {
     add(Severity.ERROR, code, position, message);
   }
 
+  /**
+   * Reports a warning: the weave goes on, and the warning is printed with its result.
+   *
+   * @param code the stable code
+   * @param position where the problem is
+   * @param message what is wrong, in words
+   */
   public void warning(DiagnosticCode code, Position position, String message) {
     add(Severity.WARNING, code, position, message);
   }
 
+  /**
+   * Reports a diagnostic, quoting its line when its file is registered.
+   *
+   * @param severity an error or a warning
+   * @param code the stable code
+   * @param position where the problem is
+   * @param message what is wrong, in words
+   */
   public void add(Severity severity, DiagnosticCode code, Position position, String message) {
     if (full(severity, position)) return;
     SourceFile file = sources.get(position.path());
@@ -48,6 +79,11 @@ public final class Diagnostics {
     list.add(new Diagnostic(severity, code, position, message, line));
   }
 
+  /**
+   * Keeps diagnostics another phase already made, such as an atom library's load diagnostics.
+   *
+   * @param diagnostics the diagnostics to keep, counted against the limit
+   */
   public void addAll(List<Diagnostic> diagnostics) {
     for (Diagnostic d : diagnostics) {
       if (!full(d.severity(), d.position())) list.add(d);
@@ -63,20 +99,29 @@ public final class Diagnostics {
     return true;
   }
 
+  /** {@return whether any error was reported, kept or not} */
   public boolean hasErrors() {
     if (hiddenErrors > 0) return true;
     for (Diagnostic d : list) if (d.isError()) return true;
     return false;
   }
 
-  /** Every error reported, kept or not. */
+  /**
+   * Every error reported, kept or not.
+   *
+   * @return the number of errors
+   */
   public int errorCount() {
     int n = hiddenErrors;
     for (Diagnostic d : list) if (d.isError()) n++;
     return n;
   }
 
-  /** The diagnostics kept, then, when some were left out, one that counts them. */
+  /**
+   * The diagnostics kept, then, when some were left out, one that counts them.
+   *
+   * @return the diagnostics in the order reported
+   */
   public List<Diagnostic> list() {
     if (firstHidden == null) return List.copyOf(list);
     List<Diagnostic> out = new ArrayList<>(list);

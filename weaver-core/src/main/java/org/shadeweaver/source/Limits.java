@@ -56,6 +56,10 @@ public final class Limits {
   /**
    * Reports the first line of {@code file} longer than {@link #MAX_LINE_LENGTH}, with how many
    * there are; returns false when there is one, so the caller parses nothing of the file.
+   *
+   * @param file the file to check
+   * @param diagnostics where the long line is reported
+   * @return true when no line is too long
    */
   public static boolean checkLines(SourceFile file, Diagnostics diagnostics) {
     int first = 0;

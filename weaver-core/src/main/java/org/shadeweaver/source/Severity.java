@@ -2,7 +2,9 @@ package org.shadeweaver.source;
 
 /** How bad a diagnostic is: errors stop the pipeline after their phase, warnings do not. */
 public enum Severity {
+  /** A problem the weave cannot go past: no output, a non-zero exit. */
   ERROR("error"),
+  /** A problem worth knowing about; the weave still succeeds. */
   WARNING("warning");
 
   private final String label;
@@ -11,6 +13,7 @@ public enum Severity {
     this.label = label;
   }
 
+  /** {@return the word printed in a diagnostic: {@code error} or {@code warning}} */
   public String label() {
     return label;
   }

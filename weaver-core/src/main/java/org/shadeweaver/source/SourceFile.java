@@ -21,6 +21,12 @@ public final class SourceFile {
   private final String text;
   private final List<String> lines;
 
+  /**
+   * Text given in memory, as a tree or atom file built by a tool rather than read from disk.
+   *
+   * @param path the path diagnostics print for this text
+   * @param text the whole text
+   */
   public SourceFile(String path, String text) {
     this.path = path;
     this.text = text;
@@ -32,6 +38,10 @@ public final class SourceFile {
    * than {@link Limits#MAX_FILE_BYTES} (found before more than that is read, so a huge or endless
    * file costs nothing) or is not text (a NUL byte or malformed UTF-8), so garbage never reaches a
    * parser.
+   *
+   * @param file the file to read
+   * @param diagnostics where a file that cannot be read is reported
+   * @return the file's text, or null when it was reported
    */
   public static SourceFile read(Path file, Diagnostics diagnostics) {
     String shown = file.toString();
@@ -51,6 +61,11 @@ public final class SourceFile {
   /**
    * Decodes bytes as UTF-8 text, reporting binary content, and more than {@link
    * Limits#MAX_FILE_BYTES} bytes, as an error.
+   *
+   * @param path the path diagnostics print for these bytes
+   * @param bytes the file's content
+   * @param diagnostics where oversized or binary content is reported
+   * @return the decoded text, or null when it was reported
    */
   public static SourceFile fromBytes(String path, byte[] bytes, Diagnostics diagnostics) {
     if (bytes.length > Limits.MAX_FILE_BYTES) {
@@ -116,6 +131,9 @@ public final class SourceFile {
    * with a line longer than {@link Limits#MAX_LINE_LENGTH}: a parser calls this first and reads
    * nothing of such a file. (Text read with {@link #read} was bounded already; text given in memory
    * is bounded here.)
+   *
+   * @param diagnostics where an oversized text or line is reported
+   * @return true when the text may be parsed
    */
   public boolean withinLimits(Diagnostics diagnostics) {
     if (text.length() > Limits.MAX_FILE_BYTES) {
@@ -131,23 +149,37 @@ public final class SourceFile {
     return Limits.checkLines(this, diagnostics);
   }
 
+  /** {@return the path diagnostics print for this file} */
   public String path() {
     return path;
   }
 
+  /** {@return the whole text, a byte order mark dropped} */
   public String text() {
     return text;
   }
 
+  /** {@return the lines, without their line ends} */
   public List<String> lines() {
     return lines;
   }
 
-  /** The 1-based line, or "" when out of range. */
+  /**
+   * The 1-based line, or "" when out of range.
+   *
+   * @param number the 1-based line number
+   * @return the line's text
+   */
   public String line(int number) {
     return number >= 1 && number <= lines.size() ? lines.get(number - 1) : "";
   }
 
+  /**
+   * {@return a position in this file, for a diagnostic}
+   *
+   * @param line the 1-based line
+   * @param column the 1-based column
+   */
   public Position at(int line, int column) {
     return new Position(path, line, column);
   }

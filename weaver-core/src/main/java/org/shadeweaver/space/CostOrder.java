@@ -25,9 +25,19 @@ public interface CostOrder extends Comparator<Cost> {
               .thenComparingLong(Cost::pixel)
               .thenComparingLong(Cost::model));
 
-  /** The label used on the command line. */
+  /**
+   * The label used on the command line.
+   *
+   * @return the name {@code --cost-order} takes
+   */
   String label();
 
+  /**
+   * {@return an order of that label ranking costs by the comparator}
+   *
+   * @param label the name {@code --cost-order} takes
+   * @param order how two costs compare
+   */
   static CostOrder named(String label, Comparator<Cost> order) {
     return new CostOrder() {
       @Override
@@ -42,7 +52,12 @@ public interface CostOrder extends Comparator<Cost> {
     };
   }
 
-  /** The built-in order of that label, or null. */
+  /**
+   * The built-in order of that label, or null.
+   *
+   * @param label {@code lexicographic} or {@code wireframe}
+   * @return the order, or null for any other label
+   */
   static CostOrder named(String label) {
     for (CostOrder o : new CostOrder[] {LEXICOGRAPHIC, WIREFRAME}) {
       if (o.label().equals(label)) return o;

@@ -12,7 +12,13 @@ import org.shadeweaver.program.WovenProgram;
 public final class ProgramCost {
   private ProgramCost() {}
 
-  /** The cost of a fragment stage and (when not null) the vertex stage that feeds it. */
+  /**
+   * The cost of a fragment stage and (when not null) the vertex stage that feeds it.
+   *
+   * @param fragment the woven fragment stage
+   * @param vertex the woven vertex stage, or null
+   * @return the sum of their costs
+   */
   public static Cost of(WovenProgram fragment, WovenProgram vertex) {
     Cost total = of(fragment);
     return vertex == null ? total : total.plus(of(vertex));

@@ -27,6 +27,18 @@ public record SpaceChoice(
     Cost runnerUpCost,
     Set<String> assumptions,
     boolean exact) {
+  /**
+   * Copies the collections, so a choice cannot change.
+   *
+   * @param spaces tree node id to the basis code chosen
+   * @param candidates each space-free node's allowed spaces
+   * @param perVertex the space-free nodes moved to the vertex stage
+   * @param cost the woven program's cost
+   * @param runnerUp the best other assignment, or null
+   * @param runnerUpCost the runner-up's cost, or null
+   * @param assumptions the unitary transforms relied on
+   * @param exact false when the minimization fell back to local search
+   */
   public SpaceChoice {
     spaces = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(spaces));
     candidates = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(candidates));
@@ -35,12 +47,22 @@ public record SpaceChoice(
     assumptions = Set.copyOf(assumptions);
   }
 
-  /** The choice for a tree without space-free nodes: only the program's cost. */
+  /**
+   * The choice for a tree without space-free nodes: only the program's cost.
+   *
+   * @param cost the woven program's cost
+   * @return a choice with no spaces
+   */
   public static SpaceChoice fixed(Cost cost) {
     return new SpaceChoice(Map.of(), Map.of(), Set.of(), cost, null, null, Set.of(), true);
   }
 
-  /** The full name of a basis code, for comments. */
+  /**
+   * The full name of a basis code, for comments.
+   *
+   * @param code a basis code: T, O, W, E or another
+   * @return {@code tangent}, {@code object}, {@code world}, {@code eye}, or the code itself
+   */
   public static String spaceName(String code) {
     return switch (code) {
       case "T" -> "tangent";

@@ -21,7 +21,6 @@ import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.tree.Arrow;
 import org.shadeweaver.types.SemanticType;
 import org.shadeweaver.weave.InputMatcher;
-import org.shadeweaver.weave.StageSpec;
 import org.shadeweaver.weave.VertexStage;
 
 /**
@@ -53,6 +52,17 @@ public final class SpaceInference {
   private final Function<Global, SemanticType> readType;
   private final List<String> variants;
 
+  /**
+   * Space inference over one library, with the searches and cost order of one weave.
+   *
+   * @param library the atoms, for their types and the vertex stage's providers
+   * @param search the fragment stage's coercion search
+   * @param vertexSearch the vertex stage's coercion search (its variant reads attributes)
+   * @param spaces the declared unitary transforms, which decide where metric work may run
+   * @param order how costs are ranked, per pixel first by default
+   * @param readType the type the fragment stage reads a global at (a varying after interpolation)
+   * @param variants the variant names the weave asks for
+   */
   public SpaceInference(
       AtomLibrary library,
       CoercionSearch search,
@@ -74,6 +84,14 @@ public final class SpaceInference {
    * What was chosen: the space of each space-free node (tree id to basis code), the model's cost of
    * that choice and of the best other one (null when there is no other), and whether the
    * minimization was exact.
+   *
+   * @param spaces tree id to the basis code chosen, space-free nodes only
+   * @param domains tree id to the spaces the node may take, in the order ties prefer
+   * @param perVertex the space-free nodes moved to the vertex stage
+   * @param cost the model's cost of the choice
+   * @param runnerUp the best other assignment, or null when there is none
+   * @param runnerUpCost the model's cost of the runner-up, or null
+   * @param exact false when the minimization fell back to local search
    */
   public record Plan(
       Map<String, String> spaces,
@@ -83,6 +101,17 @@ public final class SpaceInference {
       Map<String, String> runnerUp,
       Cost runnerUpCost,
       boolean exact) {
+    /**
+     * Copies the collections, so a plan cannot change.
+     *
+     * @param spaces tree id to the basis code chosen, space-free nodes only
+     * @param domains tree id to the spaces the node may take, in the order ties prefer
+     * @param perVertex the space-free nodes moved to the vertex stage
+     * @param cost the model's cost of the choice
+     * @param runnerUp the best other assignment, or null when there is none
+     * @param runnerUpCost the model's cost of the runner-up, or null
+     * @param exact false when the minimization fell back to local search
+     */
     public Plan {
       spaces = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(spaces));
       domains = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(domains));
@@ -94,16 +123,27 @@ public final class SpaceInference {
     public static final Plan NONE =
         new Plan(Map.of(), Map.of(), Set.of(), Cost.ZERO, null, null, true);
 
-    /** This plan with other spaces (for comparing with every alternative in tests). */
+    /**
+     * This plan with other spaces (for comparing with every alternative in tests).
+     *
+     * @param other tree id to basis code, for the same nodes
+     * @return the plan with those spaces, its costs as they were
+     */
     public Plan withSpaces(Map<String, String> other) {
       return new Plan(other, domains, perVertex, cost, runnerUp, runnerUpCost, exact);
     }
 
-    /** Tree id to the bindings of its type variables, for the spaces given. */
+    /**
+     * Tree id to the bindings of its type variables, for the spaces given.
+     *
+     * @param nodes the stage's nodes
+     * @param spaces tree id to basis code
+     * @return tree id to (variable to code), space-free nodes only
+     */
     public Map<String, Map<String, String>> bindings(
-        List<StageSpec.StageNode> nodes, Map<String, String> spaces) {
+        List<SpaceNode> nodes, Map<String, String> spaces) {
       Map<String, Map<String, String>> out = new HashMap<>();
-      for (StageSpec.StageNode n : nodes) {
+      for (SpaceNode n : nodes) {
         String space = spaces.get(n.treeNode().id());
         if (space == null) continue;
         Map<String, String> b = new HashMap<>();
@@ -114,13 +154,19 @@ public final class SpaceInference {
     }
   }
 
-  /** The plan for the nodes of a fragment spec (its nodes in topological order, its arrows). */
-  public Plan plan(List<StageSpec.StageNode> nodes, List<Arrow> allArrows) {
+  /**
+   * The plan for the nodes of a fragment spec (its nodes in topological order, its arrows).
+   *
+   * @param nodes the stage's nodes, in topological order (the terminal last)
+   * @param allArrows the arrows between them
+   * @return the spaces chosen, their cost and the runner-up's
+   */
+  public Plan plan(List<SpaceNode> nodes, List<Arrow> allArrows) {
     Arrows arrows = new Arrows(allArrows);
     Map<String, Integer> variable = new LinkedHashMap<>();
     List<List<String>> domains = new ArrayList<>();
-    Map<String, StageSpec.StageNode> byId = new HashMap<>();
-    for (StageSpec.StageNode n : nodes) {
+    Map<String, SpaceNode> byId = new HashMap<>();
+    for (SpaceNode n : nodes) {
       byId.put(n.treeNode().id(), n);
       if (variables(n.atom()).isEmpty()) continue;
       variable.put(n.treeNode().id(), domains.size());
@@ -131,7 +177,7 @@ public final class SpaceInference {
     Set<String> perVertex = perVertex(nodes, variable.keySet(), byId, arrows);
     List<Factor> factors = new ArrayList<>();
     Map<String, Map<Integer, Function<String, Cost>>> shared = new LinkedHashMap<>();
-    for (StageSpec.StageNode n : nodes) {
+    for (SpaceNode n : nodes) {
       Integer x = variable.get(n.treeNode().id());
       if (x != null) {
         addNodeFactors(n, x, domains, variable, byId, arrows, perVertex, shared, factors);
@@ -221,12 +267,9 @@ public final class SpaceInference {
    * them; topological order lets a node follow its parents.
    */
   private Set<String> perVertex(
-      List<StageSpec.StageNode> nodes,
-      Set<String> free,
-      Map<String, StageSpec.StageNode> byId,
-      Arrows arrows) {
+      List<SpaceNode> nodes, Set<String> free, Map<String, SpaceNode> byId, Arrows arrows) {
     Set<String> out = new java.util.LinkedHashSet<>();
-    for (StageSpec.StageNode n : nodes) {
+    for (SpaceNode n : nodes) {
       String id = n.treeNode().id();
       if (!free.contains(id) || n.atom().operation() != Operation.DEPENDENT) continue;
       boolean movable = true;
@@ -245,11 +288,11 @@ public final class SpaceInference {
 
   /** The factors of one space-free node: its inputs, and its results for fixed-space children. */
   private void addNodeFactors(
-      StageSpec.StageNode n,
+      SpaceNode n,
       int x,
       List<List<String>> domains,
       Map<String, Integer> variable,
-      Map<String, StageSpec.StageNode> byId,
+      Map<String, SpaceNode> byId,
       Arrows arrows,
       Set<String> perVertex,
       Map<String, Map<Integer, Function<String, Cost>>> shared,
@@ -323,10 +366,9 @@ public final class SpaceInference {
   /**
    * Where an input's value comes from, as matching will find it: a parent's output or a default.
    */
-  private record Source(StageSpec.StageNode parent, SemanticType type, Global global) {}
+  private record Source(SpaceNode parent, SemanticType type, Global global) {}
 
-  private Source source(
-      StageSpec.StageNode n, Port p, Map<String, StageSpec.StageNode> byId, Arrows arrows) {
+  private Source source(SpaceNode n, Port p, Map<String, SpaceNode> byId, Arrows arrows) {
     List<Arrow> into = arrows.into(n.treeNode().id());
     boolean pinned = into.stream().anyMatch(a -> p.name().equals(a.to().port()));
     Source best = null;
@@ -334,7 +376,7 @@ public final class SpaceInference {
     SemanticType want = p.type().withoutVariables();
     for (Arrow a : into) {
       if (pinned ? !p.name().equals(a.to().port()) : a.to().port() != null) continue;
-      StageSpec.StageNode parent = byId.get(a.from().node());
+      SpaceNode parent = byId.get(a.from().node());
       if (parent == null) continue;
       for (Port o : parent.atom().returns()) {
         if (a.from().port() != null && !a.from().port().equals(o.name())) continue;
@@ -380,17 +422,23 @@ public final class SpaceInference {
   /**
    * For the chosen spaces: each per-vertex node's results to take to another space in the vertex
    * stage before interpolation (tree id to spaces), where that is what the cost chose.
+   *
+   * @param nodes the stage's nodes
+   * @param allArrows the arrows between them
+   * @param chosen tree id to the basis code chosen
+   * @param perVertex the space-free nodes moved to the vertex stage
+   * @return tree id to the spaces its results are taken to before interpolation
    */
   public Map<String, Set<String>> conversions(
-      List<StageSpec.StageNode> nodes,
+      List<SpaceNode> nodes,
       List<Arrow> allArrows,
       Map<String, String> chosen,
       Set<String> perVertex) {
     Arrows arrows = new Arrows(allArrows);
-    Map<String, StageSpec.StageNode> byId = new HashMap<>();
-    for (StageSpec.StageNode n : nodes) byId.put(n.treeNode().id(), n);
+    Map<String, SpaceNode> byId = new HashMap<>();
+    for (SpaceNode n : nodes) byId.put(n.treeNode().id(), n);
     Map<String, Set<String>> out = new LinkedHashMap<>();
-    for (StageSpec.StageNode n : nodes) {
+    for (SpaceNode n : nodes) {
       String space = chosen.get(n.treeNode().id());
       if (space == null || perVertex.contains(n.treeNode().id())) continue;
       for (Port p : n.atom().params()) {
@@ -522,15 +570,15 @@ public final class SpaceInference {
 
   /** What the node's variable-typed results cost to bring to its fixed-space children. */
   private Cost[] childrenCost(
-      StageSpec.StageNode n,
+      SpaceNode n,
       List<String> mine,
       Map<String, Integer> variable,
-      Map<String, StageSpec.StageNode> byId,
+      Map<String, SpaceNode> byId,
       Arrows arrows,
       boolean vertex) {
     Cost[] table = null;
     for (Arrow a : arrows.outOf(n.treeNode().id())) {
-      StageSpec.StageNode child = byId.get(a.to().node());
+      SpaceNode child = byId.get(a.to().node());
       if (child == null || variable.containsKey(child.treeNode().id())) continue;
       Port bestIn = null;
       Port bestOut = null;
@@ -603,10 +651,16 @@ public final class SpaceInference {
     return typeCache.computeIfAbsent(List.of(type), k -> library.types().afterInterpolation(type));
   }
 
-  /** The unitary transforms the chosen spaces rely on, for the shader's header. */
-  public Set<String> assumptions(Plan plan, List<StageSpec.StageNode> nodes) {
+  /**
+   * The unitary transforms the chosen spaces rely on, for the shader's header.
+   *
+   * @param plan the plan chosen
+   * @param nodes the stage's nodes
+   * @return transform codes such as {@code O2W}, sorted
+   */
+  public Set<String> assumptions(Plan plan, List<SpaceNode> nodes) {
     Set<String> out = new TreeSet<>();
-    for (StageSpec.StageNode n : nodes) {
+    for (SpaceNode n : nodes) {
       String s = plan.spaces().get(n.treeNode().id());
       if (s != null && n.atom().operation() == Operation.METRIC)
         out.addAll(spaces.assumptionsFor(s));

@@ -26,6 +26,11 @@ public record SpaceModel(Set<String> unitary) {
   /** Where the viewer measures angles and lengths. */
   public static final String REFERENCE = "E";
 
+  /**
+   * Adds each transform's inverse, which is unitary with it; rejects codes that are not transforms.
+   *
+   * @param unitary transform codes such as {@code O2W}
+   */
   public SpaceModel {
     Set<String> both = new TreeSet<>();
     for (String t : unitary) {
@@ -36,12 +41,21 @@ public record SpaceModel(Set<String> unitary) {
     unitary = Set.copyOf(both);
   }
 
-  /** Nothing unitary: the default. */
+  /**
+   * Nothing unitary: the default.
+   *
+   * @return a model in which only eye space has the viewer's metric
+   */
   public static SpaceModel safe() {
     return new SpaceModel(Set.of());
   }
 
-  /** True for a code {@code X2Y} with X and Y two different spaces of {@link #SPACES}. */
+  /**
+   * True for a code {@code X2Y} with X and Y two different spaces of {@link #SPACES}.
+   *
+   * @param code any code
+   * @return whether it is a transform between two spaces
+   */
   public static boolean isTransform(String code) {
     return code.length() == 3
         && code.charAt(1) == '2'
@@ -50,6 +64,12 @@ public record SpaceModel(Set<String> unitary) {
         && code.charAt(0) != code.charAt(2);
   }
 
+  /**
+   * {@return whether the transform from one space to another was declared unitary}
+   *
+   * @param from the space transformed from, such as {@code O}
+   * @param to the space transformed to, such as {@code W}
+   */
   public boolean isUnitary(String from, String to) {
     return unitary.contains(from + "2" + to);
   }
@@ -57,6 +77,8 @@ public record SpaceModel(Set<String> unitary) {
   /**
    * The spaces with the viewer's metric: eye space and every space joined to it by a chain of
    * unitary transforms. Metric-dependent work may run in any of them and nowhere else.
+   *
+   * @return the metric spaces, eye space first
    */
   public Set<String> metricSpaces() {
     Set<String> out = new LinkedHashSet<>();
@@ -74,7 +96,12 @@ public record SpaceModel(Set<String> unitary) {
     return out;
   }
 
-  /** The unitary transforms on the chains that join {@code space} to eye space (for the header). */
+  /**
+   * The unitary transforms on the chains that join {@code space} to eye space (for the header).
+   *
+   * @param space a basis code
+   * @return transform codes such as {@code O2W}, sorted; none for eye space
+   */
   public Set<String> assumptionsFor(String space) {
     Set<String> used = new TreeSet<>();
     if (space.equals(REFERENCE)) return used;
@@ -108,6 +135,9 @@ public record SpaceModel(Set<String> unitary) {
   /**
    * True when a basis-change coercion keeps a unit vector unit: its transform is unitary (a normal
    * goes by the inverse transpose, which for a unitary matrix is the matrix itself).
+   *
+   * @param coercion a coercion atom
+   * @return whether it keeps the length axis
    */
   public boolean keepsLength(Atom coercion) {
     if (coercion.params().size() != 1 || coercion.returns().size() != 1) return false;

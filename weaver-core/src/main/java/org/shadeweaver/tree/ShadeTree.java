@@ -11,6 +11,11 @@ import org.shadeweaver.source.Position;
  * Read from a tree file by {@link TreeParser} or assembled in code with {@link #builder(String)}.
  *
  * @param output the node whose color is the shader's output, or null for the one sink
+ * @param name the shader's name, from its {@code shader} statement, written into the woven header
+ * @param path the tree file's path, or {@code <builder>} for a tree built in code
+ * @param nodes the nodes, in declaration order (imports in their place)
+ * @param arrows the arrows, one per link of a chain
+ * @param features the features, in declaration order
  */
 public record ShadeTree(
     String name,
@@ -19,17 +24,37 @@ public record ShadeTree(
     List<Arrow> arrows,
     List<Feature> features,
     Endpoint output) {
+  /**
+   * Copies the lists, so a tree cannot change once built.
+   *
+   * @param name the shader's name
+   * @param path the tree file's path
+   * @param nodes the nodes
+   * @param arrows the arrows
+   * @param features the features
+   * @param output the output node, or null
+   */
   public ShadeTree {
     nodes = List.copyOf(nodes);
     arrows = List.copyOf(arrows);
     features = List.copyOf(features);
   }
 
+  /**
+   * {@return the node of that id, or null}
+   *
+   * @param id a node's id, prefixed for imported nodes ({@code p.normals})
+   */
   public TreeNode node(String id) {
     for (TreeNode n : nodes) if (n.id().equals(id)) return n;
     return null;
   }
 
+  /**
+   * {@return a builder for a tree assembled in code}
+   *
+   * @param name the shader's name
+   */
   public static Builder builder(String name) {
     return new Builder(name);
   }
@@ -47,12 +72,24 @@ public record ShadeTree(
       this.name = name;
     }
 
+    /**
+     * Adds {@code node id = atom}.
+     *
+     * @param id the node's id
+     * @param atom the atom's name
+     * @return this builder
+     */
     public Builder node(String id, String atom) {
       nodes.add(new TreeNode(id, atom, here));
       return this;
     }
 
-    /** An arrow chain; each element is {@code id} or, at either end, {@code id.port}. */
+    /**
+     * An arrow chain; each element is {@code id} or, at either end, {@code id.port}.
+     *
+     * @param chain two or more ends, in arrow order
+     * @return this builder
+     */
     public Builder arrow(String... chain) {
       for (int i = 0; i + 1 < chain.length; i++) {
         arrows.add(new Arrow(endpoint(chain[i]), endpoint(chain[i + 1])));
@@ -60,6 +97,13 @@ public record ShadeTree(
       return this;
     }
 
+    /**
+     * Adds {@code feature "featureName" { ids }}.
+     *
+     * @param featureName the feature's name
+     * @param ids its nodes
+     * @return this builder
+     */
     public Builder feature(String featureName, String... ids) {
       List<Endpoint> members = new ArrayList<>();
       for (String id : ids) members.add(new Endpoint(id, null, here));
@@ -67,6 +111,12 @@ public record ShadeTree(
       return this;
     }
 
+    /**
+     * Names the output node, which a tree with one sink does not need.
+     *
+     * @param id the output node's id
+     * @return this builder
+     */
     public Builder output(String id) {
       output = new Endpoint(id, null, here);
       return this;
@@ -79,7 +129,11 @@ public record ShadeTree(
           : new Endpoint(text.substring(0, dot), text.substring(dot + 1), here);
     }
 
-    /** The tree; throws IllegalArgumentException listing every structural problem. */
+    /**
+     * The tree; throws IllegalArgumentException listing every structural problem.
+     *
+     * @return the tree, structurally sound
+     */
     public ShadeTree build() {
       ShadeTree tree = new ShadeTree(name, "<builder>", nodes, arrows, features, output);
       Diagnostics diagnostics = new Diagnostics();

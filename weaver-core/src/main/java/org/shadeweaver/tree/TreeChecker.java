@@ -32,7 +32,13 @@ public final class TreeChecker {
 
   private TreeChecker() {}
 
-  /** Checks names within the tree; returns the output node id, or null when there is none. */
+  /**
+   * Checks names within the tree; returns the output node id, or null when there is none.
+   *
+   * @param tree the tree to check
+   * @param diagnostics where problems are reported
+   * @return the output node's id, or null
+   */
   public static String checkStructure(ShadeTree tree, Diagnostics diagnostics) {
     Position top = new Position(tree.path() == null ? "<tree>" : tree.path(), 1, 1);
     checkText(tree, top, diagnostics);
@@ -302,6 +308,10 @@ public final class TreeChecker {
    * Checks atoms and pinned ports against the library: every atom exists and belongs to the
    * fragment stage (a tree is the fragment stage), and an {@code @unscoped} atom, whose locals live
    * in main's scope, is used by one node only.
+   *
+   * @param tree a tree whose structure was checked
+   * @param library the atoms the tree's nodes name
+   * @param diagnostics where problems are reported
    */
   public static void checkAtoms(ShadeTree tree, AtomLibrary library, Diagnostics diagnostics) {
     Map<String, Atom> atomOf = new HashMap<>();

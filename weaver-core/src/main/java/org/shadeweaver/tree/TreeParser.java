@@ -57,10 +57,21 @@ public final class TreeParser {
   private static final int MEMBERS = 3;
   private TreeLexer tokens;
 
+  /**
+   * A parser whose imports resolve relative to the importing file.
+   *
+   * @param diagnostics where every problem of the tree and its imports is reported
+   */
   public TreeParser(Diagnostics diagnostics) {
     this(diagnostics, ImportPolicy.relative());
   }
 
+  /**
+   * A parser whose imports {@code policy} resolves.
+   *
+   * @param diagnostics where every problem of the tree and its imports is reported
+   * @param policy where imports may come from, or null for {@link ImportPolicy#relative()}
+   */
   public TreeParser(Diagnostics diagnostics, ImportPolicy policy) {
     this.diagnostics = diagnostics;
     this.policy = policy == null ? ImportPolicy.relative() : policy;
@@ -86,7 +97,12 @@ public final class TreeParser {
     final Map<String, Position> prefixes = new HashMap<>();
   }
 
-  /** The parsed tree (possibly partial: check diagnostics for errors). */
+  /**
+   * The parsed tree (possibly partial: check diagnostics for errors).
+   *
+   * @param file the tree file
+   * @return the tree, never null
+   */
   public ShadeTree parse(SourceFile file) {
     Path self = absolute(file.path());
     if (self != null) importing.add(self);

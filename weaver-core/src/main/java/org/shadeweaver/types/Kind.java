@@ -31,20 +31,30 @@ public final class Kind {
     this.storageByCode = Map.copyOf(storageByCode);
   }
 
+  /** {@return the kind's name as the registry declares it, such as {@code VEC3}} */
   public String name() {
     return name;
   }
 
+  /** {@return the family whose axes the kind shares, such as {@code VEC} for every vector kind} */
   public String family() {
     return family;
   }
 
-  /** True for a wildcard kind such as {@code VEC_}, which covers every kind of its family. */
+  /**
+   * True for a wildcard kind such as {@code VEC_}, which covers every kind of its family.
+   *
+   * @return whether this kind is its family's wildcard
+   */
   public boolean isAny() {
     return any;
   }
 
-  /** True for samplers: GLSL cannot hold them in local variables, so links substitute names. */
+  /**
+   * True for samplers: GLSL cannot hold them in local variables, so links substitute names.
+   *
+   * @return whether values of this kind are opaque
+   */
   public boolean isOpaque() {
     return opaque;
   }
@@ -52,6 +62,9 @@ public final class Kind {
   /**
    * The GLSL storage type for a type of this kind with the given codes, or null when it has none (a
    * wildcard kind). A code with its own storage ({@code I} gives {@code ivec3}) wins.
+   *
+   * @param codes a type's slots, in axis order, wildcards as null
+   * @return the GLSL type name, or null
    */
   public String storage(List<String> codes) {
     for (String code : codes) {
@@ -60,7 +73,11 @@ public final class Kind {
     return storage;
   }
 
-  /** The spelling in type names: {@code VEC_} for the wildcard vector kind. */
+  /**
+   * The spelling in type names: {@code VEC_} for the wildcard vector kind.
+   *
+   * @return the name as written in type names
+   */
   public String spelling() {
     return name;
   }

@@ -29,22 +29,31 @@ public final class SemanticType {
     this.spelling = spell();
   }
 
+  /** {@return the kind, the first part of the type's name} */
   public Kind kind() {
     return kind;
   }
 
+  /** {@return the axes of the kind's family, in registry order, one per slot} */
   public List<Axis> axes() {
     return axes;
   }
 
   /**
    * One entry per axis, in registry order: a code, {@code null} for a wildcard, or {@code $var}.
+   *
+   * @return the slots
    */
   public List<String> slots() {
     return slots;
   }
 
-  /** The code on the named axis, or null for a wildcard (or an axis this kind lacks). */
+  /**
+   * The code on the named axis, or null for a wildcard (or an axis this kind lacks).
+   *
+   * @param axis an axis name, such as {@code basis}
+   * @return the code, or null
+   */
   public String code(String axis) {
     int i = axisIndex(axis);
     return i < 0 ? null : slots.get(i);
@@ -55,10 +64,17 @@ public final class SemanticType {
     return -1;
   }
 
+  /**
+   * {@return whether values of this type are opaque (samplers), so links substitute names instead
+   * of assigning}
+   */
   public boolean isOpaque() {
     return kind.isOpaque();
   }
 
+  /**
+   * {@return whether a slot holds a type variable, left for space inference or a demand to bind}
+   */
   public boolean hasVariables() {
     return hasVariables;
   }
@@ -67,7 +83,11 @@ public final class SemanticType {
     return slot != null && slot.startsWith("$");
   }
 
-  /** The GLSL storage type ({@code vec3}, {@code samplerCube}), or null when it has none. */
+  /**
+   * The GLSL storage type ({@code vec3}, {@code samplerCube}), or null when it has none.
+   *
+   * @return the GLSL type name, or null
+   */
   public String storage() {
     return kind.storage(slots);
   }
@@ -77,6 +97,9 @@ public final class SemanticType {
    * other}'s kind is its family's wildcard) and every concrete slot of {@code other} holds the same
    * code here. A variable in {@code other} accepts anything; a variable here is treated as a
    * wildcard.
+   *
+   * @param other the type a value is wanted at
+   * @return whether a value of this type can stand there without a coercion
    */
   public boolean isCoveredBy(SemanticType other) {
     if (kind != other.kind && !(other.kind.isAny() && kind.family().equals(other.kind.family()))) {
@@ -94,6 +117,9 @@ public final class SemanticType {
   /**
    * The variable bindings that make this type covered by {@code other}, treating this type's
    * variables as unknowns; null when no binding does. Empty when it is covered as it is.
+   *
+   * @param other the type a value is wanted at
+   * @return the bindings, variable to code, or null
    */
   public Map<String, String> bindingsToBeCoveredBy(SemanticType other) {
     if (!hasVariables()) return isCoveredBy(other) ? Map.of() : null;
@@ -112,7 +138,12 @@ public final class SemanticType {
     return candidate.isCoveredBy(other) ? Map.copyOf(bindings) : null;
   }
 
-  /** This type with variables replaced by their bindings; unbound ones stay. */
+  /**
+   * This type with variables replaced by their bindings; unbound ones stay.
+   *
+   * @param bindings variable ({@code $s}) to code
+   * @return the bound type
+   */
   public SemanticType bind(Map<String, String> bindings) {
     if (bindings.isEmpty() || !hasVariables()) return this;
     List<String> out = new ArrayList<>(slots);
@@ -123,7 +154,11 @@ public final class SemanticType {
     return new SemanticType(kind, axes, out);
   }
 
-  /** This type with any remaining variables turned into wildcards. */
+  /**
+   * This type with any remaining variables turned into wildcards.
+   *
+   * @return a type without variables
+   */
   public SemanticType withoutVariables() {
     if (!hasVariables()) return this;
     List<String> out = new ArrayList<>(slots);
@@ -131,12 +166,23 @@ public final class SemanticType {
     return new SemanticType(kind, axes, out);
   }
 
-  /** A copy with another kind of the same family (used when a coercion carries the dimension). */
+  /**
+   * A copy with another kind of the same family (used when a coercion carries the dimension).
+   *
+   * @param other a kind of this type's family
+   * @return the same slots under the other kind
+   */
   public SemanticType withKind(Kind other) {
     return new SemanticType(other, axes, slots);
   }
 
-  /** A copy with one slot replaced; {@code code} null makes it a wildcard. */
+  /**
+   * A copy with one slot replaced; {@code code} null makes it a wildcard.
+   *
+   * @param axis the axis to change; a kind without it returns this type
+   * @param code the new code, or null for a wildcard
+   * @return the changed type
+   */
   public SemanticType with(String axis, String code) {
     int i = axisIndex(axis);
     if (i < 0) return this;

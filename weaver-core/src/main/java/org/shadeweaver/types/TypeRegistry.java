@@ -33,7 +33,16 @@ public final class TypeRegistry {
   private final Map<String, SemanticType> parsed = new java.util.concurrent.ConcurrentHashMap<>();
   private final List<String> droppedByInterpolation = new ArrayList<>();
 
-  /** Reads registry text, reporting malformed lines; returns this registry, extended. */
+  /** An empty registry, which knows no types until {@link #read} gives it registry files. */
+  public TypeRegistry() {}
+
+  /**
+   * Reads registry text, reporting malformed lines; returns this registry, extended.
+   *
+   * @param file a registry file
+   * @param diagnostics where malformed lines are reported
+   * @return this registry
+   */
   public TypeRegistry read(SourceFile file, Diagnostics diagnostics) {
     diagnostics.register(file);
     List<String> lines = file.lines();
@@ -181,6 +190,9 @@ public final class TypeRegistry {
    * The type a varying of type {@code type} has when it reaches the fragment stage: interpolation
    * does not keep unit length (space-free paper, section 2.2), so the registry's {@code
    * interpolation-drops} axes become wildcards.
+   *
+   * @param type the type a vertex stage writes
+   * @return the type the fragment stage reads
    */
   public SemanticType afterInterpolation(SemanticType type) {
     SemanticType out = type;
@@ -188,17 +200,32 @@ public final class TypeRegistry {
     return out;
   }
 
-  /** A cheap test that an identifier might be a type name: its first part names a kind. */
+  /**
+   * A cheap test that an identifier might be a type name: its first part names a kind.
+   *
+   * @param identifier any identifier of atom code
+   * @return whether it might name a semantic type
+   */
   public boolean looksLikeType(String identifier) {
     int underscore = identifier.indexOf('_');
     String head = underscore < 0 ? identifier : identifier.substring(0, underscore);
     return kinds.containsKey(head) || kinds.containsKey(head + "_") || aliases.containsKey(head);
   }
 
+  /**
+   * {@return the kind of that name, or null when the registry declares none}
+   *
+   * @param name a kind's name, such as {@code VEC3} or {@code VEC_}
+   */
   public Kind kind(String name) {
     return kinds.get(name);
   }
 
+  /**
+   * {@return the axes of a family, in registry order, or none for a family without axes}
+   *
+   * @param family a family's name, such as {@code VEC}
+   */
   public List<Axis> axes(String family) {
     return axesByFamily.getOrDefault(family, List.of());
   }
@@ -207,6 +234,11 @@ public final class TypeRegistry {
    * Parses a type name such as {@code VEC3_U_W_NOR_F}, {@code VEC3__T__} or {@code VEC3_W_VEC_}:
    * the kind, then codes in any order, empty slots ignored. Reports problems at {@code at} (the
    * position of the name's first character) and returns null.
+   *
+   * @param text the type's name as written
+   * @param at where the name starts, or null for a synthetic position
+   * @param diagnostics where problems are reported, or null to drop them
+   * @return the type, or null when the name is malformed
    */
   public SemanticType parse(String text, Position at, Diagnostics diagnostics) {
     if (at == null) at = Position.synthetic("type");
@@ -220,7 +252,12 @@ public final class TypeRegistry {
     return type;
   }
 
-  /** Parses a name that must be valid (standard library code, tests); throws otherwise. */
+  /**
+   * Parses a name that must be valid (standard library code, tests); throws otherwise.
+   *
+   * @param text a type name known to be valid
+   * @return the type
+   */
   public SemanticType parse(String text) {
     Diagnostics d = new Diagnostics();
     SemanticType t = parse(text, Position.synthetic("type"), d);

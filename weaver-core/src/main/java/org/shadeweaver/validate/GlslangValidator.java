@@ -17,8 +17,15 @@ import org.shadeweaver.emit.Profile;
  * legal code, so a rejection is a weaver bug, not a user error.
  */
 public final class GlslangValidator {
-  /** The outcome of one run. */
+  /**
+   * The outcome of one run.
+   *
+   * @param status accepted, rejected, or the tool missing
+   * @param output what glslang printed, which says why it rejected the code
+   * @param spirv the SPIR-V glslang made, when asked for and accepted; else null
+   */
   public record Result(Status status, String output, byte[] spirv) {
+    /** {@return whether glslang accepted the code} */
     public boolean accepted() {
       return status == Status.ACCEPTED;
     }
@@ -26,8 +33,11 @@ public final class GlslangValidator {
 
   /** Accepted, rejected, or the tool could not be run. */
   public enum Status {
+    /** glslang compiled the code. */
     ACCEPTED,
+    /** glslang rejected the code; the output says why. */
     REJECTED,
+    /** glslang could not be run. */
     TOOL_MISSING
   }
 
@@ -44,16 +54,34 @@ public final class GlslangValidator {
             System.getenv().getOrDefault("GLSLANG_VALIDATOR", "glslangValidator")));
   }
 
+  /**
+   * A validator that runs {@code executable}, a path or a name on the {@code PATH}.
+   *
+   * @param executable glslangValidator's path or name
+   */
   public GlslangValidator(String executable) {
     this.executable = executable;
   }
 
-  /** Validates fragment-stage {@code glsl} for {@code profile}. */
+  /**
+   * Validates fragment-stage {@code glsl} for {@code profile}.
+   *
+   * @param glsl the shader's text
+   * @param profile the target dialect
+   * @return the outcome
+   */
   public Result validate(String glsl, Profile profile) {
     return validate(glsl, profile, org.shadeweaver.atoms.Stage.FRAGMENT);
   }
 
-  /** Validates {@code glsl} of the given stage for {@code profile}. */
+  /**
+   * Validates {@code glsl} of the given stage for {@code profile}.
+   *
+   * @param glsl the shader's text
+   * @param profile the target dialect
+   * @param stage the stage the text is
+   * @return the outcome
+   */
   public Result validate(String glsl, Profile profile, org.shadeweaver.atoms.Stage stage) {
     return validate(glsl, profile.validatorArguments(stage), profile.usesBlocks());
   }
@@ -61,6 +89,10 @@ public final class GlslangValidator {
   /**
    * Compiles Vulkan GLSL of the given stage and returns glslang's reflection of what it reads, or
    * null when it does not compile (the result's output says why).
+   *
+   * @param glsl the shader's text, a Vulkan profile's
+   * @param stage the stage the text is
+   * @return the reflection, or null
    */
   public Reflection reflect(String glsl, org.shadeweaver.atoms.Stage stage) {
     String s = stage == org.shadeweaver.atoms.Stage.VERTEX ? "vert" : "frag";
@@ -71,6 +103,11 @@ public final class GlslangValidator {
   /**
    * Validates {@code glsl} with explicit arguments before the file name (such as {@code -S vert});
    * with {@code spirv}, also returns the SPIR-V glslang made.
+   *
+   * @param glsl the shader's text
+   * @param arguments glslang's arguments before the file name
+   * @param spirv whether to return the SPIR-V
+   * @return the outcome
    */
   public Result validate(String glsl, List<String> arguments, boolean spirv) {
     Path dir = null;

@@ -21,6 +21,15 @@ public final class FragmentStage {
    * varying is read at the type its vertex atom writes, without unit length after interpolation
    * unless {@code renormalize} is false (weave --skip-renormalization). {@code spaces} binds the
    * type variables of space-free nodes (tree id to bindings).
+   *
+   * @param tree the tree
+   * @param sorted the nodes the output depends on, in topological order
+   * @param library the atoms, variants resolved from it
+   * @param terminal the fragment terminal
+   * @param variants the variant names the weave asks for
+   * @param renormalize whether unit varyings are renormalized after interpolation
+   * @param spaces tree id to the bindings of its type variables
+   * @return the fragment stage's spec
    */
   public static StageSpec spec(
       ShadeTree tree,

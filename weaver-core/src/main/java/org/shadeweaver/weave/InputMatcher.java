@@ -327,7 +327,12 @@ public final class InputMatcher {
         existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0);
   }
 
-  /** True when no step of the path reads a global that varies over the mesh (a tangent frame). */
+  /**
+   * True when no step of the path reads a global that varies over the mesh (a tangent frame).
+   *
+   * @param path a coercion path
+   * @return whether the host can compute it once per model
+   */
   public static boolean isHostComputable(CoercionPath path) {
     for (CoercionPath.Step s : path.steps()) {
       for (Global g : s.coercion().globals()) if (g.kind() != GlobalKind.UNIFORM) return false;

@@ -13,19 +13,40 @@ public final class NameAllocator {
   private final Set<String> reserved;
   private final Set<String> taken = new HashSet<>();
 
+  /**
+   * An allocator with nothing taken yet that never gives out a {@code reserved} name.
+   *
+   * @param reserved the names no identifier may take: keywords, built-ins, the profile's own
+   */
   public NameAllocator(Set<String> reserved) {
     this.reserved = reserved;
   }
 
+  /**
+   * {@return whether no generated identifier may take {@code name}: a reserved word, a {@code gl_}
+   * name or one with {@code __}}
+   *
+   * @param name an identifier
+   */
   public boolean isReserved(String name) {
     return reserved.contains(name) || name.startsWith("gl_") || name.contains("__");
   }
 
+  /**
+   * {@return whether {@code name} is neither taken nor reserved}
+   *
+   * @param name an identifier
+   */
   public boolean isFree(String name) {
     return !taken.contains(name) && !isReserved(name);
   }
 
-  /** Marks a name as used (a global, a kept param); returns false if it already was. */
+  /**
+   * Marks a name as used (a global, a kept param); returns false if it already was.
+   *
+   * @param name the name to claim
+   * @return true when it was free
+   */
   public boolean claim(String name) {
     return taken.add(name);
   }
@@ -35,6 +56,12 @@ public final class NameAllocator {
    * with the tag appended, then a counter. A suffixed name is never one of {@code avoid} (the
    * identifiers of the body the name will live in, where it would clash with a local). The stem is
    * first made unreserved ({@link #stem}), so the counter always reaches a free name.
+   *
+   * @param suggestion the name wanted, such as a port's
+   * @param tag the suffix a clash gets, such as a node id
+   * @param keepIfFree whether the suggestion itself may be given out
+   * @param avoid names a suffixed name must not take
+   * @return the new name, claimed
    */
   public String newName(String suggestion, String tag, boolean keepIfFree, Set<String> avoid) {
     if (keepIfFree && isFree(suggestion)) {

@@ -37,13 +37,26 @@ public record PerVertexSplit(
     List<StageSpec.StageNode> vertexNodes,
     List<Arrow> vertexArrows,
     Set<String> varyings) {
+  /**
+   * Copies the collections.
+   *
+   * @param fragment the fragment spec with readers in place of the moved nodes
+   * @param vertexNodes the moved nodes
+   * @param vertexArrows the arrows between those
+   * @param varyings the varyings the moved nodes write
+   */
   public PerVertexSplit {
     vertexNodes = List.copyOf(vertexNodes);
     vertexArrows = List.copyOf(vertexArrows);
     varyings = Set.copyOf(varyings);
   }
 
-  /** Nothing moved. */
+  /**
+   * Nothing moved.
+   *
+   * @param fragment the fragment spec
+   * @return a split that moves nothing
+   */
   public static PerVertexSplit none(StageSpec fragment) {
     return new PerVertexSplit(fragment, List.of(), List.of(), Set.of());
   }
@@ -52,6 +65,13 @@ public record PerVertexSplit(
    * Moves the nodes of {@code moved} (tree ids) of a fragment spec whose variables are bound.
    * {@code conversions} names, per moved node, the spaces its results are also taken to in the
    * vertex stage before interpolation (for consumers there), each in a varying of its own.
+   *
+   * @param fragment the fragment spec, variables bound
+   * @param moved the tree ids to move
+   * @param conversions tree id to the spaces its results are also taken to per vertex
+   * @param library the atoms
+   * @param variants the variant names the weave asks for
+   * @return the split
    */
   public static PerVertexSplit of(
       StageSpec fragment,

@@ -19,7 +19,13 @@ import org.shadeweaver.atoms.Routine;
 public final class Renamer {
   private Renamer() {}
 
-  /** Claims globals and routines, then names the ports of {@code nodes} (tree nodes, in order). */
+  /**
+   * Claims globals and routines, then names the ports of {@code nodes} (tree nodes, in order).
+   *
+   * @param nodes the tree's nodes, in order
+   * @param library the atoms, whose globals and routines keep their names
+   * @param names the stage's allocator
+   */
   public static void rename(List<ProgramNode> nodes, AtomLibrary library, NameAllocator names) {
     for (Atom a : library.atoms()) for (Global g : a.globals()) names.claim(g.name());
     for (Routine r : library.routines()) names.claim(r.name());

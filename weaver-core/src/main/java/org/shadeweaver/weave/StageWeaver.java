@@ -19,7 +19,13 @@ public final class StageWeaver {
   private final CoercionSearch fragmentSearch;
   private final CoercionSearch vertexSearch;
 
-  /** A weaver of stages with each stage's coercion search. */
+  /**
+   * A weaver of stages with each stage's coercion search.
+   *
+   * @param library the atoms
+   * @param fragmentSearch the fragment stage's coercion search
+   * @param vertexSearch the vertex stage's coercion search
+   */
   public StageWeaver(
       AtomLibrary library, CoercionSearch fragmentSearch, CoercionSearch vertexSearch) {
     this.library = library;
@@ -27,7 +33,14 @@ public final class StageWeaver {
     this.vertexSearch = vertexSearch;
   }
 
-  /** The woven stage, or null after reporting errors. */
+  /**
+   * The woven stage, or null after reporting errors.
+   *
+   * @param spec what to weave
+   * @param names the allocator of the stage's identifiers
+   * @param diagnostics where a param nothing feeds is reported
+   * @return the woven stage, or null
+   */
   public WovenProgram weave(StageSpec spec, NameAllocator names, Diagnostics diagnostics) {
     List<ProgramNode> nodes = instantiate(spec);
     Renamer.rename(nodes.subList(0, nodes.size() - 1), library, names);

@@ -23,6 +23,11 @@ public final class TopologicalSorter {
 
   /**
    * The nodes the output depends on, the output last (the tree is acyclic: TreeChecker says so).
+   *
+   * @param tree an acyclic tree
+   * @param outputId the output node's id
+   * @param diagnostics where nodes the output does not depend on are reported
+   * @return the nodes in topological order
    */
   public static List<TreeNode> sort(ShadeTree tree, String outputId, Diagnostics diagnostics) {
     List<TreeNode> nodes = tree.nodes();

@@ -36,7 +36,17 @@ public final class VertexStage {
 
   private VertexStage() {}
 
-  /** The spec, or null after reporting a varying no vertex atom provides. */
+  /**
+   * The spec, or null after reporting a varying no vertex atom provides.
+   *
+   * @param fragment the woven fragment stage, whose varyings the vertex stage writes
+   * @param library the atoms, for the varyings' providers
+   * @param terminal the vertex terminal, which takes the clip-space position
+   * @param variants the variant names the weave asks for
+   * @param moved the nodes space inference moved to the vertex stage
+   * @param diagnostics where a varying without a provider is reported
+   * @return the vertex stage's spec, or null
+   */
   public static StageSpec spec(
       WovenProgram fragment,
       AtomLibrary library,
@@ -97,7 +107,12 @@ public final class VertexStage {
         moved.fragment().hoistUniforms());
   }
 
-  /** Reports every attribute the woven vertex stage reads that the mesh layout lacks. */
+  /**
+   * Reports every attribute the woven vertex stage reads that the mesh layout lacks.
+   *
+   * @param vertex the woven vertex stage
+   * @param diagnostics where a missing attribute is reported
+   */
   public static void checkAttributes(WovenProgram vertex, Diagnostics diagnostics) {
     for (WovenGlobal g : vertex.reads()) {
       if (g.kind() != GlobalKind.ATTRIBUTE || Profile.MESH_ATTRIBUTES.containsKey(g.name())) {
@@ -118,6 +133,11 @@ public final class VertexStage {
    * The coercions a stage may use, with the given variants: none that reads a global its stage
    * lacks (attributes in the fragment stage, varyings in the vertex stage); in the vertex stage,
    * each coercion's {@link #VARIANT} variant where it has one.
+   *
+   * @param library the atoms
+   * @param variants the variant names the weave asks for
+   * @param stage the stage the coercions run in
+   * @return the coercions, cost then name order
    */
   public static List<Atom> coercions(AtomLibrary library, List<String> variants, Stage stage) {
     List<String> asked = new ArrayList<>();
@@ -134,6 +154,11 @@ public final class VertexStage {
   /**
    * The vertex-stage atom that writes {@code varying}: the first (load order) with a return of that
    * name, or its variant when one of {@code variants} exists; null when none does.
+   *
+   * @param library the atoms
+   * @param varying the varying's name
+   * @param variants the variant names the weave asks for
+   * @return the provider, or null
    */
   public static Atom provider(AtomLibrary library, String varying, List<String> variants) {
     Atom a = library.vertexProvider(varying);
@@ -143,6 +168,11 @@ public final class VertexStage {
   /**
    * The type a varying leaves the vertex stage with: its provider's return type when that is more
    * specific than the varying's declared type (a unit vector), else the declared type.
+   *
+   * @param library the atoms
+   * @param varying the varying as a fragment atom declares it
+   * @param variants the variant names the weave asks for
+   * @return the type the vertex stage writes it with
    */
   public static SemanticType writtenType(
       AtomLibrary library, Global varying, List<String> variants) {

@@ -97,7 +97,7 @@ public class SpaceInferenceBenchmark {
 
   @Benchmark
   public SpaceInference.Plan search() {
-    return inference.plan(spec.nodes(), spec.arrows());
+    return inference.plan(spec.spaceNodes(), spec.arrows());
   }
 
   @Benchmark
