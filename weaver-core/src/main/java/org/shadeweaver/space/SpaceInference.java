@@ -21,6 +21,7 @@ import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.tree.Arrow;
 import org.shadeweaver.types.SemanticType;
 import org.shadeweaver.weave.InputMatcher;
+import org.shadeweaver.weave.StageSpec;
 import org.shadeweaver.weave.VertexStage;
 
 /**
@@ -157,16 +158,17 @@ public final class SpaceInference {
   /**
    * The plan for the nodes of a fragment spec (its nodes in topological order, its arrows).
    *
-   * @param nodes the stage's nodes, in topological order (the terminal last)
+   * @param spaceNodes the stage's nodes, in topological order (the terminal last)
    * @param allArrows the arrows between them
    * @return the spaces chosen, their cost and the runner-up's
    */
-  public Plan plan(List<SpaceNode> nodes, List<Arrow> allArrows) {
+  public Plan plan(List<SpaceNode> spaceNodes, List<Arrow> allArrows) {
+    List<StageSpec.StageNode> nodes = stageNodes(spaceNodes);
     Arrows arrows = new Arrows(allArrows);
     Map<String, Integer> variable = new LinkedHashMap<>();
     List<List<String>> domains = new ArrayList<>();
-    Map<String, SpaceNode> byId = new HashMap<>();
-    for (SpaceNode n : nodes) {
+    Map<String, StageSpec.StageNode> byId = new HashMap<>();
+    for (StageSpec.StageNode n : nodes) {
       byId.put(n.treeNode().id(), n);
       if (variables(n.atom()).isEmpty()) continue;
       variable.put(n.treeNode().id(), domains.size());
@@ -177,7 +179,7 @@ public final class SpaceInference {
     Set<String> perVertex = perVertex(nodes, variable.keySet(), byId, arrows);
     List<Factor> factors = new ArrayList<>();
     Map<String, Map<Integer, Function<String, Cost>>> shared = new LinkedHashMap<>();
-    for (SpaceNode n : nodes) {
+    for (StageSpec.StageNode n : nodes) {
       Integer x = variable.get(n.treeNode().id());
       if (x != null) {
         addNodeFactors(n, x, domains, variable, byId, arrows, perVertex, shared, factors);
@@ -267,9 +269,12 @@ public final class SpaceInference {
    * them; topological order lets a node follow its parents.
    */
   private Set<String> perVertex(
-      List<SpaceNode> nodes, Set<String> free, Map<String, SpaceNode> byId, Arrows arrows) {
+      List<StageSpec.StageNode> nodes,
+      Set<String> free,
+      Map<String, StageSpec.StageNode> byId,
+      Arrows arrows) {
     Set<String> out = new java.util.LinkedHashSet<>();
-    for (SpaceNode n : nodes) {
+    for (StageSpec.StageNode n : nodes) {
       String id = n.treeNode().id();
       if (!free.contains(id) || n.atom().operation() != Operation.DEPENDENT) continue;
       boolean movable = true;
@@ -288,11 +293,11 @@ public final class SpaceInference {
 
   /** The factors of one space-free node: its inputs, and its results for fixed-space children. */
   private void addNodeFactors(
-      SpaceNode n,
+      StageSpec.StageNode n,
       int x,
       List<List<String>> domains,
       Map<String, Integer> variable,
-      Map<String, SpaceNode> byId,
+      Map<String, StageSpec.StageNode> byId,
       Arrows arrows,
       Set<String> perVertex,
       Map<String, Map<Integer, Function<String, Cost>>> shared,
@@ -366,9 +371,10 @@ public final class SpaceInference {
   /**
    * Where an input's value comes from, as matching will find it: a parent's output or a default.
    */
-  private record Source(SpaceNode parent, SemanticType type, Global global) {}
+  private record Source(StageSpec.StageNode parent, SemanticType type, Global global) {}
 
-  private Source source(SpaceNode n, Port p, Map<String, SpaceNode> byId, Arrows arrows) {
+  private Source source(
+      StageSpec.StageNode n, Port p, Map<String, StageSpec.StageNode> byId, Arrows arrows) {
     List<Arrow> into = arrows.into(n.treeNode().id());
     boolean pinned = into.stream().anyMatch(a -> p.name().equals(a.to().port()));
     Source best = null;
@@ -376,7 +382,7 @@ public final class SpaceInference {
     SemanticType want = p.type().withoutVariables();
     for (Arrow a : into) {
       if (pinned ? !p.name().equals(a.to().port()) : a.to().port() != null) continue;
-      SpaceNode parent = byId.get(a.from().node());
+      StageSpec.StageNode parent = byId.get(a.from().node());
       if (parent == null) continue;
       for (Port o : parent.atom().returns()) {
         if (a.from().port() != null && !a.from().port().equals(o.name())) continue;
@@ -423,22 +429,23 @@ public final class SpaceInference {
    * For the chosen spaces: each per-vertex node's results to take to another space in the vertex
    * stage before interpolation (tree id to spaces), where that is what the cost chose.
    *
-   * @param nodes the stage's nodes
+   * @param spaceNodes the stage's nodes
    * @param allArrows the arrows between them
    * @param chosen tree id to the basis code chosen
    * @param perVertex the space-free nodes moved to the vertex stage
    * @return tree id to the spaces its results are taken to before interpolation
    */
   public Map<String, Set<String>> conversions(
-      List<SpaceNode> nodes,
+      List<SpaceNode> spaceNodes,
       List<Arrow> allArrows,
       Map<String, String> chosen,
       Set<String> perVertex) {
+    List<StageSpec.StageNode> nodes = stageNodes(spaceNodes);
     Arrows arrows = new Arrows(allArrows);
-    Map<String, SpaceNode> byId = new HashMap<>();
-    for (SpaceNode n : nodes) byId.put(n.treeNode().id(), n);
+    Map<String, StageSpec.StageNode> byId = new HashMap<>();
+    for (StageSpec.StageNode n : nodes) byId.put(n.treeNode().id(), n);
     Map<String, Set<String>> out = new LinkedHashMap<>();
-    for (SpaceNode n : nodes) {
+    for (StageSpec.StageNode n : nodes) {
       String space = chosen.get(n.treeNode().id());
       if (space == null || perVertex.contains(n.treeNode().id())) continue;
       for (Port p : n.atom().params()) {
@@ -570,15 +577,15 @@ public final class SpaceInference {
 
   /** What the node's variable-typed results cost to bring to its fixed-space children. */
   private Cost[] childrenCost(
-      SpaceNode n,
+      StageSpec.StageNode n,
       List<String> mine,
       Map<String, Integer> variable,
-      Map<String, SpaceNode> byId,
+      Map<String, StageSpec.StageNode> byId,
       Arrows arrows,
       boolean vertex) {
     Cost[] table = null;
     for (Arrow a : arrows.outOf(n.treeNode().id())) {
-      SpaceNode child = byId.get(a.to().node());
+      StageSpec.StageNode child = byId.get(a.to().node());
       if (child == null || variable.containsKey(child.treeNode().id())) continue;
       Port bestIn = null;
       Port bestOut = null;
@@ -665,6 +672,17 @@ public final class SpaceInference {
       if (s != null && n.atom().operation() == Operation.METRIC)
         out.addAll(spaces.assumptionsFor(s));
     }
+    return out;
+  }
+
+  /**
+   * The nodes as the inference's own methods read them: only the tree node and the atom matter
+   * here, so features, bindings and writes are left empty.
+   */
+  private static List<StageSpec.StageNode> stageNodes(List<SpaceNode> nodes) {
+    List<StageSpec.StageNode> out = new ArrayList<>(nodes.size());
+    for (SpaceNode n : nodes)
+      out.add(StageSpec.StageNode.of(n.treeNode(), n.atom(), List.of(), Map.of()));
     return out;
   }
 }
