@@ -21,9 +21,17 @@ package org.shadeweaver.render;
 public final class CubeFaces {
   private CubeFaces() {}
 
+  /** The faces' names, in layer order. */
   public static final String[] NAMES = {"+X", "-X", "+Y", "-Y", "+Z", "-Z"};
 
-  /** The face a direction looks up and its (s, t) there: {@code {face, s, t}}. */
+  /**
+   * The face a direction looks up and its (s, t) there: {@code {face, s, t}}.
+   *
+   * @param x the direction's x
+   * @param y the direction's y
+   * @param z the direction's z
+   * @return the face and its (s, t) in [0, 1]
+   */
   public static double[] lookup(double x, double y, double z) {
     double ax = Math.abs(x);
     double ay = Math.abs(y);
@@ -51,7 +59,14 @@ public final class CubeFaces {
     return new double[] {face, (sc / ma + 1) / 2, (tc / ma + 1) / 2};
   }
 
-  /** The (unnormalized) direction through face coordinates (s, t) of {@code face}. */
+  /**
+   * The (unnormalized) direction through face coordinates (s, t) of {@code face}.
+   *
+   * @param face a face's layer
+   * @param s the face coordinate s, in [0, 1]
+   * @param t the face coordinate t, in [0, 1]
+   * @return the direction
+   */
   public static double[] direction(int face, double s, double t) {
     double sc = 2 * s - 1;
     double tc = 2 * t - 1;

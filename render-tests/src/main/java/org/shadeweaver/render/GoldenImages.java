@@ -13,13 +13,27 @@ import javax.imageio.ImageIO;
  * #TOLERANCE}/255 (Filament's render tests allow 5/255 on 0.1% of pixels).
  */
 public final class GoldenImages {
+  /** The difference, out of 255, a pixel's channel may have without counting as different. */
   public static final int TOLERANCE = 2;
+
+  /** The fraction of pixels that may differ by more than {@link #TOLERANCE}. */
   public static final double MAX_FRACTION = 0.001;
+
+  /** The largest difference, out of 255, any channel may have. */
   public static final int MAX_DIFFERENCE = 16;
 
   private GoldenImages() {}
 
-  /** How two images differ. */
+  /**
+   * How two images differ.
+   *
+   * @param width the images' width
+   * @param height the images' height
+   * @param maxDifference the largest channel difference, out of 255
+   * @param pixelsOverTolerance the pixels with a channel over {@link #TOLERANCE}
+   * @param rmse the root-mean-square channel difference, out of 255
+   * @param sizeMismatch whether the sizes differ, so nothing else was compared
+   */
   public record Difference(
       int width,
       int height,
@@ -27,6 +41,7 @@ public final class GoldenImages {
       long pixelsOverTolerance,
       double rmse,
       boolean sizeMismatch) {
+    /** {@return whether the images match within the tolerances} */
     public boolean matches() {
       return !sizeMismatch
           && maxDifference <= MAX_DIFFERENCE
@@ -48,12 +63,24 @@ public final class GoldenImages {
     }
   }
 
+  /**
+   * {@return the image in a PNG file}
+   *
+   * @param png the file
+   * @throws IOException when it cannot be read or is not an image
+   */
   public static BufferedImage read(Path png) throws IOException {
     BufferedImage image = ImageIO.read(png.toFile());
     if (image == null) throw new IOException("not an image: " + png);
     return image;
   }
 
+  /**
+   * {@return how {@code actual} differs from {@code expected}, channel by channel}
+   *
+   * @param expected the golden
+   * @param actual the render
+   */
   public static Difference compare(BufferedImage expected, BufferedImage actual) {
     int w = expected.getWidth();
     int h = expected.getHeight();
@@ -79,7 +106,13 @@ public final class GoldenImages {
     return new Difference(w, h, max, over, Math.sqrt(sum / (4.0 * w * h)), false);
   }
 
-  /** The difference amplified (x16, clamped) for the report, so small errors are visible. */
+  /**
+   * The difference amplified (x16, clamped) for the report, so small errors are visible.
+   *
+   * @param expected the golden
+   * @param actual the render
+   * @return the amplified difference
+   */
   public static BufferedImage amplified(BufferedImage expected, BufferedImage actual) {
     int w = Math.min(expected.getWidth(), actual.getWidth());
     int h = Math.min(expected.getHeight(), actual.getHeight());

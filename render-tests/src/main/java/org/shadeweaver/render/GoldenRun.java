@@ -22,12 +22,28 @@ import org.shadeweaver.source.Diagnostics;
  * recorded in {@code golden-driver.txt} at the folder's top and printed on a mismatch.
  */
 public final class GoldenRun {
-  /** One tree to check. */
+  /**
+   * One tree to check.
+   *
+   * @param name the tree's name, its path under the folder
+   * @param tree the tree file
+   * @param scene the scene file beside it
+   * @param golden the golden image
+   */
   public record Case(String name, Path tree, Path scene, Path golden) {}
 
-  /** What one case gave. */
+  /**
+   * What one case gave.
+   *
+   * @param c the case
+   * @param difference how the render differs from the golden, or null when it was not compared
+   * @param nonFinite how many floats of the render are NaN or infinite
+   * @param error why the case could not be rendered, or null
+   * @param updated whether the golden was rewritten
+   */
   public record Result(
       Case c, GoldenImages.Difference difference, int nonFinite, String error, boolean updated) {
+    /** {@return whether the case rendered finite values that match its golden, or rewrote it} */
     public boolean passed() {
       return error == null
           && nonFinite == 0
@@ -35,18 +51,33 @@ public final class GoldenRun {
     }
   }
 
-  /** All cases, and the drivers that rendered them and the goldens. */
+  /**
+   * All cases, and the drivers that rendered them and the goldens.
+   *
+   * @param results each case's result, in case order
+   * @param driver the driver that rendered them
+   * @param goldenDriver the driver that rendered the goldens, from {@link #DRIVER_FILE}
+   */
   public record Report(List<Result> results, String driver, String goldenDriver) {
+    /** {@return whether every case passed} */
     public boolean passed() {
       return results.stream().allMatch(Result::passed);
     }
   }
 
+  /** The file at the folder's top that names the driver the goldens were rendered with. */
   public static final String DRIVER_FILE = "golden-driver.txt";
 
   private GoldenRun() {}
 
-  /** Trees under {@code dir} that have a scene (and a golden, unless updating), sorted. */
+  /**
+   * Trees under {@code dir} that have a scene (and a golden, unless updating), sorted.
+   *
+   * @param dir the folder to search
+   * @param update whether a case without a golden is kept, to make one
+   * @return the cases
+   * @throws IOException when the folder cannot be listed
+   */
   public static List<Case> discover(Path dir, boolean update) throws IOException {
     List<Case> cases = new ArrayList<>();
     try (Stream<Path> walk = Files.walk(dir)) {
@@ -61,6 +92,18 @@ public final class GoldenRun {
     return cases;
   }
 
+  /**
+   * Renders every case under {@code dir} and compares it with its golden (or rewrites the golden),
+   * writing an HTML report with the images and their differences.
+   *
+   * @param weaver the weaver, with its atom library
+   * @param dir the folder of trees, scenes and goldens
+   * @param update whether to rewrite the goldens
+   * @param options size, frames, validation and weave options
+   * @param reportDir where the report goes
+   * @return the results
+   * @throws IOException when a file cannot be read or written
+   */
   public static Report run(
       Weaver weaver, Path dir, boolean update, RenderJob.Options options, Path reportDir)
       throws IOException {
@@ -148,7 +191,12 @@ public final class GoldenRun {
     return out.append("</table>\n").toString();
   }
 
-  /** One line per case, for the console and the reports. */
+  /**
+   * One line per case, for the console and the reports.
+   *
+   * @param x a case's result
+   * @return the line
+   */
   public static String summary(Result x) {
     if (x.error() != null) return "error: " + x.error();
     String finite = x.nonFinite() == 0 ? "" : "; " + x.nonFinite() + " non-finite values";

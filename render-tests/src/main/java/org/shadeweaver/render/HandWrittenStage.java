@@ -86,16 +86,25 @@ public final class HandWrittenStage {
     this.io = io;
   }
 
-  /** The source file as read. */
+  /**
+   * The source file as read.
+   *
+   * @return the source
+   */
   public SourceFile source() {
     return source;
   }
 
+  /** {@return a copy of the SPIR-V glslang compiled the stage to} */
   public byte[] spirv() {
     return spirv.clone();
   }
 
-  /** What the stage reads, typed by the library, as {@link RenderInputs#prepare} binds it. */
+  /**
+   * What the stage reads, typed by the library, as {@link RenderInputs#prepare} binds it.
+   *
+   * @return the interface
+   */
   public ShaderInterface shaderInterface() {
     return shaderInterface;
   }
@@ -104,6 +113,12 @@ public final class HandWrittenStage {
    * Reads, compiles and reflects {@code file} as a Vulkan {@code stage}; null after reporting a
    * problem (an unreadable file, glslang's errors at their lines, a layout the harness cannot feed,
    * a uniform that does not fit its library global).
+   *
+   * @param file the GLSL file
+   * @param stage the stage it is
+   * @param library the atoms, whose globals type the uniforms by name
+   * @param diagnostics where problems are reported
+   * @return the compiled stage, or null
    */
   public static HandWrittenStage compile(
       Path file, Stage stage, AtomLibrary library, Diagnostics diagnostics) {
@@ -142,6 +157,11 @@ public final class HandWrittenStage {
   /**
    * Matches the fragment stage's inputs to the vertex stage's outputs by location and type; reports
    * each unmatched input at its declaration. True when all match.
+   *
+   * @param vertex the hand-written vertex stage
+   * @param fragment the hand-written fragment stage
+   * @param diagnostics where unmatched inputs are reported
+   * @return whether every input is matched
    */
   public static boolean checkLinked(
       HandWrittenStage vertex, HandWrittenStage fragment, Diagnostics diagnostics) {

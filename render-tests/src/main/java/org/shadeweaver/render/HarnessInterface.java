@@ -59,9 +59,13 @@ public final class HarnessInterface {
    * The attribute global and its location are weaver-core's {@link Profile#MESH_ATTRIBUTES}.
    */
   public enum Attribute {
+    /** The object-space position. */
     POSITION("position", "aPosition", 3, "position"),
+    /** The unit object-space normal. */
     NORMAL("normal", "aNormal", 3, "unit normal"),
+    /** The unit object-space tangent, its handedness (+1 or -1) in w. */
     TANGENT("tangent", "aTangent", 4, "unit tangent, handedness in w"),
+    /** The texture coordinate. */
     TEXCOORD("texcoord", "aTexCoord", 2, "texture coordinate");
 
     private final String key;
@@ -76,26 +80,45 @@ public final class HarnessInterface {
       this.meaning = meaning;
     }
 
-    /** Its name in the JSON and in messages. */
+    /**
+     * Its name in the JSON and in messages.
+     *
+     * @return the key
+     */
     public String key() {
       return key;
     }
 
-    /** The woven shader's attribute global. */
+    /**
+     * The woven shader's attribute global.
+     *
+     * @return the global's name, such as {@code aPosition}
+     */
     public String global() {
       return global;
     }
 
+    /**
+     * {@return the attribute's location, the same in the mesh layout and the woven vertex shader}
+     */
     public int location() {
       return Profile.MESH_ATTRIBUTES.get(global);
     }
 
-    /** Floats it takes. */
+    /**
+     * Floats it takes.
+     *
+     * @return the number of floats
+     */
     public int components() {
       return components;
     }
 
-    /** Floats before it in a vertex. */
+    /**
+     * Floats before it in a vertex.
+     *
+     * @return the number of floats before it
+     */
     public int offset() {
       int o = 0;
       for (Attribute a : values()) {
@@ -105,27 +128,42 @@ public final class HarnessInterface {
       throw new AssertionError();
     }
 
+    /** {@return the bytes before it in a vertex} */
     public int byteOffset() {
       return offset() * FLOAT_BYTES;
     }
 
-    /** {@code vec3} and so on: what a vertex shader declares at its location. */
+    /**
+     * {@code vec3} and so on: what a vertex shader declares at its location.
+     *
+     * @return the GLSL type
+     */
     public String glslType() {
       return "vec" + components;
     }
 
-    /** The Vulkan vertex attribute format. */
+    /**
+     * The Vulkan vertex attribute format.
+     *
+     * @return the format, such as {@code VK_FORMAT_R32G32B32_SFLOAT}
+     */
     public String vulkanFormat() {
       StringBuilder f = new StringBuilder("VK_FORMAT_");
       for (int i = 0; i < components; i++) f.append("RGBA".charAt(i)).append(8 * FLOAT_BYTES);
       return f.append("_SFLOAT").toString();
     }
 
+    /** {@return what it holds, for the generated files' comments} */
     public String meaning() {
       return meaning;
     }
 
-    /** The attribute at {@code location}, or null. */
+    /**
+     * The attribute at {@code location}, or null.
+     *
+     * @param location a vertex attribute location
+     * @return the attribute, or null
+     */
     public static Attribute at(int location) {
       for (Attribute a : values()) if (a.location() == location) return a;
       return null;
@@ -194,33 +232,58 @@ public final class HarnessInterface {
    *
    * @param key its name in the JSON and the C macros
    * @param payload what follows the header, in words
+   * @param magic the 8-byte magic, NUL padded
+   * @param fields the u32 fields after the magic, in order
    */
   public record Header(String key, String magic, List<String> fields, String payload) {
+    /**
+     * Copies the fields.
+     *
+     * @param key its name in the JSON and the C macros
+     * @param magic the 8-byte magic, NUL padded
+     * @param fields the u32 fields after the magic, in order
+     * @param payload what follows the header, in words
+     */
     public Header {
       fields = List.copyOf(fields);
     }
 
+    /** {@return the magic as the bytes a file starts with} */
     public byte[] magicBytes() {
       return magic.getBytes(StandardCharsets.US_ASCII);
     }
 
+    /** {@return the bytes of the whole header: the magic and the fields} */
     public int headerBytes() {
       return magic.length() + U32_BYTES * fields.size();
     }
 
-    /** The byte offset of {@code field}. */
+    /**
+     * The byte offset of {@code field}.
+     *
+     * @param field one of the header's fields
+     * @return its offset in bytes from the file's start
+     */
     public int offset(String field) {
       int i = fields.indexOf(field);
       if (i < 0) throw new IllegalArgumentException(key + " has no field " + field);
       return magic.length() + U32_BYTES * i;
     }
 
-    /** The magic without its NUL padding, {@code WVMESH1}: what messages call the format. */
+    /**
+     * The magic without its NUL padding, {@code WVMESH1}: what messages call the format.
+     *
+     * @return the format's name
+     */
     public String label() {
       return magic.replace("\0", "");
     }
 
-    /** The magic as messages quote it: a NUL written {@code \0}. */
+    /**
+     * The magic as messages quote it: a NUL written {@code \0}.
+     *
+     * @return the quoted magic
+     */
     public String magicText() {
       return magic.replace("\0", "\\0");
     }
@@ -228,6 +291,10 @@ public final class HarnessInterface {
     /**
      * A little-endian buffer of the header and {@code payloadBytes} more, the header written (one
      * value per field) and the position after it.
+     *
+     * @param payloadBytes the bytes of payload the buffer also holds
+     * @param values one value per field, in order
+     * @return the buffer, positioned after the header
      */
     public ByteBuffer start(int payloadBytes, int... values) {
       if (values.length != fields.size()) {
@@ -240,13 +307,24 @@ public final class HarnessInterface {
       return b;
     }
 
-    /** True when {@code bytes} hold the whole header and start with the magic. */
+    /**
+     * True when {@code bytes} hold the whole header and start with the magic.
+     *
+     * @param bytes a file's content
+     * @return whether it starts with this header
+     */
     public boolean matches(byte[] bytes) {
       return bytes.length >= headerBytes()
           && new String(bytes, 0, magic.length(), StandardCharsets.US_ASCII).equals(magic);
     }
 
-    /** The unsigned value of {@code field} in {@code bytes}. */
+    /**
+     * The unsigned value of {@code field} in {@code bytes}.
+     *
+     * @param bytes a file's content, matching this header
+     * @param field one of the header's fields
+     * @return the field's value
+     */
     public long field(byte[] bytes, String field) {
       return Integer.toUnsignedLong(
           ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN).getInt(offset(field)));
@@ -262,6 +340,7 @@ public final class HarnessInterface {
   /** Layers of a 2D texture and of a cube map (+X, -X, +Y, -Y, +Z, -Z). */
   public static final int TEXTURE_LAYERS_2D = 1;
 
+  /** Layers of a cube map: one per face. */
   public static final int TEXTURE_LAYERS_CUBE = 6;
 
   /** The mesh ({@code --mesh}). */
@@ -288,7 +367,11 @@ public final class HarnessInterface {
           List.of("width", "height"),
           "width*height RGBA float pixels, rows top to bottom");
 
-  /** The binary file headers. */
+  /**
+   * The binary file headers.
+   *
+   * @return the mesh, texture and image headers
+   */
   public static List<Header> headers() {
     return List.of(MESH, TEXTURE, IMAGE);
   }
@@ -297,15 +380,27 @@ public final class HarnessInterface {
    * The timings file ({@code --timings}): a line {@code FRAME N CPU MS GPU MS} per frame (GPU
    * {@code noGpu} when the device has no timestamps), then {@code MEDIAN MS}; {@code decimals}
    * digits after the point.
+   *
+   * @param frame the per-frame line's first word
+   * @param cpu the CPU time's key
+   * @param gpu the GPU time's key
+   * @param noGpu the GPU time printed when the device has no timestamps
+   * @param median the median line's first word
+   * @param decimals the digits after the point
    */
   public record Timings(
       String frame, String cpu, String gpu, String noGpu, String median, int decimals) {
-    /** The median line's start. */
+    /**
+     * The median line's start.
+     *
+     * @return the prefix
+     */
     public String medianPrefix() {
       return median + " ";
     }
   }
 
+  /** The timings file's words, as the harness writes them and the scripts read them. */
   public static final Timings TIMINGS =
       new Timings("frame", "cpu_ms", "gpu_ms", "-1", "median_cpu_ms", 6);
 
@@ -313,8 +408,11 @@ public final class HarnessInterface {
 
   /** The lines weaver-render prints on stdout for its caller, each a prefix and a value. */
   public enum OutputLine {
+    /** The device, its driver and API versions. */
     DEVICE("device: ", "the device, its driver and API versions"),
+    /** The driver's own description, when it gives one. */
     DRIVER_INFO("driver-info: ", "the driver's own description, when it gives one"),
+    /** How many floats of the image are NaN or infinite (a render with any fails). */
     NONFINITE("nonfinite: ", "how many floats of the image are NaN or infinite");
 
     private final String prefix;
@@ -325,11 +423,17 @@ public final class HarnessInterface {
       this.meaning = meaning;
     }
 
+    /** {@return the line's prefix, up to and including its space} */
     public String prefix() {
       return prefix;
     }
 
-    /** The value of this line in {@code output}, or "" when there is none. */
+    /**
+     * The value of this line in {@code output}, or "" when there is none.
+     *
+     * @param output weaver-render's stdout
+     * @return the line's value
+     */
     public String in(String output) {
       for (String l : output.split("\n"))
         if (l.startsWith(prefix)) return l.substring(prefix.length()).strip();
@@ -339,11 +443,17 @@ public final class HarnessInterface {
 
   /** weaver-render's exit codes. */
   public enum ExitCode {
+    /** Rendered and wrote the image. */
     OK(0, "ok"),
+    /** An input file was malformed. */
     INPUT(1, "bad input"),
+    /** The command line was wrong. */
     USAGE(2, "bad usage"),
+    /** A Vulkan call failed. */
     VULKAN(3, "Vulkan failure"),
+    /** A required Vulkan layer or driver is missing. */
     MISSING(4, "missing layer/driver"),
+    /** The validation layers reported a message, which fails the render. */
     VALIDATION(5, "validation messages");
 
     private final int code;
@@ -354,10 +464,12 @@ public final class HarnessInterface {
       this.meaning = meaning;
     }
 
+    /** {@return the process exit code} */
     public int code() {
       return code;
     }
 
+    /** {@return what the code means, for the generated files' comments} */
     public String meaning() {
       return meaning;
     }
@@ -369,7 +481,11 @@ public final class HarnessInterface {
       "GENERATED from render-tests/src/main/java/org/"
           + "shadeweaver/render/HarnessInterface.java: do not edit.";
 
-  /** The C header the harness includes ({@link #HEADER}). */
+  /**
+   * The C header the harness includes ({@link #HEADER}).
+   *
+   * @return the header's text
+   */
   public static String cHeader() {
     StringBuilder h = new StringBuilder();
     h.append(
@@ -572,7 +688,11 @@ public final class HarnessInterface {
     return b.append('"').toString();
   }
 
-  /** The JSON the Python scripts read ({@link #JSON}). */
+  /**
+   * The JSON the Python scripts read ({@link #JSON}).
+   *
+   * @return the JSON text
+   */
   public static String json() {
     StringBuilder j = new StringBuilder("{\n");
     j.append("  \"generated\": ")
@@ -709,20 +829,41 @@ public final class HarnessInterface {
     return b.append('"').toString();
   }
 
-  /** Each generated file (from the repository root) and what it must hold. */
+  /**
+   * Each generated file (from the repository root) and what it must hold.
+   *
+   * @return the header and the JSON, with their content
+   */
   public static List<Generated> generated() {
     return List.of(new Generated(HEADER, cHeader()), new Generated(JSON, json()));
   }
 
-  /** A generated file and its content. */
+  /**
+   * A generated file and its content.
+   *
+   * @param file the file's path from the repository root
+   * @param content what it must hold
+   */
   public record Generated(Path file, String content) {
-    /** Null when {@code file} under {@code root} holds the content, else a diff to make it so. */
+    /**
+     * Null when {@code file} under {@code root} holds the content, else a diff to make it so.
+     *
+     * @param root the repository root
+     * @return the diff, or null when the file is current
+     * @throws IOException when the file cannot be read
+     */
     public String staleness(Path root) throws IOException {
       Path f = root.resolve(file);
       String current = Files.exists(f) ? Files.readString(f, StandardCharsets.UTF_8) : "";
       return current.equals(content) ? null : diff(file.toString(), current, content);
     }
 
+    /**
+     * Writes the content to {@code file} under {@code root}.
+     *
+     * @param root the repository root
+     * @throws IOException when the file cannot be written
+     */
     public void write(Path root) throws IOException {
       Files.writeString(root.resolve(file), content, StandardCharsets.UTF_8);
     }
@@ -775,6 +916,9 @@ public final class HarnessInterface {
   /**
    * {@code --write [ROOT]} rewrites the generated files under the repository root (default: the
    * working directory); {@code --check [ROOT]} prints a diff and exits 1 when either is stale.
+   *
+   * @param args {@code --write} or {@code --check}, then the repository root
+   * @throws IOException when a generated file cannot be read or written
    */
   public static void main(String[] args) throws IOException {
     if (args.length < 1 || args.length > 2 || !Set.of("--write", "--check").contains(args[0])) {

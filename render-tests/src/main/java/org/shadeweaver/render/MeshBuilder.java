@@ -13,7 +13,12 @@ public final class MeshBuilder {
   private int[] indices = new int[64];
   private int indexCount;
 
-  /** The mesh a scene's {@code mesh} statement asks for (built as its {@link MeshKind} says). */
+  /**
+   * The mesh a scene's {@code mesh} statement asks for (built as its {@link MeshKind} says).
+   *
+   * @param spec the scene's mesh statement
+   * @return the mesh
+   */
   public static Mesh of(Scene.MeshSpec spec) {
     return spec.kind().build(spec);
   }
@@ -22,6 +27,11 @@ public final class MeshBuilder {
    * A UV sphere about the origin: u = longitude (0 at +Z, increasing toward +X), v = latitude from
    * the south pole (0) to the north pole (1). The seam column is duplicated; the zero-area
    * triangles at the poles are left out.
+   *
+   * @param radius the sphere's radius
+   * @param segments the columns around the axis
+   * @param rings the rows from pole to pole
+   * @return the mesh
    */
   public static Mesh sphere(double radius, int segments, int rings) {
     MeshBuilder b = new MeshBuilder();
@@ -52,6 +62,12 @@ public final class MeshBuilder {
   /**
    * A torus about the Y axis: u around the axis (0 at +Z, toward +X), v around the tube (0 at the
    * outer equator, then up over the top).
+   *
+   * @param major the distance from the axis to the tube's centre
+   * @param minor the tube's radius
+   * @param segments the columns around the axis
+   * @param rings the rows around the tube
+   * @return the mesh
    */
   public static Mesh torus(double major, double minor, int segments, int rings) {
     MeshBuilder b = new MeshBuilder();
@@ -71,7 +87,13 @@ public final class MeshBuilder {
     return b.build();
   }
 
-  /** A square in the XZ plane facing +Y: u along +X, v along -Z (away from a camera at +Z). */
+  /**
+   * A square in the XZ plane facing +Y: u along +X, v along -Z (away from a camera at +Z).
+   *
+   * @param size the side's length
+   * @param segments the squares along each side
+   * @return the mesh
+   */
   public static Mesh plane(double size, int segments) {
     MeshBuilder b = new MeshBuilder();
     b.face(
@@ -79,7 +101,12 @@ public final class MeshBuilder {
     return b.build();
   }
 
-  /** An axis-aligned cube about the origin, four vertices a face, each face's picture upright. */
+  /**
+   * An axis-aligned cube about the origin, four vertices a face, each face's picture upright.
+   *
+   * @param size the side's length
+   * @return the mesh
+   */
   public static Mesh cube(double size) {
     MeshBuilder b = new MeshBuilder();
     double[][] normals = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};

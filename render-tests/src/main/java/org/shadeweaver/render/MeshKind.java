@@ -15,6 +15,7 @@ import java.util.function.Function;
  * Javadoc is checked against {@link #synopsis()}.
  */
 public enum MeshKind {
+  /** A UV sphere ({@code radius}, {@code segments}, {@code rings}). */
   SPHERE(
       "sphere",
       spec ->
@@ -23,6 +24,7 @@ public enum MeshKind {
       positive("radius", 1),
       count("segments", 64, 3),
       count("rings", 32, 2)),
+  /** A torus about the Y axis ({@code major}, {@code minor}, {@code segments}, {@code rings}). */
   TORUS(
       "torus",
       spec ->
@@ -35,12 +37,15 @@ public enum MeshKind {
       positive("minor", 0.35),
       count("segments", 64, 3),
       count("rings", 32, 3)),
+  /** A square in the XZ plane facing +Y ({@code size}, {@code segments}). */
   PLANE(
       "plane",
       spec -> MeshBuilder.plane(spec.get("size"), (int) spec.get("segments")),
       positive("size", 2),
       count("segments", 1, 1)),
+  /** A cube, four vertices a face ({@code size}). */
   CUBE("cube", spec -> MeshBuilder.cube(spec.get("size")), positive("size", 1)),
+  /** The Utah teapot's Bezier patches, subdivided ({@code subdivisions}, {@code scale}). */
   TEAPOT(
       "teapot",
       spec -> Teapot.mesh((int) spec.get("subdivisions"), spec.get("scale")),
@@ -57,7 +62,11 @@ public enum MeshKind {
     this.parameters = SceneParameter.schema(parameters);
   }
 
-  /** The word after {@code mesh} in a scene file. */
+  /**
+   * The word after {@code mesh} in a scene file.
+   *
+   * @return the keyword
+   */
   public String keyword() {
     return keyword;
   }
@@ -71,20 +80,33 @@ public enum MeshKind {
     return builder.apply(spec);
   }
 
-  /** The statement with every parameter at its default: {@code mesh cube size=1}. */
+  /**
+   * The statement with every parameter at its default: {@code mesh cube size=1}.
+   *
+   * @return the synopsis
+   */
   public String synopsis() {
     StringBuilder out = new StringBuilder("mesh ").append(keyword);
     for (SceneParameter p : parameters.values()) out.append(' ').append(p.synopsis());
     return out.toString();
   }
 
-  /** The kind a scene file names {@code keyword}, or null. */
+  /**
+   * The kind a scene file names {@code keyword}, or null.
+   *
+   * @param keyword a mesh kind's keyword
+   * @return the kind, or null
+   */
   public static MeshKind named(String keyword) {
     for (MeshKind k : values()) if (k.keyword.equals(keyword)) return k;
     return null;
   }
 
-  /** Every keyword, in table order, for messages and documentation. */
+  /**
+   * Every keyword, in table order, for messages and documentation.
+   *
+   * @return the keywords
+   */
   public static List<String> keywords() {
     List<String> out = new ArrayList<>();
     for (MeshKind k : values()) out.add(k.keyword);

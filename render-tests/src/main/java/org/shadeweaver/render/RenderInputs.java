@@ -51,7 +51,13 @@ public final class RenderInputs {
               HarnessInterface.Attribute.POSITION.location(),
               HarnessInterface.Attribute.POSITION.glslType());
 
-  /** One texture the harness binds. */
+  /**
+   * One texture the harness binds.
+   *
+   * @param binding the descriptor binding
+   * @param cube whether it is a cube map
+   * @param file the texture file
+   */
   public record BoundTexture(int binding, boolean cube, Path file) {}
 
   private final Scene scene;
@@ -91,6 +97,13 @@ public final class RenderInputs {
    * <p>The steps: pack each stage's uniform block; bind every sampler to a texture or the shadow
    * pre-pass; report unused scene entries; compile the shadow pre-pass when a sampler reads it;
    * write the files.
+   *
+   * @param scene the scene
+   * @param vertex the vertex stage's interface, or null
+   * @param fragment the fragment stage's interface, or null
+   * @param workDir the folder to write the files to
+   * @param diagnostics where binding problems are reported
+   * @return the inputs, or null
    */
   public static RenderInputs prepare(
       Scene scene,
@@ -307,7 +320,14 @@ public final class RenderInputs {
     return file;
   }
 
-  /** The harness arguments (without the program name) for these inputs and the given shaders. */
+  /**
+   * The harness arguments (without the program name) for these inputs and the given shaders.
+   *
+   * @param vertexSpirv the vertex stage's SPIR-V file
+   * @param fragmentSpirv the fragment stage's SPIR-V file
+   * @param outImage where the harness writes the image
+   * @return the arguments
+   */
   public List<String> arguments(Path vertexSpirv, Path fragmentSpirv, Path outImage) {
     List<String> a =
         new ArrayList<>(
@@ -356,20 +376,30 @@ public final class RenderInputs {
     return d == Math.rint(d) ? Long.toString((long) d) : Double.toString(d);
   }
 
+  /** {@return the mesh file} */
   public Path mesh() {
     return mesh;
   }
 
-  /** The vertex stage's uniform block file, or null when that stage has no uniforms. */
+  /**
+   * The vertex stage's uniform block file, or null when that stage has no uniforms.
+   *
+   * @return the file, or null
+   */
   public Path vertexUniforms() {
     return vertexUniforms;
   }
 
-  /** The fragment stage's uniform block file, or null when that stage has no uniforms. */
+  /**
+   * The fragment stage's uniform block file, or null when that stage has no uniforms.
+   *
+   * @return the file, or null
+   */
   public Path fragmentUniforms() {
     return fragmentUniforms;
   }
 
+  /** {@return the textures the harness binds, each at its binding} */
   public List<BoundTexture> textures() {
     return textures;
   }

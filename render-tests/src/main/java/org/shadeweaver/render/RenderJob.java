@@ -41,6 +41,10 @@ public final class RenderJob {
    *     null to take the scene's
    * @param weaving the weave options the command line gives (variants, coercion order, cost order),
    *     applied to every weave of the render
+   * @param harness the {@code weaver-render} binary
+   * @param height the image height, or 0 for the scene's
+   * @param frames how many frames to render and time
+   * @param validation whether to run under the Vulkan validation layer
    */
   public record Options(
       Path harness,
@@ -50,17 +54,41 @@ public final class RenderJob {
       boolean validation,
       Set<String> unitary,
       UnaryOperator<WeaveRequest> weaving) {
+    /**
+     * Copies the unitary transforms, in their order, and defaults the weave options to none.
+     *
+     * @param harness the {@code weaver-render} binary
+     * @param width the image width, or 0 for the scene's
+     * @param height the image height, or 0 for the scene's
+     * @param frames how many frames to render and time
+     * @param validation whether to run under the validation layer
+     * @param unitary transforms declared unitary, or null for the scene's
+     * @param weaving the weave options, or null for none
+     */
     public Options {
       unitary = unitary == null ? null : Collections.unmodifiableSet(new LinkedHashSet<>(unitary));
       weaving = weaving == null ? UnaryOperator.identity() : weaving;
     }
 
-    /** The scene's unitary transforms and the default weave options. */
+    /**
+     * The scene's unitary transforms and the default weave options.
+     *
+     * @param harness the {@code weaver-render} binary
+     * @param width the image width, or 0 for the scene's
+     * @param height the image height, or 0 for the scene's
+     * @param frames how many frames to render and time
+     * @param validation whether to run under the validation layer
+     */
     public Options(Path harness, int width, int height, int frames, boolean validation) {
       this(harness, width, height, frames, validation, null, UnaryOperator.identity());
     }
 
-    /** These options with {@code codes} declared unitary instead of the scene's statement. */
+    /**
+     * These options with {@code codes} declared unitary instead of the scene's statement.
+     *
+     * @param codes transform codes such as {@code O2W}
+     * @return the changed options
+     */
     public Options withUnitary(Set<String> codes) {
       return new Options(harness, width, height, frames, validation, codes, weaving);
     }
@@ -74,7 +102,15 @@ public final class RenderJob {
    */
   public record Reference(Path fragment, Path vertex) {}
 
-  /** One rendered image with the device it ran on and its frame times. */
+  /**
+   * One rendered image with the device it ran on and its frame times.
+   *
+   * @param image the image read back
+   * @param device the device and its driver and API versions, as the harness prints them
+   * @param driver the driver's own description, or ""
+   * @param frameMillis each frame's time in milliseconds
+   * @param medianMillis the median frame time
+   */
   public record Frame(
       RenderedImage image,
       String device,
@@ -85,10 +121,18 @@ public final class RenderJob {
   /**
    * The woven render, the reference's when one was given, and the weave (its shaders, interfaces
    * and the spaces chosen).
+   *
+   * @param woven the woven shader's render
+   * @param reference the hand-written shader's render, or null
+   * @param weave the weave both renders used
    */
   public record Outcome(Frame woven, Frame reference, WeaveResult weave) {}
 
-  /** The harness binary: {@code -Dweaver.render}, {@code $WEAVER_RENDER}, or the CMake build. */
+  /**
+   * The harness binary: {@code -Dweaver.render}, {@code $WEAVER_RENDER}, or the CMake build.
+   *
+   * @return the path of the harness
+   */
   public static Path defaultHarness() {
     String p = System.getProperty("weaver.render", System.getenv("WEAVER_RENDER"));
     return Path.of(p != null ? p : "render-tests/harness/build/weaver-render");
@@ -99,6 +143,16 @@ public final class RenderJob {
   /**
    * {@link #render(Weaver, Path, Path, Reference, Options, Path, Diagnostics)} with a fragment
    * reference.
+   *
+   * @param weaver the weaver, with its atom library
+   * @param tree the tree file
+   * @param scenePath the scene file
+   * @param reference a hand-written fragment shader, or null
+   * @param options size, frames, validation and weave options
+   * @param workDir the folder for the harness's inputs
+   * @param diagnostics where every problem is reported
+   * @return the renders, or null
+   * @throws IOException when the work folder cannot be written or read
    */
   public static Outcome render(
       Weaver weaver,
@@ -123,6 +177,16 @@ public final class RenderJob {
    * Renders {@code tree} with the scene, and {@code reference} when not null. Returns null after
    * reporting a problem (the scene, its unitary declarations, weaving, compiling, binding, the
    * harness).
+   *
+   * @param weaver the weaver, with its atom library
+   * @param tree the tree file
+   * @param scenePath the scene file
+   * @param reference a hand-written shader or pair, or null
+   * @param options size, frames, validation and weave options
+   * @param workDir the folder for the harness's inputs
+   * @param diagnostics where every problem is reported
+   * @return the renders, or null
+   * @throws IOException when the work folder cannot be written or read
    */
   public static Outcome render(
       Weaver weaver,
@@ -169,6 +233,11 @@ public final class RenderJob {
   /**
    * The weave a render asks for: the weave options given (variants, coercion order, ...), both
    * stages, Vulkan, the declared spaces (the scene's, or the options' unitary transforms).
+   *
+   * @param tree the tree file
+   * @param spaces the unitary transforms declared
+   * @param options the weave options
+   * @return the request
    */
   public static WeaveRequest request(Path tree, SpaceModel spaces, Options options) {
     return options

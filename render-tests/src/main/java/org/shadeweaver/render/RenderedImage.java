@@ -13,15 +13,32 @@ import javax.imageio.ImageIO;
  * height, then rows top to bottom of linear RGBA float32, little endian), and its PNG encoding:
  * each channel clamped to [0, 1] (NaN to 0) and the colour channels encoded with the sRGB transfer
  * function ({@link Srgb}), alpha kept linear, 8 bits a channel, rounded to nearest.
+ *
+ * @param width pixels a row
+ * @param height rows
+ * @param rgba the pixels, linear RGBA floats, rows top to bottom
  */
 public record RenderedImage(int width, int height, float[] rgba) {
+  /**
+   * Checks the size against the pixel array.
+   *
+   * @param width pixels a row
+   * @param height rows
+   * @param rgba the pixels, linear RGBA floats, rows top to bottom
+   */
   public RenderedImage {
     if (width < 1 || height < 1 || rgba.length != width * height * 4) {
       throw new IllegalArgumentException("image size and texels disagree");
     }
   }
 
-  /** Reads an image file; IOException naming what is wrong with it. */
+  /**
+   * Reads an image file; IOException naming what is wrong with it.
+   *
+   * @param file the harness's image file
+   * @return the image
+   * @throws IOException when the file cannot be read or is malformed
+   */
   public static RenderedImage read(Path file) throws IOException {
     HarnessInterface.Header format = HarnessInterface.IMAGE;
     byte[] bytes = Files.readAllBytes(file);
@@ -50,21 +67,36 @@ public record RenderedImage(int width, int height, float[] rgba) {
     return new RenderedImage((int) w, (int) h, rgba);
   }
 
-  /** The pixel at column x, row y (row 0 at the top), linear RGBA. */
+  /**
+   * The pixel at column x, row y (row 0 at the top), linear RGBA.
+   *
+   * @param x the column
+   * @param y the row, 0 at the top
+   * @return linear RGBA
+   */
   public float[] pixel(int x, int y) {
     float[] out = new float[4];
     System.arraycopy(rgba, (y * width + x) * 4, out, 0, 4);
     return out;
   }
 
-  /** How many floats are NaN or infinite. */
+  /**
+   * How many floats are NaN or infinite.
+   *
+   * @return the count
+   */
   public int nonFiniteCount() {
     int n = 0;
     for (float f : rgba) if (!Float.isFinite(f)) n++;
     return n;
   }
 
-  /** The sRGB-encoded 8-bit picture, with alpha ({@code TYPE_INT_ARGB}) or without. */
+  /**
+   * The sRGB-encoded 8-bit picture, with alpha ({@code TYPE_INT_ARGB}) or without.
+   *
+   * @param alpha whether to keep alpha
+   * @return the picture
+   */
   public BufferedImage toBufferedImage(boolean alpha) {
     BufferedImage image =
         new BufferedImage(
@@ -83,7 +115,13 @@ public record RenderedImage(int width, int height, float[] rgba) {
     return image;
   }
 
-  /** Writes the PNG; RGB without {@code alpha}, else RGBA. */
+  /**
+   * Writes the PNG; RGB without {@code alpha}, else RGBA.
+   *
+   * @param file where to write it
+   * @param alpha whether to keep alpha
+   * @throws IOException when it cannot be written
+   */
   public void writePng(Path file, boolean alpha) throws IOException {
     if (!ImageIO.write(toBufferedImage(alpha), "png", file.toFile())) {
       throw new IOException("no PNG writer in javax.imageio");

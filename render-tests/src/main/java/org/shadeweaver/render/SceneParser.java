@@ -87,12 +87,20 @@ public final class SceneParser {
   private SourceFile file;
   private boolean failed;
 
+  /**
+   * A parser that reports every problem of a scene file to {@code diagnostics}.
+   *
+   * @param diagnostics where problems are reported
+   */
   public SceneParser(Diagnostics diagnostics) {
     this.diagnostics = diagnostics;
   }
 
   /**
    * Reads and parses a scene file; relative paths resolve against its folder. Null on any error.
+   *
+   * @param path the scene file
+   * @return the scene, or null
    */
   public Scene read(Path path) {
     SourceFile source = SourceFile.read(path, diagnostics);
@@ -101,7 +109,13 @@ public final class SceneParser {
     return parse(source, parent == null ? Path.of(".") : parent);
   }
 
-  /** Parses {@code file}; relative paths resolve against {@code directory}. Null on any error. */
+  /**
+   * Parses {@code file}; relative paths resolve against {@code directory}. Null on any error.
+   *
+   * @param file the scene file's text
+   * @param directory the folder relative paths resolve against
+   * @return the scene, or null
+   */
   public Scene parse(SourceFile file, Path directory) {
     this.file = file;
     this.failed = false;

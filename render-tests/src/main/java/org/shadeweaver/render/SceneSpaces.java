@@ -35,6 +35,11 @@ public final class SceneSpaces {
    * when it is not null, else the scene's {@code unitary} statement. The scene's own codes were
    * checked by {@link SceneParser}; an override's are checked here, each problem reported at the
    * scene statement that breaks it. Null after an error.
+   *
+   * @param scene the scene
+   * @param override the command line's unitary codes, or null
+   * @param diagnostics where a broken declaration is reported
+   * @return the declared spaces, or null
    */
   public static SpaceModel declared(Scene scene, Set<String> override, Diagnostics diagnostics) {
     if (override == null) return new SpaceModel(scene.unitaryCodes());
@@ -64,10 +69,21 @@ public final class SceneSpaces {
         + " O2W, W2E, T2O)";
   }
 
-  /** Why the scene breaks a declared transform, and the statement at fault. */
+  /**
+   * Why the scene breaks a declared transform, and the statement at fault.
+   *
+   * @param message why the transform is not rigid
+   * @param at the statement at fault
+   */
   public record Problem(String message, Position at) {}
 
-  /** Null when the scene makes transform {@code code} (a valid code) rigid, else why not. */
+  /**
+   * Null when the scene makes transform {@code code} (a valid code) rigid, else why not.
+   *
+   * @param scene the scene
+   * @param code a transform code, such as {@code O2W}
+   * @return the problem, or null
+   */
   public static Problem problem(Scene scene, String code) {
     int a = CHAIN.indexOf(code.charAt(0));
     int b = CHAIN.indexOf(code.charAt(2));
@@ -95,7 +111,12 @@ public final class SceneSpaces {
     return null;
   }
 
-  /** The largest entry of {@code |R^T R - I|} for the upper 3x3 R of {@code m}. */
+  /**
+   * The largest entry of {@code |R^T R - I|} for the upper 3x3 R of {@code m}.
+   *
+   * @param m a matrix
+   * @return the deviation; 0 for a rotation
+   */
   public static double deviation(Mat4 m) {
     double[] r = m.upper3x3();
     double worst = 0;

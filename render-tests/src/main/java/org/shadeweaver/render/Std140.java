@@ -17,7 +17,12 @@ import org.shadeweaver.emit.Std140.Shape;
 public final class Std140 {
   private Std140() {}
 
-  /** The shape of {@code glslType}, or null for types a uniform block cannot hold here. */
+  /**
+   * The shape of {@code glslType}, or null for types a uniform block cannot hold here.
+   *
+   * @param glslType a GLSL type such as {@code vec3}
+   * @return its shape, or null
+   */
   public static Shape shape(String glslType) {
     return org.shadeweaver.emit.Std140.shape(glslType);
   }
@@ -26,6 +31,11 @@ public final class Std140 {
    * Writes {@code values} (column-major for matrices, {@code shape.components()} of them) at {@code
    * offset} of {@code block}. A misaligned or overflowing offset is a bug in the interface that
    * gave it: IllegalStateException.
+   *
+   * @param block the uniform block's bytes, little endian
+   * @param offset the byte offset the interface gives
+   * @param shape the value's shape
+   * @param values the values
    */
   public static void put(ByteBuffer block, int offset, Shape shape, double[] values) {
     if (values.length != shape.components()) {

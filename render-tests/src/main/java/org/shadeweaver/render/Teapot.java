@@ -372,7 +372,13 @@ public final class Teapot {
     {1.425, -0.798, 0.0},
   };
 
-  /** The teapot, each patch an n x n grid, scaled by {@code scale}. */
+  /**
+   * The teapot, each patch an n x n grid, scaled by {@code scale}.
+   *
+   * @param subdivisions the grid's squares along each side of a patch
+   * @param scale the factor the teapot is scaled by
+   * @return the mesh
+   */
   public static Mesh mesh(int subdivisions, double scale) {
     MeshBuilder b = new MeshBuilder();
     int n = subdivisions;

@@ -11,8 +11,21 @@ import java.nio.file.Path;
  * height} rows of {@code width} texels. Row 0 is sampled at {@code v = 0} (2D) or {@code t = 0}
  * (cube face, Vulkan's face coordinates, see {@link CubeFaces}). 2D pictures keep OpenGL's
  * convention, v up: row 0 is the bottom row of a picture, so PNG files are stored bottom row first.
+ *
+ * @param width texels a row
+ * @param height rows a layer
+ * @param layers 1 for a 2D texture, 6 for a cube map
+ * @param rgba the texels, linear RGBA floats, layer by layer, row by row
  */
 public record Texture(int width, int height, int layers, float[] rgba) {
+  /**
+   * Checks the size and the layer count against the texel array.
+   *
+   * @param width texels a row
+   * @param height rows a layer
+   * @param layers 1 for a 2D texture, 6 for a cube map
+   * @param rgba the texels, linear RGBA floats, layer by layer, row by row
+   */
   public Texture {
     if (width < 1
         || height < 1
@@ -28,11 +41,27 @@ public record Texture(int width, int height, int layers, float[] rgba) {
     }
   }
 
+  /**
+   * {@return a texture of that size, every texel transparent black}
+   *
+   * @param width texels a row
+   * @param height rows a layer
+   * @param layers 1 for a 2D texture, 6 for a cube map
+   */
   public static Texture blank(int width, int height, int layers) {
     return new Texture(width, height, layers, new float[width * height * layers * 4]);
   }
 
-  /** A 1x1 texture (6 faces when {@code cube}) of one colour. */
+  /**
+   * A 1x1 texture (6 faces when {@code cube}) of one colour.
+   *
+   * @param cube whether to make a cube map
+   * @param r red, linear
+   * @param g green, linear
+   * @param b blue, linear
+   * @param a alpha
+   * @return the texture
+   */
   public static Texture solid(boolean cube, double r, double g, double b, double a) {
     Texture t =
         blank(
@@ -41,11 +70,19 @@ public record Texture(int width, int height, int layers, float[] rgba) {
     return t;
   }
 
+  /** {@return whether it is a cube map, six layers} */
   public boolean isCube() {
     return layers == HarnessInterface.TEXTURE_LAYERS_CUBE;
   }
 
-  /** The texel at column {@code x}, row {@code y} of {@code layer}, as 4 floats. */
+  /**
+   * The texel at column {@code x}, row {@code y} of {@code layer}, as 4 floats.
+   *
+   * @param layer the layer, 0 for a 2D texture
+   * @param x the column
+   * @param y the row, 0 at {@code v = 0}
+   * @return linear RGBA
+   */
   public float[] texel(int layer, int x, int y) {
     float[] out = new float[4];
     System.arraycopy(rgba, index(layer, x, y), out, 0, 4);
@@ -64,7 +101,11 @@ public record Texture(int width, int height, int layers, float[] rgba) {
     return ((layer * height + y) * width + x) * 4;
   }
 
-  /** The texture file's bytes ({@link HarnessInterface#TEXTURE}), little endian. */
+  /**
+   * The texture file's bytes ({@link HarnessInterface#TEXTURE}), little endian.
+   *
+   * @return the bytes
+   */
   public byte[] toBytes() {
     ByteBuffer b =
         HarnessInterface.TEXTURE.start(
@@ -73,6 +114,12 @@ public record Texture(int width, int height, int layers, float[] rgba) {
     return b.array();
   }
 
+  /**
+   * Writes the texture file the harness reads.
+   *
+   * @param file where to write it
+   * @throws IOException when it cannot be written
+   */
   public void write(Path file) throws IOException {
     Files.write(file, toBytes());
   }

@@ -43,12 +43,26 @@ public final class TextureGenerator {
   /**
    * The texture of {@code spec}; {@code built} holds the textures made so far by name (the sources
    * of {@code normals-from}). Returns null after reporting an unreadable PNG.
+   *
+   * @param spec the texture statement
+   * @param built the textures made so far, by name
+   * @param directory the scene's folder, which a PNG path is relative to
+   * @param diagnostics where an unreadable PNG is reported
+   * @return the texture, or null
    */
   public static Texture make(
       Scene.TextureSpec spec, Map<String, Texture> built, Path directory, Diagnostics diagnostics) {
     return spec.kind().make(spec, built, directory, diagnostics);
   }
 
+  /**
+   * {@return a height field of raised-cosine bumps, the same for the same seed}
+   *
+   * @param size the side in texels
+   * @param count how many bumps
+   * @param seed the random seed
+   * @param radius the largest bump's radius, as a fraction of the side
+   */
   public static Texture bumps(int size, int count, long seed, double radius) {
     Random random = new Random(seed);
     double[] h = new double[size * size];
@@ -83,6 +97,12 @@ public final class TextureGenerator {
     return t;
   }
 
+  /**
+   * {@return the tangent-space normal map of a height field's red channel, by central differences}
+   *
+   * @param height the height field
+   * @param strength the slope's scale
+   */
   public static Texture normalsFrom(Texture height, double strength) {
     int w = height.width();
     int hgt = height.height();
@@ -102,6 +122,14 @@ public final class TextureGenerator {
     return t.texel(0, Math.floorMod(x, t.width()), Math.floorMod(y, t.height()))[0];
   }
 
+  /**
+   * {@return a checkerboard}
+   *
+   * @param size the side in texels
+   * @param squares squares along each side
+   * @param a the colour of the square at the origin, linear RGB
+   * @param b the other colour, linear RGB
+   */
   public static Texture checker(int size, int squares, double[] a, double[] b) {
     Texture t = Texture.blank(size, size, 1);
     for (int y = 0; y < size; y++) {
@@ -114,6 +142,11 @@ public final class TextureGenerator {
     return t;
   }
 
+  /**
+   * {@return the sky cube map, each face {@code size} texels square}
+   *
+   * @param size the side of each face in texels
+   */
   public static Texture sky(int size) {
     Texture t = Texture.blank(size, size, 6);
     for (int face = 0; face < 6; face++) {
@@ -129,7 +162,12 @@ public final class TextureGenerator {
     return t;
   }
 
-  /** The sky's linear RGB radiance in unit direction {@code d} (+Y up). */
+  /**
+   * The sky's linear RGB radiance in unit direction {@code d} (+Y up).
+   *
+   * @param d a unit direction
+   * @return linear RGB
+   */
   public static double[] skyColor(double[] d) {
     double[] horizon = {0.85, 0.88, 0.92};
     if (d[1] >= 0) {

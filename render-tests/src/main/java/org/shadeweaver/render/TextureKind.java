@@ -21,6 +21,10 @@ import org.shadeweaver.source.Diagnostics;
  * checked against {@link #synopsis()}.
  */
 public enum TextureKind {
+  /**
+   * Raised-cosine bumps of random centre and radius in a height field ({@code size}, {@code count},
+   * {@code seed}, {@code radius}).
+   */
   BUMPS(
       "bumps",
       Argument.NONE,
@@ -35,6 +39,7 @@ public enum TextureKind {
       count("count", 40, 0),
       whole("seed", 1),
       positive("radius", 0.08)),
+  /** Tangent-space normals from an earlier height-field texture ({@code strength}). */
   NORMALS_FROM(
       "normals-from",
       Argument.TEXTURE,
@@ -42,6 +47,7 @@ public enum TextureKind {
       (spec, built, directory, diagnostics) ->
           TextureGenerator.normalsFrom(built.get(spec.argument()), spec.number("strength")),
       number("strength", 4)),
+  /** A checkerboard of two colours ({@code size}, {@code squares}, {@code a}, {@code b}). */
   CHECKER(
       "checker",
       Argument.NONE,
@@ -56,12 +62,14 @@ public enum TextureKind {
       count("squares", 8, 1),
       vector("a", 1, 1, 1),
       vector("b", 0.2, 0.2, 0.2)),
+  /** A cube map of an outdoor sky over a checkered ground ({@code size}). */
   SKY(
       "sky",
       Argument.NONE,
       true,
       (spec, built, directory, diagnostics) -> TextureGenerator.sky((int) spec.number("size")),
       count("size", 128, 1)),
+  /** An image file, decoded from sRGB unless {@code srgb=0}. */
   PNG(
       "png",
       Argument.FILE,
@@ -71,6 +79,7 @@ public enum TextureKind {
 
   /** The word after the keyword, if any, with its placeholder in the reference. */
   public enum Argument {
+    /** No argument. */
     NONE(null, null),
     /** A texture defined on an earlier line (the height field of {@code normals-from}). */
     TEXTURE("SOURCE", "a texture name"),
@@ -85,11 +94,18 @@ public enum TextureKind {
       this.description = description;
     }
 
+    /**
+     * {@return the argument's placeholder in the reference, such as {@code PATH}, or null for none}
+     */
     public String placeholder() {
       return placeholder;
     }
 
-    /** What a message says is missing: {@code a file path}. */
+    /**
+     * What a message says is missing: {@code a file path}.
+     *
+     * @return the description
+     */
     public String description() {
       return description;
     }
@@ -124,16 +140,25 @@ public enum TextureKind {
     this.parameters = SceneParameter.schema(parameters);
   }
 
-  /** The word after {@code =} in a scene file. */
+  /**
+   * The word after {@code =} in a scene file.
+   *
+   * @return the keyword
+   */
   public String keyword() {
     return keyword;
   }
 
+  /** {@return the word the kind takes after its keyword, if any} */
   public Argument argument() {
     return argument;
   }
 
-  /** Whether a sampler of type {@code TEXCUBE} reads it, rather than {@code TEX2D}. */
+  /**
+   * Whether a sampler of type {@code TEXCUBE} reads it, rather than {@code TEX2D}.
+   *
+   * @return whether it is a cube map
+   */
   public boolean isCube() {
     return cube;
   }
@@ -151,25 +176,42 @@ public enum TextureKind {
     return generator.make(spec, built, directory, diagnostics);
   }
 
-  /** The keyword and its argument placeholder: {@code png PATH}. */
+  /**
+   * The keyword and its argument placeholder: {@code png PATH}.
+   *
+   * @return the usage
+   */
   public String usage() {
     return argument == Argument.NONE ? keyword : keyword + " " + argument.placeholder();
   }
 
-  /** The statement with every parameter at its default: {@code texture NAME = sky size=128}. */
+  /**
+   * The statement with every parameter at its default: {@code texture NAME = sky size=128}.
+   *
+   * @return the synopsis
+   */
   public String synopsis() {
     StringBuilder out = new StringBuilder("texture NAME = ").append(usage());
     for (SceneParameter p : parameters.values()) out.append(' ').append(p.synopsis());
     return out.toString();
   }
 
-  /** The kind a scene file names {@code keyword}, or null. */
+  /**
+   * The kind a scene file names {@code keyword}, or null.
+   *
+   * @param keyword a texture kind's keyword
+   * @return the kind, or null
+   */
   public static TextureKind named(String keyword) {
     for (TextureKind k : values()) if (k.keyword.equals(keyword)) return k;
     return null;
   }
 
-  /** Every keyword, in table order, for messages and documentation. */
+  /**
+   * Every keyword, in table order, for messages and documentation.
+   *
+   * @return the keywords
+   */
   public static List<String> keywords() {
     List<String> out = new ArrayList<>();
     for (TextureKind k : values()) out.add(k.keyword);

@@ -18,8 +18,14 @@ public final class WeaverRender {
   /** Debian's lavapipe ICD file. */
   public static final String LAVAPIPE_ICD = "/usr/share/vulkan/icd.d/lvp_icd.x86_64.json";
 
-  /** What a run printed and how it ended; {@code exitCode} -1 when it timed out. */
+  /**
+   * What a run printed and how it ended; {@code exitCode} -1 when it timed out.
+   *
+   * @param exitCode the harness's exit code ({@link HarnessInterface.ExitCode}), or -1
+   * @param output its stdout and stderr together
+   */
   public record Result(int exitCode, String output) {
+    /** {@return whether the harness rendered and wrote the image} */
     public boolean ok() {
       return exitCode == HarnessInterface.ExitCode.OK.code();
     }
@@ -27,11 +33,23 @@ public final class WeaverRender {
 
   private final Path executable;
 
+  /**
+   * A runner of the harness binary at {@code executable}.
+   *
+   * @param executable the {@code weaver-render} binary
+   */
   public WeaverRender(Path executable) {
     this.executable = executable;
   }
 
-  /** Runs with {@code arguments} (as {@link RenderInputs#arguments} makes them). */
+  /**
+   * Runs with {@code arguments} (as {@link RenderInputs#arguments} makes them).
+   *
+   * @param arguments the harness's arguments
+   * @param timeoutSeconds how long the run may take before it is killed
+   * @return the exit code and the output
+   * @throws IOException when the harness cannot be started
+   */
   public Result run(List<String> arguments, long timeoutSeconds) throws IOException {
     List<String> command = new ArrayList<>();
     command.add(executable.toString());
