@@ -14,21 +14,42 @@ import picocli.CommandLine;
  * Report#exitCode} derives them from the category of each diagnostic's code.
  */
 public final class Main {
+  /** Exit code: success (warnings may have been printed). */
   public static final int OK = 0;
+
+  /** Exit code: bad input, a tree, atom or scene file; or a golden mismatch. */
   public static final int BAD_INPUT = 1;
+
+  /** Exit code: bad usage, such as an unknown option or an output that would overwrite an input. */
   public static final int USAGE = 2;
+
+  /** Exit code: an internal error, a weaver bug. */
   public static final int INTERNAL = 3;
+
+  /** Exit code: a required external tool is missing. */
   public static final int TOOL_MISSING = 4;
 
   private Main() {}
 
+  /**
+   * Runs the command line and exits with its code, printing UTF-8 whatever the platform's charset.
+   *
+   * @param args the command line, such as {@code weave tree.tree --validate}
+   */
   public static void main(String[] args) {
     PrintStream out = new PrintStream(System.out, true, StandardCharsets.UTF_8);
     PrintStream err = new PrintStream(System.err, true, StandardCharsets.UTF_8);
     System.exit(run(args, out, err));
   }
 
-  /** Runs the command in-process (the CLI transcript tests call this). */
+  /**
+   * Runs the command in-process (the CLI transcript tests call this).
+   *
+   * @param args the command line
+   * @param out where results go (the shader, the catalogue)
+   * @param err where diagnostics and usage messages go
+   * @return the exit code
+   */
   public static int run(String[] args, PrintStream out, PrintStream err) {
     CommandLine cli = new CommandLine(new WeaverCommand(out, err));
     cli.setOut(new PrintWriter(out, true));

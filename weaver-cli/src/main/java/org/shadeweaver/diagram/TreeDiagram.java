@@ -20,7 +20,9 @@ import org.shadeweaver.tree.ShadeTree;
 public final class TreeDiagram {
   /** What to draw: the abstract tree alone, or the woven stage beside it. */
   public enum View {
+    /** The abstract tree alone: the nodes and arrows an artist drew, in their features. */
     ABSTRACT,
+    /** The abstract tree beside the woven stage, coercions and links included. */
     WOVEN
   }
 
@@ -34,12 +36,23 @@ public final class TreeDiagram {
     this.program = program;
   }
 
-  /** The diagram of {@code tree}, woven into {@code program} (a {@code WeaveResult.program()}). */
+  /**
+   * The diagram of {@code tree}, woven into {@code program} (a {@code WeaveResult.program()}).
+   *
+   * @param tree the tree
+   * @param program the fragment stage woven from it
+   * @return the diagram
+   */
   public static TreeDiagram of(ShadeTree tree, WovenProgram program) {
     return new TreeDiagram(tree, program);
   }
 
-  /** The diagram as a standalone SVG document. */
+  /**
+   * The diagram as a standalone SVG document.
+   *
+   * @param view what to draw
+   * @return the SVG text
+   */
   public String svg(View view) {
     ElkLayouter layouter = new ElkLayouter(FeatureOutlines.largestOffset(tree.features().size()));
     DiagramGraph abstractTree = DiagramGraph.ofTree(tree);
@@ -58,7 +71,12 @@ public final class TreeDiagram {
     return SvgWriter.write(title(), panels);
   }
 
-  /** One HTML page: the diagram inline, then the table of nodes and their links. */
+  /**
+   * One HTML page: the diagram inline, then the table of nodes and their links.
+   *
+   * @param view what to draw
+   * @return the HTML text
+   */
   public String html(View view) {
     return HtmlWriter.write(tree, program, svg(view));
   }
