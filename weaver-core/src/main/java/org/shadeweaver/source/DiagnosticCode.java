@@ -14,7 +14,7 @@ public enum DiagnosticCode {
    * diagnostic.
    */
   FILE_NOT_TEXT("F002"),
-  /** An atom or tree file holds nothing to read. */
+  /** An atom file is empty or holds no {@code !!! START} block. */
   FILE_EMPTY("F003"),
 
   /** A semantic type names a kind the type registry does not declare. */
@@ -87,7 +87,10 @@ public enum DiagnosticCode {
   TREE_EMPTY("T009"),
   /** A node does not lead to the output node, so nothing it computes would be used. */
   TREE_UNREACHABLE("T010"),
-  /** A statement that may appear once (the shader name) appears twice. */
+  /**
+   * A statement that may appear once (the shader's name, the output) appears twice, or two imports
+   * share a prefix.
+   */
   TREE_DUPLICATE_STATEMENT("T011"),
   /** Retired: no phase reports it now; kept so that no later code takes its meaning. */
   TREE_COERCION_NODE("T012"),
@@ -108,7 +111,7 @@ public enum DiagnosticCode {
   WEAVE_NEW_UNIFORM("W003"),
   /** Retired: no phase reports it now; kept so that no later code takes its meaning. */
   WEAVE_UNKNOWN_PROFILE("W004"),
-  /** Nothing feeds a param: no parent output or global fits it and it cannot become a uniform. */
+  /** Nothing feeds a param, and its type has no GLSL storage, so it cannot become a new uniform. */
   WEAVE_UNLINKABLE("W005"),
   /** A fragment-stage varying has no vertex-stage atom that returns it. */
   WEAVE_NO_PROVIDER("W006"),
@@ -133,7 +136,7 @@ public enum DiagnosticCode {
   SCENE_UNKNOWN_PARAMETER("S004"),
   /** A scene value (a number, a size, a {@code unitary} transform) is out of range or malformed. */
   SCENE_BAD_VALUE("S005"),
-  /** A scene gives the same thing twice. */
+  /** A scene gives the same name, statement or unitary transform twice. */
   SCENE_DUPLICATE("S006"),
   /** A scene has no {@code mesh} statement. */
   SCENE_NO_MESH("S007"),
@@ -145,7 +148,10 @@ public enum DiagnosticCode {
   SCENE_DEFAULTED("S010"),
   /** A warning: the scene gives a uniform no shader reads. */
   SCENE_UNUSED("S011"),
-  /** A fragment input's type differs from the vertex output that feeds it. */
+  /**
+   * A value does not fit what reads it: a uniform's size, a 2D texture where a cube map is needed
+   * or the reverse, a fragment input's type against its vertex output.
+   */
   SCENE_TYPE_MISMATCH("S012"),
   /** The render inputs cannot be written to the harness's folder. */
   SCENE_WRITE_FAILED("S013"),
