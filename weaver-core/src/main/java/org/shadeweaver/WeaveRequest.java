@@ -21,6 +21,20 @@ import org.shadeweaver.tree.ShadeTree;
  * paper), whether ambiguity warnings are errors ({@code strict}), and which node is the output
  * ({@code output}: null for the tree's own, another node id for a node preview). Start from {@code
  * of(...)} and change one thing at a time with the {@code with...} methods.
+ *
+ * @param treeSource the tree file's text, or null
+ * @param tree a tree built in code, or null
+ * @param treeFile the tree file to read, or null
+ * @param profile the target dialect (default GLSL 1.10)
+ * @param order how coercion paths are ranked (default the paper's)
+ * @param vertexStage whether the vertex stage is woven too
+ * @param variants the atom variants to use, the first listed first
+ * @param renormalizeVaryings whether interpolated unit varyings are renormalized per pixel
+ * @param imports where the tree's imports may come from
+ * @param spaces the unitary transforms the application declares
+ * @param costOrder how space inference ranks candidate programs
+ * @param strict whether ambiguity warnings are errors
+ * @param output the node to weave as the output, or null for the tree's own
  */
 public record WeaveRequest(
     SourceFile treeSource,
@@ -36,6 +50,23 @@ public record WeaveRequest(
     CostOrder costOrder,
     boolean strict,
     String output) {
+  /**
+   * Checks that a tree is given and fills in the defaults for what is not.
+   *
+   * @param treeSource the tree file's text, or null
+   * @param tree a tree built in code, or null
+   * @param treeFile the tree file to read, or null
+   * @param profile the target dialect (default GLSL 1.10)
+   * @param order how coercion paths are ranked (default the paper's)
+   * @param vertexStage whether the vertex stage is woven too
+   * @param variants the atom variants to use, the first listed first
+   * @param renormalizeVaryings whether interpolated unit varyings are renormalized per pixel
+   * @param imports where the tree's imports may come from
+   * @param spaces the unitary transforms the application declares
+   * @param costOrder how space inference ranks candidate programs
+   * @param strict whether ambiguity warnings are errors
+   * @param output the node to weave as the output, or null for the tree's own
+   */
   public WeaveRequest {
     if ((treeSource == null) == (tree == null) && treeFile == null) {
       throw new IllegalArgumentException("give a tree file, its text, or a tree");
@@ -48,13 +79,24 @@ public record WeaveRequest(
     costOrder = costOrder == null ? CostOrder.LEXICOGRAPHIC : costOrder;
   }
 
-  /** Weave the tree file at {@code path}. */
+  /**
+   * Weave the tree file at {@code path}.
+   *
+   * @param path the tree file
+   * @return the request, every other choice the default
+   */
   public static WeaveRequest of(Path path) {
     return new WeaveRequest(
         null, null, path, null, null, false, null, true, null, null, null, false, null);
   }
 
-  /** Weave tree-file text; {@code path} is only used in diagnostics. */
+  /**
+   * Weave tree-file text; {@code path} is only used in diagnostics.
+   *
+   * @param path the path diagnostics print
+   * @param text the tree file's text
+   * @return the request, every other choice the default
+   */
   public static WeaveRequest of(String path, String text) {
     return new WeaveRequest(
         new SourceFile(path, text),
@@ -72,12 +114,22 @@ public record WeaveRequest(
         null);
   }
 
-  /** Weave a tree built in code. */
+  /**
+   * Weave a tree built in code.
+   *
+   * @param tree the tree
+   * @return the request, every other choice the default
+   */
   public static WeaveRequest of(ShadeTree tree) {
     return new WeaveRequest(
         null, tree, null, null, null, false, null, true, null, null, null, false, null);
   }
 
+  /**
+   * {@return this request for another target}
+   *
+   * @param p the target dialect
+   */
   public WeaveRequest withProfile(Profile p) {
     return new WeaveRequest(
         treeSource,
@@ -95,6 +147,11 @@ public record WeaveRequest(
         output);
   }
 
+  /**
+   * {@return this request with another coercion order}
+   *
+   * @param o how coercion paths are ranked
+   */
   public WeaveRequest withOrder(SearchOrder o) {
     return new WeaveRequest(
         treeSource,
@@ -112,7 +169,12 @@ public record WeaveRequest(
         output);
   }
 
-  /** Also weave the vertex stage (for rendering). */
+  /**
+   * Also weave the vertex stage (for rendering).
+   *
+   * @param v whether to weave the vertex stage
+   * @return the changed request
+   */
   public WeaveRequest withVertexStage(boolean v) {
     return new WeaveRequest(
         treeSource,
@@ -130,7 +192,12 @@ public record WeaveRequest(
         output);
   }
 
-  /** Renormalize interpolated unit varyings (true, the default) or trust them as unit. */
+  /**
+   * Renormalize interpolated unit varyings (true, the default) or trust them as unit.
+   *
+   * @param r whether to renormalize
+   * @return the changed request
+   */
   public WeaveRequest withRenormalizedVaryings(boolean r) {
     return new WeaveRequest(
         treeSource,
@@ -148,7 +215,12 @@ public record WeaveRequest(
         output);
   }
 
-  /** Resolve the tree's imports with this policy (roots to stay inside, folders to search). */
+  /**
+   * Resolve the tree's imports with this policy (roots to stay inside, folders to search).
+   *
+   * @param policy the import policy
+   * @return the changed request
+   */
   public WeaveRequest withImports(ImportPolicy policy) {
     return new WeaveRequest(
         treeSource,
@@ -166,7 +238,12 @@ public record WeaveRequest(
         output);
   }
 
-  /** Use these atom variants where they exist, the first listed first. */
+  /**
+   * Use these atom variants where they exist, the first listed first.
+   *
+   * @param v variant names, such as {@code unguarded}
+   * @return the changed request
+   */
   public WeaveRequest withVariants(List<String> v) {
     return new WeaveRequest(
         treeSource,
@@ -187,6 +264,9 @@ public record WeaveRequest(
   /**
    * What the application declares about its spaces (which transforms are unitary); the default
    * declares nothing unitary, the safe choice.
+   *
+   * @param s the unitary transforms declared
+   * @return the changed request
    */
   public WeaveRequest withSpaces(SpaceModel s) {
     return new WeaveRequest(
@@ -205,7 +285,12 @@ public record WeaveRequest(
         output);
   }
 
-  /** How space inference ranks candidate programs (default: pixel, then vertex, then model). */
+  /**
+   * How space inference ranks candidate programs (default: pixel, then vertex, then model).
+   *
+   * @param c the cost order
+   * @return the changed request
+   */
   public WeaveRequest withCostOrder(CostOrder c) {
     return new WeaveRequest(
         treeSource,
@@ -226,6 +311,9 @@ public record WeaveRequest(
   /**
    * Make the ambiguity warnings (links the tree leaves implicit, {@link
    * org.shadeweaver.source.DiagnosticCode#isAmbiguity}) errors, for CI ({@code --strict}).
+   *
+   * @param s whether ambiguity warnings are errors
+   * @return a copy with that setting
    */
   public WeaveRequest withStrict(boolean s) {
     return new WeaveRequest(
@@ -248,6 +336,9 @@ public record WeaveRequest(
    * Weave with the node {@code id} as the output instead of the tree's own (a node preview: a value
    * that is no colour reaches the pixel through a preview atom chosen by its semantic type, see
    * {@code weaver render --node}); null for the tree's own.
+   *
+   * @param id the tree node to show, or null
+   * @return a copy with that output
    */
   public WeaveRequest withOutput(String id) {
     return new WeaveRequest(

@@ -18,17 +18,30 @@ public final class JsonLines {
 
   private JsonLines() {}
 
-  /** A new, empty object (keys keep their insertion order). */
+  /**
+   * A new, empty object (keys keep their insertion order).
+   *
+   * @return the object
+   */
   public static ObjectNode object() {
     return JSON.createObjectNode();
   }
 
-  /** A new, empty array. */
+  /**
+   * A new, empty array.
+   *
+   * @return the array
+   */
   public static ArrayNode array() {
     return JSON.createArrayNode();
   }
 
-  /** A string, number, boolean, null or JSON tree on one line. */
+  /**
+   * A string, number, boolean, null or JSON tree on one line.
+   *
+   * @param value the value
+   * @return its JSON text
+   */
   public static String inline(Object value) {
     try {
       return JSON.writer(new OneLine()).writeValueAsString(value);
@@ -37,7 +50,13 @@ public final class JsonLines {
     }
   }
 
-  /** {@code "name": value}, on one line. */
+  /**
+   * {@code "name": value}, on one line.
+   *
+   * @param name the key
+   * @param value the value
+   * @return the JSON member
+   */
   public static String field(String name, Object value) {
     return inline(name) + ": " + inline(value);
   }

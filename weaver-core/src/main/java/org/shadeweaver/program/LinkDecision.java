@@ -26,6 +26,18 @@ public record LinkDecision(
     Candidate runnerUp,
     String reason,
     List<Candidate> unreachable) {
+  /**
+   * Copies the list of unreachable outputs.
+   *
+   * @param node the id of the woven node whose input this is
+   * @param param the param's name
+   * @param target the param's type
+   * @param source where the value comes from
+   * @param chosen the value linked and its coercions
+   * @param runnerUp the best candidate from another parent output, or null
+   * @param reason why the runner-up lost, or why no parent output was linked
+   * @param unreachable the parent outputs that cannot reach the param
+   */
   public LinkDecision {
     unreachable = List.copyOf(unreachable);
   }
@@ -41,11 +53,27 @@ public record LinkDecision(
    */
   public record Candidate(
       String treeId, String port, SemanticType type, List<Step> steps, int cost) {
+    /**
+     * Copies the steps.
+     *
+     * @param treeId the tree node whose output this is; null for a global
+     * @param port the output's name, or the global's
+     * @param type the value's type before any coercion
+     * @param steps the coercions in order
+     * @param cost the steps' total cost
+     */
     public Candidate {
       steps = List.copyOf(steps);
     }
   }
 
-  /** One coercion of a candidate's path: the coercion atom, its from and to types and cost. */
+  /**
+   * One coercion of a candidate's path.
+   *
+   * @param coercion the coercion atom's name
+   * @param from the type it takes
+   * @param to the type it gives
+   * @param cost its cost
+   */
   public record Step(String coercion, SemanticType from, SemanticType to, int cost) {}
 }

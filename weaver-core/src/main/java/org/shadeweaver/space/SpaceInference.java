@@ -53,6 +53,17 @@ public final class SpaceInference {
   private final Function<Global, SemanticType> readType;
   private final List<String> variants;
 
+  /**
+   * Space inference over one library, with the searches and cost order of one weave.
+   *
+   * @param library the atoms, for their types and the vertex stage's providers
+   * @param search the fragment stage's coercion search
+   * @param vertexSearch the vertex stage's coercion search (its variant reads attributes)
+   * @param spaces the declared unitary transforms, which decide where metric work may run
+   * @param order how costs are ranked, per pixel first by default
+   * @param readType the type the fragment stage reads a global at (a varying after interpolation)
+   * @param variants the variant names the weave asks for
+   */
   public SpaceInference(
       AtomLibrary library,
       CoercionSearch search,
@@ -74,6 +85,14 @@ public final class SpaceInference {
    * What was chosen: the space of each space-free node (tree id to basis code), the model's cost of
    * that choice and of the best other one (null when there is no other), and whether the
    * minimization was exact.
+   *
+   * @param spaces tree id to the basis code chosen, space-free nodes only
+   * @param domains tree id to the spaces the node may take, in the order ties prefer
+   * @param perVertex the space-free nodes moved to the vertex stage
+   * @param cost the model's cost of the choice
+   * @param runnerUp the best other assignment, or null when there is none
+   * @param runnerUpCost the model's cost of the runner-up, or null
+   * @param exact false when the minimization fell back to local search
    */
   public record Plan(
       Map<String, String> spaces,
@@ -83,6 +102,17 @@ public final class SpaceInference {
       Map<String, String> runnerUp,
       Cost runnerUpCost,
       boolean exact) {
+    /**
+     * Copies the collections, so a plan cannot change.
+     *
+     * @param spaces tree id to the basis code chosen, space-free nodes only
+     * @param domains tree id to the spaces the node may take, in the order ties prefer
+     * @param perVertex the space-free nodes moved to the vertex stage
+     * @param cost the model's cost of the choice
+     * @param runnerUp the best other assignment, or null when there is none
+     * @param runnerUpCost the model's cost of the runner-up, or null
+     * @param exact false when the minimization fell back to local search
+     */
     public Plan {
       spaces = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(spaces));
       domains = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(domains));
@@ -94,16 +124,27 @@ public final class SpaceInference {
     public static final Plan NONE =
         new Plan(Map.of(), Map.of(), Set.of(), Cost.ZERO, null, null, true);
 
-    /** This plan with other spaces (for comparing with every alternative in tests). */
+    /**
+     * This plan with other spaces (for comparing with every alternative in tests).
+     *
+     * @param other tree id to basis code, for the same nodes
+     * @return the plan with those spaces, its costs as they were
+     */
     public Plan withSpaces(Map<String, String> other) {
       return new Plan(other, domains, perVertex, cost, runnerUp, runnerUpCost, exact);
     }
 
-    /** Tree id to the bindings of its type variables, for the spaces given. */
+    /**
+     * Tree id to the bindings of its type variables, for the spaces given.
+     *
+     * @param nodes the stage's nodes
+     * @param spaces tree id to basis code
+     * @return tree id to (variable to code), space-free nodes only
+     */
     public Map<String, Map<String, String>> bindings(
-        List<StageSpec.StageNode> nodes, Map<String, String> spaces) {
+        List<SpaceNode> nodes, Map<String, String> spaces) {
       Map<String, Map<String, String>> out = new HashMap<>();
-      for (StageSpec.StageNode n : nodes) {
+      for (SpaceNode n : nodes) {
         String space = spaces.get(n.treeNode().id());
         if (space == null) continue;
         Map<String, String> b = new HashMap<>();
@@ -114,8 +155,15 @@ public final class SpaceInference {
     }
   }
 
-  /** The plan for the nodes of a fragment spec (its nodes in topological order, its arrows). */
-  public Plan plan(List<StageSpec.StageNode> nodes, List<Arrow> allArrows) {
+  /**
+   * The plan for the nodes of a fragment spec (its nodes in topological order, its arrows).
+   *
+   * @param spaceNodes the stage's nodes, in topological order (the terminal last)
+   * @param allArrows the arrows between them
+   * @return the spaces chosen, their cost and the runner-up's
+   */
+  public Plan plan(List<SpaceNode> spaceNodes, List<Arrow> allArrows) {
+    List<StageSpec.StageNode> nodes = stageNodes(spaceNodes);
     Arrows arrows = new Arrows(allArrows);
     Map<String, Integer> variable = new LinkedHashMap<>();
     List<List<String>> domains = new ArrayList<>();
@@ -380,12 +428,19 @@ public final class SpaceInference {
   /**
    * For the chosen spaces: each per-vertex node's results to take to another space in the vertex
    * stage before interpolation (tree id to spaces), where that is what the cost chose.
+   *
+   * @param spaceNodes the stage's nodes
+   * @param allArrows the arrows between them
+   * @param chosen tree id to the basis code chosen
+   * @param perVertex the space-free nodes moved to the vertex stage
+   * @return tree id to the spaces its results are taken to before interpolation
    */
   public Map<String, Set<String>> conversions(
-      List<StageSpec.StageNode> nodes,
+      List<SpaceNode> spaceNodes,
       List<Arrow> allArrows,
       Map<String, String> chosen,
       Set<String> perVertex) {
+    List<StageSpec.StageNode> nodes = stageNodes(spaceNodes);
     Arrows arrows = new Arrows(allArrows);
     Map<String, StageSpec.StageNode> byId = new HashMap<>();
     for (StageSpec.StageNode n : nodes) byId.put(n.treeNode().id(), n);
@@ -608,14 +663,31 @@ public final class SpaceInference {
     return typeCache.computeIfAbsent(List.of(type), k -> library.types().afterInterpolation(type));
   }
 
-  /** The unitary transforms the chosen spaces rely on, for the shader's header. */
-  public Set<String> assumptions(Plan plan, List<StageSpec.StageNode> nodes) {
+  /**
+   * The unitary transforms the chosen spaces rely on, for the shader's header.
+   *
+   * @param plan the plan chosen
+   * @param nodes the stage's nodes
+   * @return transform codes such as {@code O2W}, sorted
+   */
+  public Set<String> assumptions(Plan plan, List<SpaceNode> nodes) {
     Set<String> out = new TreeSet<>();
-    for (StageSpec.StageNode n : nodes) {
+    for (SpaceNode n : nodes) {
       String s = plan.spaces().get(n.treeNode().id());
       if (s != null && n.atom().operation() == Operation.METRIC)
         out.addAll(spaces.assumptionsFor(s));
     }
+    return out;
+  }
+
+  /**
+   * The nodes as the inference's own methods read them: only the tree node and the atom matter
+   * here, so features, bindings and writes are left empty.
+   */
+  private static List<StageSpec.StageNode> stageNodes(List<SpaceNode> nodes) {
+    List<StageSpec.StageNode> out = new ArrayList<>(nodes.size());
+    for (SpaceNode n : nodes)
+      out.add(StageSpec.StageNode.of(n.treeNode(), n.atom(), List.of(), Map.of()));
     return out;
   }
 }
