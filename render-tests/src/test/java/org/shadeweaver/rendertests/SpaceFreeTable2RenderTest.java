@@ -84,7 +84,7 @@ class SpaceFreeTable2RenderTest {
             declared.shaderInterface().withRole(ShaderVariable.Role.VARYING).stream()
                 .map(ShaderVariable::semanticType)
                 .toList()),
-        declared.shaderInterface().toJson());
+        declared.shaderInterface().variables().toString());
     assertFalse(declared.glsl().contains("ToWorld"), declared.glsl());
     WeaveResult none = weave("refraction", SceneSpaces.declared(scene, Set.of(), d));
     assertEquals(Map.of("incoming", "E", "refr", "E"), none.spaces().spaces());
@@ -109,7 +109,7 @@ class SpaceFreeTable2RenderTest {
             .map(ShaderVariable::semanticType)
             .sorted()
             .toList(),
-        declared.shaderInterface().toJson());
+        declared.shaderInterface().variables().toString());
     assertEquals(
         Map.of("view", "O", "light", "O", "diffuse", "O", "specular", "O"),
         weave("parallax-mapping", new SpaceModel(Set.of("O2W", "W2E"))).spaces().spaces());
