@@ -19,7 +19,8 @@ add_executable(weaver-render
   src/inputs.c
   src/vk_context.c
   src/offscreen.c
-  src/readback.c)
+  src/readback.c
+  src/control.c)
 # clock_gettime and friends are POSIX, not C11.
 target_compile_definitions(weaver-render PRIVATE _POSIX_C_SOURCE=200809L)
 target_compile_options(weaver-render PRIVATE -Wall -Wextra -Werror)

@@ -7,6 +7,7 @@
 #include "inputs.h"
 #include "vk_context.h"
 #include "offscreen.h"
+#include "control.h"
 
 typedef enum { DEVICE_LAVAPIPE, DEVICE_ANY, DEVICE_INDEX } DeviceChoice;
 
@@ -27,6 +28,7 @@ typedef struct {
     uint32_t device_index;
     int validation;
     int window;
+    int control; /* --control: commands on stdin (with --window) */
 } Options;
 
 typedef struct App {
@@ -35,11 +37,17 @@ typedef struct App {
     VkCtx vk;
     Offscreen off;
     struct Preview *preview; /* --window only; opaque so GLFW stays in preview.c */
+    Control control;         /* --control only */
 } App;
 
 /* Prints "weaver-render: error: <msg>", releases everything and exits. */
 _Noreturn void app_fail(App *app, int code, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
+
+/* --control's load: frees the inputs and the offscreen pass, parses the
+ * arguments in args_path as the command line's and loads and creates them
+ * anew. The window, the device, the image size and --validation stay. */
+void app_reload(App *app, const char *args_path);
 
 /* Releases every resource that was created so far; safe to call at any point. */
 void app_destroy(App *app);

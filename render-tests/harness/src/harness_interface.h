@@ -75,6 +75,20 @@
 #define OUTPUT_DRIVER_INFO "driver-info: " /* the driver's own description, when it gives one */
 #define OUTPUT_NONFINITE "nonfinite: " /* how many floats of the image are NaN or infinite */
 
+/* ------------------------------------------------------- --control lines */
+/* --window --control: commands on stdin, events on stdout, one a line. */
+#define CONTROL_LOAD "load " /* stdin: load FILE: replace every input with the arguments in FILE, one a line */
+#define CONTROL_CAPTURE "capture " /* stdin: capture FILE: write the next presented swapchain image to FILE */
+#define CONTROL_QUIT "quit" /* stdin: close the window and exit as without --control */
+#define CONTROL_LOADED "loaded " /* stdout: loaded FILE|command-line: a picture of these inputs is presented */
+#define CONTROL_CAPTURED "captured " /* stdout: captured FILE srgb|linear: FILE holds the presented picture */
+#define CONTROL_ORBIT "orbit " /* stdout: orbit DX DY: dragged DX, DY pixels with the left button */
+#define CONTROL_ZOOM "zoom " /* stdout: zoom STEPS: the scroll wheel turned STEPS */
+#define CONTROL_KEY "key " /* stdout: key NAME: a key was pressed (A-Z, 0-9, SPACE, ESCAPE) */
+#define CONTROL_LINE_MAX 4096 /* bytes of one command, newline included */
+#define CONTROL_ARGS_FILE_MAX 1048576 /* bytes of a load FILE */
+#define CONTROL_ARGS_MAX 256 /* arguments in a load FILE */
+
 /* ------------------------------------------------------------ exit codes */
 enum {
     EXIT_OK = 0, /* ok */

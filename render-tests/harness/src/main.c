@@ -20,7 +20,7 @@ static const char usage_text[] =
     "                     [--width W] [--height H] [--frames N] [--clear R,G,B,A]\n"
     "                     [--timings TIMINGS.txt] [--device lavapipe|any|INDEX] [--validation]\n"
 #ifdef WEAVER_HAVE_PREVIEW
-    "                     [--window]\n"
+    "                     [--window [--control]]\n"
 #endif
     EXIT_CODES_TEXT;
 
@@ -50,6 +50,7 @@ void app_destroy(App *app)
     preview_destroy_window(app); /* after the surface is gone */
 #endif
     inputs_free(&app->in);
+    control_free(&app->control);
 }
 
 /* ------------------------------------------------------------ parsing */
@@ -155,6 +156,10 @@ static int parse_flag(App *app, const char *arg)
         app_fail(app, EXIT_USAGE, "--window: this build has no GLFW preview");
 #endif
     }
+    if (strcmp(arg, "--control") == 0) {
+        app->opt.control = 1;
+        return 1;
+    }
     return 0;
 }
 
@@ -211,6 +216,8 @@ static void check_required(App *app)
     int shadow_any = o->shadow_vert_path || o->shadow_uniforms_path || o->shadow_size_given || o->shadow_binding >= 0;
     if (shadow_any && (!o->shadow_vert_path || o->shadow_binding < 0))
         app_fail(app, EXIT_USAGE, "the shadow pre-pass needs both --shadow-vert and --shadow-binding");
+    if (o->control && !o->window)
+        app_fail(app, EXIT_USAGE, "--control needs --window");
 }
 
 static void parse_args(App *app, int argc, char **argv)
@@ -229,6 +236,28 @@ static void parse_args(App *app, int argc, char **argv)
         parse_valued(app, arg, argv[++i]);
     }
     check_required(app);
+}
+
+void app_reload(App *app, const char *args_path)
+{
+    Options before = app->opt;
+    char err[CONTROL_LINE_MAX + 128];
+    int argc;
+    offscreen_destroy(app); /* waits for the device first */
+    inputs_free(&app->in);
+    if (control_read_args(&app->control, args_path, &argc, err, sizeof err) != 0)
+        app_fail(app, EXIT_INPUT, "%s", err);
+    memset(&app->opt, 0, sizeof app->opt);
+    parse_args(app, argc, app->control.args);
+    app->opt.window = app->opt.control = 1;
+    app->opt.validation = before.validation; /* the instance and device were made with these */
+    app->opt.device = before.device;
+    app->opt.device_index = before.device_index;
+    if (app->opt.width != before.width || app->opt.height != before.height)
+        app_fail(app, EXIT_USAGE, "%s: the size must stay %ux%u in a window", args_path, before.width,
+                 before.height);
+    inputs_load(app);
+    offscreen_create(app);
 }
 
 /* -------------------------------------------------------------- main */

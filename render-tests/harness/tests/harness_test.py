@@ -17,6 +17,7 @@ import shutil
 import struct
 import subprocess
 import sys
+import time
 
 CASES = {}
 
@@ -89,6 +90,7 @@ TEXEL_BYTES = TEXTURE.spec["texel_bytes"]
 PIXEL_BYTES = IMAGE.spec["pixel_bytes"]
 TIMINGS = INTERFACE["files"]["timings"]
 OUTPUT = INTERFACE["output_lines"]  # stdout line prefixes: "device: ", ...
+CONTROL = INTERFACE["control"]  # --control lines: "load ", "captured ", ...
 
 
 # ------------------------------------------------------------ file writers
@@ -571,6 +573,85 @@ def window_preview(ctx):
     ctx.run(base[:-1] + ["--out", ctx.path("h.img")])
     with open(ctx.path("w.img"), "rb") as a, open(ctx.path("h.img"), "rb") as b:
         check(a.read() == b.read(), "window and headless images differ")
+
+
+def srgb_byte(linear):
+    """The sRGB transfer function on [0, 1], as an 8-bit value."""
+    v = min(max(linear, 0.0), 1.0)
+    v = v * 12.92 if v <= 0.0031308 else 1.055 * v ** (1 / 2.4) - 0.055
+    return round(v * 255)
+
+
+def read_line(proc, prefix, seconds=60):
+    """The next stdout line of proc starting with prefix (others are skipped)."""
+    deadline = time.time() + seconds
+    while time.time() < deadline:
+        line = proc.stdout.readline().decode(errors="replace")
+        if not line:
+            break
+        if line.startswith(prefix):
+            return line[len(prefix):].strip()
+    raise Failure("no %r line from the --control run" % prefix)
+
+
+def expect_capture(ctx, proc, name, headless):
+    """Captures the window and checks it against the headless image within 1/255."""
+    proc.stdin.write((CONTROL["capture"] + ctx.path(name) + "\n").encode())
+    proc.stdin.flush()
+    got = read_line(proc, CONTROL["captured"]).rsplit(" ", 1)
+    check(got[0] == ctx.path(name), "captured %r, asked for %r" % (got[0], ctx.path(name)))
+    shot, want = read_image(ctx.path(name)), read_image(headless)
+    check(shot[:2] == want[:2], "capture is %dx%d, render %dx%d" % (shot[:2] + want[:2]))
+    encode = srgb_byte if got[1] == "srgb" else (lambda v: round(min(max(v, 0.0), 1.0) * 255))
+    for y in range(want[1]):
+        for x in range(want[0]):
+            s, w = pixel(shot, x, y), pixel(want, x, y)
+            for c in range(3):
+                check(abs(round(s[c] * 255) - encode(w[c])) <= 1,
+                      "capture pixel (%d,%d) %s, render %s (%s)" % (x, y, s, w, got[1]))
+
+
+@case
+def window_control(ctx):
+    """--window --control under a virtual X server: the window's own read-back
+    equals the headless render within 1/255; a load replaces the inputs and
+    redraws; quit writes --out of the last load. Skipped as window_preview."""
+    version = subprocess.run([ctx.binary, "--version"], stdout=subprocess.PIPE).stdout.decode()
+    xvfb = shutil.which("xvfb-run")
+    if "preview: glfw" not in version or not xvfb:
+        raise Skip("needs a GLFW build and xvfb-run (%s)" % version.strip())
+    v, i = quad(0.5)
+    mesh = ctx.write("mesh.bin", mesh_bytes(v, i))
+    tex = ctx.write("t.tex", tex_bytes(4, 4, 1, lambda l, x, y: (x / 3.0, y / 3.0, 0.5, 1.0)))
+    first = ["--vert", ctx.shader("quad.vert"), "--frag", ctx.shader("const.frag"), "--mesh", mesh,
+             "--width", "16", "--height", "16"]
+    second = ["--vert", ctx.shader("tex.vert"), "--frag", ctx.shader("tex2d.frag"), "--mesh", mesh,
+              "--texture", "2:2d:" + tex, "--width", "16", "--height", "16"]
+    ctx.run(first + ["--out", ctx.path("h1.img")])
+    ctx.run(second + ["--out", ctx.path("h2.img")])
+    with open(ctx.path("second.args"), "w") as f:
+        f.write("\n".join(second + ["--out", ctx.path("w.img")]) + "\n")
+    cmd = [xvfb, "-a", ctx.binary] + first + ["--out", ctx.path("w.img"), "--window", "--control", "--validation"]
+    proc = subprocess.Popen(cmd, stdin=subprocess.PIPE, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        check(read_line(proc, CONTROL["loaded"]) == "command-line", "first load not acknowledged")
+        expect_capture(ctx, proc, "c1.img", ctx.path("h1.img"))
+        proc.stdin.write((CONTROL["load"] + ctx.path("second.args") + "\n").encode())
+        proc.stdin.flush()
+        check(read_line(proc, CONTROL["loaded"]) == ctx.path("second.args"), "load not acknowledged")
+        expect_capture(ctx, proc, "c2.img", ctx.path("h2.img"))
+        proc.stdin.write((CONTROL["quit"] + "\n").encode())
+        proc.stdin.flush()
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    err = err.decode(errors="replace")
+    check(proc.returncode == 0, "--control run exit %d: %s" % (proc.returncode, err))
+    check(not SANITIZER_REPORT.search(err), "sanitizer report in the --control run: " + err)
+    with open(ctx.path("w.img"), "rb") as a, open(ctx.path("h2.img"), "rb") as b:
+        check(a.read() == b.read(), "--out after quit differs from the headless render of the last load")
 
 
 def main(cases=CASES):

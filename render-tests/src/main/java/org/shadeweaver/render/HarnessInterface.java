@@ -337,6 +337,78 @@ public final class HarnessInterface {
     }
   }
 
+  /**
+   * The lines of {@code --window --control} (the live preview, {@link HarnessWindow}): commands the
+   * caller writes on the harness's stdin, and events and acknowledgements the harness prints on
+   * stdout, one per line, each a prefix and its arguments separated by single spaces (a file name
+   * is the rest of the line). The harness reads commands between frames and never blocks on them;
+   * the end of stdin is {@link #QUIT}.
+   */
+  public enum Control {
+    /**
+     * {@code load FILE}: FILE holds harness arguments, one per line (the options of the command
+     * line, {@code --window} and {@code --control} aside); the harness frees its inputs, loads these
+     * instead and redraws. The image size and the device stay those it started with.
+     */
+    LOAD("load ", true, "load FILE: replace every input with the arguments in FILE, one a line"),
+    /** {@code capture FILE}: write the next presented picture, read back from the swapchain. */
+    CAPTURE("capture ", true, "capture FILE: write the next presented swapchain image to FILE"),
+    /** {@code quit}: close the window; the harness then writes --out and exits as usual. */
+    QUIT("quit", true, "close the window and exit as without --control"),
+    /** {@code loaded ARGS}: the inputs of ARGS (a load's FILE, or command-line) are presented. */
+    LOADED("loaded ", false, "loaded FILE|command-line: a picture of these inputs is presented"),
+    /**
+     * {@code captured FILE ENCODING}: FILE is an image file of the presented picture as displayed:
+     * each channel the swapchain's 8-bit value over 255; ENCODING {@code srgb} (the sRGB transfer
+     * function applied, as {@code render}'s PNG) or {@code linear}.
+     */
+    CAPTURED("captured ", false, "captured FILE srgb|linear: FILE holds the presented picture"),
+    /** {@code orbit DX DY}: the cursor moved DX, DY pixels with the left button held. */
+    ORBIT("orbit ", false, "orbit DX DY: dragged DX, DY pixels with the left button"),
+    /** {@code zoom STEPS}: the scroll wheel turned STEPS (positive: away from the user). */
+    ZOOM("zoom ", false, "zoom STEPS: the scroll wheel turned STEPS"),
+    /** {@code key NAME}: a key was pressed; NAME is A to Z, 0 to 9, SPACE or ESCAPE. */
+    KEY("key ", false, "key NAME: a key was pressed (A-Z, 0-9, SPACE, ESCAPE)");
+
+    /** The longest command line the harness reads, newline included. */
+    public static final int LINE_MAX = 4096;
+
+    /** The longest arguments file {@link #LOAD} reads, and the most arguments in it. */
+    public static final int ARGS_FILE_MAX = 1 << 20;
+
+    public static final int ARGS_MAX = 256;
+
+    private final String prefix;
+    private final boolean command;
+    private final String meaning;
+
+    Control(String prefix, boolean command, String meaning) {
+      this.prefix = prefix;
+      this.command = command;
+      this.meaning = meaning;
+    }
+
+    public String prefix() {
+      return prefix;
+    }
+
+    /** A command (stdin) rather than an event (stdout). */
+    public boolean command() {
+      return command;
+    }
+
+    /** The line with these arguments: {@code load} and {@code /tmp/a} make {@code load /tmp/a}. */
+    public String line(String... arguments) {
+      return prefix + String.join(" ", arguments);
+    }
+
+    /** This line's arguments after the prefix, or null when {@code line} is no such line. */
+    public String argumentsOf(String line) {
+      if (prefix.endsWith(" ")) return line.startsWith(prefix) ? line.substring(prefix.length()) : null;
+      return line.equals(prefix) ? "" : null;
+    }
+  }
+
   /** weaver-render's exit codes. */
   public enum ExitCode {
     OK(0, "ok"),
@@ -485,6 +557,23 @@ public final class HarnessInterface {
           .append(l.meaning)
           .append(" */\n");
     }
+    h.append('\n');
+
+    section(h, "--control lines");
+    h.append("/* --window --control: commands on stdin, events on stdout, one a line. */\n");
+    for (Control c : Control.values()) {
+      h.append("#define CONTROL_")
+          .append(c.name())
+          .append(' ')
+          .append(cString(c.prefix()))
+          .append(" /* ")
+          .append(c.command() ? "stdin: " : "stdout: ")
+          .append(c.meaning)
+          .append(" */\n");
+    }
+    define(h, "CONTROL_LINE_MAX", Control.LINE_MAX, "bytes of one command, newline included");
+    define(h, "CONTROL_ARGS_FILE_MAX", Control.ARGS_FILE_MAX, "bytes of a load FILE");
+    define(h, "CONTROL_ARGS_MAX", Control.ARGS_MAX, "arguments in a load FILE");
     h.append('\n');
 
     section(h, "exit codes");
@@ -676,6 +765,15 @@ public final class HarnessInterface {
           .append(jsonString(lines[i].name().toLowerCase(Locale.ROOT)))
           .append(": ")
           .append(jsonString(lines[i].prefix()));
+    }
+    j.append("},\n");
+    j.append("  \"control\": {");
+    Control[] controls = Control.values();
+    for (int i = 0; i < controls.length; i++) {
+      j.append(i > 0 ? ", " : "")
+          .append(jsonString(controls[i].name().toLowerCase(Locale.ROOT)))
+          .append(": ")
+          .append(jsonString(controls[i].prefix()));
     }
     j.append("},\n");
     j.append("  \"exit_codes\": {");
