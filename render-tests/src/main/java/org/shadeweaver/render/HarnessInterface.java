@@ -347,8 +347,8 @@ public final class HarnessInterface {
   public enum Control {
     /**
      * {@code load FILE}: FILE holds harness arguments, one per line (the options of the command
-     * line, {@code --window} and {@code --control} aside); the harness frees its inputs, loads these
-     * instead and redraws. The image size and the device stay those it started with.
+     * line, {@code --window} and {@code --control} aside); the harness frees its inputs, loads
+     * these instead and redraws. The image size and the device stay those it started with.
      */
     LOAD("load ", true, "load FILE: replace every input with the arguments in FILE, one a line"),
     /** {@code capture FILE}: write the next presented picture, read back from the swapchain. */
@@ -404,7 +404,8 @@ public final class HarnessInterface {
 
     /** This line's arguments after the prefix, or null when {@code line} is no such line. */
     public String argumentsOf(String line) {
-      if (prefix.endsWith(" ")) return line.startsWith(prefix) ? line.substring(prefix.length()) : null;
+      if (prefix.endsWith(" "))
+        return line.startsWith(prefix) ? line.substring(prefix.length()) : null;
       return line.equals(prefix) ? "" : null;
     }
   }

@@ -135,6 +135,43 @@ public final class RenderJob {
       throws IOException {
     Scene scene = new SceneParser(diagnostics).read(scenePath);
     if (scene == null || diagnostics.hasErrors()) return null;
+    Prepared prepared = prepare(weaver, tree, scene, options, workDir, diagnostics);
+    if (prepared == null) return null;
+    if (options.width() > 0) scene = scene.withSize(options.width(), options.height());
+    RenderInputs inputs = prepared.inputs();
+    Path vert = prepared.vertex();
+    WeaveResult woven = prepared.weave();
+    Frame wovenFrame =
+        run(inputs, vert, prepared.fragment(), workDir.resolve("woven.img"), options, diagnostics);
+    if (wovenFrame == null) return null;
+    if (reference == null) return new Outcome(wovenFrame, null, woven);
+    Frame referenceFrame =
+        reference.vertex() == null
+            ? renderFragment(reference.fragment(), inputs, vert, options, workDir, diagnostics)
+            : renderPair(reference, weaver, scene, options, workDir, diagnostics);
+    return referenceFrame == null ? null : new Outcome(wovenFrame, referenceFrame, woven);
+  }
+
+  /**
+   * Everything the harness needs to draw a tree with a scene: the scene's data bound to the woven
+   * interfaces (in the work folder), both stages' SPIR-V files, and the weave.
+   */
+  public record Prepared(RenderInputs inputs, Path vertex, Path fragment, WeaveResult weave) {
+    /** The harness's arguments for these inputs, writing the image to {@code image}. */
+    public List<String> arguments(Path image) {
+      return inputs.arguments(vertex, fragment, image);
+    }
+  }
+
+  /**
+   * Weaves {@code tree} for {@code scene} (its unitary transforms, or the options'), binds the
+   * scene to the woven interfaces and compiles both stages into {@code workDir}, without running
+   * the harness ({@code render} and the live preview share this). Returns null after reporting a
+   * problem.
+   */
+  public static Prepared prepare(
+      Weaver weaver, Path tree, Scene scene, Options options, Path workDir, Diagnostics diagnostics)
+      throws IOException {
     SpaceModel spaces = SceneSpaces.declared(scene, options.unitary(), diagnostics);
     if (spaces == null) return null;
     WeaveResult woven = weaver.weave(request(tree, spaces, options));
@@ -156,14 +193,7 @@ public final class RenderJob {
     Path frag =
         compile(woven.glsl(), Stage.FRAGMENT, workDir.resolve("woven.frag.spv"), tree, diagnostics);
     if (vert == null || frag == null) return null;
-    Frame wovenFrame = run(inputs, vert, frag, workDir.resolve("woven.img"), options, diagnostics);
-    if (wovenFrame == null) return null;
-    if (reference == null) return new Outcome(wovenFrame, null, woven);
-    Frame referenceFrame =
-        reference.vertex() == null
-            ? renderFragment(reference.fragment(), inputs, vert, options, workDir, diagnostics)
-            : renderPair(reference, weaver, scene, options, workDir, diagnostics);
-    return referenceFrame == null ? null : new Outcome(wovenFrame, referenceFrame, woven);
+    return new Prepared(inputs, vert, frag, woven);
   }
 
   /**

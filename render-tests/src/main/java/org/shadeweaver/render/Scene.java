@@ -62,6 +62,25 @@ public record Scene(
         unitary);
   }
 
+  /** This scene seen from another camera (the live preview's orbit). */
+  public Scene withCamera(View newCamera) {
+    return new Scene(
+        path,
+        directory,
+        mesh,
+        model,
+        newCamera,
+        light,
+        projector,
+        uniforms,
+        textures,
+        shadow,
+        background,
+        width,
+        height,
+        unitary);
+  }
+
   /** The transform codes the scene declares unitary, in file order. */
   public java.util.Set<String> unitaryCodes() {
     java.util.Set<String> out = new java.util.LinkedHashSet<>();

@@ -75,22 +75,10 @@ final class RenderCommand implements Callable<Integer> {
 
   @Override
   public Integer call() throws IOException {
-    int width = 0;
-    int height = 0;
-    if (size != null) {
-      String[] wh = size.toLowerCase(java.util.Locale.ROOT).split("x");
-      try {
-        width = Integer.parseInt(wh[0]);
-        height = Integer.parseInt(wh[1]);
-      } catch (RuntimeException e) {
-        parent.err.println("weaver: --size reads WxH, such as 256x256, not '" + size + "'");
-        return Main.USAGE;
-      }
-      if (width < 1 || height < 1 || width > 8192 || height > 8192) {
-        parent.err.println("weaver: --size must be between 1x1 and 8192x8192");
-        return Main.USAGE;
-      }
-    }
+    int[] wh = parseSize(size, parent.err);
+    if (wh == null) return Main.USAGE;
+    int width = wh[0];
+    int height = wh[1];
     if (referenceVertex != null && reference == null) {
       parent.err.println("weaver: --reference-vertex needs --reference HAND.frag");
       return Main.USAGE;
@@ -175,6 +163,29 @@ final class RenderCommand implements Callable<Integer> {
     }
     parent.out.flush();
     return diagnostics.finish();
+  }
+
+  /**
+   * {@code --size WxH} as {width, height}; {0, 0} when not given (the scene's); null after printing
+   * why it is no size.
+   */
+  static int[] parseSize(String size, java.io.PrintStream err) {
+    if (size == null) return new int[] {0, 0};
+    String[] wh = size.toLowerCase(java.util.Locale.ROOT).split("x");
+    int width;
+    int height;
+    try {
+      width = Integer.parseInt(wh[0]);
+      height = Integer.parseInt(wh[1]);
+    } catch (RuntimeException e) {
+      err.println("weaver: --size reads WxH, such as 256x256, not '" + size + "'");
+      return null;
+    }
+    if (width < 1 || height < 1 || width > 8192 || height > 8192) {
+      err.println("weaver: --size must be between 1x1 and 8192x8192");
+      return null;
+    }
+    return new int[] {width, height};
   }
 
   private boolean isReference(String path) {

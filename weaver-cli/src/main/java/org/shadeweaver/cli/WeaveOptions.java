@@ -19,8 +19,8 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.TypeConversionException;
 
 /**
- * The options of every command that weaves (weave, check, render, golden), declared once: the
- * coercion order, atom variants, renormalization, and what the application declares about its
+ * The options of every command that weaves (weave, check, render, golden, preview), declared once:
+ * the coercion order, atom variants, renormalization, and what the application declares about its
  * spaces for space-free trees. {@link #apply} puts them on a request.
  */
 final class WeaveOptions {
@@ -87,12 +87,7 @@ final class WeaveOptions {
 
   /** Every --variant names a variant some loaded atom has ({@code Atom@NAME}). */
   boolean knownVariants(AtomLibrary library, Report report) {
-    Set<String> known = new TreeSet<>();
-    for (Atom a : library.atoms()) {
-      int at = a.name().lastIndexOf(AtomLibrary.VARIANT);
-      if (at >= 0) known.add(a.name().substring(at + AtomLibrary.VARIANT.length()));
-    }
-    known.remove(AtomLibrary.VERTEX_STAGE_VARIANT);
+    Set<String> known = variantNames(library);
     Diagnostics d = new Diagnostics();
     for (String v : variants) {
       if (!known.contains(v)) {
@@ -108,6 +103,19 @@ final class WeaveOptions {
     }
     report.add(d.list());
     return !d.hasErrors();
+  }
+
+  /**
+   * The variants the library's atoms have ({@code Atom@NAME}), sorted; the vertex stage's aside.
+   */
+  static Set<String> variantNames(AtomLibrary library) {
+    Set<String> known = new TreeSet<>();
+    for (Atom a : library.atoms()) {
+      int at = a.name().lastIndexOf(AtomLibrary.VARIANT);
+      if (at >= 0) known.add(a.name().substring(at + AtomLibrary.VARIANT.length()));
+    }
+    known.remove(AtomLibrary.VERTEX_STAGE_VARIANT);
+    return known;
   }
 
   static final class OrderConverter implements ITypeConverter<SearchOrder> {

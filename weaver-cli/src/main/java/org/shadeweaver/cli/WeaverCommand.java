@@ -18,7 +18,8 @@ import picocli.CommandLine.Spec;
       AtomsCommand.class,
       RenderCommand.class,
       GoldenCommand.class,
-      DiagramCommand.class
+      DiagramCommand.class,
+      PreviewCommand.class
     },
     exitCodeListHeading = "%nExit codes:%n",
     exitCodeList = {

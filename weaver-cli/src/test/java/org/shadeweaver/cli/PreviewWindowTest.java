@@ -1,0 +1,299 @@
+package org.shadeweaver.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+
+import java.awt.image.BufferedImage;
+import java.io.BufferedReader;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.InputStreamReader;
+import java.io.OutputStreamWriter;
+import java.io.PrintStream;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.TimeUnit;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import javax.imageio.ImageIO;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/**
+ * {@code weaver preview} for real: a virtual X server ({@code Xvfb}), the preview started as a user
+ * starts it, in its own JVM with {@code DISPLAY} set, its window rendered by the harness on
+ * lavapipe. The picture the window presents (read back by the harness from its swapchain) must
+ * equal {@code weaver render}'s PNG of the same tree and scene within 1/255; an edit to the tree
+ * must change it, to the new tree's render, within a few seconds; a broken edit must print its
+ * positioned diagnostic and leave the picture as it was. Skipped only where Xvfb is not installed
+ * (scripts/test installs it, so CI always runs this).
+ */
+class PreviewWindowTest {
+  @TempDir Path dir;
+
+  /** Edit to picture on screen, on a loaded 2-core machine; the README's promise is a second. */
+  private static final long REDRAW_SECONDS = 10;
+
+  private static final Path HARNESS =
+      Path.of("../render-tests/harness/build/weaver-render").toAbsolutePath().normalize();
+  private static final Path EXAMPLES = Path.of("../examples").toAbsolutePath().normalize();
+
+  private final List<Process> started = new ArrayList<>();
+  private final BlockingQueue<String> stdout = new LinkedBlockingQueue<>();
+  private final StringBuffer stderr = new StringBuffer();
+  private Writer stdin;
+
+  @AfterEach
+  void stop() throws InterruptedException {
+    for (Process p : started) {
+      p.destroy();
+      if (!p.waitFor(10, TimeUnit.SECONDS)) p.destroyForcibly().waitFor();
+    }
+  }
+
+  @Test
+  void theWindowShowsTheRenderAndFollowsEditsKeepingTheLastGoodPicture() throws Exception {
+    int display = startXvfb();
+    Path tree = dir.resolve("shade.tree");
+    Path scene = dir.resolve("scene.scene");
+    Files.copy(EXAMPLES.resolve("lambert/lambert.tree"), tree);
+    Files.copy(EXAMPLES.resolve("blinn-phong/scene.scene"), scene);
+    BufferedImage lambert = render(tree, scene, "lambert.png");
+
+    startPreview(display, tree, scene);
+    int first = awaitShown(0, 120);
+    BufferedImage shownLambert = capture("window-1.png");
+    assertSameWithin1(lambert, shownLambert, "the window against weaver render (Lambert)");
+
+    // An edit: the tree becomes Blinn-Phong, which adds a highlight.
+    long edited = System.nanoTime();
+    Files.copy(EXAMPLES.resolve("blinn-phong/blinn-phong.tree"), tree, REPLACE);
+    int second = awaitShown(first, REDRAW_SECONDS);
+    double seconds = (System.nanoTime() - edited) / 1e9;
+    System.out.printf("preview: edit to picture on screen in %.2f s%n", seconds);
+    BufferedImage shownBlinn = capture("window-2.png");
+    assertTrue(differ(shownLambert, shownBlinn), "the edit did not change the picture");
+    BufferedImage blinn = render(tree, scene, "blinn-phong.png");
+    assertSameWithin1(blinn, shownBlinn, "the window against weaver render (Blinn-Phong)");
+
+    // A broken edit: the diagnostic, positioned, and the same picture as before.
+    int before = stderr.length();
+    Files.writeString(tree, Files.readString(tree) + "node broken = NoSuchAtom\n");
+    String diagnostics = awaitStderr(before, "kept the last good picture", REDRAW_SECONDS);
+    assertTrue(
+        diagnostics.contains(tree + ":15:6: error[T005]: node 'broken' uses unknown atom"),
+        diagnostics);
+    BufferedImage kept = capture("window-3.png");
+    assertSameWithin1(shownBlinn, kept, "the picture after a broken edit");
+    assertTrue(stdout.stream().noneMatch(l -> l.startsWith("shown " + (second + 1))), "redrawn");
+
+    // Fixed again: shown again.
+    Files.copy(EXAMPLES.resolve("lambert/lambert.tree"), tree, REPLACE);
+    awaitShown(second, REDRAW_SECONDS);
+    assertSameWithin1(lambert, capture("window-4.png"), "the window after the fix");
+
+    send("quit");
+    Process preview = started.get(started.size() - 1);
+    assertTrue(preview.waitFor(30, TimeUnit.SECONDS), "preview did not quit");
+    assertEquals(0, preview.exitValue(), stderr.toString());
+  }
+
+  private static final java.nio.file.CopyOption REPLACE =
+      java.nio.file.StandardCopyOption.REPLACE_EXISTING;
+
+  /** Starts Xvfb on a free display (it picks one and prints it); returns the display number. */
+  private int startXvfb() throws IOException, InterruptedException {
+    String xvfb = onPath("Xvfb");
+    if (xvfb == null) {
+      if (System.getenv("CI") != null) fail("Xvfb is not installed (scripts/test installs xvfb)");
+      Assumptions.abort(
+          "Xvfb is not installed: no X server for the preview window (apt-get"
+              + " install xvfb; scripts/test does)");
+    }
+    assertTrue(Files.isExecutable(HARNESS), "build the harness first: " + HARNESS);
+    Process x =
+        new ProcessBuilder(
+                xvfb, "-displayfd", "1", "-screen", "0", "640x480x24", "-nolisten", "tcp")
+            .redirectError(ProcessBuilder.Redirect.DISCARD)
+            .start();
+    started.add(x);
+    BufferedReader r =
+        new BufferedReader(new InputStreamReader(x.getInputStream(), StandardCharsets.US_ASCII));
+    String line = r.readLine();
+    if (line == null || !line.strip().matches("\\d+")) {
+      fail("Xvfb is installed but did not start (it printed " + line + ")");
+    }
+    return Integer.parseInt(line.strip());
+  }
+
+  private static String onPath(String name) {
+    for (String d : System.getenv().getOrDefault("PATH", "").split(":")) {
+      Path p = Path.of(d.isEmpty() ? "." : d, name);
+      if (Files.isExecutable(p)) return p.toString();
+    }
+    return null;
+  }
+
+  /** {@code weaver render} in this JVM, with the same harness the preview uses. */
+  private BufferedImage render(Path tree, Path scene, String name) throws IOException {
+    Path png = dir.resolve(name);
+    ByteArrayOutputStream out = new ByteArrayOutputStream();
+    ByteArrayOutputStream err = new ByteArrayOutputStream();
+    String before = System.getProperty("weaver.render");
+    System.setProperty("weaver.render", HARNESS.toString());
+    try {
+      int code =
+          Main.run(
+              new String[] {
+                "render", tree.toString(), "--scene", scene.toString(), "-o", png.toString()
+              },
+              new PrintStream(out, true, StandardCharsets.UTF_8),
+              new PrintStream(err, true, StandardCharsets.UTF_8));
+      assertEquals(0, code, err.toString(StandardCharsets.UTF_8));
+    } finally {
+      if (before == null) System.clearProperty("weaver.render");
+      else System.setProperty("weaver.render", before);
+    }
+    return ImageIO.read(png.toFile());
+  }
+
+  /** The preview in its own JVM, as the weaver script runs it, on the given display. */
+  private void startPreview(int display, Path tree, Path scene) throws IOException {
+    String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+    ProcessBuilder b =
+        new ProcessBuilder(
+            java,
+            "-Dweaver.render=" + HARNESS,
+            "-cp",
+            System.getProperty("java.class.path"),
+            Main.class.getName(),
+            "preview",
+            tree.toString(),
+            "--scene",
+            scene.toString());
+    b.environment().put("DISPLAY", ":" + display);
+    Process p = b.start();
+    started.add(p);
+    stdin = new OutputStreamWriter(p.getOutputStream(), StandardCharsets.UTF_8);
+    pump(p.getInputStream(), line -> stdout.add(line));
+    pump(p.getErrorStream(), line -> stderr.append(line).append('\n'));
+  }
+
+  private static void pump(InputStream s, java.util.function.Consumer<String> sink) {
+    Thread t =
+        new Thread(
+            () -> {
+              try (BufferedReader r =
+                  new BufferedReader(new InputStreamReader(s, StandardCharsets.UTF_8))) {
+                for (String l = r.readLine(); l != null; l = r.readLine()) sink.accept(l);
+              } catch (IOException e) {
+                sink.accept("(read failed: " + e + ")");
+              }
+            });
+    t.setDaemon(true);
+    t.start();
+  }
+
+  private void send(String line) throws IOException {
+    stdin.write(line + "\n");
+    stdin.flush();
+  }
+
+  private static final Pattern SHOWN = Pattern.compile("shown (\\d+) .*");
+
+  /** Waits for a {@code shown N} line with N above {@code after}; returns N. */
+  private int awaitShown(int after, long seconds) throws InterruptedException {
+    String line =
+        awaitLine(
+            l -> {
+              Matcher m = SHOWN.matcher(l);
+              return m.matches() && Integer.parseInt(m.group(1)) > after;
+            },
+            seconds,
+            "shown N > " + after);
+    Matcher m = SHOWN.matcher(line);
+    assertTrue(m.matches());
+    return Integer.parseInt(m.group(1));
+  }
+
+  private String awaitLine(java.util.function.Predicate<String> want, long seconds, String what)
+      throws InterruptedException {
+    long end = System.nanoTime() + seconds * 1_000_000_000L;
+    while (System.nanoTime() < end) {
+      String l = stdout.poll(100, TimeUnit.MILLISECONDS);
+      if (l != null && want.test(l)) return l;
+    }
+    fail("no '" + what + "' line within " + seconds + " s; stderr:\n" + stderr);
+    return null;
+  }
+
+  private String awaitStderr(int from, String text, long seconds) throws InterruptedException {
+    long end = System.nanoTime() + seconds * 1_000_000_000L;
+    while (System.nanoTime() < end) {
+      String s = stderr.substring(from);
+      if (s.contains(text)) return s;
+      Thread.sleep(100);
+    }
+    fail("stderr never said '" + text + "' within " + seconds + " s:\n" + stderr.substring(from));
+    return null;
+  }
+
+  /** The window's picture now, as the preview writes it. */
+  private BufferedImage capture(String name) throws IOException, InterruptedException {
+    Path png = dir.resolve(name);
+    send("capture " + png);
+    awaitLine(l -> l.equals("captured " + png), 30, "captured " + png);
+    return ImageIO.read(png.toFile());
+  }
+
+  private static void assertSameWithin1(BufferedImage want, BufferedImage got, String what) {
+    assertEquals(want.getWidth(), got.getWidth(), what + ": width");
+    assertEquals(want.getHeight(), got.getHeight(), what + ": height");
+    int worst = 0;
+    for (int y = 0; y < want.getHeight(); y++) {
+      for (int x = 0; x < want.getWidth(); x++) {
+        int a = want.getRGB(x, y);
+        int b = got.getRGB(x, y);
+        for (int shift = 0; shift < 24; shift += 8) {
+          int d = Math.abs(((a >> shift) & 0xff) - ((b >> shift) & 0xff));
+          if (d > worst) worst = d;
+          if (d > 1) {
+            fail(
+                String.format(
+                    "%s: pixel (%d,%d) is %06x, expected %06x",
+                    what, x, y, b & 0xffffff, a & 0xffffff));
+          }
+        }
+      }
+    }
+    System.out.println(what + ": largest channel difference " + worst + "/255");
+  }
+
+  /** Whether more than 1% of the pixels differ by more than 4/255 in some channel. */
+  private static boolean differ(BufferedImage a, BufferedImage b) {
+    int count = 0;
+    for (int y = 0; y < a.getHeight(); y++) {
+      for (int x = 0; x < a.getWidth(); x++) {
+        int p = a.getRGB(x, y);
+        int q = b.getRGB(x, y);
+        for (int shift = 0; shift < 24; shift += 8) {
+          if (Math.abs(((p >> shift) & 0xff) - ((q >> shift) & 0xff)) > 4) {
+            count++;
+            break;
+          }
+        }
+      }
+    }
+    return count > a.getWidth() * a.getHeight() / 100;
+  }
+}
