@@ -25,9 +25,9 @@ import picocli.CommandLine.ParentCommand;
     name = "preview",
     mixinStandardHelpOptions = true,
     description = {
-      "Show TREE rendered with SCENE in a window (GLFW, lavapipe), redrawn within a second of a"
-          + " change to the tree, its imports, the atom files or the scene. A change that does not"
-          + " weave prints its diagnostics and keeps the last good picture.",
+      "Show TREE rendered with SCENE in a window (GLFW, lavapipe), woven and redrawn when the"
+          + " tree, its imports, the atom files or the scene change (looked at every 200 ms). A"
+          + " change that does not weave prints its diagnostics and keeps the last good picture.",
       "Mouse: drag with the left button to orbit, scroll to zoom. Keys: V next --variant choice,"
           + " N next node preview, R reset the camera, Q or Escape quit.",
       "Stdin, one command a line (for scripts): capture FILE.png (the window's picture),"

@@ -81,6 +81,10 @@ final class PreviewSession {
 
   private int awaitingGeneration;
   private boolean cameraMoved;
+
+  /** The last build did not weave: the window shows an older picture. */
+  private boolean failing;
+
   private WatchedFiles watched;
   private final Map<String, Path> captures = new HashMap<>();
   private int captureCount;
@@ -146,10 +150,8 @@ final class PreviewSession {
         nextWatch = System.nanoTime() + WATCH_MILLIS * 1_000_000;
         if (watched.changed()) build(true);
       }
-      if (cameraMoved && awaiting == null) {
-        cameraMoved = false;
-        build(false);
-      }
+      // While the files do not weave, moving the camera would only repeat their diagnostics.
+      if (cameraMoved && awaiting == null && !failing) build(false);
     }
   }
 
@@ -235,6 +237,7 @@ final class PreviewSession {
    */
   private void build(boolean reloadAtoms) throws IOException {
     Report report = new Report(err);
+    cameraMoved = false; // this build takes the orbit as it is now
     Set<Path> files = new LinkedHashSet<>(List.of(tree, scenePath));
     boolean shown = false;
     try {
@@ -259,6 +262,7 @@ final class PreviewSession {
     } finally {
       watched = new WatchedFiles(files, options.atomFolders);
     }
+    failing = !shown;
     if (!shown) {
       report.finish();
       err.println(

@@ -102,6 +102,13 @@ class PreviewWindowTest {
     awaitShown(second, REDRAW_SECONDS);
     assertSameWithin1(lambert, capture("window-4.png"), "the window after the fix");
 
+    // V: the next --variant choice, woven as render weaves it with that option.
+    send("key V");
+    String line = awaitLine(l -> l.startsWith("shown "), REDRAW_SECONDS, "shown after key V");
+    assertTrue(line.contains("(variant: per-vertex,"), line);
+    BufferedImage perVertex = render(tree, scene, "per-vertex.png", "--variant", "per-vertex");
+    assertSameWithin1(perVertex, capture("window-5.png"), "the window with --variant per-vertex");
+
     send("quit");
     Process preview = started.get(started.size() - 1);
     assertTrue(preview.waitFor(30, TimeUnit.SECONDS), "preview did not quit");
@@ -145,8 +152,13 @@ class PreviewWindowTest {
   }
 
   /** {@code weaver render} in this JVM, with the same harness the preview uses. */
-  private BufferedImage render(Path tree, Path scene, String name) throws IOException {
+  private BufferedImage render(Path tree, Path scene, String name, String... options)
+      throws IOException {
     Path png = dir.resolve(name);
+    List<String> args =
+        new ArrayList<>(
+            List.of("render", tree.toString(), "--scene", scene.toString(), "-o", png.toString()));
+    args.addAll(List.of(options));
     ByteArrayOutputStream out = new ByteArrayOutputStream();
     ByteArrayOutputStream err = new ByteArrayOutputStream();
     String before = System.getProperty("weaver.render");
@@ -154,9 +166,7 @@ class PreviewWindowTest {
     try {
       int code =
           Main.run(
-              new String[] {
-                "render", tree.toString(), "--scene", scene.toString(), "-o", png.toString()
-              },
+              args.toArray(new String[0]),
               new PrintStream(out, true, StandardCharsets.UTF_8),
               new PrintStream(err, true, StandardCharsets.UTF_8));
       assertEquals(0, code, err.toString(StandardCharsets.UTF_8));
