@@ -8,6 +8,7 @@ import java.util.Collections;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
+import java.util.concurrent.CompletableFuture;
 import java.util.function.UnaryOperator;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
@@ -183,15 +184,20 @@ public final class RenderJob {
         RenderInputs.prepare(
             scene, woven.vertex().shaderInterface(), woven.shaderInterface(), workDir, diagnostics);
     if (inputs == null || diagnostics.hasErrors()) return null;
+    // Both stages compile at once: each is a glslang process, the slowest step of a preview's
+    // redraw (0.4 s each on the loaded build machine, where the weave takes 10 to 50 ms).
+    CompletableFuture<GlslangValidator.Result> vertexRun =
+        CompletableFuture.supplyAsync(
+            () ->
+                new GlslangValidator()
+                    .validate(woven.vertex().glsl(), Profile.VULKAN, Stage.VERTEX));
+    GlslangValidator.Result fragmentRun =
+        new GlslangValidator().validate(woven.glsl(), Profile.VULKAN, Stage.FRAGMENT);
     Path vert =
-        compile(
-            woven.vertex().glsl(),
-            Stage.VERTEX,
-            workDir.resolve("woven.vert.spv"),
-            tree,
-            diagnostics);
+        written(
+            vertexRun.join(), Stage.VERTEX, workDir.resolve("woven.vert.spv"), tree, diagnostics);
     Path frag =
-        compile(woven.glsl(), Stage.FRAGMENT, workDir.resolve("woven.frag.spv"), tree, diagnostics);
+        written(fragmentRun, Stage.FRAGMENT, workDir.resolve("woven.frag.spv"), tree, diagnostics);
     if (vert == null || frag == null) return null;
     return new Prepared(inputs, vert, frag, woven);
   }
@@ -264,7 +270,18 @@ public final class RenderJob {
 
   private static Path compile(
       String glsl, Stage stage, Path out, Path source, Diagnostics diagnostics) throws IOException {
-    GlslangValidator.Result r = new GlslangValidator().validate(glsl, Profile.VULKAN, stage);
+    return written(
+        new GlslangValidator().validate(glsl, Profile.VULKAN, stage),
+        stage,
+        out,
+        source,
+        diagnostics);
+  }
+
+  /** The SPIR-V of a glslang run written to {@code out}, or null after reporting its failure. */
+  private static Path written(
+      GlslangValidator.Result r, Stage stage, Path out, Path source, Diagnostics diagnostics)
+      throws IOException {
     if (!r.accepted() || r.spirv() == null) {
       diagnostics.error(
           r.status() == GlslangValidator.Status.TOOL_MISSING
