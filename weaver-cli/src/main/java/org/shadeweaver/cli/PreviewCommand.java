@@ -31,7 +31,7 @@ import picocli.CommandLine.ParentCommand;
       "Mouse: drag with the left button to orbit, scroll to zoom. Keys: V next --variant choice,"
           + " N next node preview, R reset the camera, Q or Escape quit.",
       "Stdin, one command a line (for scripts): capture FILE.png (the window's picture),"
-          + " key NAME (as if pressed), quit. Stdout: 'shown N (...)' each time a new picture is"
+          + " key NAME, orbit DX DY, zoom STEPS (as if pressed, dragged, scrolled), quit. Stdout: 'shown N (...)' each time a new picture is"
           + " on screen, 'captured FILE.png'."
     })
 final class PreviewCommand implements Callable<Integer> {

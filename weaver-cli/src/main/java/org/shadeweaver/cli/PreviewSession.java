@@ -26,7 +26,9 @@ import javax.imageio.ImageIO;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.render.HarnessInterface.Control;
 import org.shadeweaver.render.HarnessWindow;
+import org.shadeweaver.render.RenderInputs;
 import org.shadeweaver.render.RenderJob;
 import org.shadeweaver.render.RenderedImage;
 import org.shadeweaver.render.Scene;
@@ -41,7 +43,8 @@ import org.shadeweaver.tree.ImportPolicy;
  * looks at the files the last build read ({@link WatchedFiles}). A change weaves again into a new
  * generation folder and, when that succeeds, tells the window to load it; when it fails, the
  * diagnostics are printed and the window keeps its picture. Mouse moves only bind the scene again
- * with the orbited camera, one generation at a time so a drag never queues up stale pictures.
+ * with the orbited camera and the same SPIR-V ({@link #rebind}), one generation at a time so a drag
+ * never queues up stale pictures.
  */
 final class PreviewSession {
   /** The view key N starts from: the tree's output. */
@@ -81,6 +84,9 @@ final class PreviewSession {
 
   private int awaitingGeneration;
   private boolean cameraMoved;
+
+  /** The newest build the window was told to load: what a camera move binds again. */
+  private RenderJob.Prepared last;
 
   /** The last build did not weave: the window shows an older picture. */
   private boolean failing;
@@ -151,7 +157,7 @@ final class PreviewSession {
         if (watched.changed()) build(true);
       }
       // While the files do not weave, moving the camera would only repeat their diagnostics.
-      if (cameraMoved && awaiting == null && !failing) build(false);
+      if (cameraMoved && awaiting == null && !failing) rebind();
     }
   }
 
@@ -211,10 +217,14 @@ final class PreviewSession {
   }
 
   /** One line of stdin; false to quit. */
-  private boolean command(String line) throws IOException {
+  private boolean command(String line) throws IOException, InterruptedException {
     String l = line.strip();
     if (l.equals("quit")) return false;
-    if (l.startsWith("key ")) return key(l.substring(4).strip());
+    // The window's own events, for scripts: key NAME, orbit DX DY, zoom STEPS.
+    for (Control c : List.of(Control.KEY, Control.ORBIT, Control.ZOOM)) {
+      String args = c.argumentsOf(l);
+      if (args != null) return handle(new HarnessWindow.Event(c, args.strip()));
+    }
     if (l.startsWith("capture ")) {
       Path png = Path.of(l.substring(8).strip());
       if (window == null) {
@@ -254,6 +264,7 @@ final class PreviewSession {
         report.add(d.list());
         if (p != null && !report.hasErrors()) {
           show(p, dir);
+          last = p;
           shown = true;
         }
       } else {
@@ -272,6 +283,38 @@ final class PreviewSession {
                   : "kept the last good picture"));
       err.flush();
     }
+  }
+
+  /**
+   * The camera moved: the same shaders, the scene bound again with the orbited camera. No weave and
+   * no glslang run (the slow part of a build), so a drag redraws in the time binding and the
+   * harness's load take. Anything else that went wrong falls back to a whole build, which reports.
+   */
+  private void rebind() throws IOException {
+    cameraMoved = false;
+    Diagnostics d = new Diagnostics();
+    Scene scene = last == null ? null : new SceneParser(d).read(scenePath);
+    if (scene == null || d.hasErrors()) {
+      build(false);
+      return;
+    }
+    scene = scene.withCamera(orbit.apply(scene.camera()));
+    if (width > 0) scene = scene.withSize(width, height);
+    Path dir = work.resolve("gen-" + ++generation);
+    generations.put(generation, dir);
+    Files.createDirectories(dir);
+    RenderInputs inputs =
+        RenderInputs.prepare(
+            scene, last.weave().vertex().shaderInterface(), last.weave().shaderInterface(), dir, d);
+    if (inputs == null || d.hasErrors()) {
+      build(false);
+      return;
+    }
+    // Copied: the older generation's folder goes once this one is shown.
+    Path vert = Files.copy(last.vertex(), dir.resolve(last.vertex().getFileName()));
+    Path frag = Files.copy(last.fragment(), dir.resolve(last.fragment().getFileName()));
+    last = new RenderJob.Prepared(inputs, vert, frag, last.weave());
+    show(last, dir);
   }
 
   private void reloadLibrary(Report report) {

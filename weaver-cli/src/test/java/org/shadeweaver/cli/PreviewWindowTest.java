@@ -109,6 +109,22 @@ class PreviewWindowTest {
     BufferedImage perVertex = render(tree, scene, "per-vertex.png", "--variant", "per-vertex");
     assertSameWithin1(perVertex, capture("window-5.png"), "the window with --variant per-vertex");
 
+    // A drag turns the camera: the same shaders bound again, a new picture; R resets it.
+    send("key V"); // back through unguarded to no variant: the Lambert render again
+    awaitLine(l -> l.contains("(variant: unguarded,"), REDRAW_SECONDS, "shown, unguarded");
+    send("key V");
+    awaitLine(l -> l.contains("(variant: none,"), REDRAW_SECONDS, "shown, no variant");
+    assertSameWithin1(lambert, capture("window-6.png"), "the window with no variant again");
+    long orbited = System.nanoTime();
+    send("orbit 80 -30");
+    awaitLine(l -> l.startsWith("shown "), REDRAW_SECONDS, "shown after orbit");
+    System.out.printf(
+        "preview: orbit to picture on screen in %.2f s%n", (System.nanoTime() - orbited) / 1e9);
+    assertTrue(differ(lambert, capture("window-7.png")), "the orbit did not move the camera");
+    send("key R");
+    awaitLine(l -> l.startsWith("shown "), REDRAW_SECONDS, "shown after R");
+    assertSameWithin1(lambert, capture("window-8.png"), "the window after R");
+
     send("quit");
     Process preview = started.get(started.size() - 1);
     assertTrue(preview.waitFor(30, TimeUnit.SECONDS), "preview did not quit");
