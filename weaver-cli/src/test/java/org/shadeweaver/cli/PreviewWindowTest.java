@@ -50,6 +50,10 @@ class PreviewWindowTest {
 
   private final List<Process> started = new ArrayList<>();
   private final BlockingQueue<String> stdout = new LinkedBlockingQueue<>();
+
+  /** Every stdout line, kept: the queue above is consumed while waiting. */
+  private final List<String> shownLines = new java.util.concurrent.CopyOnWriteArrayList<>();
+
   private final StringBuffer stderr = new StringBuffer();
   private Writer stdin;
 
@@ -70,7 +74,13 @@ class PreviewWindowTest {
     Files.copy(EXAMPLES.resolve("blinn-phong/scene.scene"), scene);
     BufferedImage lambert = render(tree, scene, "lambert.png");
 
-    startPreview(display, tree, scene);
+    // An atom folder the tree does not use: editing it must still weave again.
+    Path atom = dir.resolve("atoms/Tint.atom");
+    Files.createDirectories(atom.getParent());
+    Files.writeString(
+        atom,
+        "!!! START Tint\n!!! @param c:VEC4_RGB\n!!! @return d:VEC4_RGB\nd = c;\n!!! END Tint\n");
+    startPreview(display, tree, scene, "--atoms", atom.getParent().toString());
     int first = awaitShown(0, 120);
     BufferedImage shownLambert = capture("window-1.png");
     assertSameWithin1(lambert, shownLambert, "the window against weaver render (Lambert)");
@@ -95,7 +105,9 @@ class PreviewWindowTest {
         diagnostics);
     BufferedImage kept = capture("window-3.png");
     assertSameWithin1(shownBlinn, kept, "the picture after a broken edit");
-    assertTrue(stdout.stream().noneMatch(l -> l.startsWith("shown " + (second + 1))), "redrawn");
+    assertTrue(
+        shownLines.stream().noneMatch(l -> l.startsWith("shown " + (second + 1) + " ")),
+        "a broken edit was shown");
 
     // Fixed again: shown again.
     Files.copy(EXAMPLES.resolve("lambert/lambert.tree"), tree, REPLACE);
@@ -124,6 +136,19 @@ class PreviewWindowTest {
     send("key R");
     awaitLine(l -> l.startsWith("shown "), REDRAW_SECONDS, "shown after R");
     assertSameWithin1(lambert, capture("window-8.png"), "the window after R");
+
+    // The scene and the atom files are watched too.
+    int beforeScene = awaitShownCount();
+    Files.writeString(
+        scene,
+        Files.readString(scene)
+            .replace("diffuseColor = 0.2,0.4,0.8", "diffuseColor = 0.9,0.5,0.1"));
+    awaitShown(beforeScene, REDRAW_SECONDS);
+    assertTrue(
+        differ(lambert, capture("window-9.png")), "the scene edit did not change the picture");
+    int beforeAtom = awaitShownCount();
+    Files.writeString(atom, Files.readString(atom).replace("d = c;", "d = c * 0.5;"));
+    awaitShown(beforeAtom, REDRAW_SECONDS);
 
     send("quit");
     Process preview = started.get(started.size() - 1);
@@ -194,24 +219,33 @@ class PreviewWindowTest {
   }
 
   /** The preview in its own JVM, as the weaver script runs it, on the given display. */
-  private void startPreview(int display, Path tree, Path scene) throws IOException {
+  private void startPreview(int display, Path tree, Path scene, String... options)
+      throws IOException {
     String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-    ProcessBuilder b =
-        new ProcessBuilder(
-            java,
-            "-Dweaver.render=" + HARNESS,
-            "-cp",
-            System.getProperty("java.class.path"),
-            Main.class.getName(),
-            "preview",
-            tree.toString(),
-            "--scene",
-            scene.toString());
+    List<String> command =
+        new ArrayList<>(
+            List.of(
+                java,
+                "-Dweaver.render=" + HARNESS,
+                "-cp",
+                System.getProperty("java.class.path"),
+                Main.class.getName(),
+                "preview",
+                tree.toString(),
+                "--scene",
+                scene.toString()));
+    command.addAll(List.of(options));
+    ProcessBuilder b = new ProcessBuilder(command);
     b.environment().put("DISPLAY", ":" + display);
     Process p = b.start();
     started.add(p);
     stdin = new OutputStreamWriter(p.getOutputStream(), StandardCharsets.UTF_8);
-    pump(p.getInputStream(), line -> stdout.add(line));
+    pump(
+        p.getInputStream(),
+        line -> {
+          stdout.add(line);
+          shownLines.add(line);
+        });
     pump(p.getErrorStream(), line -> stderr.append(line).append('\n'));
   }
 
@@ -236,6 +270,16 @@ class PreviewWindowTest {
   }
 
   private static final Pattern SHOWN = Pattern.compile("shown (\\d+) .*");
+
+  /** The generation of the newest {@code shown} line read so far (the queue keeps them all). */
+  private int awaitShownCount() {
+    int n = 0;
+    for (String l : shownLines) {
+      Matcher m = SHOWN.matcher(l);
+      if (m.matches()) n = Math.max(n, Integer.parseInt(m.group(1)));
+    }
+    return n;
+  }
 
   /** Waits for a {@code shown N} line with N above {@code after}; returns N. */
   private int awaitShown(int after, long seconds) throws InterruptedException {
