@@ -8,6 +8,7 @@ import java.util.Collections;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
+import java.util.concurrent.CompletableFuture;
 import java.util.function.UnaryOperator;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
@@ -199,6 +200,56 @@ public final class RenderJob {
       throws IOException {
     Scene scene = new SceneParser(diagnostics).read(scenePath);
     if (scene == null || diagnostics.hasErrors()) return null;
+    Prepared prepared = prepare(weaver, tree, scene, options, workDir, diagnostics);
+    if (prepared == null) return null;
+    if (options.width() > 0) scene = scene.withSize(options.width(), options.height());
+    RenderInputs inputs = prepared.inputs();
+    Path vert = prepared.vertex();
+    WeaveResult woven = prepared.weave();
+    Frame wovenFrame =
+        run(inputs, vert, prepared.fragment(), workDir.resolve("woven.img"), options, diagnostics);
+    if (wovenFrame == null) return null;
+    if (reference == null) return new Outcome(wovenFrame, null, woven);
+    Frame referenceFrame =
+        reference.vertex() == null
+            ? renderFragment(reference.fragment(), inputs, vert, options, workDir, diagnostics)
+            : renderPair(reference, weaver, scene, options, workDir, diagnostics);
+    return referenceFrame == null ? null : new Outcome(wovenFrame, referenceFrame, woven);
+  }
+
+  /**
+   * Everything the harness needs to draw a tree with a scene: the scene's data bound to the woven
+   * interfaces (in the work folder), both stages' SPIR-V files, and the weave.
+   */
+  public record Prepared(RenderInputs inputs, Path vertex, Path fragment, WeaveResult weave) {
+    /**
+     * The harness's arguments for these inputs.
+     *
+     * @param image where the harness writes the picture
+     * @return the arguments
+     */
+    public List<String> arguments(Path image) {
+      return inputs.arguments(vertex, fragment, image);
+    }
+  }
+
+  /**
+   * Weaves {@code tree} for {@code scene} (its unitary transforms, or the options'), binds the
+   * scene to the woven interfaces and compiles both stages into {@code workDir}, without running
+   * the harness ({@code render} and the live preview share this).
+   *
+   * @param weaver the weaver
+   * @param tree the tree file
+   * @param scene the scene
+   * @param options the weave options
+   * @param workDir where the bound inputs and the SPIR-V are written
+   * @param diagnostics where problems are reported
+   * @return what the harness needs, or null after reporting a problem
+   * @throws IOException when a file cannot be written
+   */
+  public static Prepared prepare(
+      Weaver weaver, Path tree, Scene scene, Options options, Path workDir, Diagnostics diagnostics)
+      throws IOException {
     SpaceModel spaces = SceneSpaces.declared(scene, options.unitary(), diagnostics);
     if (spaces == null) return null;
     WeaveResult woven = weaver.weave(request(tree, spaces, options));
@@ -210,24 +261,22 @@ public final class RenderJob {
         RenderInputs.prepare(
             scene, woven.vertex().shaderInterface(), woven.shaderInterface(), workDir, diagnostics);
     if (inputs == null || diagnostics.hasErrors()) return null;
+    // Both stages compile at once: each is a glslang process, the slowest step of a preview's
+    // redraw (0.4 s each on the loaded build machine, where the weave takes 10 to 50 ms).
+    CompletableFuture<GlslangValidator.Result> vertexRun =
+        CompletableFuture.supplyAsync(
+            () ->
+                new GlslangValidator()
+                    .validate(woven.vertex().glsl(), Profile.VULKAN, Stage.VERTEX));
+    GlslangValidator.Result fragmentRun =
+        new GlslangValidator().validate(woven.glsl(), Profile.VULKAN, Stage.FRAGMENT);
     Path vert =
-        compile(
-            woven.vertex().glsl(),
-            Stage.VERTEX,
-            workDir.resolve("woven.vert.spv"),
-            tree,
-            diagnostics);
+        written(
+            vertexRun.join(), Stage.VERTEX, workDir.resolve("woven.vert.spv"), tree, diagnostics);
     Path frag =
-        compile(woven.glsl(), Stage.FRAGMENT, workDir.resolve("woven.frag.spv"), tree, diagnostics);
+        written(fragmentRun, Stage.FRAGMENT, workDir.resolve("woven.frag.spv"), tree, diagnostics);
     if (vert == null || frag == null) return null;
-    Frame wovenFrame = run(inputs, vert, frag, workDir.resolve("woven.img"), options, diagnostics);
-    if (wovenFrame == null) return null;
-    if (reference == null) return new Outcome(wovenFrame, null, woven);
-    Frame referenceFrame =
-        reference.vertex() == null
-            ? renderFragment(reference.fragment(), inputs, vert, options, workDir, diagnostics)
-            : renderPair(reference, weaver, scene, options, workDir, diagnostics);
-    return referenceFrame == null ? null : new Outcome(wovenFrame, referenceFrame, woven);
+    return new Prepared(inputs, vert, frag, woven);
   }
 
   /**
@@ -303,7 +352,18 @@ public final class RenderJob {
 
   private static Path compile(
       String glsl, Stage stage, Path out, Path source, Diagnostics diagnostics) throws IOException {
-    GlslangValidator.Result r = new GlslangValidator().validate(glsl, Profile.VULKAN, stage);
+    return written(
+        new GlslangValidator().validate(glsl, Profile.VULKAN, stage),
+        stage,
+        out,
+        source,
+        diagnostics);
+  }
+
+  /** The SPIR-V of a glslang run written to {@code out}, or null after reporting its failure. */
+  private static Path written(
+      GlslangValidator.Result r, Stage stage, Path out, Path source, Diagnostics diagnostics)
+      throws IOException {
     if (!r.accepted() || r.spirv() == null) {
       diagnostics.error(
           r.status() == GlslangValidator.Status.TOOL_MISSING

@@ -94,6 +94,30 @@ public record Scene(
   }
 
   /**
+   * This scene seen from another camera (the live preview's orbit).
+   *
+   * @param newCamera the camera to use
+   * @return a copy with that camera
+   */
+  public Scene withCamera(View newCamera) {
+    return new Scene(
+        path,
+        directory,
+        mesh,
+        model,
+        newCamera,
+        light,
+        projector,
+        uniforms,
+        textures,
+        shadow,
+        background,
+        width,
+        height,
+        unitary);
+  }
+
+  /**
    * The transform codes the scene declares unitary, in file order.
    *
    * @return codes such as {@code O2W}

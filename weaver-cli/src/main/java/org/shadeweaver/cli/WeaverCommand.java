@@ -19,7 +19,8 @@ import picocli.CommandLine.Spec;
       RenderCommand.class,
       GoldenCommand.class,
       DiagramCommand.class,
-      ExplainCommand.class
+      ExplainCommand.class,
+      PreviewCommand.class
     },
     exitCodeListHeading = "%nExit codes:%n",
     exitCodeList = {
