@@ -70,7 +70,7 @@ final class PreviewSession {
   private AtomLibrary library;
   private List<List<String>> variantChoices;
   private int variantIndex;
-  private final List<String> views = nodeViews();
+  private List<String> views = List.of(OUTPUT_VIEW);
   private int viewIndex;
   private Orbit orbit = Orbit.NONE;
 
@@ -194,13 +194,11 @@ final class PreviewSession {
         build(false);
       }
       case "N" -> {
-        if (views.size() == 1) {
-          err.println(
-              "preview: node previews need `weaver render --node`, which this build lacks;"
-                  + " showing the output");
-        }
-        viewIndex = (viewIndex + 1) % views.size();
-        if (views.size() > 1) build(false);
+        String shown = views.get(viewIndex);
+        views = nodeViews();
+        int at = views.indexOf(shown);
+        viewIndex = ((at < 0 ? 0 : at) + 1) % views.size();
+        build(false);
       }
       case "R" -> {
         orbit = Orbit.NONE;
@@ -345,17 +343,28 @@ final class PreviewSession {
   }
 
   /**
-   * The hook for node previews: the views key N cycles through, the output first. When {@code
-   * weaver render --node ID} lands, list the tree's node ids here and let {@link #forView} put the
-   * chosen one on the request; the preview then shows that node's value as render would.
+   * The views key N cycles through: the output first, then every node the output depends on, in the
+   * order the woven program computes them (as {@code weaver render --nodes} lists them). Read again
+   * at each press, so an edited tree's nodes are offered; only the output when the tree does not
+   * weave now.
    */
-  private static List<String> nodeViews() {
-    return List.of(OUTPUT_VIEW);
+  private List<String> nodeViews() {
+    List<String> out = new java.util.ArrayList<>(List.of(OUTPUT_VIEW));
+    List<String> ids =
+        NodePreviews.nodesOf(
+            new Weaver(library),
+            weaving.apply(WeaveRequest.of(tree)),
+            new org.shadeweaver.source.Diagnostics());
+    if (ids != null) out.addAll(ids);
+    return out;
   }
 
-  /** The request showing {@code view}: the output as it is; a node once node previews exist. */
+  /**
+   * The request showing {@code view}: the output as it is; a node as {@code weaver render --node}
+   * shows it (that node as the output, through a preview atom when it is no colour).
+   */
   private static WeaveRequest forView(WeaveRequest request, String view) {
-    return request;
+    return OUTPUT_VIEW.equals(view) ? request : request.withOutput(view);
   }
 
   private void show(RenderJob.Prepared p, Path dir) throws IOException {

@@ -137,6 +137,21 @@ class PreviewWindowTest {
     awaitLine(l -> l.startsWith("shown "), REDRAW_SECONDS, "shown after R");
     assertSameWithin1(lambert, capture("window-8.png"), "the window after R");
 
+    // N: the next node's preview, as render --node shows it; N again until the output is back.
+    send("key N");
+    String nodeLine = awaitLine(l -> l.startsWith("shown "), REDRAW_SECONDS, "shown after key N");
+    java.util.regex.Matcher view =
+        java.util.regex.Pattern.compile("view: ([^)]+)\\)").matcher(nodeLine);
+    assertTrue(view.find() && !view.group(1).equals("output"), nodeLine);
+    BufferedImage node = render(tree, scene, "node.png", "--node", view.group(1));
+    assertSameWithin1(node, capture("window-n.png"), "the window showing node " + view.group(1));
+    for (int i = 0; i < 8 && !nodeLine.contains("view: output)"); i++) {
+      send("key N");
+      nodeLine = awaitLine(l -> l.startsWith("shown "), REDRAW_SECONDS, "shown after key N");
+    }
+    assertTrue(nodeLine.contains("view: output)"), nodeLine);
+    assertSameWithin1(lambert, capture("window-o.png"), "the window back on the output");
+
     // The scene and the atom files are watched too.
     int beforeScene = awaitShownCount();
     Files.writeString(
