@@ -1,16 +1,12 @@
 package org.shadeweaver.cli;
 
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.concurrent.Callable;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
-import org.shadeweaver.tree.ImportPolicy;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
-import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 import picocli.CommandLine.ParentCommand;
 
@@ -27,23 +23,12 @@ final class CheckCommand implements Callable<Integer> {
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
 
-  @Option(
-      names = "--include",
-      paramLabel = "DIR",
-      description =
-          "Also look for imported trees in DIR, after the importing file's folder; repeatable.")
-  List<Path> includes = new ArrayList<>();
-
   @Override
   public Integer call() {
     Report report = new Report(parent.err);
     AtomLibrary library = options.load(report);
     if (library == null || !weaving.knownVariants(library, report)) return report.finish();
-    report.add(
-        new Weaver(library)
-            .weave(
-                weaving.apply(WeaveRequest.of(tree)).withImports(ImportPolicy.searching(includes)))
-            .diagnostics());
+    report.add(new Weaver(library).weave(weaving.apply(WeaveRequest.of(tree))).diagnostics());
     return report.finish();
   }
 }

@@ -36,6 +36,8 @@ final class DiagramCommand implements Callable<Integer> {
   @ParentCommand WeaverCommand parent;
   @Mixin Options options;
 
+  @Mixin WeaveOptions weaving;
+
   @Parameters(paramLabel = "TREE", description = "The tree file.")
   Path tree;
 
@@ -76,8 +78,8 @@ final class DiagramCommand implements Callable<Integer> {
   public Integer call() throws IOException {
     Report report = new Report(parent.err);
     AtomLibrary library = options.load(report);
-    if (library == null) return report.finish();
-    WeaveResult result = new Weaver(library).weave(WeaveRequest.of(tree));
+    if (library == null || !weaving.knownVariants(library, report)) return report.finish();
+    WeaveResult result = new Weaver(library).weave(weaving.apply(WeaveRequest.of(tree)));
     report.add(result.diagnostics());
     if (!result.succeeded()) return report.finish();
     // The tree as written (the weave above read and checked it the same way): its nodes, arrows
@@ -120,8 +122,8 @@ final class DiagramCommand implements Callable<Integer> {
             sceneFile,
             NodePreviews.THUMBNAIL,
             NodePreviews.THUMBNAIL,
-            null,
-            r -> r,
+            weaving.unitaryOrNull(),
+            weaving::apply,
             d);
     report.add(d.list());
     if (previews == null) return null;

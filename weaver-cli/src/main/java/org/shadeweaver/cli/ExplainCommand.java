@@ -1,14 +1,11 @@
 package org.shadeweaver.cli;
 
 import java.nio.file.Path;
-import java.util.ArrayList;
-import java.util.List;
 import java.util.concurrent.Callable;
 import org.shadeweaver.WeaveRequest;
 import org.shadeweaver.WeaveResult;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.AtomLibrary;
-import org.shadeweaver.tree.ImportPolicy;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Mixin;
 import picocli.CommandLine.Option;
@@ -34,13 +31,6 @@ final class ExplainCommand implements Callable<Integer> {
   @Option(names = "--json", description = "Print JSON (docs/explain.schema.json) instead of text.")
   boolean json;
 
-  @Option(
-      names = "--include",
-      paramLabel = "DIR",
-      description =
-          "Also look for imported trees in DIR, after the importing file's folder; repeatable.")
-  List<Path> includes = new ArrayList<>();
-
   /**
    * Weaves both stages, so per-vertex work shows in the vertex stage; a tree whose vertex stage
    * cannot be woven (its atoms need attributes no mesh has) is explained by its fragment stage.
@@ -51,8 +41,7 @@ final class ExplainCommand implements Callable<Integer> {
     AtomLibrary library = options.load(report);
     if (library == null || !weaving.knownVariants(library, report)) return report.finish();
     Weaver weaver = new Weaver(library);
-    WeaveRequest request =
-        weaving.apply(WeaveRequest.of(tree)).withImports(ImportPolicy.searching(includes));
+    WeaveRequest request = weaving.apply(WeaveRequest.of(tree));
     WeaveResult result = weaver.weave(request.withVertexStage(true));
     if (!result.succeeded()) result = weaver.weave(request);
     report.add(result.diagnostics());

@@ -76,13 +76,6 @@ final class WeaveCommand implements Callable<Integer> {
       description = "With --vertex: write the vertex stage's interface as JSON.")
   Path vertexInterfaceFile;
 
-  @Option(
-      names = "--include",
-      paramLabel = "DIR",
-      description =
-          "Also look for imported trees in DIR, after the importing file's folder; repeatable.")
-  java.util.List<Path> includes = new java.util.ArrayList<>();
-
   /**
    * Loads, weaves, validates, then writes: every file first, each checked before any is written,
    * and the shader on stdout last, so a failing run prints nothing there and no input is ever
@@ -98,7 +91,7 @@ final class WeaveCommand implements Callable<Integer> {
     if (!weaving.knownVariants(library, report)) return report.finish();
     Set<Path> read = new LinkedHashSet<>();
     read.add(tree);
-    ImportPolicy searching = ImportPolicy.searching(includes);
+    ImportPolicy searching = ImportPolicy.searching(weaving.includes);
     ImportPolicy recording =
         (importer, name) -> {
           ImportPolicy.Resolution r = searching.resolve(importer, name);

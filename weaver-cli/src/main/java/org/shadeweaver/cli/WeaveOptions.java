@@ -1,5 +1,6 @@
 package org.shadeweaver.cli;
 
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashSet;
 import java.util.List;
@@ -14,15 +15,16 @@ import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
 import org.shadeweaver.space.CostOrder;
 import org.shadeweaver.space.SpaceModel;
+import org.shadeweaver.tree.ImportPolicy;
 import picocli.CommandLine.ITypeConverter;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.TypeConversionException;
 
 /**
- * The options of every command that weaves (weave, check, render, golden, preview), declared once:
- * the coercion order, atom variants, renormalization, what the application declares about its
- * spaces for space-free trees, and whether ambiguity warnings are errors. {@link #apply} puts them
- * on a request.
+ * The options of every command that weaves (weave, check, explain, render, golden, preview,
+ * diagram), declared once: the coercion order, atom variants, renormalization, what the application
+ * declares about its spaces for space-free trees, and whether ambiguity warnings are errors. {@link
+ * #apply} puts them on a request.
  */
 final class WeaveOptions {
   @Option(
@@ -78,6 +80,13 @@ final class WeaveOptions {
               + " several nodes of an atom, an overridden pin), for CI.")
   boolean strict;
 
+  @Option(
+      names = "--include",
+      paramLabel = "DIR",
+      description =
+          "Also look for imported trees in DIR, after the importing file's folder; repeatable.")
+  List<Path> includes = new ArrayList<>();
+
   /** The request with these options; the unitary transforms only when given (see below). */
   WeaveRequest apply(WeaveRequest request) {
     WeaveRequest r =
@@ -86,7 +95,8 @@ final class WeaveOptions {
             .withVariants(variants)
             .withRenormalizedVaryings(!skipRenormalization)
             .withCostOrder(costOrder)
-            .withStrict(strict);
+            .withStrict(strict)
+            .withImports(ImportPolicy.searching(includes));
     return unitary.isEmpty() ? r : r.withSpaces(new SpaceModel(new LinkedHashSet<>(unitary)));
   }
 

@@ -135,6 +135,30 @@ class CliSafetyTest {
     t = run("weave", tree.toString(), "--include", dir.resolve("lib").toString());
     assertEquals(Main.OK, t.exit(), t.stderr());
     assertTrue(t.stdout().startsWith("#version 110"));
+    t = run("explain", tree.toString(), "--include", dir.resolve("lib").toString());
+    assertEquals(Main.OK, t.exit(), t.stderr());
+  }
+
+  @Test
+  void everyCommandThatWeavesTakesEveryWeaveOption() {
+    List<String> weaveOptions =
+        List.of(
+            "--atoms",
+            "--include",
+            "--variant",
+            "--coercion-order",
+            "--skip-renormalization",
+            "--unitary",
+            "--cost-order",
+            "--strict");
+    for (String command :
+        List.of("weave", "check", "explain", "render", "golden", "preview", "diagram")) {
+      Transcript t = run(command, "--help");
+      assertEquals(Main.OK, t.exit(), command + ": " + t.stderr());
+      for (String option : weaveOptions) {
+        assertTrue(t.stdout().contains(option), command + " has no " + option + ":\n" + t.stdout());
+      }
+    }
   }
 
   @Test
