@@ -2,6 +2,7 @@ package org.shadeweaver;
 
 import java.util.List;
 import org.shadeweaver.emit.ShaderInterface;
+import org.shadeweaver.emit.SourceMap;
 import org.shadeweaver.program.WovenProgram;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
@@ -15,6 +16,7 @@ import org.shadeweaver.space.SpaceChoice;
  *
  * @param glsl the fragment shader, or null when an error stopped weaving
  * @param program the woven fragment program the text was written from, or null
+ * @param sourceMap the atom file lines the fragment shader's body lines were copied from, or null
  * @param vertex the vertex stage, when the request asked for it, else null
  * @param spaces the spaces chosen for space-free nodes and the program's cost, or null
  */
@@ -22,11 +24,35 @@ public record WeaveResult(
     String glsl,
     ShaderInterface shaderInterface,
     WovenProgram program,
+    SourceMap sourceMap,
     Stage vertex,
     SpaceChoice spaces,
     List<Diagnostic> diagnostics) {
-  /** A woven vertex stage: its GLSL, interface and program. */
-  public record Stage(String glsl, ShaderInterface shaderInterface, WovenProgram program) {}
+  /** A woven vertex stage: its GLSL, interface, program and source map. */
+  public record Stage(
+      String glsl, ShaderInterface shaderInterface, WovenProgram program, SourceMap sourceMap) {
+    public Stage(String glsl, ShaderInterface shaderInterface, WovenProgram program) {
+      this(glsl, shaderInterface, program, SourceMap.EMPTY);
+    }
+  }
+
+  /** A result without a source map (every line counted as the weaver's own). */
+  public WeaveResult(
+      String glsl,
+      ShaderInterface shaderInterface,
+      WovenProgram program,
+      Stage vertex,
+      SpaceChoice spaces,
+      List<Diagnostic> diagnostics) {
+    this(
+        glsl,
+        shaderInterface,
+        program,
+        glsl == null ? null : SourceMap.EMPTY,
+        vertex,
+        spaces,
+        diagnostics);
+  }
 
   /**
    * A result without GLSL always says why: should a phase fail without reporting an error (a weaver
@@ -51,11 +77,14 @@ public record WeaveResult(
   /** A result from its woven stages; {@code fragment} null when an error stopped weaving. */
   static WeaveResult of(
       Stage fragment, Stage vertex, SpaceChoice spaces, List<Diagnostic> diagnostics) {
-    if (fragment == null) return new WeaveResult(null, null, null, null, null, diagnostics);
+    if (fragment == null) {
+      return new WeaveResult(null, null, null, null, null, null, diagnostics);
+    }
     return new WeaveResult(
         fragment.glsl(),
         fragment.shaderInterface(),
         fragment.program(),
+        fragment.sourceMap(),
         vertex,
         spaces,
         diagnostics);

@@ -228,8 +228,8 @@ public final class Weaver {
       SpaceChoice choice) {
     ShaderInterface layout =
         InterfaceLayout.of(program, profile, outputLocations).withSpaceChoice(choice);
-    String glsl = new GlslWriter(profile, library.types()).write(program, layout);
-    return new WeaveResult.Stage(glsl, layout, program);
+    GlslWriter.Text text = new GlslWriter(profile, library.types()).writeMapped(program, layout);
+    return new WeaveResult.Stage(text.glsl(), layout, program, text.sourceMap());
   }
 
   /** The locations the fragment stage reads its varyings at, for the vertex stage to write. */

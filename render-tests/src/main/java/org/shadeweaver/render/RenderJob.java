@@ -16,6 +16,8 @@ import org.shadeweaver.WeaveResult;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.emit.Profile;
+import org.shadeweaver.emit.SourceMap;
+import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
@@ -149,12 +151,19 @@ public final class RenderJob {
     Path vert =
         compile(
             woven.vertex().glsl(),
+            woven.vertex().sourceMap(),
             Stage.VERTEX,
             workDir.resolve("woven.vert.spv"),
             tree,
             diagnostics);
     Path frag =
-        compile(woven.glsl(), Stage.FRAGMENT, workDir.resolve("woven.frag.spv"), tree, diagnostics);
+        compile(
+            woven.glsl(),
+            woven.sourceMap(),
+            Stage.FRAGMENT,
+            workDir.resolve("woven.frag.spv"),
+            tree,
+            diagnostics);
     if (vert == null || frag == null) return null;
     Frame wovenFrame = run(inputs, vert, frag, workDir.resolve("woven.img"), options, diagnostics);
     if (wovenFrame == null) return null;
@@ -200,7 +209,12 @@ public final class RenderJob {
     }
     Path handFrag =
         compile(
-            hand, Stage.FRAGMENT, workDir.resolve("reference.frag.spv"), reference, diagnostics);
+            hand,
+            null,
+            Stage.FRAGMENT,
+            workDir.resolve("reference.frag.spv"),
+            reference,
+            diagnostics);
     if (handFrag == null) return null;
     return run(inputs, vert, handFrag, workDir.resolve("reference.img"), options, diagnostics);
   }
@@ -232,9 +246,26 @@ public final class RenderJob {
     return run(inputs, vert, frag, dir.resolve("reference.img"), options, diagnostics);
   }
 
+  /**
+   * Compiles one stage to SPIR-V; for a woven stage ({@code map} not null), an error in a line
+   * copied from an atom body is reported at the atom file, as bad input.
+   */
   private static Path compile(
-      String glsl, Stage stage, Path out, Path source, Diagnostics diagnostics) throws IOException {
+      String glsl, SourceMap map, Stage stage, Path out, Path source, Diagnostics diagnostics)
+      throws IOException {
     GlslangValidator.Result r = new GlslangValidator().validate(glsl, Profile.VULKAN, stage);
+    List<Diagnostic> inBodies =
+        r.status() == GlslangValidator.Status.REJECTED
+            ? GlslangValidator.bodyErrors(
+                glsl,
+                r.output(),
+                map,
+                stage.name().toLowerCase(java.util.Locale.ROOT) + " shader for profile vulkan")
+            : List.of();
+    if (!inBodies.isEmpty()) {
+      diagnostics.addAll(inBodies);
+      return null;
+    }
     if (!r.accepted() || r.spirv() == null) {
       diagnostics.error(
           r.status() == GlslangValidator.Status.TOOL_MISSING

@@ -16,6 +16,8 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Routine;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.emit.Profile;
+import org.shadeweaver.emit.SourceMap;
+import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
@@ -119,8 +121,10 @@ final class WeaveCommand implements Callable<Integer> {
     for (Routine r : library.routines()) readFrom(r.position(), read);
     if (!overwritesNoInput(outputs, read, report)) return report.finish();
     if (validate) {
-      validate(result.glsl(), Stage.FRAGMENT, report);
-      if (result.vertex() != null) validate(result.vertex().glsl(), Stage.VERTEX, report);
+      validate(result.glsl(), result.sourceMap(), Stage.FRAGMENT, report);
+      if (result.vertex() != null) {
+        validate(result.vertex().glsl(), result.vertex().sourceMap(), Stage.VERTEX, report);
+      }
       if (report.hasErrors()) return report.finish();
     }
     Map<Path, String> texts = new LinkedHashMap<>();
@@ -205,11 +209,23 @@ final class WeaveCommand implements Callable<Integer> {
     return !d.hasErrors();
   }
 
-  private void validate(String glsl, Stage stage, Report report) {
+  /**
+   * Runs glslang on one woven stage. An error in a line copied from an atom body is the atom's (bad
+   * input, at its file's line); one in the weaver's own lines is a weaver bug.
+   */
+  private void validate(String glsl, SourceMap map, Stage stage, Report report) {
     GlslangValidator.Result check = new GlslangValidator().validate(glsl, profile, stage);
     Diagnostics d = new Diagnostics();
-    String which = "the woven " + stage.name().toLowerCase(java.util.Locale.ROOT) + " shader";
-    if (check.status() == GlslangValidator.Status.TOOL_MISSING) {
+    String stageName = stage.name().toLowerCase(java.util.Locale.ROOT);
+    String which = "the woven " + stageName + " shader";
+    List<Diagnostic> inBodies =
+        check.status() == GlslangValidator.Status.REJECTED
+            ? GlslangValidator.bodyErrors(
+                glsl, check.output(), map, stageName + " shader for profile " + profile.name())
+            : List.of();
+    if (!inBodies.isEmpty()) {
+      d.addAll(inBodies);
+    } else if (check.status() == GlslangValidator.Status.TOOL_MISSING) {
       d.error(
           DiagnosticCode.VALIDATION_TOOL_MISSING,
           Position.synthetic("glslangValidator"),

@@ -53,7 +53,12 @@ class TranscriptTest {
     Path bad = Path.of("../weaver-core/src/test/resources/bad-input");
     List<Path> files;
     try (Stream<Path> list = Files.list(bad)) {
-      files = list.filter(p -> !p.toString().endsWith(".txt")).sorted().toList();
+      // Subfolders (atom-bodies/) hold inputs that load cleanly and fail only under glslang.
+      files =
+          list.filter(p -> !p.toString().endsWith(".txt"))
+              .filter(Files::isRegularFile)
+              .sorted()
+              .toList();
     }
     return files.stream()
         .map(

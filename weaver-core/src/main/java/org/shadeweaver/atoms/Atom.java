@@ -4,6 +4,7 @@ import java.util.List;
 import java.util.Set;
 import org.shadeweaver.source.CommentText;
 import org.shadeweaver.source.Position;
+import org.shadeweaver.source.SourceLine;
 
 /**
  * A GLSL snippet with a typed interface. A coercion atom ({@code cost >= 0}) is a typing rule run
@@ -12,6 +13,8 @@ import org.shadeweaver.source.Position;
  * @param docs the {@code @doc} lines, each kept as {@link CommentText#escape} makes it: they are
  *     written into comments of woven shaders
  * @param body the text between the declaration lines, byte for byte
+ * @param bodySource where each line of {@code body} is in the atom file, one entry a line
+ *     (declaration lines may come between them); empty for an atom the weaver makes itself
  * @param cost the coercion cost, or -1 for an ordinary atom
  * @param operation how the body behaves under a change of space ({@code @operation}; metric when an
  *     atom with basis variables does not say, the safe choice)
@@ -33,6 +36,7 @@ public record Atom(
     List<String> docs,
     Operation operation,
     String body,
+    List<SourceLine> bodySource,
     Position position,
     Set<String> identifiers) {
   public Atom {
@@ -42,9 +46,48 @@ public record Atom(
     routines = List.copyOf(routines);
     structs = List.copyOf(structs);
     resets = Set.copyOf(resets);
+    bodySource = List.copyOf(bodySource);
     docs = docs.stream().map(CommentText::escape).toList();
     if (operation == null) throw new IllegalArgumentException("an atom has an operation class");
     identifiers = java.util.Collections.unmodifiableSet(Identifiers.in(body));
+  }
+
+  /** An atom the weaver makes itself: its body comes from no file. */
+  public Atom(
+      String name,
+      Stage stage,
+      List<Port> params,
+      List<Port> returns,
+      List<Global> globals,
+      List<String> routines,
+      List<String> structs,
+      int cost,
+      Set<String> resets,
+      boolean multiAspect,
+      boolean unscoped,
+      List<String> docs,
+      Operation operation,
+      String body,
+      Position position,
+      Set<String> identifiers) {
+    this(
+        name,
+        stage,
+        params,
+        returns,
+        globals,
+        routines,
+        structs,
+        cost,
+        resets,
+        multiAspect,
+        unscoped,
+        docs,
+        operation,
+        body,
+        List.of(),
+        position,
+        identifiers);
   }
 
   /** The identifiers of the body that are not its ports: locals, globals, calls. */

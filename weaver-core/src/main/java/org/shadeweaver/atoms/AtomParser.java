@@ -11,6 +11,7 @@ import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
 import org.shadeweaver.source.SourceFile;
+import org.shadeweaver.source.SourceLine;
 import org.shadeweaver.types.SemanticType;
 import org.shadeweaver.types.TypeRegistry;
 
@@ -54,7 +55,10 @@ final class AtomParser {
       String line = lines.get(n - 1);
       int start = directiveStart(line);
       if (start < 0) {
-        if (open != null) open.body.add(line);
+        if (open != null) {
+          open.body.add(line);
+          open.bodySource.add(new SourceLine(file.at(n, 1), line));
+        }
         continue;
       }
       anyDirective = true;
@@ -162,6 +166,7 @@ final class AtomParser {
     final String name;
     final Position position;
     final List<String> body = new ArrayList<>();
+    final List<SourceLine> bodySource = new ArrayList<>();
     final List<Port> params = new ArrayList<>();
     final List<Port> returns = new ArrayList<>();
     final List<Global> globals = new ArrayList<>();
@@ -477,6 +482,7 @@ final class AtomParser {
           docs,
           operation != null ? operation : defaultOperation(),
           text,
+          bodySource,
           position,
           null);
     }
@@ -624,6 +630,7 @@ final class AtomParser {
           name,
           startWord.equals("STARTSTRUCT"),
           String.join("\n", body),
+          bodySource,
           routines,
           structs,
           position);

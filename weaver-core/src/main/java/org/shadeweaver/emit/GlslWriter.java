@@ -1,5 +1,6 @@
 package org.shadeweaver.emit;
 
+import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -9,6 +10,7 @@ import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.program.WovenGlobal;
 import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.program.WovenProgram;
+import org.shadeweaver.source.SourceLine;
 import org.shadeweaver.space.Cost;
 import org.shadeweaver.space.SpaceChoice;
 import org.shadeweaver.types.SemanticType;
@@ -30,8 +32,21 @@ public final class GlslWriter {
     this.types = types;
   }
 
+  /** A woven shader's text, and where its copied body lines came from. */
+  public record Text(String glsl, SourceMap sourceMap) {}
+
+  /** A body copied into the text at character {@code offset}, and the file lines it came from. */
+  private record Copy(int offset, List<SourceLine> lines) {}
+
   /** The text of {@code program}, declaring its globals as {@code layout} places them. */
   public String write(WovenProgram program, ShaderInterface layout) {
+    return writeMapped(program, layout).glsl();
+  }
+
+  /** The text of {@code program} and its {@link SourceMap}. */
+  public Text writeMapped(WovenProgram program, ShaderInterface layout) {
+    List<Copy> routineCopies = new ArrayList<>();
+    List<Copy> bodyCopies = new ArrayList<>();
     Map<String, String> macros = new LinkedHashMap<>();
     StringBuilder globals = new StringBuilder();
     declareGlobals(program, layout, macros, globals);
@@ -39,7 +54,7 @@ public final class GlslWriter {
     // big StringBuilder is a large copy (and, under G1, a humongous allocation).
     StringBuilder main = new StringBuilder(512 * program.nodes().size() + 1024);
     declareLocals(program, macros, main);
-    for (WovenNode n : program.nodes()) writeNode(program, n, main);
+    for (WovenNode n : program.nodes()) writeNode(program, n, main, bodyCopies);
 
     StringBuilder out =
         new StringBuilder(main.length() + globals.length() + 64 * macros.size() + 4096);
@@ -61,12 +76,40 @@ public final class GlslWriter {
           .append("// ")
           .append(r.isStruct() ? "struct " : "routine ")
           .append(r.name())
-          .append('\n')
-          .append(r.body())
           .append('\n');
+      copied(r.body(), r.bodySource(), out.length(), routineCopies);
+      out.append(r.body()).append('\n');
     }
-    out.append('\n').append("void main(void) {\n").append(main).append("}\n");
-    return out.toString();
+    out.append('\n').append("void main(void) {\n");
+    int mainStart = out.length();
+    out.append(main).append("}\n");
+    List<Copy> copies = new ArrayList<>(routineCopies);
+    for (Copy c : bodyCopies) copies.add(new Copy(mainStart + c.offset(), c.lines()));
+    return new Text(out.toString(), sourceMap(out, copies));
+  }
+
+  /**
+   * Notes a body about to be written at {@code offset} when it came from a file line for line (a
+   * body the weaver made has no source; one whose lines do not match is left unmapped rather than
+   * mapped wrong).
+   */
+  private static void copied(String body, List<SourceLine> source, int offset, List<Copy> out) {
+    if (source.isEmpty() || body.isEmpty()) return;
+    int lines = 1;
+    for (int i = 0; i < body.length(); i++) if (body.charAt(i) == '\n') lines++;
+    if (lines == source.size()) out.add(new Copy(offset, source));
+  }
+
+  /** The woven line of each copy, counted in one pass over the text (copies are in text order). */
+  private static SourceMap sourceMap(CharSequence text, List<Copy> copies) {
+    List<SourceMap.Span> spans = new ArrayList<>();
+    int line = 1;
+    int at = 0;
+    for (Copy c : copies) {
+      for (; at < c.offset(); at++) if (text.charAt(at) == '\n') line++;
+      spans.add(new SourceMap.Span(line, c.lines()));
+    }
+    return new SourceMap(spans);
   }
 
   /**
@@ -248,7 +291,7 @@ public final class GlslWriter {
   }
 
   /** A node's comment, its linkage assignments and its body (or the stage output's write). */
-  private void writeNode(WovenProgram program, WovenNode n, StringBuilder out) {
+  private void writeNode(WovenProgram program, WovenNode n, StringBuilder out, List<Copy> copies) {
     out.append('\n');
     if (n.role() == WovenNode.Role.TERMINAL) {
       boolean vertex = program.stage() == Stage.VERTEX;
@@ -286,7 +329,10 @@ public final class GlslWriter {
       out.append("    ").append(in.local()).append(" = ").append(in.value()).append(";\n");
     }
     if (n.scoped()) out.append("    {\n");
-    if (!n.body().isEmpty()) out.append(n.body()).append('\n');
+    if (!n.body().isEmpty()) {
+      copied(n.body(), n.bodySource(), out.length(), copies);
+      out.append(n.body()).append('\n');
+    }
     if (n.scoped()) out.append("    }\n");
   }
 }

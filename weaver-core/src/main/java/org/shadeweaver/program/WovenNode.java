@@ -2,6 +2,7 @@ package org.shadeweaver.program;
 
 import java.util.List;
 import org.shadeweaver.atoms.Stage;
+import org.shadeweaver.source.SourceLine;
 import org.shadeweaver.types.SemanticType;
 
 /**
@@ -11,6 +12,8 @@ import org.shadeweaver.types.SemanticType;
  *
  * @param treeId the tree node this came from; null for coercions and the terminal
  * @param coercion the step a coercion node implements; null for other nodes
+ * @param bodySource where each line of the body was written in its atom file, one entry a line
+ *     (renaming keeps lines), or empty for a body the weaver made itself
  * @param scoped true when the body is wrapped in braces (every atom but an {@code @unscoped} one)
  */
 public record WovenNode(
@@ -24,6 +27,7 @@ public record WovenNode(
     List<Input> inputs,
     List<Output> outputs,
     String body,
+    List<SourceLine> bodySource,
     boolean scoped,
     Coercion coercion) {
   public WovenNode {
@@ -31,6 +35,7 @@ public record WovenNode(
     docs = List.copyOf(docs);
     inputs = List.copyOf(inputs);
     outputs = List.copyOf(outputs);
+    bodySource = List.copyOf(bodySource);
     if ((role == Role.COERCION) != (coercion != null)) {
       throw new IllegalArgumentException("a coercion node, and only one, has a coercion step");
     }

@@ -8,13 +8,22 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import java.util.stream.Stream;
 import org.shadeweaver.emit.Profile;
+import org.shadeweaver.emit.SourceMap;
+import org.shadeweaver.source.Diagnostic;
+import org.shadeweaver.source.DiagnosticCode;
+import org.shadeweaver.source.Position;
+import org.shadeweaver.source.Severity;
+import org.shadeweaver.source.SourceLine;
 
 /**
  * Runs Khronos glslangValidator (Debian package glslang-tools) over woven GLSL: {@code -S frag} for
  * the GLSL profiles, {@code -V -S frag} for Vulkan, which also makes SPIR-V. The weaver promises
- * legal code, so a rejection is a weaver bug, not a user error.
+ * legal code for the lines it writes, so a rejection there is a weaver bug; an error in a line
+ * copied from an atom body is the atom's, and {@link #bodyErrors} reports it at the atom file.
  */
 public final class GlslangValidator {
   /** The outcome of one run. */
@@ -119,6 +128,116 @@ public final class GlslangValidator {
     } finally {
       if (dir != null) deleteQuietly(dir);
     }
+  }
+
+  /** One error line of glslang: {@code ERROR: 0:12: 'foo' : undeclared identifier}. */
+  private static final Pattern ERROR =
+      Pattern.compile("^ERROR: [^:\\n]*:(\\d+): (.*)$", Pattern.MULTILINE);
+
+  private static final Pattern QUOTED = Pattern.compile("^'([^']*)' *:");
+
+  /** A glslang message quoted in a diagnostic is cut here (it may quote a long identifier). */
+  private static final int MAX_MESSAGE = 300;
+
+  /**
+   * glslang's errors in lines that {@code glsl} copied from atom bodies, as bad-input diagnostics
+   * ({@code A020}) at the atom file's line, quoting it; empty when glslang's first error is in a
+   * line the weaver wrote, which makes the woven output itself wrong (an internal error, for the
+   * caller to report). Errors after the first on the weaver's lines are counted, not reported: a
+   * broken body makes later lines fail too. A syntax error at the start of the weaver's line after
+   * a body (a body's last statement without its semicolon) is the body's, at its end.
+   *
+   * @param which the shader, for the message: {@code fragment shader for profile glsl330}
+   */
+  public static List<Diagnostic> bodyErrors(
+      String glsl, String output, SourceMap map, String which) {
+    List<Diagnostic> out = new ArrayList<>();
+    if (map == null || map.spans().isEmpty()) return out;
+    List<String> woven = glsl.lines().toList();
+    int unmapped = 0;
+    Matcher m = ERROR.matcher(output);
+    while (m.find()) {
+      int line = Integer.parseInt(m.group(1));
+      String message = m.group(2).strip();
+      if (message.endsWith("compilation terminated")) continue;
+      SourceLine origin = map.origin(line);
+      int column = 0;
+      if (origin == null && message.contains("syntax error")) {
+        origin = bodyLineBefore(woven, line, map);
+        if (origin != null) column = origin.text().stripTrailing().length() + 1;
+      }
+      if (origin == null) {
+        if (out.isEmpty()) return out;
+        unmapped++;
+        continue;
+      }
+      if (column == 0) column = columnOf(message, origin.text());
+      Position at = new Position(origin.position().path(), origin.position().line(), column);
+      out.add(
+          new Diagnostic(
+              Severity.ERROR,
+              DiagnosticCode.ATOM_BODY_REJECTED,
+              at,
+              "glslang rejects this line of an atom body: "
+                  + shortened(message)
+                  + " (line "
+                  + line
+                  + " of the woven "
+                  + which
+                  + ")",
+              origin.text()));
+    }
+    if (unmapped > 0 && !out.isEmpty()) {
+      Diagnostic first = out.get(0);
+      out.set(
+          0,
+          new Diagnostic(
+              first.severity(),
+              first.code(),
+              first.position(),
+              first.message()
+                  + "; glslang reported "
+                  + unmapped
+                  + " more error"
+                  + (unmapped == 1 ? "" : "s")
+                  + " after it in the weaver's own lines, most likely caused by this one",
+              first.sourceLine()));
+    }
+    return out;
+  }
+
+  /**
+   * The body line just before woven line {@code line}, over blank and comment lines the weaver
+   * wrote: where the statement that a syntax error at {@code line} interrupted began. Null when the
+   * weaver's own code comes first.
+   */
+  private static SourceLine bodyLineBefore(List<String> woven, int line, SourceMap map) {
+    for (int l = line - 1; l >= 1 && l <= woven.size(); l--) {
+      SourceLine origin = map.origin(l);
+      String text = woven.get(l - 1).strip();
+      if (origin != null && !text.isEmpty()) return origin;
+      if (origin == null && !text.isEmpty() && !text.startsWith("//")) return null;
+    }
+    return null;
+  }
+
+  /** The column of the token glslang quotes, when the line has it as a word; else the text's. */
+  private static int columnOf(String message, String text) {
+    Matcher q = QUOTED.matcher(message);
+    if (q.find() && !q.group(1).isEmpty()) {
+      Matcher w = Pattern.compile("\\b" + Pattern.quote(q.group(1)) + "\\b").matcher(text);
+      if (w.find()) return w.start() + 1;
+      int i = text.indexOf(q.group(1));
+      if (i >= 0) return i + 1;
+    }
+    return text.length() - text.stripLeading().length() + 1;
+  }
+
+  /** glslang's message without its empty token quote and doubled blanks, and cut when long. */
+  private static String shortened(String message) {
+    String m = message.startsWith("'' :") ? message.substring(4) : message;
+    m = m.replaceAll("\\s+", " ").strip();
+    return m.length() <= MAX_MESSAGE ? m : m.substring(0, MAX_MESSAGE) + "...";
   }
 
   private static void deleteQuietly(Path dir) {

@@ -146,6 +146,7 @@ final class ProgramAssembler {
         inputs,
         outputs,
         Identifiers.rename(n.atom().body(), n.localNames()),
+        n.atom().bodySource(),
         !n.atom().unscoped(),
         coercion);
   }
