@@ -81,6 +81,16 @@ record SceneParameter(String name, int[] arities, double[] fallback, double min,
             + ", not "
             + text;
       }
+      // A positive size that float rounds to zero (or to a denormal, which GPUs may flush to
+      // zero) makes the same degenerate geometry as zero.
+      if (min == 0 && !integer && (float) d < Float.MIN_NORMAL) {
+        return "'"
+            + name
+            + "' must be at least "
+            + Float.MIN_NORMAL
+            + " (the smallest normal float), not "
+            + text;
+      }
     }
     return null;
   }

@@ -61,6 +61,12 @@ import org.shadeweaver.source.SourceFile;
  * Scene#DEFAULT_CAMERA}; without {@code model} the identity. Every problem is reported with its
  * line and column (codes S001 on); the parser never throws on bad input and returns null when it
  * reported an error.
+ *
+ * <p>Values are checked before anything is built from them: every number within float range; sizes,
+ * {@code fov}, {@code near}, {@code far} and each {@code scale} at least the smallest normal float;
+ * {@code near} and {@code far} distinct as floats; eye and target apart, {@code up} neither zero
+ * nor along the view; and every matrix the renderer can bind (object, world, eye and clip space,
+ * both ways, and the projector's) invertible and finite in float ({@link SceneGeometry}).
  */
 public final class SceneParser {
   private static final Map<String, SceneParameter> MODEL =
@@ -136,6 +142,12 @@ public final class SceneParser {
             b.width,
             b.height,
             b.unitary);
+    // Matrices are checked once every statement is read, before anything is built from them.
+    List<SceneGeometry.Problem> degenerate = SceneGeometry.problems(scene);
+    for (SceneGeometry.Problem p : degenerate) {
+      error(DiagnosticCode.SCENE_BAD_VALUE, p.position(), p.message());
+    }
+    if (!degenerate.isEmpty()) return null;
     // Checked even after another error, so every broken promise is reported at once.
     for (Scene.Unitary u : scene.unitary()) {
       SceneSpaces.Problem p = SceneSpaces.problem(scene, u.code());
@@ -228,6 +240,17 @@ public final class SceneParser {
     for (double c : s) {
       if (c == 0) {
         error(DiagnosticCode.SCENE_BAD_VALUE, at, "'scale' must not be zero");
+        return;
+      }
+      if (Math.abs((float) c) < Float.MIN_NORMAL) {
+        error(
+            DiagnosticCode.SCENE_BAD_VALUE,
+            at,
+            "'scale' "
+                + fmt(c)
+                + " is zero in float (its magnitude must be at least "
+                + Float.MIN_NORMAL
+                + ")");
         return;
       }
     }
@@ -367,6 +390,17 @@ public final class SceneParser {
           DiagnosticCode.SCENE_BAD_VALUE,
           at,
           "'far' (" + fmt(far) + ") must exceed 'near' (" + fmt(near) + ")");
+      return null;
+    }
+    if ((float) far <= (float) near) {
+      error(
+          DiagnosticCode.SCENE_BAD_VALUE,
+          at,
+          "'far' ("
+              + fmt(far)
+              + ") and 'near' ("
+              + fmt(near)
+              + ") are the same float: the projection would be singular");
       return null;
     }
     return new Scene.View(eye, target, up, fov, near, far, at);
@@ -577,7 +611,9 @@ public final class SceneParser {
     return out;
   }
 
-  /** A comma-separated list of finite decimal numbers; reports and returns null otherwise. */
+  /**
+   * A comma-separated list of decimal numbers finite in float; reports and returns null otherwise.
+   */
   private double[] numbers(Token token) {
     String[] parts = token.text.split(",", -1);
     double[] out = new double[parts.length];
@@ -591,6 +627,14 @@ public final class SceneParser {
             DiagnosticCode.SCENE_BAD_VALUE,
             new Position(file.path(), token.line, column),
             s.isEmpty() ? "missing number in '" + token.text + "'" : "'" + s + "' is not a number");
+        return null;
+      }
+      // Every value reaches a shader or a texture as a float.
+      if (Float.isInfinite((float) d)) {
+        error(
+            DiagnosticCode.SCENE_BAD_VALUE,
+            new Position(file.path(), token.line, column),
+            "'" + s + "' is beyond float range (magnitude at most " + Float.MAX_VALUE + ")");
         return null;
       }
       out[k] = d;
