@@ -24,7 +24,19 @@
       <artifactId>junit-jupiter</artifactId>
       <scope>test</scope>
     </dependency>
+    <!-- The scene reader's fuzz test (SceneReaderFuzzTest): its seeds run in every build;
+         scripts/fuzz scenes fuzzes. -->
+    <dependency>
+      <groupId>com.code-intelligence</groupId>
+      <artifactId>jazzer-junit</artifactId>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
+
+  <properties>
+    <!-- As in weaver-core: Jazzer's sanitizer hooks only when fuzzing (scripts/fuzz sets it). -->
+    <jazzer.hooks>false</jazzer.hooks>
+  </properties>
 
   <build>
     <plugins>
@@ -34,6 +46,12 @@
         <configuration>
           <!-- From the repository root: examples/... and render-tests/harness/build/weaver-render. -->
           <workingDirectory>${project.basedir}/..</workingDirectory>
+          <systemPropertyVariables>
+            <jazzer.hooks>${jazzer.hooks}</jazzer.hooks>
+            <!-- Jazzer's corpus and findings go into this module (render-tests/.cifuzz-corpus),
+                 not the repository root the tests run in. -->
+            <jazzer.internal.basedir>${project.basedir}</jazzer.internal.basedir>
+          </systemPropertyVariables>
         </configuration>
       </plugin>
     </plugins>
