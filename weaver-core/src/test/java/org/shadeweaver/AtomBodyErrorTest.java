@@ -127,6 +127,85 @@ class AtomBodyErrorTest {
     assertTrue(GlslangValidator.bodyErrors(r.glsl(), output, SourceMap.EMPTY, "shader").isEmpty());
   }
 
+  /** Bodies broken in the ways a user breaks them; none may make the weaver blame itself. */
+  static final List<String> HOSTILE_BODIES =
+      List.of(
+          "c = vec4(1.0)",
+          "c = vec4(1.0;",
+          "c = vec4(1.0, ;",
+          "float x = 1.0 +;\nc = vec4(x);",
+          "c = vec4(1.0);\nreturn",
+          "c = vec4(1.0);\nreturn c",
+          "c = noSuchFunction(1.0);",
+          "c = 1.0;",
+          "c = vec4(1.0);\n#error the author stopped here",
+          "c = vec4(1.0); }",
+          "} c = vec4(1.0); {",
+          "if (true) {\nc = vec4(1.0);",
+          "c = vec4(1.0); /* never closed",
+          "#if 1\nc = vec4(1.0);",
+          "c = vec4(1.0); \\",
+          "c = vec4(1.0);\n\n  ",
+          "c = vec4(1.0)\n// a comment after the broken statement\n");
+
+  /**
+   * Every hostile body is refused when its atom loads (at a line of its file) or, woven in each
+   * profile, accepted by glslang or rejected with every error at the atom file (A020): never an
+   * error the weaver takes as its own.
+   */
+  @Test
+  void hostileBodiesAreRefusedOrReportedAtTheAtomNeverAsTheWeavers() {
+    for (String body : HOSTILE_BODIES) {
+      String atom = "!!! START Hostile\n!!! @return c:VEC4_RGB\n" + body + "\n!!! END Hostile\n";
+      AtomLibrary.Loaded loaded = Fixtures.withAtoms(true, atom);
+      if (loaded.hasErrors()) {
+        for (Diagnostic d : loaded.diagnostics()) {
+          assertEquals("test1.atom", d.position().path(), d.format());
+          assertTrue(d.position().line() >= 3, d.format());
+          assertEquals(DiagnosticCode.Category.BAD_INPUT, d.code().category(), d.format());
+        }
+        continue;
+      }
+      for (Profile profile : List.of(Profile.GLSL110, Profile.GLSL330, Profile.VULKAN)) {
+        WeaveResult r =
+            new Weaver(loaded.library())
+                .weave(WeaveRequest.of("h.tree", "node h = Hostile\n").withProfile(profile));
+        assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
+        GlslangValidator.Result check =
+            new GlslangValidator().validate(r.glsl(), profile, Stage.FRAGMENT);
+        if (check.accepted()) continue;
+        List<Diagnostic> errors =
+            GlslangValidator.bodyErrors(r.glsl(), check.output(), r.sourceMap(), "shader");
+        assertFalse(
+            errors.isEmpty(),
+            () ->
+                profile.name() + ": the weaver blamed itself for\n" + body + "\n" + check.output());
+        for (Diagnostic e : errors) {
+          assertEquals("test1.atom", e.position().path(), e.format());
+          assertTrue(e.position().line() >= 3 && e.position().column() >= 1, e.format());
+        }
+      }
+    }
+  }
+
+  /** The standard library ships with the weaver: an error in its bodies is the weaver's. */
+  @Test
+  void anErrorInAStandardAtomsBodyStaysTheWeavers() {
+    WeaveResult r =
+        new Weaver(Fixtures.standard())
+            .weave(WeaveRequest.of(Path.of("../examples/lambert/lambert.tree")));
+    int line = -1;
+    for (int n = 1; n <= r.glsl().lines().count(); n++) {
+      if (r.sourceMap().origin(n) != null) {
+        line = n;
+        break;
+      }
+    }
+    assertTrue(line > 0 && r.sourceMap().origin(line).position().path().startsWith("classpath:"));
+    String output = "ERROR: 0:" + line + ": 'x' : undeclared identifier\n";
+    assertTrue(GlslangValidator.bodyErrors(r.glsl(), output, r.sourceMap(), "shader").isEmpty());
+  }
+
   /**
    * Every body line of every woven example, in both stages and every profile, maps to the line of
    * its atom file, with the text it was copied from (renaming aside, the woven line is that line).

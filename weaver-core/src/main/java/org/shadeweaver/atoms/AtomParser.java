@@ -466,6 +466,7 @@ final class AtomParser {
       String text = String.join("\n", body);
       checkNames(text);
       checkStage();
+      checkShape();
       if (broken) return null;
       return new Atom(
           name,
@@ -623,9 +624,17 @@ final class AtomParser {
       }
     }
 
-    /** The routine or struct; null when its name is unusable (reported). */
+    /** A body the weaver can write between its own lines without breaking them. */
+    private boolean checkShape() {
+      BodyShape.Problem p = BodyShape.check(bodySource);
+      if (p != null) error(DiagnosticCode.ATOM_BODY_UNBALANCED, p.position(), p.message());
+      return p == null;
+    }
+
+    /** The routine or struct; null when its name is unusable or its body not self-contained. */
     Routine toRoutine() {
-      if (badName) return null;
+      boolean selfContained = checkShape();
+      if (badName || !selfContained) return null;
       return new Routine(
           name,
           startWord.equals("STARTSTRUCT"),

@@ -142,10 +142,11 @@ public final class GlslangValidator {
   /**
    * glslang's errors in lines that {@code glsl} copied from atom bodies, as bad-input diagnostics
    * ({@code A020}) at the atom file's line, quoting it; empty when glslang's first error is in a
-   * line the weaver wrote, which makes the woven output itself wrong (an internal error, for the
-   * caller to report). Errors after the first on the weaver's lines are counted, not reported: a
-   * broken body makes later lines fail too. A syntax error at the start of the weaver's line after
-   * a body (a body's last statement without its semicolon) is the body's, at its end.
+   * line the weaver wrote (or copied from its own standard library), which makes the woven output
+   * itself wrong (an internal error, for the caller to report). Errors after the first on the
+   * weaver's lines are counted, not reported: a broken body makes later lines fail too. A syntax
+   * error at the start of the weaver's line after a body (a body's last statement without its
+   * semicolon) is the body's, at its end.
    *
    * @param which the shader, for the message: {@code fragment shader for profile glsl330}
    */
@@ -160,7 +161,7 @@ public final class GlslangValidator {
       int line = Integer.parseInt(m.group(1));
       String message = m.group(2).strip();
       if (message.endsWith("compilation terminated")) continue;
-      SourceLine origin = map.origin(line);
+      SourceLine origin = userLine(map, line);
       int column = 0;
       if (origin == null && message.contains("syntax error")) {
         origin = bodyLineBefore(woven, line, map);
@@ -213,12 +214,21 @@ public final class GlslangValidator {
    */
   private static SourceLine bodyLineBefore(List<String> woven, int line, SourceMap map) {
     for (int l = line - 1; l >= 1 && l <= woven.size(); l--) {
-      SourceLine origin = map.origin(l);
+      SourceLine origin = userLine(map, l);
       String text = woven.get(l - 1).strip();
       if (origin != null && !text.isEmpty()) return origin;
       if (origin == null && !text.isEmpty() && !text.startsWith("//")) return null;
     }
     return null;
+  }
+
+  /**
+   * The file line woven line {@code line} was copied from, unless it is the weaver's own: the
+   * standard library ships with the weaver, so an error in its bodies is the weaver's bug.
+   */
+  private static SourceLine userLine(SourceMap map, int line) {
+    SourceLine origin = map.origin(line);
+    return origin == null || origin.position().path().startsWith("classpath:") ? null : origin;
   }
 
   /** The column of the token glslang quotes, when the line has it as a word; else the text's. */
