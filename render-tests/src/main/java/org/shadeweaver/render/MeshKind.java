@@ -71,6 +71,30 @@ public enum MeshKind {
     return builder.apply(spec);
   }
 
+  /**
+   * The most vertices one mesh may have (a 1024 x 1024 sphere; building one takes about a second),
+   * checked before it is built: a count parameter may be 4096, and a teapot of 4096 subdivisions
+   * would have half a billion.
+   */
+  static final long MAX_VERTICES = 1L << 20;
+
+  /**
+   * How many vertices the mesh of {@code parameters} (defaults filled in) has, without building it.
+   */
+  long vertexCount(Map<String, Double> parameters) {
+    return switch (this) {
+      case SPHERE, TORUS ->
+          (parameters.get("segments").longValue() + 1) * (parameters.get("rings").longValue() + 1);
+      case PLANE -> square(parameters.get("segments").longValue() + 1);
+      case CUBE -> 24;
+      case TEAPOT -> 32 * square(parameters.get("subdivisions").longValue() + 1);
+    };
+  }
+
+  private static long square(long n) {
+    return n * n;
+  }
+
   /** The statement with every parameter at its default: {@code mesh cube size=1}. */
   public String synopsis() {
     StringBuilder out = new StringBuilder("mesh ").append(keyword);

@@ -227,6 +227,20 @@ public final class SceneParser {
     if (p == null) return;
     Map<String, Double> flat = new HashMap<>();
     p.forEach((k, v) -> flat.put(k, v[0]));
+    long vertices = mesh.vertexCount(flat);
+    if (vertices > MeshKind.MAX_VERTICES) {
+      error(
+          DiagnosticCode.SCENE_BAD_VALUE,
+          pos(kind),
+          "this "
+              + kind.text
+              + " would have "
+              + vertices
+              + " vertices, over the limit of "
+              + MeshKind.MAX_VERTICES
+              + "; give it fewer segments, rings or subdivisions");
+      return;
+    }
     b.mesh = new Scene.MeshSpec(mesh, flat, pos(head));
   }
 

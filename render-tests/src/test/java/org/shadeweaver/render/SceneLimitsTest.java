@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.nio.file.Path;
+import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.Diagnostics;
@@ -93,6 +94,34 @@ class SceneLimitsTest {
     Diagnostic d = only();
     assertEquals(2, d.position().line());
     assertTrue(d.message().contains("O2C"), d.message());
+  }
+
+  /** The count checked before building is the count built, for every kind. */
+  @Test
+  void theVertexCountCheckedIsTheCountBuilt() {
+    for (String mesh :
+        List.of(
+            "sphere segments=5 rings=3",
+            "torus segments=4 rings=6",
+            "plane segments=3",
+            "cube",
+            "teapot subdivisions=2")) {
+      Scene s = parse("mesh " + mesh + "\n");
+      assertNotNull(s, mesh);
+      assertEquals(
+          MeshBuilder.of(s.mesh()).vertexCount(),
+          s.mesh().kind().vertexCount(s.mesh().parameters()),
+          mesh);
+    }
+  }
+
+  @Test
+  void aMeshOverTheVertexLimitIsRefusedBeforeItIsBuilt() {
+    long start = System.nanoTime();
+    assertNull(parse("mesh teapot subdivisions=4096\nunitary T2O\n"));
+    assertTrue(only().message().contains("vertices, over the limit"));
+    assertTrue(System.nanoTime() - start < 2_000_000_000L, "refused without building");
+    assertNotNull(parse("mesh sphere segments=1023 rings=1023\n"));
   }
 
   @Test
