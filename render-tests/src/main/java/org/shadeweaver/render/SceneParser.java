@@ -481,6 +481,23 @@ public final class SceneParser {
     Map<String, double[]> p =
         parameters(t, argument == null ? 4 : 5, kind.parameters(), "texture " + kind.keyword());
     if (p == null) return;
+    if (kind == TextureKind.BUMPS) {
+      double work =
+          TextureGenerator.bumpWork(
+              (int) p.get("size")[0], (int) p.get("count")[0], p.get("radius")[0]);
+      if (work > TextureGenerator.MAX_BUMP_WORK) {
+        error(
+            DiagnosticCode.SCENE_BAD_VALUE,
+            pos(kindToken),
+            String.format(
+                java.util.Locale.ROOT,
+                "these bumps would take %.3g texel updates, over the limit of %d; give them a"
+                    + " smaller size, count or radius",
+                work,
+                TextureGenerator.MAX_BUMP_WORK));
+        return;
+      }
+    }
     b.textures.put(
         name.text,
         new Scene.TextureSpec(

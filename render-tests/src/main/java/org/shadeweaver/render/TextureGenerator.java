@@ -49,6 +49,18 @@ public final class TextureGenerator {
     return spec.kind().make(spec, built, directory, diagnostics);
   }
 
+  /**
+   * The most texel updates one bumps texture may take (seconds at most), checked when the scene is
+   * read: a size and a count of 4096 with a radius of 1 would take hours.
+   */
+  static final long MAX_BUMP_WORK = 1L << 28;
+
+  /** The texel updates {@link #bumps} makes at most: each bump visits a square of its reach. */
+  static double bumpWork(int size, int count, double radius) {
+    double side = 2 * (Math.ceil(radius * size) + 1) + 1;
+    return count * side * side;
+  }
+
   public static Texture bumps(int size, int count, long seed, double radius) {
     Random random = new Random(seed);
     double[] h = new double[size * size];

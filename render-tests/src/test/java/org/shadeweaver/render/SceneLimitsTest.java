@@ -125,6 +125,14 @@ class SceneLimitsTest {
   }
 
   @Test
+  void bumpsThatWouldTakeHoursAreRefusedAndTheDefaultsPass() {
+    assertNull(parse("mesh cube\ntexture h = bumps size=4096 count=4096 radius=100\n"));
+    assertTrue(only().message().contains("texel updates"));
+    assertTrue(TextureGenerator.bumpWork(256, 40, 0.08) < 1e6);
+    assertTrue(TextureGenerator.bumpWork(4096, 4096, 0.02) < TextureGenerator.MAX_BUMP_WORK);
+  }
+
+  @Test
   void largeButRepresentableScenesPass() {
     assertNotNull(
         parse("mesh cube size=1e-30\nmodel scale=1e30 translate=1e20,0,0\ncamera eye=0,0,1e10\n"),
