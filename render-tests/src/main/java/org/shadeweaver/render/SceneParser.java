@@ -66,8 +66,8 @@ import org.shadeweaver.source.SourceFile;
  * {@code fov}, {@code near}, {@code far} and each {@code scale} at least the smallest normal float;
  * {@code near} and {@code far} distinct as floats; eye and target apart, {@code up} neither zero
  * nor along the view; and every matrix the renderer can bind (object, world, eye and clip space,
- * both ways, and the projector's) invertible and finite in float ({@link SceneGeometry}); a mesh
- * of at most {@link MeshKind#MAX_VERTICES} vertices and a {@code bumps} texture of at most {@link
+ * both ways, and the projector's) invertible and finite in float ({@link SceneGeometry}); a mesh of
+ * at most {@link MeshKind#MAX_VERTICES} vertices and a {@code bumps} texture of at most {@link
  * TextureGenerator#MAX_BUMP_WORK} texel updates.
  */
 public final class SceneParser {
