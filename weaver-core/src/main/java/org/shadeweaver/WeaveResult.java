@@ -2,6 +2,7 @@ package org.shadeweaver;
 
 import java.util.List;
 import org.shadeweaver.emit.ShaderInterface;
+import org.shadeweaver.emit.SourceMap;
 import org.shadeweaver.program.WovenProgram;
 import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
@@ -15,6 +16,7 @@ import org.shadeweaver.space.SpaceChoice;
  *
  * @param glsl the fragment shader, or null when an error stopped weaving
  * @param program the woven fragment program the text was written from, or null
+ * @param sourceMap the atom file lines the fragment shader's body lines were copied from, or null
  * @param vertex the vertex stage, when the request asked for it, else null
  * @param spaces the spaces chosen for space-free nodes and the program's cost, or null
  * @param shaderInterface the fragment shader's interface, or null
@@ -24,17 +26,58 @@ public record WeaveResult(
     String glsl,
     ShaderInterface shaderInterface,
     WovenProgram program,
+    SourceMap sourceMap,
     Stage vertex,
     SpaceChoice spaces,
     List<Diagnostic> diagnostics) {
   /**
-   * A woven vertex stage: its GLSL, interface and program.
+   * A woven vertex stage: its GLSL, interface, program and source map.
    *
    * @param glsl the vertex shader's text
    * @param shaderInterface its interface
    * @param program the woven vertex program
+   * @param sourceMap where its lines copied from atom bodies came from
    */
-  public record Stage(String glsl, ShaderInterface shaderInterface, WovenProgram program) {}
+  public record Stage(
+      String glsl, ShaderInterface shaderInterface, WovenProgram program, SourceMap sourceMap) {
+    /**
+     * A stage without a source map (every line counted as the weaver's own).
+     *
+     * @param glsl the vertex shader's text
+     * @param shaderInterface its interface
+     * @param program the woven vertex program
+     */
+    public Stage(String glsl, ShaderInterface shaderInterface, WovenProgram program) {
+      this(glsl, shaderInterface, program, SourceMap.EMPTY);
+    }
+  }
+
+  /**
+   * A result without a source map (every line counted as the weaver's own).
+   *
+   * @param glsl the fragment shader's text, or null when the weave failed
+   * @param shaderInterface its interface
+   * @param program the woven fragment program
+   * @param vertex the woven vertex stage, or null
+   * @param spaces what space inference chose, or null
+   * @param diagnostics everything reported
+   */
+  public WeaveResult(
+      String glsl,
+      ShaderInterface shaderInterface,
+      WovenProgram program,
+      Stage vertex,
+      SpaceChoice spaces,
+      List<Diagnostic> diagnostics) {
+    this(
+        glsl,
+        shaderInterface,
+        program,
+        glsl == null ? null : SourceMap.EMPTY,
+        vertex,
+        spaces,
+        diagnostics);
+  }
 
   /**
    * A result without GLSL always says why: should a phase fail without reporting an error (a weaver
@@ -43,6 +86,7 @@ public record WeaveResult(
    * @param glsl the fragment shader, or null
    * @param shaderInterface its interface, or null
    * @param program its woven program, or null
+   * @param sourceMap where the fragment shader's lines copied from atom bodies came from, or null
    * @param vertex the vertex stage, or null
    * @param spaces what space inference chose, or null
    * @param diagnostics every diagnostic
@@ -66,11 +110,14 @@ public record WeaveResult(
   /** A result from its woven stages; {@code fragment} null when an error stopped weaving. */
   static WeaveResult of(
       Stage fragment, Stage vertex, SpaceChoice spaces, List<Diagnostic> diagnostics) {
-    if (fragment == null) return new WeaveResult(null, null, null, null, null, diagnostics);
+    if (fragment == null) {
+      return new WeaveResult(null, null, null, null, null, null, diagnostics);
+    }
     return new WeaveResult(
         fragment.glsl(),
         fragment.shaderInterface(),
         fragment.program(),
+        fragment.sourceMap(),
         vertex,
         spaces,
         diagnostics);

@@ -17,6 +17,8 @@ import org.shadeweaver.WeaveResult;
 import org.shadeweaver.Weaver;
 import org.shadeweaver.atoms.Stage;
 import org.shadeweaver.emit.Profile;
+import org.shadeweaver.emit.SourceMap;
+import org.shadeweaver.source.Diagnostic;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
@@ -272,9 +274,22 @@ public final class RenderJob {
         new GlslangValidator().validate(woven.glsl(), Profile.VULKAN, Stage.FRAGMENT);
     Path vert =
         written(
-            vertexRun.join(), Stage.VERTEX, workDir.resolve("woven.vert.spv"), tree, diagnostics);
+            vertexRun.join(),
+            woven.vertex().glsl(),
+            woven.vertex().sourceMap(),
+            Stage.VERTEX,
+            workDir.resolve("woven.vert.spv"),
+            tree,
+            diagnostics);
     Path frag =
-        written(fragmentRun, Stage.FRAGMENT, workDir.resolve("woven.frag.spv"), tree, diagnostics);
+        written(
+            fragmentRun,
+            woven.glsl(),
+            woven.sourceMap(),
+            Stage.FRAGMENT,
+            workDir.resolve("woven.frag.spv"),
+            tree,
+            diagnostics);
     if (vert == null || frag == null) return null;
     return new Prepared(inputs, vert, frag, woven);
   }
@@ -350,20 +365,48 @@ public final class RenderJob {
     return run(inputs, vert, frag, dir.resolve("reference.img"), options, diagnostics);
   }
 
+  /**
+   * Compiles one stage (the shadow pass's, written by the weaver alone) to SPIR-V, or null after
+   * reporting its failure.
+   */
   private static Path compile(
       String glsl, Stage stage, Path out, Path source, Diagnostics diagnostics) throws IOException {
     return written(
         new GlslangValidator().validate(glsl, Profile.VULKAN, stage),
+        glsl,
+        null,
         stage,
         out,
         source,
         diagnostics);
   }
 
-  /** The SPIR-V of a glslang run written to {@code out}, or null after reporting its failure. */
+  /**
+   * The SPIR-V of a glslang run written to {@code out}, or null after reporting its failure; for a
+   * woven stage ({@code map} not null), an error in a line copied from an atom body is reported at
+   * the atom file, as bad input.
+   */
   private static Path written(
-      GlslangValidator.Result r, Stage stage, Path out, Path source, Diagnostics diagnostics)
+      GlslangValidator.Result r,
+      String glsl,
+      SourceMap map,
+      Stage stage,
+      Path out,
+      Path source,
+      Diagnostics diagnostics)
       throws IOException {
+    List<Diagnostic> inBodies =
+        map != null && r.status() == GlslangValidator.Status.REJECTED
+            ? GlslangValidator.bodyErrors(
+                glsl,
+                r.output(),
+                map,
+                stage.name().toLowerCase(java.util.Locale.ROOT) + " shader for profile vulkan")
+            : List.of();
+    if (!inBodies.isEmpty()) {
+      diagnostics.addAll(inBodies);
+      return null;
+    }
     if (!r.accepted() || r.spirv() == null) {
       diagnostics.error(
           r.status() == GlslangValidator.Status.TOOL_MISSING

@@ -61,6 +61,14 @@ import org.shadeweaver.source.SourceFile;
  * Scene#DEFAULT_CAMERA}; without {@code model} the identity. Every problem is reported with its
  * line and column (codes S001 on); the parser never throws on bad input and returns null when it
  * reported an error.
+ *
+ * <p>Values are checked before anything is built from them: every number within float range; sizes,
+ * {@code fov}, {@code near}, {@code far} and each {@code scale} at least the smallest normal float;
+ * {@code near} and {@code far} distinct as floats; eye and target apart, {@code up} neither zero
+ * nor along the view; and every matrix the renderer can bind (object, world, eye and clip space,
+ * both ways, and the projector's) invertible and finite in float ({@link SceneGeometry}); a mesh of
+ * at most {@link MeshKind#MAX_VERTICES} vertices and a {@code bumps} texture of at most {@link
+ * TextureGenerator#MAX_BUMP_WORK} texel updates.
  */
 public final class SceneParser {
   private static final Map<String, SceneParameter> MODEL =
@@ -150,6 +158,12 @@ public final class SceneParser {
             b.width,
             b.height,
             b.unitary);
+    // Matrices are checked once every statement is read, before anything is built from them.
+    List<SceneGeometry.Problem> degenerate = SceneGeometry.problems(scene);
+    for (SceneGeometry.Problem p : degenerate) {
+      error(DiagnosticCode.SCENE_BAD_VALUE, p.position(), p.message());
+    }
+    if (!degenerate.isEmpty()) return null;
     // Checked even after another error, so every broken promise is reported at once.
     for (Scene.Unitary u : scene.unitary()) {
       SceneSpaces.Problem p = SceneSpaces.problem(scene, u.code());
@@ -229,6 +243,20 @@ public final class SceneParser {
     if (p == null) return;
     Map<String, Double> flat = new HashMap<>();
     p.forEach((k, v) -> flat.put(k, v[0]));
+    long vertices = mesh.vertexCount(flat);
+    if (vertices > MeshKind.MAX_VERTICES) {
+      error(
+          DiagnosticCode.SCENE_BAD_VALUE,
+          pos(kind),
+          "this "
+              + kind.text
+              + " would have "
+              + vertices
+              + " vertices, over the limit of "
+              + MeshKind.MAX_VERTICES
+              + "; give it fewer segments, rings or subdivisions");
+      return;
+    }
     b.mesh = new Scene.MeshSpec(mesh, flat, pos(head));
   }
 
@@ -242,6 +270,17 @@ public final class SceneParser {
     for (double c : s) {
       if (c == 0) {
         error(DiagnosticCode.SCENE_BAD_VALUE, at, "'scale' must not be zero");
+        return;
+      }
+      if (Math.abs((float) c) < Float.MIN_NORMAL) {
+        error(
+            DiagnosticCode.SCENE_BAD_VALUE,
+            at,
+            "'scale' "
+                + fmt(c)
+                + " is zero in float (its magnitude must be at least "
+                + Float.MIN_NORMAL
+                + ")");
         return;
       }
     }
@@ -383,6 +422,17 @@ public final class SceneParser {
           "'far' (" + fmt(far) + ") must exceed 'near' (" + fmt(near) + ")");
       return null;
     }
+    if ((float) far <= (float) near) {
+      error(
+          DiagnosticCode.SCENE_BAD_VALUE,
+          at,
+          "'far' ("
+              + fmt(far)
+              + ") and 'near' ("
+              + fmt(near)
+              + ") are the same float: the projection would be singular");
+      return null;
+    }
     return new Scene.View(eye, target, up, fov, near, far, at);
   }
 
@@ -447,6 +497,23 @@ public final class SceneParser {
     Map<String, double[]> p =
         parameters(t, argument == null ? 4 : 5, kind.parameters(), "texture " + kind.keyword());
     if (p == null) return;
+    if (kind == TextureKind.BUMPS) {
+      double work =
+          TextureGenerator.bumpWork(
+              (int) p.get("size")[0], (int) p.get("count")[0], p.get("radius")[0]);
+      if (work > TextureGenerator.MAX_BUMP_WORK) {
+        error(
+            DiagnosticCode.SCENE_BAD_VALUE,
+            pos(kindToken),
+            String.format(
+                java.util.Locale.ROOT,
+                "these bumps would take %.3g texel updates, over the limit of %d; give them a"
+                    + " smaller size, count or radius",
+                work,
+                TextureGenerator.MAX_BUMP_WORK));
+        return;
+      }
+    }
     b.textures.put(
         name.text,
         new Scene.TextureSpec(
@@ -591,7 +658,9 @@ public final class SceneParser {
     return out;
   }
 
-  /** A comma-separated list of finite decimal numbers; reports and returns null otherwise. */
+  /**
+   * A comma-separated list of decimal numbers finite in float; reports and returns null otherwise.
+   */
   private double[] numbers(Token token) {
     String[] parts = token.text.split(",", -1);
     double[] out = new double[parts.length];
@@ -605,6 +674,14 @@ public final class SceneParser {
             DiagnosticCode.SCENE_BAD_VALUE,
             new Position(file.path(), token.line, column),
             s.isEmpty() ? "missing number in '" + token.text + "'" : "'" + s + "' is not a number");
+        return null;
+      }
+      // Every value reaches a shader or a texture as a float.
+      if (Float.isInfinite((float) d)) {
+        error(
+            DiagnosticCode.SCENE_BAD_VALUE,
+            new Position(file.path(), token.line, column),
+            "'" + s + "' is beyond float range (magnitude at most " + Float.MAX_VALUE + ")");
         return null;
       }
       out[k] = d;

@@ -56,6 +56,18 @@ public final class TextureGenerator {
   }
 
   /**
+   * The most texel updates one bumps texture may take (seconds at most), checked when the scene is
+   * read: a size and a count of 4096 with a radius of 1 would take hours.
+   */
+  static final long MAX_BUMP_WORK = 1L << 28;
+
+  /** The texel updates {@link #bumps} makes at most: each bump visits a square of its reach. */
+  static double bumpWork(int size, int count, double radius) {
+    double side = 2 * (Math.ceil(radius * size) + 1) + 1;
+    return count * side * side;
+  }
+
+  /**
    * {@return a height field of raised-cosine bumps, the same for the same seed}
    *
    * @param size the side in texels

@@ -4,6 +4,7 @@ import java.util.List;
 import java.util.Set;
 import org.shadeweaver.source.CommentText;
 import org.shadeweaver.source.Position;
+import org.shadeweaver.source.SourceLine;
 
 /**
  * A GLSL snippet with a typed interface. A coercion atom ({@code cost >= 0}) is a typing rule run
@@ -12,6 +13,8 @@ import org.shadeweaver.source.Position;
  * @param docs the {@code @doc} lines, each kept as {@link CommentText#escape} makes it: they are
  *     written into comments of woven shaders
  * @param body the text between the declaration lines, byte for byte
+ * @param bodySource where each line of {@code body} is in the atom file, one entry a line
+ *     (declaration lines may come between them); empty for an atom the weaver makes itself
  * @param cost the coercion cost, or -1 for an ordinary atom
  * @param operation how the body behaves under a change of space ({@code @operation}; metric when an
  *     atom with basis variables does not say, the safe choice)
@@ -46,6 +49,7 @@ public record Atom(
     List<String> docs,
     Operation operation,
     String body,
+    List<SourceLine> bodySource,
     Position position,
     Set<String> identifiers) {
   /**
@@ -66,6 +70,7 @@ public record Atom(
    * @param docs the {@code @doc} lines
    * @param operation how the body behaves under a change of space
    * @param body the code
+   * @param bodySource where each body line is in the atom file
    * @param position where the atom is declared
    * @param identifiers ignored: computed from the body
    */
@@ -76,9 +81,67 @@ public record Atom(
     routines = List.copyOf(routines);
     structs = List.copyOf(structs);
     resets = Set.copyOf(resets);
+    bodySource = List.copyOf(bodySource);
     docs = docs.stream().map(CommentText::escape).toList();
     if (operation == null) throw new IllegalArgumentException("an atom has an operation class");
     identifiers = java.util.Collections.unmodifiableSet(Identifiers.in(body));
+  }
+
+  /**
+   * An atom the weaver makes itself: its body comes from no file.
+   *
+   * @param name the atom's name
+   * @param stage the stage the atom's code runs in
+   * @param params the inputs
+   * @param returns the outputs
+   * @param globals the globals the body reads
+   * @param routines the routines the body calls
+   * @param structs the structs the body uses
+   * @param cost the coercion cost, or -1
+   * @param resets the axes a coercion resets
+   * @param multiAspect whether it is meant to be shared by features
+   * @param unscoped whether its body is woven without braces
+   * @param docs its {@code @doc} lines
+   * @param operation how the body behaves under a change of space
+   * @param body its GLSL text
+   * @param position where it is declared
+   * @param identifiers its body's identifiers, or null to compute them
+   */
+  public Atom(
+      String name,
+      Stage stage,
+      List<Port> params,
+      List<Port> returns,
+      List<Global> globals,
+      List<String> routines,
+      List<String> structs,
+      int cost,
+      Set<String> resets,
+      boolean multiAspect,
+      boolean unscoped,
+      List<String> docs,
+      Operation operation,
+      String body,
+      Position position,
+      Set<String> identifiers) {
+    this(
+        name,
+        stage,
+        params,
+        returns,
+        globals,
+        routines,
+        structs,
+        cost,
+        resets,
+        multiAspect,
+        unscoped,
+        docs,
+        operation,
+        body,
+        List.of(),
+        position,
+        identifiers);
   }
 
   /**

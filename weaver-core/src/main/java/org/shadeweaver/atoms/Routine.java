@@ -2,6 +2,7 @@ package org.shadeweaver.atoms;
 
 import java.util.List;
 import org.shadeweaver.source.Position;
+import org.shadeweaver.source.SourceLine;
 
 /**
  * A global function or struct shared by atoms ({@code STARTROUTINE}/{@code STARTSTRUCT}), emitted
@@ -13,11 +14,13 @@ import org.shadeweaver.source.Position;
  * @param routines the routines it calls
  * @param structs the structs it uses
  * @param position where its declaration starts
+ * @param bodySource where each line of {@code body} is in its file, one entry a line
  */
 public record Routine(
     String name,
     boolean isStruct,
     String body,
+    List<SourceLine> bodySource,
     List<String> routines,
     List<String> structs,
     Position position) {
@@ -27,11 +30,13 @@ public record Routine(
    * @param name the routine's or struct's name, which keeps its name in the woven shader
    * @param isStruct whether it is a struct rather than a function
    * @param body its whole GLSL text
+   * @param bodySource where each line of {@code body} is in its file
    * @param routines the routines it calls
    * @param structs the structs it uses
    * @param position where its declaration starts
    */
   public Routine {
+    bodySource = List.copyOf(bodySource);
     routines = List.copyOf(routines);
     structs = List.copyOf(structs);
   }

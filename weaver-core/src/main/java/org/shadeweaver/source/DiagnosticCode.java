@@ -174,6 +174,13 @@ public enum DiagnosticCode {
    * cannot be.
    */
   ATOM_BAD_UNSCOPED("A019"),
+  /** glslang rejected a line copied from an atom body: reported at the atom file's line. */
+  ATOM_BODY_REJECTED("A020"),
+  /**
+   * An atom body would break the weaver's own lines around it (an unmatched brace, an open comment
+   * or {@code #if}, a trailing backslash).
+   */
+  ATOM_BODY_UNBALANCED("A021"),
 
   /** A tree string holds a control character, which woven comments would carry. */
   TREE_UNSAFE_TEXT("T016"),

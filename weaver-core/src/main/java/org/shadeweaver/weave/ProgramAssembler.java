@@ -165,6 +165,7 @@ final class ProgramAssembler {
         inputs,
         outputs,
         Identifiers.rename(n.atom().body(), n.bodyRenames()),
+        n.atom().bodySource(),
         !n.atom().unscoped(),
         coercion);
   }
