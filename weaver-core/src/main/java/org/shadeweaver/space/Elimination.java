@@ -27,21 +27,20 @@ final class Elimination {
   static Result minimize(int[] sizes, List<Factor> factors, CostOrder order) {
     int n = sizes.length;
     // Factors by variable, and the interaction graph, kept current as variables go.
-    List<Set<Factor>> byVariable = new ArrayList<>();
-    List<Set<Integer>> neighbours = new ArrayList<>();
+    List<Set<Factor>> byVariable = new ArrayList<>(n);
+    List<Set<Integer>> neighbours = new ArrayList<>(n);
     for (int v = 0; v < n; v++) {
       byVariable.add(new LinkedHashSet<>());
       neighbours.add(new TreeSet<>());
     }
     List<Factor> constants = new ArrayList<>();
     for (Factor f : factors) {
-      if (f.scope().isEmpty()) constants.add(f);
+      if (f.scope().length == 0) constants.add(f);
       for (int v : f.scope()) {
         byVariable.get(v).add(f);
-        neighbours.get(v).addAll(f.scope());
+        for (int w : f.scope()) if (w != v) neighbours.get(v).add(w);
       }
     }
-    for (int v = 0; v < n; v++) neighbours.get(v).remove(v);
     // Min-degree order: a set ordered by (degree, variable), updated as edges fill in.
     TreeSet<long[]> ready =
         new TreeSet<>((a, b) -> a[0] != b[0] ? Long.compare(a[0], b[0]) : Long.compare(a[1], b[1]));
@@ -50,49 +49,57 @@ final class Elimination {
       keys[v] = new long[] {neighbours.get(v).size(), v};
       ready.add(keys[v]);
     }
-    List<Integer> orderOut = new ArrayList<>();
-    List<Factor> argmins = new ArrayList<>();
+    List<Choice> choices = new ArrayList<>(n);
     int[] scratch = new int[n];
     while (!ready.isEmpty()) {
       int x = (int) ready.pollFirst()[1];
       Set<Integer> scope = neighbours.get(x);
       if (scope.size() > MAX_SCOPE) return localSearch(sizes, factors, order);
-      List<Factor> touching = new ArrayList<>(byVariable.get(x));
-      List<Integer> rest = new ArrayList<>(scope);
-      Factor[] made = eliminate(x, rest, touching, sizes, order, scratch);
+      Factor[] touching = byVariable.get(x).toArray(new Factor[0]);
+      int[] rest = new int[scope.size()];
+      int r = 0;
+      for (int v : scope) rest[r++] = v;
+      Choice choice = eliminate(x, rest, touching, sizes, order, scratch);
       for (Factor f : touching) for (int v : f.scope()) if (v != x) byVariable.get(v).remove(f);
       for (int v : rest) {
         ready.remove(keys[v]);
-        byVariable.get(v).add(made[0]);
+        byVariable.get(v).add(choice.left());
         neighbours.get(v).remove(x);
         for (int w : rest) if (w != v) neighbours.get(v).add(w);
         keys[v] = new long[] {neighbours.get(v).size(), v};
         ready.add(keys[v]);
       }
-      if (rest.isEmpty()) constants.add(made[0]);
-      argmins.add(made[1]);
-      orderOut.add(x);
+      if (rest.length == 0) constants.add(choice.left());
+      choices.add(choice);
     }
     Cost total = Cost.ZERO;
     for (Factor f : constants) total = add(total, f.table()[0]);
     int[] assignment = new int[n];
-    for (int i = orderOut.size() - 1; i >= 0; i--) {
-      Factor choice = argmins.get(i);
-      assignment[orderOut.get(i)] = (int) choice.at(assignment, sizes).pixel();
+    for (int i = choices.size() - 1; i >= 0; i--) {
+      Choice c = choices.get(i);
+      int index = 0;
+      for (int v : c.rest()) index = index * sizes[v] + assignment[v];
+      assignment[c.variable()] = c.values()[index];
     }
     return new Result(assignment, total, true);
   }
+
+  /**
+   * What eliminating {@code variable} left: the factor over {@code rest} of the best sum, and the
+   * best value of the variable for each entry of it (the lowest value among equals).
+   */
+  private record Choice(int variable, int[] rest, Factor left, int[] values) {}
 
   /** The same sum with every variable's one-variable factors added into one. */
   static List<Factor> mergeUnary(int[] sizes, List<Factor> factors) {
     Cost[][] unary = new Cost[sizes.length][];
     List<Factor> out = new ArrayList<>();
     for (Factor f : factors) {
-      if (f.scope().size() != 1) {
+      if (f.scope().length != 1) {
         out.add(f);
         continue;
       }
-      int v = f.scope().get(0);
+      int v = f.scope()[0];
       if (unary[v] == null) {
         unary[v] = f.table().clone();
       } else {
@@ -100,41 +107,50 @@ final class Elimination {
       }
     }
     for (int v = 0; v < sizes.length; v++) {
-      if (unary[v] != null) out.add(new Factor(List.of(v), unary[v]));
+      if (unary[v] != null) out.add(new Factor(new int[] {v}, unary[v]));
     }
     return out;
   }
 
-  /** The factor over {@code rest} left by minimizing out {@code x}, and the argmin as a factor. */
-  private static Factor[] eliminate(
-      int x,
-      List<Integer> rest,
-      List<Factor> touching,
-      int[] sizes,
-      CostOrder order,
-      int[] assignment) {
+  /** Minimizes out {@code x}: the sum of {@code touching} at each value, the best kept. */
+  private static Choice eliminate(
+      int x, int[] rest, Factor[] touching, int[] sizes, CostOrder order, int[] assignment) {
     int entries = Factor.entries(rest, sizes);
     Cost[] best = new Cost[entries];
-    Cost[] arg = new Cost[entries];
+    int[] arg = new int[entries];
     for (int e = 0; e < entries; e++) {
       int rem = e;
-      for (int i = rest.size() - 1; i >= 0; i--) {
-        int v = rest.get(i);
+      for (int i = rest.length - 1; i >= 0; i--) {
+        int v = rest[i];
         assignment[v] = rem % sizes[v];
         rem /= sizes[v];
       }
       for (int value = 0; value < sizes[x]; value++) {
         assignment[x] = value;
-        Cost sum = Cost.ZERO;
-        for (Factor f : touching) sum = add(sum, f.at(assignment, sizes));
+        // Summed in longs, one Cost made per candidate: this is the search's inner loop.
+        long pixel = 0;
+        long vertex = 0;
+        long model = 0;
+        boolean possible = true;
+        for (Factor f : touching) {
+          Cost c = f.at(assignment, sizes);
+          if (c == null) {
+            possible = false;
+            break;
+          }
+          pixel += c.pixel();
+          vertex += c.vertex();
+          model += c.model();
+        }
+        if (!possible) continue;
+        Cost sum = new Cost(pixel, vertex, model);
         if (better(sum, best[e], order)) {
           best[e] = sum;
-          arg[e] = new Cost(value, 0, 0);
+          arg[e] = value;
         }
       }
-      if (arg[e] == null) arg[e] = new Cost(0, 0, 0);
     }
-    return new Factor[] {new Factor(rest, best), new Factor(rest, arg)};
+    return new Choice(x, rest, new Factor(rest, best), arg);
   }
 
   /** Iterated conditional modes: each variable in turn takes its best value given the others. */

@@ -1,14 +1,26 @@
 package org.shadeweaver.space;
 
-import java.util.List;
-
 /**
  * A cost over some of the space variables: one entry per combination of their values, the first
  * variable varying slowest. Variables are numbered; {@code sizes} holds each one's domain size.
+ * Identity is the factor itself (elimination keeps factors in sets), and the scope is a plain array
+ * since looking entries up is the search's inner loop.
  */
-record Factor(List<Integer> scope, Cost[] table) {
-  Factor {
-    scope = List.copyOf(scope);
+final class Factor {
+  private final int[] scope;
+  private final Cost[] table;
+
+  Factor(int[] scope, Cost[] table) {
+    this.scope = scope.clone();
+    this.table = table;
+  }
+
+  int[] scope() {
+    return scope;
+  }
+
+  Cost[] table() {
+    return table;
   }
 
   /** The entry for the given full assignment (indexed by variable number). */
@@ -19,7 +31,7 @@ record Factor(List<Integer> scope, Cost[] table) {
   }
 
   /** Number of entries a factor over {@code scope} has. */
-  static int entries(List<Integer> scope, int[] sizes) {
+  static int entries(int[] scope, int[] sizes) {
     int n = 1;
     for (int v : scope) n *= sizes[v];
     return n;

@@ -171,7 +171,7 @@ public final class SpaceInference {
         List<Factor> pinned = new ArrayList<>(factors);
         Cost[] table = new Cost[sizes[v]];
         table[value] = Cost.ZERO;
-        pinned.add(new Factor(List.of(v), table));
+        pinned.add(new Factor(new int[] {v}, table));
         Elimination.Result r = Elimination.minimize(sizes, pinned, order);
         if (r.cost() != null && (out == null || order.compare(r.cost(), out.cost()) < 0)) out = r;
       }
@@ -277,13 +277,13 @@ public final class SpaceInference {
                     : pathCost(from, target, at);
           }
         }
-        factors.add(new Factor(List.of(q, x), table));
+        factors.add(new Factor(new int[] {q, x}, table));
       } else {
         Cost[] table = new Cost[mine.size()];
         for (int b = 0; b < mine.size(); b++) {
           table[b] = sourceCost(source, inSpace(p.type(), mine.get(b)), mine.get(b), vertex);
         }
-        factors.add(new Factor(List.of(x), table));
+        factors.add(new Factor(new int[] {x}, table));
         if (source.global != null
             && source.global.kind() == GlobalKind.VARYING
             && source.global.type().hasVariables()) {
@@ -296,7 +296,7 @@ public final class SpaceInference {
       }
     }
     Cost[] toChildren = childrenCost(n, mine, variable, byId, arrows, vertex);
-    if (toChildren != null) factors.add(new Factor(List.of(x), toChildren));
+    if (toChildren != null) factors.add(new Factor(new int[] {x}, toChildren));
   }
 
   /** The arrows into and out of each node, indexed once. */
@@ -366,8 +366,7 @@ public final class SpaceInference {
     Cost perPixel = pathCost(interpolated(from), target, Frequency.PIXEL);
     String fromSpace = from.code("basis");
     if (fromSpace == null || fromSpace.equals(space)) return new Arrival(perPixel, null);
-    SemanticType there =
-        typeCache.computeIfAbsent(List.of(from, space, "basis"), k -> from.with("basis", space));
+    SemanticType there = rebased.get(from, space, (t, s) -> t.with("basis", s));
     Cost converted =
         Elimination.add(
             pathCost(from, there, Frequency.VERTEX),
@@ -428,11 +427,8 @@ public final class SpaceInference {
    * vertex; the fragment stage reads it after interpolation and coerces (renormalizes) per pixel.
    */
   private Cost freeVaryingCost(Global g, SemanticType target, String space, boolean vertexNode) {
-    Atom provider = VertexStage.provider(library, g.name(), variants);
-    if (provider == null) return null;
-    Port ret = provider.output(g.name());
-    SemanticType written = (ret != null ? ret.type() : g.type()).bind(bind(provider, space));
-    if (providerCost(g, space) == null) return null;
+    SemanticType written = writtenTypes.get(g, space, this::written);
+    if (written == null || providerCost(g, space) == null) return null;
     if (vertexNode) return pathCost(written, target, Frequency.VERTEX);
     return pathCost(interpolated(written), target, Frequency.PIXEL);
   }
@@ -443,6 +439,19 @@ public final class SpaceInference {
    * makes from the same attribute (coercion products are shared).
    */
   private Cost providerCost(Global g, String space) {
+    return providerCosts.get(g, space, this::vertexCost);
+  }
+
+  /** The type the vertex atom of a space-free varying writes it with in {@code space}. */
+  private SemanticType written(Global g, String space) {
+    Atom provider = VertexStage.provider(library, g.name(), variants);
+    if (provider == null) return null;
+    Port ret = provider.output(g.name());
+    return (ret != null ? ret.type() : g.type()).bind(bind(provider, space));
+  }
+
+  /** {@link #providerCost}, computed. */
+  private Cost vertexCost(Global g, String space) {
     Atom provider = VertexStage.provider(library, g.name(), variants);
     if (provider == null) return null;
     Cost vertex = Cost.ZERO;
@@ -498,7 +507,7 @@ public final class SpaceInference {
       for (int x : scope) {
         Cost[] table = new Cost[domains.get(x).size()];
         for (int b = 0; b < table.length; b++) table[b] = cost.apply(domains.get(x).get(b));
-        factors.add(new Factor(List.of(x), table));
+        factors.add(new Factor(new int[] {x}, table));
       }
       return;
     }
@@ -517,7 +526,7 @@ public final class SpaceInference {
       for (String s : spaces) sum = Elimination.add(sum, cost.apply(s));
       table[e] = sum;
     }
-    factors.add(new Factor(scope, table));
+    factors.add(new Factor(scope.stream().mapToInt(Integer::intValue).toArray(), table));
   }
 
   /** What the node's variable-typed results cost to bring to its fixed-space children. */
@@ -566,9 +575,25 @@ public final class SpaceInference {
    * stage's coercions read attributes, the fragment stage's varyings); null when there is none.
    */
   private Cost pathCost(SemanticType from, SemanticType to, Frequency frequency) {
-    CoercionSearch s = frequency == Frequency.VERTEX ? vertexSearch : search;
-    Optional<CoercionPath> path = s.find(from, to);
-    return path.map(p -> Cost.at(frequency, p.cost())).orElse(null);
+    // The search memoizes too, but by value; most types here are this inference's own (cached
+    // below), so an identity lookup answers nearly every call without hashing a type.
+    Map<SemanticType, Optional<Cost>> costs =
+        pathCosts.get(frequency).computeIfAbsent(from, k -> new java.util.IdentityHashMap<>());
+    Optional<Cost> cost = costs.get(to);
+    if (cost == null) {
+      CoercionSearch s = frequency == Frequency.VERTEX ? vertexSearch : search;
+      cost = s.find(from, to).map(p -> Cost.at(frequency, p.cost()));
+      costs.put(to, cost);
+    }
+    return cost.orElse(null);
+  }
+
+  /** {@link #pathCost} by frequency, then source and target type (by identity). */
+  private final Map<Frequency, Map<SemanticType, Map<SemanticType, Optional<Cost>>>> pathCosts =
+      new java.util.EnumMap<>(Frequency.class);
+
+  {
+    for (Frequency f : Frequency.values()) pathCosts.put(f, new java.util.IdentityHashMap<>());
   }
 
   /**
@@ -583,24 +608,53 @@ public final class SpaceInference {
         InputMatcher.isHostComputable(path.get()) ? Frequency.MODEL : at, path.get().cost());
   }
 
-  /** Types in a space, and after interpolation: made once (a type is costly to build). */
-  private final Map<List<Object>, SemanticType> typeCache = new HashMap<>();
+  /*
+   * Types in a space, and after interpolation, and the vertex stage's costs: each made once (a type
+   * is costly to build, and the same few are asked for at every node). Keyed by identity: the nodes
+   * of one atom share its port types, so a lookup is one probe.
+   */
+  private final PerSpace<SemanticType, SemanticType> bySpace = new PerSpace<>();
+  private final PerSpace<SemanticType, SemanticType> rebased = new PerSpace<>();
+  private final PerSpace<Global, SemanticType> writtenTypes = new PerSpace<>();
+  private final PerSpace<Global, Cost> providerCosts = new PerSpace<>();
+  private final Map<SemanticType, SemanticType> interpolatedTypes =
+      new java.util.IdentityHashMap<>();
 
   /** {@code type} with its basis variables bound to {@code space}. */
   private SemanticType inSpace(SemanticType type, String space) {
     if (!type.hasVariables()) return type;
-    return typeCache.computeIfAbsent(
-        List.of(type, space),
-        k -> {
-          Map<String, String> b = new HashMap<>();
-          for (String slot : type.slots())
-            if (slot != null && slot.startsWith("$")) b.put(slot, space);
-          return type.bind(b);
-        });
+    return bySpace.get(type, space, SpaceInference::bound);
+  }
+
+  private static SemanticType bound(SemanticType type, String space) {
+    Map<String, String> b = new HashMap<>();
+    for (String slot : type.slots()) if (slot != null && slot.startsWith("$")) b.put(slot, space);
+    return type.bind(b);
   }
 
   private SemanticType interpolated(SemanticType type) {
-    return typeCache.computeIfAbsent(List.of(type), k -> library.types().afterInterpolation(type));
+    return interpolatedTypes.computeIfAbsent(type, k -> library.types().afterInterpolation(type));
+  }
+
+  /**
+   * A value for each key (by identity) and space of {@link SpaceModel#SPACES}, made on first use;
+   * null values are kept too. Another space code is made every time (none is asked for today).
+   */
+  private static final class PerSpace<K, V> {
+    private static final Object NONE = new Object();
+    private final Map<K, Object[]> values = new java.util.IdentityHashMap<>();
+
+    @SuppressWarnings("unchecked")
+    V get(K key, String space, java.util.function.BiFunction<K, String, V> make) {
+      int index = SpaceModel.SPACES.indexOf(space);
+      if (index < 0) return make.apply(key, space);
+      Object[] row = values.computeIfAbsent(key, k -> new Object[SpaceModel.SPACES.size()]);
+      if (row[index] == null) {
+        V made = make.apply(key, space);
+        row[index] = made == null ? NONE : made;
+      }
+      return row[index] == NONE ? null : (V) row[index];
+    }
   }
 
   /** The unitary transforms the chosen spaces rely on, for the shader's header. */

@@ -18,6 +18,9 @@ public final class SemanticType {
   private final boolean hasVariables;
   private final String spelling;
 
+  /** {@link #withoutVariables()}, made on first use: the weave asks for it per node and port. */
+  private SemanticType wildcarded;
+
   SemanticType(Kind kind, List<Axis> axes, List<String> slots) {
     this.kind = kind;
     this.axes = axes;
@@ -126,9 +129,15 @@ public final class SemanticType {
   /** This type with any remaining variables turned into wildcards. */
   public SemanticType withoutVariables() {
     if (!hasVariables()) return this;
-    List<String> out = new ArrayList<>(slots);
-    for (int i = 0; i < out.size(); i++) if (isVariable(out.get(i))) out.set(i, null);
-    return new SemanticType(kind, axes, out);
+    // A benign race: the result is immutable (final fields), so any thread may make it.
+    SemanticType made = wildcarded;
+    if (made == null) {
+      List<String> out = new ArrayList<>(slots);
+      for (int i = 0; i < out.size(); i++) if (isVariable(out.get(i))) out.set(i, null);
+      made = new SemanticType(kind, axes, out);
+      wildcarded = made;
+    }
+    return made;
   }
 
   /** A copy with another kind of the same family (used when a coercion carries the dimension). */
