@@ -198,9 +198,12 @@ public final class SpaceInference {
     return out;
   }
 
+  /** The spaces where the viewer's metric holds, found on first use. */
+  private Set<String> metric;
+
   /** The spaces the operation class allows. */
   private List<String> domain(Atom atom) {
-    Set<String> metric = spaces.metricSpaces();
+    if (metric == null) metric = spaces.metricSpaces();
     List<String> out = new ArrayList<>();
     for (String s : SpaceModel.SPACES) {
       if (atom.operation() != Operation.METRIC || metric.contains(s)) out.add(s);
@@ -338,7 +341,7 @@ public final class SpaceInference {
       if (parent == null) continue;
       for (Port o : parent.atom().returns()) {
         if (a.from().port() != null && !a.from().port().equals(o.name())) continue;
-        Optional<CoercionPath> path = search.find(o.type().withoutVariables(), want);
+        Optional<CoercionPath> path = find(o.type().withoutVariables(), want);
         if (path.isEmpty()) continue;
         if (bestPath == null || search.compare(path.get(), bestPath) < 0) {
           best = new Source(parent, o.type(), null);
@@ -548,7 +551,7 @@ public final class SpaceInference {
         if (!o.type().hasVariables()) continue;
         for (Port in : child.atom().params()) {
           if (a.to().port() != null && !a.to().port().equals(in.name())) continue;
-          Optional<CoercionPath> path = search.find(o.type().withoutVariables(), in.type());
+          Optional<CoercionPath> path = find(o.type().withoutVariables(), in.type());
           if (path.isPresent() && (bestPath == null || search.compare(path.get(), bestPath) < 0)) {
             bestPath = path.get();
             bestIn = in;
@@ -587,6 +590,21 @@ public final class SpaceInference {
     }
     return cost.orElse(null);
   }
+
+  /** The fragment search's path, memoized here by identity as {@link #pathCost} is. */
+  private Optional<CoercionPath> find(SemanticType from, SemanticType to) {
+    Map<SemanticType, Optional<CoercionPath>> found =
+        paths.computeIfAbsent(from, k -> new java.util.IdentityHashMap<>());
+    Optional<CoercionPath> path = found.get(to);
+    if (path == null) {
+      path = search.find(from, to);
+      found.put(to, path);
+    }
+    return path;
+  }
+
+  private final Map<SemanticType, Map<SemanticType, Optional<CoercionPath>>> paths =
+      new java.util.IdentityHashMap<>();
 
   /** {@link #pathCost} by frequency, then source and target type (by identity). */
   private final Map<Frequency, Map<SemanticType, Map<SemanticType, Optional<Cost>>>> pathCosts =
