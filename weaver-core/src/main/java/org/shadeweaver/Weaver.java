@@ -172,7 +172,8 @@ public final class Weaver {
             inference.conversions(unplanned.nodes(), unplanned.arrows(), spaces, plan.perVertex()),
             library,
             request.variants());
-    WovenProgram fragment = stages.weave(split.fragment(), names(request), diagnostics);
+    int size = unplanned.nodes().size();
+    WovenProgram fragment = stages.weave(split.fragment(), names(request, size), diagnostics);
     if (fragment == null) return null;
     if (!request.vertexStage() && spaces.isEmpty()) return new Woven(fragment, null);
     Diagnostics vertexDiagnostics = request.vertexStage() ? diagnostics : new Diagnostics();
@@ -180,7 +181,9 @@ public final class Weaver {
         VertexStage.spec(
             fragment, library, vertexTerminal, request.variants(), split, vertexDiagnostics);
     WovenProgram vertex =
-        vertexSpec == null ? null : stages.weave(vertexSpec, names(request), vertexDiagnostics);
+        vertexSpec == null
+            ? null
+            : stages.weave(vertexSpec, names(request, size), vertexDiagnostics);
     if (vertex != null) VertexStage.checkAttributes(vertex, vertexDiagnostics);
     if (vertexDiagnostics.hasErrors()) vertex = null;
     return new Woven(fragment, vertex);
@@ -260,8 +263,11 @@ public final class Weaver {
                 spaces::keepsLength));
   }
 
-  private static NameAllocator names(WeaveRequest request) {
-    return new NameAllocator(request.profile().reservedWords());
+  /**
+   * About the names a stage of {@code nodes} tree nodes takes: its ports, coercions and globals.
+   */
+  private static NameAllocator names(WeaveRequest request, int nodes) {
+    return new NameAllocator(request.profile().reservedWords(), 4 * nodes + 256);
   }
 
   private static WeaveResult failed(Diagnostics diagnostics) {

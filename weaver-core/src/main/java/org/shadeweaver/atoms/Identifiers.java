@@ -35,19 +35,58 @@ public final class Identifiers {
   /** {@code text} with each variable-position identifier in {@code renames} replaced. */
   public static String rename(String text, Map<String, String> renames) {
     if (renames.isEmpty()) return text;
-    StringBuilder out = new StringBuilder(text.length() + 16);
-    int[] copied = {0};
-    scan(
-        text,
-        (start, end) -> {
-          String replacement = renames.get(text.substring(start, end));
-          if (replacement != null) {
-            out.append(text, copied[0], start).append(replacement);
-            copied[0] = end;
-          }
-        });
-    out.append(text, copied[0], text.length());
-    return out.toString();
+    return Tokens.of(text).rename(renames);
+  }
+
+  /**
+   * The variable-position identifiers of one text and where they are, found once: a weave renames
+   * the body of an atom for every node that uses it, and each scan made a string per identifier.
+   */
+  public static final class Tokens {
+    private final String text;
+    private final int[] starts;
+    private final int[] ends;
+    private final String[] names;
+
+    private Tokens(String text, int[] starts, int[] ends, String[] names) {
+      this.text = text;
+      this.starts = starts;
+      this.ends = ends;
+      this.names = names;
+    }
+
+    public static Tokens of(String text) {
+      java.util.List<int[]> spans = new java.util.ArrayList<>();
+      scan(text, (start, end) -> spans.add(new int[] {start, end}));
+      int[] starts = new int[spans.size()];
+      int[] ends = new int[spans.size()];
+      String[] names = new String[spans.size()];
+      // One string per distinct name, so each name's hash is computed once.
+      Map<String, String> distinct = new java.util.HashMap<>();
+      for (int i = 0; i < starts.length; i++) {
+        starts[i] = spans.get(i)[0];
+        ends[i] = spans.get(i)[1];
+        String name = text.substring(starts[i], ends[i]);
+        names[i] = distinct.computeIfAbsent(name, k -> k);
+      }
+      return new Tokens(text, starts, ends, names);
+    }
+
+    /** The text with each identifier in {@code renames} replaced. */
+    public String rename(Map<String, String> renames) {
+      if (renames.isEmpty()) return text;
+      StringBuilder out = null;
+      int copied = 0;
+      for (int i = 0; i < names.length; i++) {
+        String replacement = renames.get(names[i]);
+        if (replacement == null) continue;
+        if (out == null) out = new StringBuilder(text.length() + 16 * (names.length - i));
+        out.append(text, copied, starts[i]).append(replacement);
+        copied = ends[i];
+      }
+      if (out == null) return text;
+      return out.append(text, copied, text.length()).toString();
+    }
   }
 
   interface Visitor {

@@ -35,14 +35,11 @@ public final class GlslWriter {
     Map<String, String> macros = new LinkedHashMap<>();
     StringBuilder globals = new StringBuilder();
     declareGlobals(program, layout, macros, globals);
-    // Large trees make megabytes of text: size the buffers up front, since every doubling of a
-    // big StringBuilder is a large copy (and, under G1, a humongous allocation).
-    StringBuilder main = new StringBuilder(512 * program.nodes().size() + 1024);
-    declareLocals(program, macros, main);
-    for (WovenNode n : program.nodes()) writeNode(program, n, main);
-
-    StringBuilder out =
-        new StringBuilder(main.length() + globals.length() + 64 * macros.size() + 4096);
+    // The locals' macros come before main in the text, so they are gathered first; then the text
+    // is written once, in order, into one buffer sized up front: large trees make tens of
+    // megabytes, and every doubling or concatenation of a big buffer is a large copy.
+    for (WovenNode n : program.nodes()) for (SemanticType t : localTypes(n)) macro(t, macros);
+    StringBuilder out = new StringBuilder(estimate(program, globals.length(), macros.size()));
     out.append(profile.versionLine()).append('\n');
     out.append("// ")
         .append(program.shaderName())
@@ -65,8 +62,40 @@ public final class GlslWriter {
           .append(r.body())
           .append('\n');
     }
-    out.append('\n').append("void main(void) {\n").append(main).append("}\n");
-    return out.toString();
+    out.append('\n').append("void main(void) {\n");
+    declareLocals(program, macros, out);
+    for (WovenNode n : program.nodes()) writeNode(program, n, out);
+    return out.append("}\n").toString();
+  }
+
+  /** About the length of the text: a little over, so that the buffer need not grow. */
+  private static int estimate(WovenProgram program, int globals, int macros) {
+    long n = 4096L + globals + 96L * macros;
+    for (Routine r : program.routines()) n += r.body().length() + 64;
+    for (WovenNode node : program.nodes()) {
+      n += node.body().length() + node.atomName().length() + 160;
+      for (String doc : node.docs()) n += doc.length() + 8;
+      for (WovenNode.Input in : node.inputs())
+        n += 2L * length(in.local()) + length(in.value()) + 64;
+      for (WovenNode.Output o : node.outputs()) n += length(o.local()) + 48;
+    }
+    return (int) Math.min(n, Integer.MAX_VALUE - 16);
+  }
+
+  private static int length(String s) {
+    return s == null ? 0 : s.length();
+  }
+
+  /** The types of the locals {@link #declareLocals} declares for one node, in its order. */
+  private static List<SemanticType> localTypes(WovenNode n) {
+    if (n.role() == WovenNode.Role.TERMINAL) return List.of();
+    List<SemanticType> out = new java.util.ArrayList<>();
+    for (WovenNode.Input in : n.inputs()) {
+      if (in.opaque()) continue;
+      out.add(in.type().withoutVariables().storage() == null ? in.valueType() : in.type());
+    }
+    for (WovenNode.Output o : n.outputs()) if (!o.writesGlobal()) out.add(o.type());
+    return out;
   }
 
   /**

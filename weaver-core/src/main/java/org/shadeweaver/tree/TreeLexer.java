@@ -55,9 +55,10 @@ final class TreeLexer {
         lexLine(++lineNumber);
       }
     }
-    return ahead == 0
-        ? pending.peekFirst()
-        : pending.stream().skip(ahead).findFirst().orElseThrow();
+    if (ahead == 0) return pending.peekFirst();
+    java.util.Iterator<Token> it = pending.iterator();
+    for (int k = 0; k < ahead; k++) it.next();
+    return it.next();
   }
 
   /** Consumes the next token. */
@@ -71,11 +72,14 @@ final class TreeLexer {
     int i = 0;
     while (i < line.length()) {
       char c = line.charAt(i);
-      Position at = file.at(n, i + 1);
       if (c == '#') break;
       if (Character.isWhitespace(c)) {
         i++;
-      } else if (Character.isLetter(c) || c == '_') {
+        continue;
+      }
+      // Made only where a token starts, not for every blank: large trees have millions of them.
+      Position at = file.at(n, i + 1);
+      if (Character.isLetter(c) || c == '_') {
         int start = i;
         while (i < line.length()
             && (Character.isLetterOrDigit(line.charAt(i)) || line.charAt(i) == '_')) i++;

@@ -54,7 +54,9 @@ public final class Kind {
    * wildcard kind). A code with its own storage ({@code I} gives {@code ivec3}) wins.
    */
   public String storage(List<String> codes) {
-    for (String code : codes) {
+    // Indexed: this runs for every local of a woven stage, and an iterator is an allocation.
+    for (int i = 0; i < codes.size(); i++) {
+      String code = codes.get(i);
       if (code != null && storageByCode.containsKey(code)) return storageByCode.get(code);
     }
     return storage;

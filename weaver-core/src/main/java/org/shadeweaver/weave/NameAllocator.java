@@ -11,10 +11,19 @@ import java.util.Set;
  */
 public final class NameAllocator {
   private final Set<String> reserved;
-  private final Set<String> taken = new HashSet<>();
+  private final Set<String> taken;
 
   public NameAllocator(Set<String> reserved) {
+    this(reserved, 16);
+  }
+
+  /**
+   * An allocator that expects to hand out about {@code expected} names: a large tree's name set is
+   * sized once rather than rehashed as it grows.
+   */
+  public NameAllocator(Set<String> reserved, int expected) {
     this.reserved = reserved;
+    this.taken = new HashSet<>(Math.max(16, (int) (expected / 0.75f) + 1));
   }
 
   public boolean isReserved(String name) {
@@ -58,8 +67,9 @@ public final class NameAllocator {
    * ({@code gl_in} gives {@code vgl_in_3}).
    */
   static String stem(String suggestion) {
-    String s = suggestion.replaceAll("_{2,}", "_");
-    if ((s + "_").startsWith("gl_")) s = "v" + s;
+    // Most suggestions have no "__": skip the regex, which compiles a pattern every call.
+    String s = suggestion.contains("__") ? suggestion.replaceAll("_{2,}", "_") : suggestion;
+    if (s.startsWith("gl_") || s.equals("gl")) s = "v" + s;
     return s.isEmpty() ? "v" : s;
   }
 }

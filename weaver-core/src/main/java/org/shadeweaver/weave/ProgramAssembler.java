@@ -75,7 +75,12 @@ final class ProgramAssembler {
                   g.global(), g.type(), g.isIntroduced(), by, g.name(), Map.of(), derivation));
     }
     List<WovenNode> nodes = new ArrayList<>(order.size());
-    for (ProgramNode n : order) nodes.add(freeze(n, spec));
+    Map<Atom, Identifiers.Tokens> bodies = new IdentityHashMap<>();
+    for (ProgramNode n : order) {
+      Identifiers.Tokens body =
+          bodies.computeIfAbsent(n.atom(), a -> Identifiers.Tokens.of(a.body()));
+      nodes.add(freeze(n, spec, body));
+    }
     String color = sorted.get(sorted.size() - 1).links().get(0).value().name();
     return new WovenProgram(
         spec.shaderName(),
@@ -104,7 +109,7 @@ final class ProgramAssembler {
     return out;
   }
 
-  private static WovenNode freeze(ProgramNode n, StageSpec spec) {
+  private static WovenNode freeze(ProgramNode n, StageSpec spec, Identifiers.Tokens body) {
     List<WovenNode.Input> inputs = new ArrayList<>();
     for (Link l : n.links()) {
       Port p = l.param();
@@ -145,7 +150,7 @@ final class ProgramAssembler {
         n.atom().docs(),
         inputs,
         outputs,
-        Identifiers.rename(n.atom().body(), n.localNames()),
+        body.rename(n.localNames()),
         !n.atom().unscoped(),
         coercion);
   }

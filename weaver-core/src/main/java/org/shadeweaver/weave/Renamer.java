@@ -23,22 +23,30 @@ public final class Renamer {
   public static void rename(List<ProgramNode> nodes, AtomLibrary library, NameAllocator names) {
     for (Atom a : library.atoms()) for (Global g : a.globals()) names.claim(g.name());
     for (Routine r : library.routines()) names.claim(r.name());
+    // Port names per atom, found once: many nodes share an atom.
+    Map<Atom, Set<String>> ports = new java.util.IdentityHashMap<>();
     Map<String, Integer> users = new HashMap<>();
     for (ProgramNode n : nodes) {
-      for (String port : portNames(n.atom())) users.merge(port, 1, Integer::sum);
+      for (String port : ports.computeIfAbsent(n.atom(), Renamer::portNames))
+        users.merge(port, 1, Integer::sum);
     }
     // An unscoped body's locals live in main's scope, so no port may take their names.
-    for (ProgramNode n : nodes) {
-      if (n.atom().unscoped()) for (String id : n.atom().bodyLocals()) names.claim(id);
+    for (Atom a : ports.keySet()) {
+      if (a.unscoped()) for (String id : a.bodyLocals()) names.claim(id);
     }
-    for (ProgramNode n : nodes) nameNode(n, names, users);
+    for (ProgramNode n : nodes) nameNode(n, ports.get(n.atom()), names, users);
   }
 
   /** Names the ports of one node; a name used only here, and free, is kept. */
   static void nameNode(ProgramNode n, NameAllocator names, Map<String, Integer> users) {
+    nameNode(n, portNames(n.atom()), names, users);
+  }
+
+  private static void nameNode(
+      ProgramNode n, Set<String> ports, NameAllocator names, Map<String, Integer> users) {
     Set<String> avoid = n.atom().identifiers();
     String tag = String.valueOf(n.id());
-    for (String port : portNames(n.atom())) {
+    for (String port : ports) {
       boolean keep = users.getOrDefault(port, 1) == 1;
       n.setLocalName(port, names.newName(port, tag, keep, avoid));
     }
