@@ -32,6 +32,10 @@
     <!-- ELK asks for guava [15.0,); pinned so builds are repeatable and work offline. -->
     <guava.version>33.8.0-jre</guava.version>
     <jazzer.version>0.30.0</jazzer.version>
+    <!-- JSON (explain, the interface, harness reports) is written and read through Jackson, in the
+         CLI and render modules only: weaver-core has no runtime dependencies. -->
+    <jackson.version>2.17.2</jackson.version>
+    <json-schema-validator.version>1.5.1</json-schema-validator.version>
   </properties>
 
   <dependencyManagement>
@@ -81,6 +85,16 @@
         <groupId>org.eclipse.xtext</groupId>
         <artifactId>org.eclipse.xtext.xbase.lib</artifactId>
         <version>${xtext.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.fasterxml.jackson.core</groupId>
+        <artifactId>jackson-databind</artifactId>
+        <version>${jackson.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>com.networknt</groupId>
+        <artifactId>json-schema-validator</artifactId>
+        <version>${json-schema-validator.version}</version>
       </dependency>
       <dependency>
         <groupId>com.google.guava</groupId>
@@ -148,6 +162,50 @@
           <configuration>
             <compilerArgs><arg>-Xlint:all</arg></compilerArgs>
           </configuration>
+          <executions>
+            <!-- Main code only: every public or protected type, method, constructor and field has
+                 a well-formed doc comment (doclint), and any warning, doclint's or -Xlint's, fails
+                 the build. Tests keep plain -Xlint:all. -->
+            <execution>
+              <id>default-compile</id>
+              <configuration>
+                <compilerArgs>
+                  <arg>-Xlint:all</arg>
+                  <arg>-Xdoclint:all/protected</arg>
+                  <arg>-Werror</arg>
+                </compilerArgs>
+              </configuration>
+            </execution>
+          </executions>
+        </plugin>
+        <!-- The code modules (weaver-core, weaver-render, weaver-cli) name these two in their
+             plugins, so that `mvn install` installs -sources.jar and -javadoc.jar beside each
+             jar. Doclint already ran in the compiler (above), so javadoc does not repeat it. -->
+        <plugin>
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-source-plugin</artifactId>
+          <version>3.3.1</version>
+          <executions>
+            <execution>
+              <id>attach-sources</id>
+              <goals><goal>jar-no-fork</goal></goals>
+            </execution>
+          </executions>
+        </plugin>
+        <plugin>
+          <groupId>org.apache.maven.plugins</groupId>
+          <artifactId>maven-javadoc-plugin</artifactId>
+          <version>3.6.3</version>
+          <configuration>
+            <doclint>none</doclint>
+            <quiet>true</quiet>
+          </configuration>
+          <executions>
+            <execution>
+              <id>attach-javadocs</id>
+              <goals><goal>jar</goal></goals>
+            </execution>
+          </executions>
         </plugin>
         <plugin>
           <groupId>org.apache.maven.plugins</groupId>

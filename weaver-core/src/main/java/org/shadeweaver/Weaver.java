@@ -52,6 +52,11 @@ public final class Weaver {
   /** One memoizing search per (order, variants) asked for. */
   private final Map<List<Object>, CoercionSearch> searches = new ConcurrentHashMap<>();
 
+  /**
+   * A weaver of trees against {@code library}; it builds both stages' terminals from its types.
+   *
+   * @param library the atoms, already loaded without errors
+   */
   public Weaver(AtomLibrary library) {
     this.library = library;
     this.terminal =
@@ -70,6 +75,7 @@ public final class Weaver {
             "the clip-space position");
   }
 
+  /** {@return the atoms this weaver weaves with} */
   public AtomLibrary library() {
     return library;
   }
@@ -78,6 +84,9 @@ public final class Weaver {
    * The pipeline: parse the tree, check it, sort it, weave the fragment stage, lay out its
    * interface, write its GLSL; then, when asked, the same for the vertex stage that feeds it. Each
    * phase reports into one list of diagnostics, and weaving stops after a phase with errors.
+   *
+   * @param request what to weave and how
+   * @return the shader and its interface, or the diagnostics that stopped it
    */
   public WeaveResult weave(WeaveRequest request) {
     return weave(request, null);
@@ -89,6 +98,7 @@ public final class Weaver {
    */
   WeaveResult weave(WeaveRequest request, Map<String, String> forcedSpaces) {
     Diagnostics diagnostics = new Diagnostics();
+    diagnostics.setStrict(request.strict());
     ShadeTree tree = request.tree();
     if (tree == null) {
       SourceFile source =
@@ -101,8 +111,15 @@ public final class Weaver {
     String outputId = TreeChecker.checkStructure(tree, diagnostics);
     TreeChecker.checkAtoms(tree, library, diagnostics);
     if (diagnostics.hasErrors() || outputId == null) return failed(diagnostics);
+    if (request.output() != null) {
+      outputId = previewed(tree, request.output(), diagnostics);
+      if (outputId == null) return failed(diagnostics);
+    }
 
-    List<TreeNode> sorted = TopologicalSorter.sort(tree, outputId, diagnostics);
+    // A node preview leaves out what its node does not need: no warning for that.
+    List<TreeNode> sorted =
+        TopologicalSorter.sort(
+            tree, outputId, request.output() == null ? diagnostics : new Diagnostics());
     if (diagnostics.hasErrors()) return failed(diagnostics);
 
     StageWeaver stages =
@@ -125,7 +142,7 @@ public final class Weaver {
             request.costOrder(),
             unplanned.readType(),
             request.variants());
-    SpaceInference.Plan plan = inference.plan(unplanned.nodes(), unplanned.arrows());
+    SpaceInference.Plan plan = inference.plan(unplanned.spaceNodes(), unplanned.arrows());
     if (forcedSpaces != null) plan = plan.withSpaces(forcedSpaces);
     Woven chosen =
         weaveStages(stages, inference, unplanned, plan.spaces(), plan, request, diagnostics);
@@ -143,6 +160,18 @@ public final class Weaver {
             varyingLocations(fragmentStage.shaderInterface()),
             choice);
     return WeaveResult.of(fragmentStage, vertexStage, choice, diagnostics.list());
+  }
+
+  /** The node a request previews, when the tree has it; else an error and null. */
+  private static String previewed(ShadeTree tree, String id, Diagnostics diagnostics) {
+    for (TreeNode n : tree.nodes()) if (n.id().equals(id)) return id;
+    List<String> ids = new java.util.ArrayList<>();
+    for (TreeNode n : tree.nodes()) ids.add(n.id());
+    diagnostics.error(
+        org.shadeweaver.source.DiagnosticCode.USAGE_UNKNOWN_NODE,
+        org.shadeweaver.source.Position.synthetic("command line"),
+        "the tree has no node '" + id + "' to preview (it has " + String.join(", ", ids) + ")");
+    return null;
   }
 
   /** Both stages woven with one assignment of spaces; the vertex stage null when it failed. */
@@ -163,13 +192,14 @@ public final class Weaver {
       Diagnostics diagnostics) {
     StageSpec bound =
         unplanned
-            .withBindings(plan.bindings(unplanned.nodes(), spaces))
+            .withBindings(plan.bindings(unplanned.spaceNodes(), spaces))
             .withHoistedUniforms(!spaces.isEmpty());
     PerVertexSplit split =
         PerVertexSplit.of(
             bound,
             plan.perVertex(),
-            inference.conversions(unplanned.nodes(), unplanned.arrows(), spaces, plan.perVertex()),
+            inference.conversions(
+                unplanned.spaceNodes(), unplanned.arrows(), spaces, plan.perVertex()),
             library,
             request.variants());
     int size = unplanned.nodes().size();
@@ -219,7 +249,7 @@ public final class Weaver {
         cost,
         plan.runnerUp(),
         runnerUpCost,
-        inference.assumptions(plan, unplanned.nodes()),
+        inference.assumptions(plan, unplanned.spaceNodes()),
         plan.exact());
   }
 

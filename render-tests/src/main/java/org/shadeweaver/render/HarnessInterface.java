@@ -1,5 +1,10 @@
 package org.shadeweaver.render;
 
+import static org.shadeweaver.render.JsonLines.field;
+import static org.shadeweaver.render.JsonLines.inline;
+
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
@@ -59,9 +64,13 @@ public final class HarnessInterface {
    * The attribute global and its location are weaver-core's {@link Profile#MESH_ATTRIBUTES}.
    */
   public enum Attribute {
+    /** The object-space position. */
     POSITION("position", "aPosition", 3, "position"),
+    /** The unit object-space normal. */
     NORMAL("normal", "aNormal", 3, "unit normal"),
+    /** The unit object-space tangent, its handedness (+1 or -1) in w. */
     TANGENT("tangent", "aTangent", 4, "unit tangent, handedness in w"),
+    /** The texture coordinate. */
     TEXCOORD("texcoord", "aTexCoord", 2, "texture coordinate");
 
     private final String key;
@@ -76,26 +85,45 @@ public final class HarnessInterface {
       this.meaning = meaning;
     }
 
-    /** Its name in the JSON and in messages. */
+    /**
+     * Its name in the JSON and in messages.
+     *
+     * @return the key
+     */
     public String key() {
       return key;
     }
 
-    /** The woven shader's attribute global. */
+    /**
+     * The woven shader's attribute global.
+     *
+     * @return the global's name, such as {@code aPosition}
+     */
     public String global() {
       return global;
     }
 
+    /**
+     * {@return the attribute's location, the same in the mesh layout and the woven vertex shader}
+     */
     public int location() {
       return Profile.MESH_ATTRIBUTES.get(global);
     }
 
-    /** Floats it takes. */
+    /**
+     * Floats it takes.
+     *
+     * @return the number of floats
+     */
     public int components() {
       return components;
     }
 
-    /** Floats before it in a vertex. */
+    /**
+     * Floats before it in a vertex.
+     *
+     * @return the number of floats before it
+     */
     public int offset() {
       int o = 0;
       for (Attribute a : values()) {
@@ -105,27 +133,42 @@ public final class HarnessInterface {
       throw new AssertionError();
     }
 
+    /** {@return the bytes before it in a vertex} */
     public int byteOffset() {
       return offset() * FLOAT_BYTES;
     }
 
-    /** {@code vec3} and so on: what a vertex shader declares at its location. */
+    /**
+     * {@code vec3} and so on: what a vertex shader declares at its location.
+     *
+     * @return the GLSL type
+     */
     public String glslType() {
       return "vec" + components;
     }
 
-    /** The Vulkan vertex attribute format. */
+    /**
+     * The Vulkan vertex attribute format.
+     *
+     * @return the format, such as {@code VK_FORMAT_R32G32B32_SFLOAT}
+     */
     public String vulkanFormat() {
       StringBuilder f = new StringBuilder("VK_FORMAT_");
       for (int i = 0; i < components; i++) f.append("RGBA".charAt(i)).append(8 * FLOAT_BYTES);
       return f.append("_SFLOAT").toString();
     }
 
+    /** {@return what it holds, for the generated files' comments} */
     public String meaning() {
       return meaning;
     }
 
-    /** The attribute at {@code location}, or null. */
+    /**
+     * The attribute at {@code location}, or null.
+     *
+     * @param location a vertex attribute location
+     * @return the attribute, or null
+     */
     public static Attribute at(int location) {
       for (Attribute a : values()) if (a.location() == location) return a;
       return null;
@@ -194,33 +237,58 @@ public final class HarnessInterface {
    *
    * @param key its name in the JSON and the C macros
    * @param payload what follows the header, in words
+   * @param magic the 8-byte magic, NUL padded
+   * @param fields the u32 fields after the magic, in order
    */
   public record Header(String key, String magic, List<String> fields, String payload) {
+    /**
+     * Copies the fields.
+     *
+     * @param key its name in the JSON and the C macros
+     * @param magic the 8-byte magic, NUL padded
+     * @param fields the u32 fields after the magic, in order
+     * @param payload what follows the header, in words
+     */
     public Header {
       fields = List.copyOf(fields);
     }
 
+    /** {@return the magic as the bytes a file starts with} */
     public byte[] magicBytes() {
       return magic.getBytes(StandardCharsets.US_ASCII);
     }
 
+    /** {@return the bytes of the whole header: the magic and the fields} */
     public int headerBytes() {
       return magic.length() + U32_BYTES * fields.size();
     }
 
-    /** The byte offset of {@code field}. */
+    /**
+     * The byte offset of {@code field}.
+     *
+     * @param field one of the header's fields
+     * @return its offset in bytes from the file's start
+     */
     public int offset(String field) {
       int i = fields.indexOf(field);
       if (i < 0) throw new IllegalArgumentException(key + " has no field " + field);
       return magic.length() + U32_BYTES * i;
     }
 
-    /** The magic without its NUL padding, {@code WVMESH1}: what messages call the format. */
+    /**
+     * The magic without its NUL padding, {@code WVMESH1}: what messages call the format.
+     *
+     * @return the format's name
+     */
     public String label() {
       return magic.replace("\0", "");
     }
 
-    /** The magic as messages quote it: a NUL written {@code \0}. */
+    /**
+     * The magic as messages quote it: a NUL written {@code \0}.
+     *
+     * @return the quoted magic
+     */
     public String magicText() {
       return magic.replace("\0", "\\0");
     }
@@ -228,6 +296,10 @@ public final class HarnessInterface {
     /**
      * A little-endian buffer of the header and {@code payloadBytes} more, the header written (one
      * value per field) and the position after it.
+     *
+     * @param payloadBytes the bytes of payload the buffer also holds
+     * @param values one value per field, in order
+     * @return the buffer, positioned after the header
      */
     public ByteBuffer start(int payloadBytes, int... values) {
       if (values.length != fields.size()) {
@@ -240,13 +312,24 @@ public final class HarnessInterface {
       return b;
     }
 
-    /** True when {@code bytes} hold the whole header and start with the magic. */
+    /**
+     * True when {@code bytes} hold the whole header and start with the magic.
+     *
+     * @param bytes a file's content
+     * @return whether it starts with this header
+     */
     public boolean matches(byte[] bytes) {
       return bytes.length >= headerBytes()
           && new String(bytes, 0, magic.length(), StandardCharsets.US_ASCII).equals(magic);
     }
 
-    /** The unsigned value of {@code field} in {@code bytes}. */
+    /**
+     * The unsigned value of {@code field} in {@code bytes}.
+     *
+     * @param bytes a file's content, matching this header
+     * @param field one of the header's fields
+     * @return the field's value
+     */
     public long field(byte[] bytes, String field) {
       return Integer.toUnsignedLong(
           ByteBuffer.wrap(bytes).order(ByteOrder.LITTLE_ENDIAN).getInt(offset(field)));
@@ -262,6 +345,7 @@ public final class HarnessInterface {
   /** Layers of a 2D texture and of a cube map (+X, -X, +Y, -Y, +Z, -Z). */
   public static final int TEXTURE_LAYERS_2D = 1;
 
+  /** Layers of a cube map: one per face. */
   public static final int TEXTURE_LAYERS_CUBE = 6;
 
   /** The mesh ({@code --mesh}). */
@@ -288,7 +372,11 @@ public final class HarnessInterface {
           List.of("width", "height"),
           "width*height RGBA float pixels, rows top to bottom");
 
-  /** The binary file headers. */
+  /**
+   * The binary file headers.
+   *
+   * @return the mesh, texture and image headers
+   */
   public static List<Header> headers() {
     return List.of(MESH, TEXTURE, IMAGE);
   }
@@ -297,15 +385,27 @@ public final class HarnessInterface {
    * The timings file ({@code --timings}): a line {@code FRAME N CPU MS GPU MS} per frame (GPU
    * {@code noGpu} when the device has no timestamps), then {@code MEDIAN MS}; {@code decimals}
    * digits after the point.
+   *
+   * @param frame the per-frame line's first word
+   * @param cpu the CPU time's key
+   * @param gpu the GPU time's key
+   * @param noGpu the GPU time printed when the device has no timestamps
+   * @param median the median line's first word
+   * @param decimals the digits after the point
    */
   public record Timings(
       String frame, String cpu, String gpu, String noGpu, String median, int decimals) {
-    /** The median line's start. */
+    /**
+     * The median line's start.
+     *
+     * @return the prefix
+     */
     public String medianPrefix() {
       return median + " ";
     }
   }
 
+  /** The timings file's words, as the harness writes them and the scripts read them. */
   public static final Timings TIMINGS =
       new Timings("frame", "cpu_ms", "gpu_ms", "-1", "median_cpu_ms", 6);
 
@@ -313,8 +413,11 @@ public final class HarnessInterface {
 
   /** The lines weaver-render prints on stdout for its caller, each a prefix and a value. */
   public enum OutputLine {
+    /** The device, its driver and API versions. */
     DEVICE("device: ", "the device, its driver and API versions"),
+    /** The driver's own description, when it gives one. */
     DRIVER_INFO("driver-info: ", "the driver's own description, when it gives one"),
+    /** How many floats of the image are NaN or infinite (a render with any fails). */
     NONFINITE("nonfinite: ", "how many floats of the image are NaN or infinite");
 
     private final String prefix;
@@ -325,11 +428,17 @@ public final class HarnessInterface {
       this.meaning = meaning;
     }
 
+    /** {@return the line's prefix, up to and including its space} */
     public String prefix() {
       return prefix;
     }
 
-    /** The value of this line in {@code output}, or "" when there is none. */
+    /**
+     * The value of this line in {@code output}, or "" when there is none.
+     *
+     * @param output weaver-render's stdout
+     * @return the line's value
+     */
     public String in(String output) {
       for (String l : output.split("\n"))
         if (l.startsWith(prefix)) return l.substring(prefix.length()).strip();
@@ -337,13 +446,108 @@ public final class HarnessInterface {
     }
   }
 
+  /**
+   * The lines of {@code --window --control} (the live preview, {@link HarnessWindow}): commands the
+   * caller writes on the harness's stdin, and events and acknowledgements the harness prints on
+   * stdout, one per line, each a prefix and its arguments separated by single spaces (a file name
+   * is the rest of the line). The harness reads commands between frames and never blocks on them;
+   * the end of stdin is {@link #QUIT}.
+   */
+  public enum Control {
+    /**
+     * {@code load FILE}: FILE holds harness arguments, one per line (the options of the command
+     * line, {@code --window} and {@code --control} aside); the harness frees its inputs, loads
+     * these instead and redraws. The image size and the device stay those it started with.
+     */
+    LOAD("load ", true, "load FILE: replace every input with the arguments in FILE, one a line"),
+    /** {@code capture FILE}: write the next presented picture, read back from the swapchain. */
+    CAPTURE("capture ", true, "capture FILE: write the next presented swapchain image to FILE"),
+    /** {@code quit}: close the window; the harness then writes --out and exits as usual. */
+    QUIT("quit", true, "close the window and exit as without --control"),
+    /** {@code loaded ARGS}: the inputs of ARGS (a load's FILE, or command-line) are presented. */
+    LOADED("loaded ", false, "loaded FILE|command-line: a picture of these inputs is presented"),
+    /**
+     * {@code captured FILE ENCODING}: FILE is an image file of the presented picture as displayed:
+     * each channel the swapchain's 8-bit value over 255; ENCODING {@code srgb} (the sRGB transfer
+     * function applied, as {@code render}'s PNG) or {@code linear}.
+     */
+    CAPTURED("captured ", false, "captured FILE srgb|linear: FILE holds the presented picture"),
+    /** {@code orbit DX DY}: the cursor moved DX, DY pixels with the left button held. */
+    ORBIT("orbit ", false, "orbit DX DY: dragged DX, DY pixels with the left button"),
+    /** {@code zoom STEPS}: the scroll wheel turned STEPS (positive: away from the user). */
+    ZOOM("zoom ", false, "zoom STEPS: the scroll wheel turned STEPS"),
+    /** {@code key NAME}: a key was pressed; NAME is A to Z, 0 to 9, SPACE or ESCAPE. */
+    KEY("key ", false, "key NAME: a key was pressed (A-Z, 0-9, SPACE, ESCAPE)");
+
+    /** The longest command line the harness reads, newline included. */
+    public static final int LINE_MAX = 4096;
+
+    /** The longest arguments file {@link #LOAD} reads, and the most arguments in it. */
+    public static final int ARGS_FILE_MAX = 1 << 20;
+
+    /** The most arguments an arguments file {@link #LOAD} reads holds. */
+    public static final int ARGS_MAX = 256;
+
+    private final String prefix;
+    private final boolean command;
+    private final String meaning;
+
+    Control(String prefix, boolean command, String meaning) {
+      this.prefix = prefix;
+      this.command = command;
+      this.meaning = meaning;
+    }
+
+    /** {@return the line's prefix, with its trailing space when arguments follow} */
+    public String prefix() {
+      return prefix;
+    }
+
+    /**
+     * A command (stdin) rather than an event (stdout).
+     *
+     * @return whether the harness reads this line
+     */
+    public boolean command() {
+      return command;
+    }
+
+    /**
+     * The line with these arguments: {@code load} and {@code /tmp/a} make {@code load /tmp/a}.
+     *
+     * @param arguments the words after the prefix
+     * @return the line, without its newline
+     */
+    public String line(String... arguments) {
+      return prefix + String.join(" ", arguments);
+    }
+
+    /**
+     * This line's arguments after the prefix.
+     *
+     * @param line a line the harness printed or read
+     * @return the text after the prefix, or null when {@code line} is no such line
+     */
+    public String argumentsOf(String line) {
+      if (prefix.endsWith(" "))
+        return line.startsWith(prefix) ? line.substring(prefix.length()) : null;
+      return line.equals(prefix) ? "" : null;
+    }
+  }
+
   /** weaver-render's exit codes. */
   public enum ExitCode {
+    /** Rendered and wrote the image. */
     OK(0, "ok"),
+    /** An input file was malformed. */
     INPUT(1, "bad input"),
+    /** The command line was wrong. */
     USAGE(2, "bad usage"),
+    /** A Vulkan call failed. */
     VULKAN(3, "Vulkan failure"),
+    /** A required Vulkan layer or driver is missing. */
     MISSING(4, "missing layer/driver"),
+    /** The validation layers reported a message, which fails the render. */
     VALIDATION(5, "validation messages");
 
     private final int code;
@@ -354,10 +558,12 @@ public final class HarnessInterface {
       this.meaning = meaning;
     }
 
+    /** {@return the process exit code} */
     public int code() {
       return code;
     }
 
+    /** {@return what the code means, for the generated files' comments} */
     public String meaning() {
       return meaning;
     }
@@ -369,7 +575,11 @@ public final class HarnessInterface {
       "GENERATED from render-tests/src/main/java/org/"
           + "shadeweaver/render/HarnessInterface.java: do not edit.";
 
-  /** The C header the harness includes ({@link #HEADER}). */
+  /**
+   * The C header the harness includes ({@link #HEADER}).
+   *
+   * @return the header's text
+   */
   public static String cHeader() {
     StringBuilder h = new StringBuilder();
     h.append(
@@ -487,6 +697,23 @@ public final class HarnessInterface {
     }
     h.append('\n');
 
+    section(h, "--control lines");
+    h.append("/* --window --control: commands on stdin, events on stdout, one a line. */\n");
+    for (Control c : Control.values()) {
+      h.append("#define CONTROL_")
+          .append(c.name())
+          .append(' ')
+          .append(cString(c.prefix()))
+          .append(" /* ")
+          .append(c.command() ? "stdin: " : "stdout: ")
+          .append(c.meaning)
+          .append(" */\n");
+    }
+    define(h, "CONTROL_LINE_MAX", Control.LINE_MAX, "bytes of one command, newline included");
+    define(h, "CONTROL_ARGS_FILE_MAX", Control.ARGS_FILE_MAX, "bytes of a load FILE");
+    define(h, "CONTROL_ARGS_MAX", Control.ARGS_MAX, "arguments in a load FILE");
+    h.append('\n');
+
     section(h, "exit codes");
     h.append("enum {\n");
     for (ExitCode e : ExitCode.values()) {
@@ -572,157 +799,135 @@ public final class HarnessInterface {
     return b.append('"').toString();
   }
 
-  /** The JSON the Python scripts read ({@link #JSON}). */
+  /**
+   * The JSON the Python scripts read ({@link #JSON}), through Jackson ({@link JsonLines}): one
+   * entry a line, as the scripts' readers have always seen it.
+   *
+   * @return the JSON text
+   */
   public static String json() {
     StringBuilder j = new StringBuilder("{\n");
-    j.append("  \"generated\": ")
-        .append(jsonString(GENERATED + " Regenerate with: " + REGENERATE))
-        .append(",\n");
-    j.append("  \"byte_order\": \"little\",\n");
-    j.append("  \"vertex\": {\n");
-    j.append("    \"floats\": ").append(VERTEX_FLOATS).append(",\n");
-    j.append("    \"stride\": ").append(VERTEX_STRIDE).append(",\n");
-    j.append("    \"index_bytes\": ").append(INDEX_BYTES).append(",\n");
+    j.append("  ").append(field("generated", GENERATED + " Regenerate with: " + REGENERATE));
+    j.append(",\n  ").append(field("byte_order", "little"));
+    j.append(",\n  \"vertex\": {\n");
+    j.append("    ").append(field("floats", VERTEX_FLOATS)).append(",\n");
+    j.append("    ").append(field("stride", VERTEX_STRIDE)).append(",\n");
+    j.append("    ").append(field("index_bytes", INDEX_BYTES)).append(",\n");
     j.append("    \"attributes\": [\n");
     Attribute[] attributes = Attribute.values();
     for (int i = 0; i < attributes.length; i++) {
       Attribute a = attributes[i];
-      j.append("      {\"name\": ")
-          .append(jsonString(a.key()))
-          .append(", \"global\": ")
-          .append(jsonString(a.global()))
-          .append(", \"location\": ")
-          .append(a.location())
-          .append(", \"components\": ")
-          .append(a.components())
-          .append(", \"offset\": ")
-          .append(a.byteOffset())
-          .append(", \"glsl_type\": ")
-          .append(jsonString(a.glslType()))
-          .append(", \"format\": ")
-          .append(jsonString(a.vulkanFormat()))
-          .append('}')
-          .append(i + 1 < attributes.length ? ",\n" : "\n");
+      ObjectNode o = JsonLines.object();
+      o.put("name", a.key());
+      o.put("global", a.global());
+      o.put("location", a.location());
+      o.put("components", a.components());
+      o.put("offset", a.byteOffset());
+      o.put("glsl_type", a.glslType());
+      o.put("format", a.vulkanFormat());
+      j.append("      ").append(inline(o)).append(i + 1 < attributes.length ? ",\n" : "\n");
     }
     j.append("    ]\n  },\n");
-    j.append("  \"bindings\": {\"descriptor_set\": ")
-        .append(DESCRIPTOR_SET)
-        .append(", \"vertex_uniforms\": ")
-        .append(VERTEX_UNIFORMS_BINDING)
-        .append(", \"fragment_uniforms\": ")
-        .append(FRAGMENT_UNIFORMS_BINDING)
-        .append(", \"first_sampler\": ")
-        .append(FIRST_SAMPLER_BINDING)
-        .append(", \"shadow_uniforms\": ")
-        .append(SHADOW_UNIFORMS_BINDING)
-        .append("},\n");
+    ObjectNode bindings = JsonLines.object();
+    bindings.put("descriptor_set", DESCRIPTOR_SET);
+    bindings.put("vertex_uniforms", VERTEX_UNIFORMS_BINDING);
+    bindings.put("fragment_uniforms", FRAGMENT_UNIFORMS_BINDING);
+    bindings.put("first_sampler", FIRST_SAMPLER_BINDING);
+    bindings.put("shadow_uniforms", SHADOW_UNIFORMS_BINDING);
+    j.append("  ").append(field("bindings", bindings)).append(",\n");
     j.append("  \"files\": {\n");
     for (Header f : headers()) {
-      j.append("    ")
-          .append(jsonString(f.key()))
-          .append(": {\"magic\": ")
-          .append(jsonString(f.magic()))
-          .append(", \"header_bytes\": ")
-          .append(f.headerBytes())
-          .append(", \"fields\": [");
-      for (int i = 0; i < f.fields().size(); i++) {
-        String field = f.fields().get(i);
-        j.append(i > 0 ? ", " : "")
-            .append("{\"name\": ")
-            .append(jsonString(field))
-            .append(", \"offset\": ")
-            .append(f.offset(field))
-            .append('}');
-      }
-      j.append("],\n      \"payload\": ").append(jsonString(f.payload()));
+      // The entry breaks before "payload": its first line the header, its second the payload.
+      ObjectNode head = JsonLines.object();
+      head.put("magic", f.magic());
+      head.put("header_bytes", f.headerBytes());
+      ArrayNode fields = head.putArray("fields");
+      for (String field : f.fields())
+        fields.addObject().put("name", field).put("offset", f.offset(field));
+      ObjectNode rest = JsonLines.object();
+      rest.put("payload", f.payload());
       if (f == MESH) {
-        j.append(", \"vertex_bytes\": ")
-            .append(VERTEX_STRIDE)
-            .append(", \"index_bytes\": ")
-            .append(INDEX_BYTES);
+        rest.put("vertex_bytes", VERTEX_STRIDE);
+        rest.put("index_bytes", INDEX_BYTES);
       } else if (f == TEXTURE) {
-        j.append(", \"texel_bytes\": ")
-            .append(TEXEL_BYTES)
-            .append(", \"layers_2d\": ")
-            .append(TEXTURE_LAYERS_2D)
-            .append(", \"layers_cube\": ")
-            .append(TEXTURE_LAYERS_CUBE);
+        rest.put("texel_bytes", TEXEL_BYTES);
+        rest.put("layers_2d", TEXTURE_LAYERS_2D);
+        rest.put("layers_cube", TEXTURE_LAYERS_CUBE);
       } else {
-        j.append(", \"pixel_bytes\": ").append(TEXEL_BYTES);
+        rest.put("pixel_bytes", TEXEL_BYTES);
       }
-      j.append("},\n");
+      String first = inline(head);
+      String second = inline(rest);
+      j.append("    ")
+          .append(inline(f.key()))
+          .append(": ")
+          .append(first, 0, first.length() - 1)
+          .append(",\n      ")
+          .append(second, 1, second.length())
+          .append(",\n");
     }
-    j.append("    \"uniforms\": {\"magic\": null, \"header_bytes\": 0, \"payload\": ")
-        .append(jsonString("the std140 uniform block's bytes"))
-        .append("},\n");
-    j.append("    \"timings\": {\"frame\": ")
-        .append(jsonString(TIMINGS.frame()))
-        .append(", \"cpu\": ")
-        .append(jsonString(TIMINGS.cpu()))
-        .append(", \"gpu\": ")
-        .append(jsonString(TIMINGS.gpu()))
-        .append(", \"no_gpu\": ")
-        .append(jsonString(TIMINGS.noGpu()))
-        .append(", \"median\": ")
-        .append(jsonString(TIMINGS.median()))
-        .append(", \"decimals\": ")
-        .append(TIMINGS.decimals())
-        .append("}\n");
+    ObjectNode uniforms = JsonLines.object();
+    uniforms.putNull("magic");
+    uniforms.put("header_bytes", 0);
+    uniforms.put("payload", "the std140 uniform block's bytes");
+    j.append("    ").append(field("uniforms", uniforms)).append(",\n");
+    ObjectNode timings = JsonLines.object();
+    timings.put("frame", TIMINGS.frame());
+    timings.put("cpu", TIMINGS.cpu());
+    timings.put("gpu", TIMINGS.gpu());
+    timings.put("no_gpu", TIMINGS.noGpu());
+    timings.put("median", TIMINGS.median());
+    timings.put("decimals", TIMINGS.decimals());
+    j.append("    ").append(field("timings", timings)).append("\n");
     j.append("  },\n");
-    j.append("  \"output_lines\": {");
-    OutputLine[] lines = OutputLine.values();
-    for (int i = 0; i < lines.length; i++) {
-      j.append(i > 0 ? ", " : "")
-          .append(jsonString(lines[i].name().toLowerCase(Locale.ROOT)))
-          .append(": ")
-          .append(jsonString(lines[i].prefix()));
-    }
-    j.append("},\n");
-    j.append("  \"exit_codes\": {");
-    ExitCode[] codes = ExitCode.values();
-    for (int i = 0; i < codes.length; i++) {
-      j.append(i > 0 ? ", " : "")
-          .append(jsonString(codes[i].name().toLowerCase(Locale.ROOT)))
-          .append(": ")
-          .append(codes[i].code());
-    }
-    j.append("}\n}\n");
+    ObjectNode lines = JsonLines.object();
+    for (OutputLine l : OutputLine.values())
+      lines.put(l.name().toLowerCase(Locale.ROOT), l.prefix());
+    j.append("  ").append(field("output_lines", lines)).append(",\n");
+    ObjectNode codes = JsonLines.object();
+    for (ExitCode c : ExitCode.values()) codes.put(c.name().toLowerCase(Locale.ROOT), c.code());
+    ObjectNode controls = JsonLines.object();
+    for (Control c : Control.values()) controls.put(c.name().toLowerCase(Locale.ROOT), c.prefix());
+    j.append("  ").append(field("control", controls)).append(",\n");
+    j.append("  ").append(field("exit_codes", codes)).append("\n}\n");
     return j.toString();
   }
 
-  private static String jsonString(String s) {
-    StringBuilder b = new StringBuilder("\"");
-    for (char c : s.toCharArray()) {
-      switch (c) {
-        case '"' -> b.append("\\\"");
-        case '\\' -> b.append("\\\\");
-        case '\n' -> b.append("\\n");
-        default -> {
-          if (c < 0x20 || c > 0x7e) {
-            b.append(String.format(Locale.ROOT, "\\u%04x", (int) c));
-          } else {
-            b.append(c);
-          }
-        }
-      }
-    }
-    return b.append('"').toString();
-  }
-
-  /** Each generated file (from the repository root) and what it must hold. */
+  /**
+   * Each generated file (from the repository root) and what it must hold.
+   *
+   * @return the header and the JSON, with their content
+   */
   public static List<Generated> generated() {
     return List.of(new Generated(HEADER, cHeader()), new Generated(JSON, json()));
   }
 
-  /** A generated file and its content. */
+  /**
+   * A generated file and its content.
+   *
+   * @param file the file's path from the repository root
+   * @param content what it must hold
+   */
   public record Generated(Path file, String content) {
-    /** Null when {@code file} under {@code root} holds the content, else a diff to make it so. */
+    /**
+     * Null when {@code file} under {@code root} holds the content, else a diff to make it so.
+     *
+     * @param root the repository root
+     * @return the diff, or null when the file is current
+     * @throws IOException when the file cannot be read
+     */
     public String staleness(Path root) throws IOException {
       Path f = root.resolve(file);
       String current = Files.exists(f) ? Files.readString(f, StandardCharsets.UTF_8) : "";
       return current.equals(content) ? null : diff(file.toString(), current, content);
     }
 
+    /**
+     * Writes the content to {@code file} under {@code root}.
+     *
+     * @param root the repository root
+     * @throws IOException when the file cannot be written
+     */
     public void write(Path root) throws IOException {
       Files.writeString(root.resolve(file), content, StandardCharsets.UTF_8);
     }
@@ -775,6 +980,9 @@ public final class HarnessInterface {
   /**
    * {@code --write [ROOT]} rewrites the generated files under the repository root (default: the
    * working directory); {@code --check [ROOT]} prints a diff and exits 1 when either is stale.
+   *
+   * @param args {@code --write} or {@code --check}, then the repository root
+   * @throws IOException when a generated file cannot be read or written
    */
   public static void main(String[] args) throws IOException {
     if (args.length < 1 || args.length > 2 || !Set.of("--write", "--check").contains(args[0])) {

@@ -39,10 +39,29 @@ final class RenderCommand implements Callable<Integer> {
 
   @Option(
       names = {"-o", "--output"},
-      required = true,
       paramLabel = "FILE.png",
-      description = "The image.")
+      description = "The image (required unless --nodes).")
   Path output;
+
+  @Option(
+      names = "--node",
+      paramLabel = "ID",
+      description =
+          "Render the value of node ID instead of the tree's output: a scalar as grey, a colour"
+              + " as itself, a direction or normal as 0.5 + 0.5 v, a texture coordinate as"
+              + " red-green.")
+  String node;
+
+  @Option(
+      names = "--nodes",
+      paramLabel = "DIR",
+      description =
+          "Write one thumbnail per node into DIR (ID.png, "
+              + NodePreviews.THUMBNAIL
+              + "x"
+              + NodePreviews.THUMBNAIL
+              + " unless --size says otherwise); nodes with no preview are listed.")
+  Path nodesDir;
 
   @Option(names = "--size", paramLabel = "WxH", description = "Image size (default: the scene's).")
   String size;
@@ -75,21 +94,17 @@ final class RenderCommand implements Callable<Integer> {
 
   @Override
   public Integer call() throws IOException {
-    int width = 0;
-    int height = 0;
-    if (size != null) {
-      String[] wh = size.toLowerCase(java.util.Locale.ROOT).split("x");
-      try {
-        width = Integer.parseInt(wh[0]);
-        height = Integer.parseInt(wh[1]);
-      } catch (RuntimeException e) {
-        parent.err.println("weaver: --size reads WxH, such as 256x256, not '" + size + "'");
-        return Main.USAGE;
-      }
-      if (width < 1 || height < 1 || width > 8192 || height > 8192) {
-        parent.err.println("weaver: --size must be between 1x1 and 8192x8192");
-        return Main.USAGE;
-      }
+    int[] wh = parseSize(size, parent.err);
+    if (wh == null) return Main.USAGE;
+    int width = wh[0];
+    int height = wh[1];
+    if ((output == null) == (nodesDir == null)) {
+      parent.err.println("weaver: render writes -o FILE.png or --nodes DIR (one of them)");
+      return Main.USAGE;
+    }
+    if (nodesDir != null && (node != null || reference != null)) {
+      parent.err.println("weaver: --nodes renders every node: no --node or --reference with it");
+      return Main.USAGE;
     }
     if (referenceVertex != null && reference == null) {
       parent.err.println("weaver: --reference-vertex needs --reference HAND.frag");
@@ -99,6 +114,13 @@ final class RenderCommand implements Callable<Integer> {
     AtomLibrary library = options.load(diagnostics);
     if (library == null || !weaving.knownVariants(library, diagnostics)) {
       return diagnostics.finish();
+    }
+    if (nodesDir != null) {
+      return thumbnails(
+          new Weaver(library),
+          width == 0 ? NodePreviews.THUMBNAIL : width,
+          height == 0 ? NodePreviews.THUMBNAIL : height,
+          diagnostics);
     }
     Diagnostics d = new Diagnostics();
     Path work = Files.createTempDirectory("weaver-render");
@@ -110,7 +132,7 @@ final class RenderCommand implements Callable<Integer> {
             frames,
             validationLayer,
             weaving.unitaryOrNull(),
-            weaving::apply);
+            r -> weaving.apply(r).withOutput(node));
     RenderJob.Outcome o =
         RenderJob.render(
             new Weaver(library),
@@ -175,6 +197,68 @@ final class RenderCommand implements Callable<Integer> {
     }
     parent.out.flush();
     return diagnostics.finish();
+  }
+
+  /** {@code --nodes DIR}: one preview per node, each written as it is rendered. */
+  private int thumbnails(Weaver weaver, int width, int height, Report report) throws IOException {
+    Diagnostics d = new Diagnostics();
+    java.util.List<String> ids =
+        NodePreviews.nodesOf(weaver, weaving.apply(org.shadeweaver.WeaveRequest.of(tree)), d);
+    report.add(d.list());
+    if (ids == null) return report.finish();
+    try {
+      Files.createDirectories(nodesDir);
+    } catch (IOException e) {
+      parent.err.println("weaver: cannot create " + nodesDir + ": " + e.getMessage());
+      return Main.USAGE;
+    }
+    Path work = Files.createTempDirectory("weaver-previews");
+    int i = 0;
+    for (String id : ids) {
+      NodePreviews.Preview p =
+          NodePreviews.render(
+              weaver,
+              tree,
+              scene,
+              id,
+              width,
+              height,
+              weaving.unitaryOrNull(),
+              weaving::apply,
+              work.resolve("n" + i++));
+      if (p.image() == null) {
+        parent.out.println("node " + id + ": no preview (" + p.errors().get(0).message() + ")");
+        continue;
+      }
+      Path png = nodesDir.resolve(id + ".png");
+      p.image().writePng(png, false);
+      parent.out.println("node " + id + ": " + png);
+    }
+    parent.out.flush();
+    return report.finish();
+  }
+
+  /**
+   * {@code --size WxH} as {width, height}; {0, 0} when not given (the scene's); null after printing
+   * why it is no size.
+   */
+  static int[] parseSize(String size, java.io.PrintStream err) {
+    if (size == null) return new int[] {0, 0};
+    String[] wh = size.toLowerCase(java.util.Locale.ROOT).split("x");
+    int width;
+    int height;
+    try {
+      width = Integer.parseInt(wh[0]);
+      height = Integer.parseInt(wh[1]);
+    } catch (RuntimeException e) {
+      err.println("weaver: --size reads WxH, such as 256x256, not '" + size + "'");
+      return null;
+    }
+    if (width < 1 || height < 1 || width > 8192 || height > 8192) {
+      err.println("weaver: --size must be between 1x1 and 8192x8192");
+      return null;
+    }
+    return new int[] {width, height};
   }
 
   private boolean isReference(String path) {

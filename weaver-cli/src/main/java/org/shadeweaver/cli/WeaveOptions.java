@@ -19,9 +19,10 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.TypeConversionException;
 
 /**
- * The options of every command that weaves (weave, check, render, golden), declared once: the
- * coercion order, atom variants, renormalization, and what the application declares about its
- * spaces for space-free trees. {@link #apply} puts them on a request.
+ * The options of every command that weaves (weave, check, render, golden, preview), declared once:
+ * the coercion order, atom variants, renormalization, what the application declares about its
+ * spaces for space-free trees, and whether ambiguity warnings are errors. {@link #apply} puts them
+ * on a request.
  */
 final class WeaveOptions {
   @Option(
@@ -69,6 +70,14 @@ final class WeaveOptions {
               + " default) or wireframe (vertex first).")
   CostOrder costOrder = CostOrder.LEXICOGRAPHIC;
 
+  @Option(
+      names = "--strict",
+      description =
+          "Make the ambiguity warnings errors (W008-W012: a link decided only by arrow order, an"
+              + " unused parent, one output feeding two params, one default uniform read by"
+              + " several nodes of an atom, an overridden pin), for CI.")
+  boolean strict;
+
   /** The request with these options; the unitary transforms only when given (see below). */
   WeaveRequest apply(WeaveRequest request) {
     WeaveRequest r =
@@ -76,7 +85,8 @@ final class WeaveOptions {
             .withOrder(order)
             .withVariants(variants)
             .withRenormalizedVaryings(!skipRenormalization)
-            .withCostOrder(costOrder);
+            .withCostOrder(costOrder)
+            .withStrict(strict);
     return unitary.isEmpty() ? r : r.withSpaces(new SpaceModel(new LinkedHashSet<>(unitary)));
   }
 
@@ -87,12 +97,7 @@ final class WeaveOptions {
 
   /** Every --variant names a variant some loaded atom has ({@code Atom@NAME}). */
   boolean knownVariants(AtomLibrary library, Report report) {
-    Set<String> known = new TreeSet<>();
-    for (Atom a : library.atoms()) {
-      int at = a.name().lastIndexOf(AtomLibrary.VARIANT);
-      if (at >= 0) known.add(a.name().substring(at + AtomLibrary.VARIANT.length()));
-    }
-    known.remove(AtomLibrary.VERTEX_STAGE_VARIANT);
+    Set<String> known = variantNames(library);
     Diagnostics d = new Diagnostics();
     for (String v : variants) {
       if (!known.contains(v)) {
@@ -108,6 +113,19 @@ final class WeaveOptions {
     }
     report.add(d.list());
     return !d.hasErrors();
+  }
+
+  /**
+   * The variants the library's atoms have ({@code Atom@NAME}), sorted; the vertex stage's aside.
+   */
+  static Set<String> variantNames(AtomLibrary library) {
+    Set<String> known = new TreeSet<>();
+    for (Atom a : library.atoms()) {
+      int at = a.name().lastIndexOf(AtomLibrary.VARIANT);
+      if (at >= 0) known.add(a.name().substring(at + AtomLibrary.VARIANT.length()));
+    }
+    known.remove(AtomLibrary.VERTEX_STAGE_VARIANT);
+    return known;
   }
 
   static final class OrderConverter implements ITypeConverter<SearchOrder> {

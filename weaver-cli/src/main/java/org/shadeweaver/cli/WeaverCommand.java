@@ -18,7 +18,9 @@ import picocli.CommandLine.Spec;
       AtomsCommand.class,
       RenderCommand.class,
       GoldenCommand.class,
-      DiagramCommand.class
+      DiagramCommand.class,
+      ExplainCommand.class,
+      PreviewCommand.class
     },
     exitCodeListHeading = "%nExit codes:%n",
     exitCodeList = {

@@ -2,6 +2,7 @@ package org.shadeweaver.diagram;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.program.WovenProgram;
 import org.shadeweaver.tree.ShadeTree;
@@ -20,7 +21,9 @@ import org.shadeweaver.tree.ShadeTree;
 public final class TreeDiagram {
   /** What to draw: the abstract tree alone, or the woven stage beside it. */
   public enum View {
+    /** The abstract tree alone: the nodes and arrows an artist drew, in their features. */
     ABSTRACT,
+    /** The abstract tree beside the woven stage, coercions and links included. */
     WOVEN
   }
 
@@ -34,12 +37,23 @@ public final class TreeDiagram {
     this.program = program;
   }
 
-  /** The diagram of {@code tree}, woven into {@code program} (a {@code WeaveResult.program()}). */
+  /**
+   * The diagram of {@code tree}, woven into {@code program} (a {@code WeaveResult.program()}).
+   *
+   * @param tree the tree
+   * @param program the fragment stage woven from it
+   * @return the diagram
+   */
   public static TreeDiagram of(ShadeTree tree, WovenProgram program) {
     return new TreeDiagram(tree, program);
   }
 
-  /** The diagram as a standalone SVG document. */
+  /**
+   * The diagram as a standalone SVG document.
+   *
+   * @param view what to draw
+   * @return the SVG text
+   */
   public String svg(View view) {
     ElkLayouter layouter = new ElkLayouter(FeatureOutlines.largestOffset(tree.features().size()));
     DiagramGraph abstractTree = DiagramGraph.ofTree(tree);
@@ -58,10 +72,35 @@ public final class TreeDiagram {
     return SvgWriter.write(title(), panels);
   }
 
-  /** One HTML page: the diagram inline, then the table of nodes and their links. */
+  /**
+   * One HTML page: the diagram inline, then the table of nodes and their links.
+   *
+   * @param view what to draw
+   * @return the HTML text
+   */
   public String html(View view) {
-    return HtmlWriter.write(tree, program, svg(view));
+    return HtmlWriter.write(tree, program, svg(view), null);
   }
+
+  /**
+   * The page with each node's preview beside the diagram ({@code weaver render --node}): tree node
+   * id to its thumbnail, in the order shown.
+   *
+   * @param view the abstract tree, or the woven one with its coercions
+   * @param thumbnails each node's preview, by tree node id
+   * @return the HTML page
+   */
+  public String html(View view, Map<String, Thumbnail> thumbnails) {
+    return HtmlWriter.write(tree, program, svg(view), thumbnails);
+  }
+
+  /**
+   * A node's preview: its PNG bytes, or why it has none.
+   *
+   * @param png the encoded image, or null
+   * @param missing why there is no image (a value with no preview); null when there is one
+   */
+  public record Thumbnail(byte[] png, String missing) {}
 
   private String title() {
     return tree.name() == null ? tree.path() : tree.name();

@@ -12,14 +12,24 @@ import java.util.Set;
 public final class Identifiers {
   private Identifiers() {}
 
-  /** Every variable-position identifier in {@code text}, in first-appearance order. */
+  /**
+   * Every variable-position identifier in {@code text}, in first-appearance order.
+   *
+   * @param text GLSL source text
+   * @return the identifiers
+   */
   public static Set<String> in(String text) {
     Set<String> out = new LinkedHashSet<>();
     scan(text, (start, end) -> out.add(text.substring(start, end)));
     return out;
   }
 
-  /** The identifiers of {@code text} in call position: followed, after blanks, by {@code (}. */
+  /**
+   * The identifiers of {@code text} in call position: followed, after blanks, by {@code (}.
+   *
+   * @param text GLSL source text
+   * @return the called names, in first-appearance order
+   */
   public static Set<String> calls(String text) {
     Set<String> out = new LinkedHashSet<>();
     scan(
@@ -32,7 +42,13 @@ public final class Identifiers {
     return out;
   }
 
-  /** {@code text} with each variable-position identifier in {@code renames} replaced. */
+  /**
+   * {@code text} with each variable-position identifier in {@code renames} replaced.
+   *
+   * @param text GLSL source text
+   * @param renames old name to new name
+   * @return the renamed text
+   */
   public static String rename(String text, Map<String, String> renames) {
     if (renames.isEmpty()) return text;
     return Tokens.of(text).rename(renames);
@@ -55,6 +71,12 @@ public final class Identifiers {
       this.names = names;
     }
 
+    /**
+     * Finds the identifiers of {@code text} once.
+     *
+     * @param text GLSL source text
+     * @return its variable-position identifiers and where they are
+     */
     public static Tokens of(String text) {
       java.util.List<int[]> spans = new java.util.ArrayList<>();
       scan(text, (start, end) -> spans.add(new int[] {start, end}));
@@ -72,7 +94,13 @@ public final class Identifiers {
       return new Tokens(text, starts, ends, names);
     }
 
-    /** The text with each identifier in {@code renames} replaced. */
+    /**
+     * The text with each variable-position identifier in {@code renames} replaced, as {@link
+     * Identifiers#rename} gives it.
+     *
+     * @param renames old name to new name
+     * @return the renamed text
+     */
     public String rename(Map<String, String> renames) {
       if (renames.isEmpty()) return text;
       StringBuilder out = null;

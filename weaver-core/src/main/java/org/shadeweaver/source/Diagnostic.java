@@ -3,16 +3,33 @@ package org.shadeweaver.source;
 /**
  * One problem found in the input, printed as {@code path:line:col: error[CODE]: message} followed
  * by the source line and a caret under the column, the form editors and CI annotators parse.
+ *
+ * @param severity whether it stops the pipeline
+ * @param code the stable code, such as {@code T005}
+ * @param position where the problem is
+ * @param message what is wrong, in words; over-long words are shortened
+ * @param sourceLine the line the position is on, quoted under the headline, or "" for none
  */
 public record Diagnostic(
     Severity severity, DiagnosticCode code, Position position, String message, String sourceLine) {
+  /**
+   * Checks that the diagnostic is complete and shortens the message's over-long words.
+   *
+   * @param severity whether it stops the pipeline
+   * @param code the stable code, such as {@code T005}
+   * @param position where the problem is
+   * @param message what is wrong, in words; over-long words are shortened
+   * @param sourceLine the line the position is on, quoted under the headline, or "" for none
+   */
   public Diagnostic {
     if (severity == null || code == null || position == null || message == null) {
       throw new IllegalArgumentException("incomplete diagnostic");
     }
     sourceLine = sourceLine == null ? "" : sourceLine;
+    message = shorten(message);
   }
 
+  /** {@return whether this diagnostic is an error rather than a warning} */
   public boolean isError() {
     return severity == Severity.ERROR;
   }
@@ -21,6 +38,8 @@ public record Diagnostic(
    * The first line alone: {@code path:line:col: error[CODE]: message}. Control characters in the
    * message (user text such as a name) are shown as {@code ?}, so a diagnostic cannot move a
    * terminal's cursor or start a line of its own.
+   *
+   * @return the headline
    */
   public String headline() {
     return position
@@ -36,6 +55,8 @@ public record Diagnostic(
    * The headline, then the quoted source line and a caret when the position has a line. A long line
    * is quoted around the column only ({@link Limits#MAX_QUOTED_LINE} characters, cuts marked {@code
    * ...}), so one diagnostic stays short whatever the line.
+   *
+   * @return the whole diagnostic, one to three lines
    */
   public String format() {
     StringBuilder out = new StringBuilder(headline());
@@ -58,6 +79,48 @@ public record Diagnostic(
       out.append(" ".repeat(caret - 1)).append('^');
     }
     return out.toString();
+  }
+
+  /**
+   * {@code message} kept short whatever user text it quotes: every over-long word cut (see {@link
+   * #shortenWords}), then, if it is still over {@link Limits#MAX_MESSAGE} characters (a quoted name
+   * of many words), its middle replaced by {@code ...}.
+   */
+  static String shorten(String message) {
+    String words = shortenWords(message);
+    if (words.length() <= Limits.MAX_MESSAGE) return words;
+    int tail = Limits.MAX_MESSAGE / 4;
+    int head = Limits.MAX_MESSAGE - tail - 3;
+    return words.substring(0, head) + "..." + words.substring(words.length() - tail);
+  }
+
+  /**
+   * {@code message} with every word (a run without spaces, such as a quoted name) longer than
+   * {@link Limits#MAX_MESSAGE_WORD} cut in the middle and marked {@code ...}: a message names user
+   * text, and a name may be as long as a line, so this keeps every diagnostic short.
+   */
+  static String shortenWords(String message) {
+    int keep = Limits.MAX_MESSAGE_WORD / 2;
+    StringBuilder out = null;
+    int i = 0;
+    while (i < message.length()) {
+      int end = i;
+      while (end < message.length() && !Character.isWhitespace(message.charAt(end))) end++;
+      boolean cut = end - i > Limits.MAX_MESSAGE_WORD;
+      if (cut && out == null) out = new StringBuilder(message.substring(0, i));
+      if (out != null) {
+        if (cut) {
+          out.append(message, i, i + keep).append("...").append(message, end - keep, end);
+        } else {
+          out.append(message, i, end);
+        }
+      }
+      int space = end;
+      while (space < message.length() && Character.isWhitespace(message.charAt(space))) space++;
+      if (out != null) out.append(message, end, space);
+      i = space;
+    }
+    return out == null ? message : out.toString();
   }
 
   /** {@code text} with control characters as {@code ?}; line feeds stay when {@code lines}. */

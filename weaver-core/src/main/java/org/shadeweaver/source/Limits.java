@@ -48,11 +48,21 @@ public final class Limits {
   /** Characters of a source line quoted under a diagnostic, around its column. */
   public static final int MAX_QUOTED_LINE = 160;
 
+  /** Characters of one word (a name, a path) a diagnostic's message shows; longer ones are cut. */
+  public static final int MAX_MESSAGE_WORD = 200;
+
+  /** Characters of a diagnostic's whole message; a longer one keeps its start and end. */
+  public static final int MAX_MESSAGE = 800;
+
   private Limits() {}
 
   /**
    * Reports the first line of {@code file} longer than {@link #MAX_LINE_LENGTH}, with how many
    * there are; returns false when there is one, so the caller parses nothing of the file.
+   *
+   * @param file the file to check
+   * @param diagnostics where the long line is reported
+   * @return true when no line is too long
    */
   public static boolean checkLines(SourceFile file, Diagnostics diagnostics) {
     int first = 0;

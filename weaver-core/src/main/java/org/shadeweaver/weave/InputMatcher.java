@@ -13,12 +13,14 @@ import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Port;
+import org.shadeweaver.program.LinkDecision;
 import org.shadeweaver.program.LinkSource;
 import org.shadeweaver.search.CoercionPath;
 import org.shadeweaver.search.CoercionSearch;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.tree.Arrow;
+import org.shadeweaver.tree.TreeNode;
 import org.shadeweaver.types.SemanticType;
 
 /**
@@ -28,7 +30,9 @@ import org.shadeweaver.types.SemanticType;
  * order), then is a parent this node has not linked yet, then the earliest parent, output and
  * product. Without a candidate the param's default global is linked (coerced if needed), else a new
  * uniform is introduced, so matching always succeeds. Inserted coercions become nodes whose
- * products stay available to later inputs.
+ * products stay available to later inputs. A tree node's bindings rename the globals it reads or
+ * make them constants. A node no matched node reads is left out; in the fragment stage each node's
+ * decisions go to {@link Ambiguity}, which reports the links the tree left implicit.
  */
 public final class InputMatcher {
   private final AtomLibrary library;
@@ -42,7 +46,10 @@ public final class InputMatcher {
   private final List<ProgramNode> coercions = new ArrayList<>();
   private final Map<String, Instance> instances = new HashMap<>();
   private final Map<String, Derivation> derivations = new LinkedHashMap<>();
+  private final List<LinkDecision> linkDecisions = new ArrayList<>();
   private final boolean hoistUniforms;
+  private final boolean reportAmbiguity;
+  private final Ambiguity ambiguity;
   private int nextId;
 
   InputMatcher(
@@ -51,7 +58,10 @@ public final class InputMatcher {
       NameAllocator names,
       java.util.function.Function<Global, SemanticType> readType,
       boolean hoistUniforms,
+      boolean reportAmbiguity,
       Diagnostics diagnostics) {
+    this.reportAmbiguity = reportAmbiguity;
+    this.ambiguity = new Ambiguity(library, diagnostics);
     this.hoistUniforms = hoistUniforms;
     this.library = library;
     this.readType = readType;
@@ -65,7 +75,8 @@ public final class InputMatcher {
       List<ProgramNode> coercions,
       Map<String, Value> globals,
       Map<String, Instance> instances,
-      Map<String, Derivation> derivations) {}
+      Map<String, Derivation> derivations,
+      Set<ProgramNode> dead) {}
 
   /** A space-free global taken in one space: the declared name and the bindings used. */
   record Instance(String base, Map<String, String> bindings) {}
@@ -81,18 +92,45 @@ public final class InputMatcher {
     }
     for (Arrow a : arrows) incoming.computeIfAbsent(a.to().node(), k -> new ArrayList<>()).add(a);
     ProgramNode terminal = nodes.get(nodes.size() - 1);
+    // From the terminal up, every consumer of a node is matched before it, so a node that no
+    // live node reads is known dead when its turn comes: it is not matched, nor emitted.
+    Set<ProgramNode> live = java.util.Collections.newSetFromMap(new java.util.IdentityHashMap<>());
+    Set<ProgramNode> dead = new LinkedHashSet<>();
+    live.add(terminal);
+    List<Ambiguity.Unused> unused = new ArrayList<>();
     for (int i = nodes.size() - 1; i >= 0; i--) {
       ProgramNode n = nodes.get(i);
+      if (!live.contains(n) && n.treeNode() != null && !n.writesGlobals()) {
+        dead.add(n);
+        continue;
+      }
       Set<ProgramNode> linkedParents = new LinkedHashSet<>();
+      List<Ambiguity.Decision> decisions = new ArrayList<>();
       for (Port param : n.atom().params()) {
         if (n == terminal) {
           matchTerminal(n, param, nodes.get(nodes.size() - 2));
         } else {
-          matchInput(n, param, linkedParents);
+          decisions.add(matchInput(n, param, linkedParents));
         }
       }
+      for (Link l : n.links()) {
+        if (l.value().root().producer() != null) live.add(l.value().root().producer());
+      }
+      if (reportAmbiguity && n != terminal) {
+        ambiguity.node(
+            n, decisions, incoming.getOrDefault(n.treeNode().id(), List.of()), byTreeId, unused);
+      }
     }
-    return new Matched(coercions, globals, instances, derivations);
+    if (reportAmbiguity) {
+      ambiguity.unusedParents(unused, dead);
+      ambiguity.sharedDefaults(nodes, dead);
+    }
+    return new Matched(coercions, globals, instances, derivations, dead);
+  }
+
+  /** How each input was linked and why, in matching order (for {@code weaver explain}). */
+  List<LinkDecision> decisions() {
+    return List.copyOf(linkDecisions);
   }
 
   /** A candidate value with its path, ranked as the class comment says. */
@@ -117,7 +155,8 @@ public final class InputMatcher {
     return search.compare(a.path, b.path);
   }
 
-  private void matchInput(ProgramNode node, Port param, Set<ProgramNode> linkedParents) {
+  private Ambiguity.Decision matchInput(
+      ProgramNode node, Port param, Set<ProgramNode> linkedParents) {
     SemanticType target = node.typeOf(param);
     List<Arrow> arrows = incoming.getOrDefault(node.treeNode().id(), List.of());
     List<Arrow> pinned = new ArrayList<>();
@@ -129,6 +168,8 @@ public final class InputMatcher {
       usable = pinned;
     }
     Choice best = null;
+    List<Choice> options = new ArrayList<>();
+    List<LinkDecision.Candidate> unreachable = new ArrayList<>();
     Map<ProgramNode, Set<String>> parents = parentsOf(usable);
     int parentIndex = 0;
     for (Map.Entry<ProgramNode, Set<String>> e : parents.entrySet()) {
@@ -137,16 +178,38 @@ public final class InputMatcher {
       for (int o = 0; o < parent.outputs().size(); o++) {
         if (e.getValue() != null && !e.getValue().contains(parent.atom().returns().get(o).name()))
           continue;
-        best =
-            better(best, candidates(parent.outputs().get(o), target, parent, used, parentIndex, o));
+        Choice c = candidates(parent.outputs().get(o), target, parent, used, parentIndex, o);
+        note(c, parent, o, options, unreachable);
+        best = better(best, c);
       }
       parentIndex++;
     }
     if (best != null) {
+      decide(node, param, target, LinkSource.PARENT, best, options, unreachable, null);
       link(node, param, best, LinkSource.PARENT);
       linkedParents.add(best.parent);
-      return;
+      List<Ambiguity.Option> ties = new ArrayList<>();
+      List<Ambiguity.Option> all = new ArrayList<>();
+      for (Choice c : options) {
+        Ambiguity.Option o = new Ambiguity.Option(c.parent, c.outputIndex);
+        all.add(o);
+        if (c.parent == best.parent && c.outputIndex == best.outputIndex) continue;
+        if (c.parentUsed == best.parentUsed
+            && search
+                    .order()
+                    .compare(c.path.length(), c.path.cost(), best.path.length(), best.path.cost())
+                == 0) ties.add(o);
+      }
+      return new Ambiguity.Decision(
+          param,
+          new Ambiguity.Option(best.parent, best.outputIndex),
+          ties,
+          all,
+          !pinned.isEmpty(),
+          reportAmbiguity ? fittingDefault(node, param, target) : null);
     }
+    Ambiguity.Decision none =
+        new Ambiguity.Decision(param, null, List.of(), List.of(), !pinned.isEmpty(), null);
     if (!pinned.isEmpty()) {
       Arrow a = pinned.get(0);
       diagnostics.error(
@@ -163,12 +226,35 @@ public final class InputMatcher {
               + " in "
               + CoercionSearch.MAX_DEPTH
               + " steps");
-      return;
+      return none;
+    }
+    if (isBoundToConstant(node, param)) {
+      TreeNode.Binding b = node.bindingOf(param.defaultGlobal());
+      Global g = defaultGlobal(node, param);
+      Value literal =
+          globals.computeIfAbsent(
+              ProgramNode.literal(b.constant()) + " " + g.type(),
+              k -> Value.ofLiteral(ProgramNode.literal(b.constant()), g.type()));
+      Choice viaConstant = candidates(literal, target, null, false, 0, 0);
+      if (viaConstant != null) {
+        decide(
+            node,
+            param,
+            target,
+            LinkSource.CONSTANT,
+            viaConstant,
+            options,
+            unreachable,
+            "the tree binds the param's default global '"
+                + param.defaultGlobal()
+                + "' to the constant "
+                + b.constant());
+        link(node, param, viaConstant, LinkSource.CONSTANT);
+        return none;
+      }
     }
     if (param.defaultGlobal() != null) {
-      Global g = node.atom().global(param.defaultGlobal());
-      if (g == null) g = library.global(param.defaultGlobal());
-      g = instance(g, node.bindings());
+      Global g = instance(defaultGlobal(node, param), node.bindings());
       Value gv = globalValue(g, false);
       Choice viaDefault = candidates(gv, target, null, false, 0, 0);
       if (viaDefault != null
@@ -180,11 +266,61 @@ public final class InputMatcher {
         viaDefault = hoisted(g, viaDefault.path);
       }
       if (viaDefault != null) {
+        decide(
+            node,
+            param,
+            target,
+            LinkSource.DEFAULT_GLOBAL,
+            viaDefault,
+            options,
+            unreachable,
+            (parents.isEmpty() ? "no parent feeds it" : "no parent output reaches " + target)
+                + "; the param's default global '"
+                + g.name()
+                + "' does"
+                + (viaDefault.value.global() == null || viaDefault.value.name().equals(g.name())
+                    ? ""
+                    : ", as '" + viaDefault.value.name() + "' computed on the host"));
         link(node, param, viaDefault, LinkSource.DEFAULT_GLOBAL);
-        return;
+        return none;
       }
     }
-    introduceUniform(node, param, target);
+    introduceUniform(node, param, target, unreachable);
+    return none;
+  }
+
+  /**
+   * The global a param defaults to, as the node reads it: renamed when the tree binds it ({@code
+   * node fill = LightVector(lightPos_w = fillPos)} reads {@code fillPos}); null without a default.
+   */
+  private Global defaultGlobal(ProgramNode node, Port param) {
+    if (param.defaultGlobal() == null) return null;
+    Global g = node.atom().global(param.defaultGlobal());
+    if (g == null) g = library.global(param.defaultGlobal());
+    TreeNode.Binding b = node.bindingOf(param.defaultGlobal());
+    if (g == null || b == null || b.name() == null) return g;
+    Global other = library.global(b.name());
+    return other != null ? other : new Global(b.name(), g.kind(), g.type(), g.doc(), b.position());
+  }
+
+  private static boolean isBoundToConstant(ProgramNode node, Port param) {
+    if (param.defaultGlobal() == null) return false;
+    TreeNode.Binding b = node.bindingOf(param.defaultGlobal());
+    return b != null && b.constant() != null;
+  }
+
+  /**
+   * The name of the param's default global (or its binding) when it would fit the param, else null:
+   * what the param would read without a parent, for the warnings.
+   */
+  private String fittingDefault(ProgramNode node, Port param, SemanticType target) {
+    Global g = defaultGlobal(node, param);
+    if (g == null || param.type().isOpaque()) return null;
+    if (isBoundToConstant(node, param)) return node.bindingOf(param.defaultGlobal()).toString();
+    Global read = instance(g, node.bindings());
+    Value known = globals.get(read.name());
+    Value v = known != null ? known : Value.ofGlobal(read, false, readType);
+    return candidates(v, target, null, false, 0, 0) != null ? g.name() : null;
   }
 
   private Map<ProgramNode, Set<String>> parentsOf(List<Arrow> arrows) {
@@ -327,7 +463,12 @@ public final class InputMatcher {
         existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0);
   }
 
-  /** True when no step of the path reads a global that varies over the mesh (a tangent frame). */
+  /**
+   * True when no step of the path reads a global that varies over the mesh (a tangent frame).
+   *
+   * @param path a coercion path
+   * @return whether the host can compute it once per model
+   */
   public static boolean isHostComputable(CoercionPath path) {
     for (CoercionPath.Step s : path.steps()) {
       for (Global g : s.coercion().globals()) if (g.kind() != GlobalKind.UNIFORM) return false;
@@ -381,7 +522,8 @@ public final class InputMatcher {
     return globals.computeIfAbsent(g.name(), k -> Value.ofGlobal(g, introduced, readType));
   }
 
-  private void introduceUniform(ProgramNode node, Port param, SemanticType target) {
+  private void introduceUniform(
+      ProgramNode node, Port param, SemanticType target, List<LinkDecision.Candidate> unreachable) {
     SemanticType type = target.withoutVariables();
     if (type.storage() == null) {
       diagnostics.error(
@@ -398,13 +540,25 @@ public final class InputMatcher {
       return;
     }
     Value existing = globals.get(param.name());
+    String why =
+        "no parent output"
+            + (param.defaultGlobal() == null ? "" : " or default global")
+            + " reaches "
+            + type;
     if (existing != null && existing.isIntroduced() && existing.type().equals(type)) {
-      link(
+      Choice shared =
+          new Choice(
+              existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0);
+      decide(
           node,
           param,
-          new Choice(
-              existing, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0),
-          LinkSource.NEW_UNIFORM);
+          target,
+          LinkSource.NEW_UNIFORM,
+          shared,
+          List.of(),
+          unreachable,
+          why + "; shares the uniform introduced for another param of that name");
+      link(node, param, shared, LinkSource.NEW_UNIFORM);
       return;
     }
     String name = param.name();
@@ -438,17 +592,31 @@ public final class InputMatcher {
             + "; introduced uniform '"
             + name
             + "'");
-    link(
+    Choice fresh =
+        new Choice(value, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0);
+    decide(
         node,
         param,
-        new Choice(value, new CoercionPath(type, List.of(), 0), Map.of(), null, false, 0, 0, 0),
-        LinkSource.NEW_UNIFORM);
+        target,
+        LinkSource.NEW_UNIFORM,
+        fresh,
+        List.of(),
+        unreachable,
+        why + "; introduced uniform '" + name + "'");
+    link(node, param, fresh, LinkSource.NEW_UNIFORM);
   }
 
   private void matchTerminal(ProgramNode terminal, Port param, ProgramNode output) {
     Choice best = null;
+    List<Choice> reached = new ArrayList<>();
+    List<LinkDecision.Candidate> unreachable = new ArrayList<>();
     for (int o = 0; o < output.outputs().size(); o++) {
-      best = better(best, candidates(output.outputs().get(o), param.type(), output, false, 0, o));
+      Choice c = candidates(output.outputs().get(o), param.type(), output, false, 0, o);
+      note(c, output, o, reached, unreachable);
+      best = better(best, c);
+    }
+    if (best == null && terminal.atom().stage() == org.shadeweaver.atoms.Stage.FRAGMENT) {
+      best = preview(output, param.type(), reached, unreachable);
     }
     if (best == null) {
       diagnostics.error(
@@ -458,9 +626,161 @@ public final class InputMatcher {
               + output.label()
               + " makes nothing that converts to a pixel color ("
               + param.type()
-              + ")");
+              + ") or has a preview (a scalar, texture coordinate, normal or direction)");
       return;
     }
+    decide(terminal, param, param.type(), LinkSource.PARENT, best, reached, unreachable, null);
     link(terminal, param, best, LinkSource.PARENT);
+  }
+
+  /**
+   * The preview atoms, in the order ties prefer: an output that is no colour reaches the pixel
+   * through one of them ({@code weaver render --node}, a tree's {@code output} on any node).
+   */
+  public static final List<String> PREVIEW_ATOMS =
+      List.of("PreviewScalar", "PreviewTexCoord", "PreviewNormal", "PreviewDirection");
+
+  /**
+   * The best way to show an output that converts to no colour: coerced to a preview atom's param
+   * (the shortest path in the search's order, then the earlier output and preview atom), the
+   * preview atom then taken as the path's last step. Null when no output reaches any of them.
+   */
+  private Choice preview(
+      ProgramNode output,
+      SemanticType color,
+      List<Choice> reached,
+      List<LinkDecision.Candidate> unreachable) {
+    Choice best = null;
+    for (String name : PREVIEW_ATOMS) {
+      Atom atom = library.atom(name);
+      if (atom == null
+          || atom.params().size() != 1
+          || atom.returns().size() != 1
+          || !atom.returns().get(0).type().isCoveredBy(color)) continue;
+      for (int o = 0; o < output.outputs().size(); o++) {
+        Choice c =
+            candidates(output.outputs().get(o), atom.params().get(0).type(), output, false, 0, o);
+        if (c == null) continue;
+        List<CoercionPath.Step> steps = new ArrayList<>(c.path.steps());
+        steps.add(new CoercionPath.Step(atom, atom.returns().get(0).type(), 1));
+        CoercionPath path = new CoercionPath(c.path.from(), steps, c.path.cost() + 1);
+        best =
+            better(
+                best, new Choice(c.value, path, c.bindings, output, false, 0, o, c.productIndex));
+      }
+    }
+    if (best != null) {
+      reached.add(best);
+      unreachable.clear();
+    }
+    return best;
+  }
+
+  /** Keeps a parent output's best candidate, or notes that it cannot reach the param. */
+  private static void note(
+      Choice c,
+      ProgramNode parent,
+      int output,
+      List<Choice> reached,
+      List<LinkDecision.Candidate> unreachable) {
+    if (c != null) {
+      reached.add(c);
+      return;
+    }
+    Value v = parent.outputs().get(output);
+    unreachable.add(
+        new LinkDecision.Candidate(
+            treeIdOf(parent), parent.atom().returns().get(output).name(), v.type(), List.of(), 0));
+  }
+
+  /**
+   * Records how an input was linked: the winner, the best candidate of another parent output and
+   * why it lost ({@code reason} given when no parent output won).
+   */
+  private void decide(
+      ProgramNode node,
+      Port param,
+      SemanticType target,
+      LinkSource source,
+      Choice chosen,
+      List<Choice> reached,
+      List<LinkDecision.Candidate> unreachable,
+      String reason) {
+    Choice runnerUp = null;
+    for (Choice c : reached) {
+      if (c.parent == chosen.parent && c.outputIndex == chosen.outputIndex) continue;
+      runnerUp = better(runnerUp, c);
+    }
+    if (reason == null) {
+      reason =
+          runnerUp == null
+              ? "the only parent output that reaches " + target
+              : whyLost(chosen, runnerUp);
+    }
+    linkDecisions.add(
+        new LinkDecision(
+            node.id(),
+            param.name(),
+            target,
+            source,
+            candidate(chosen),
+            runnerUp == null ? null : candidate(runnerUp),
+            reason,
+            unreachable));
+  }
+
+  /** Why {@code loser} ranks after {@code winner}, in the order {@link #compare} ranks them. */
+  private String whyLost(Choice winner, Choice loser) {
+    int ws = winner.path.length(), wc = winner.path.cost();
+    int ls = loser.path.length(), lc = loser.path.cost();
+    if (search.order().compare(ws, wc, ls, lc) != 0) {
+      boolean bySteps =
+          search.order() == org.shadeweaver.search.SearchOrder.PAPER ? ws != ls : wc == lc;
+      return bySteps
+          ? "a longer coercion path (" + ls + " steps against " + ws + ")"
+          : "a costlier coercion path (cost " + lc + " against " + wc + ")";
+    }
+    if (winner.parentUsed != loser.parentUsed) {
+      return "its node already feeds another input of this node";
+    }
+    if (winner.parentIndex != loser.parentIndex) {
+      return "an equally good path from a later parent: only the order of the arrows decided";
+    }
+    if (winner.outputIndex != loser.outputIndex) {
+      return "an equally good path from a later output: only the declaration order decided";
+    }
+    return "an equally good path: the coercion library's order decided";
+  }
+
+  /** A choice as a record: the root value it comes from and every coercion to the param's type. */
+  private static LinkDecision.Candidate candidate(Choice c) {
+    List<LinkDecision.Step> steps = new ArrayList<>();
+    Value v = c.value;
+    while (v.source() != null) {
+      CoercionPath.Step s = v.producer().step();
+      steps.add(
+          0, new LinkDecision.Step(s.coercion().name(), v.source().type(), s.result(), s.cost()));
+      v = v.source();
+    }
+    SemanticType from = c.value.type();
+    for (CoercionPath.Step s : c.path.steps()) {
+      steps.add(new LinkDecision.Step(s.coercion().name(), from, s.result(), s.cost()));
+      from = s.result();
+    }
+    int cost = 0;
+    for (LinkDecision.Step s : steps) cost += s.cost();
+    Value root = c.value.root();
+    if (root.global() != null) {
+      return new LinkDecision.Candidate(null, root.global().name(), root.type(), steps, cost);
+    }
+    if (root.producer() == null) {
+      return new LinkDecision.Candidate(null, root.name(), root.type(), steps, cost);
+    }
+    return new LinkDecision.Candidate(
+        treeIdOf(root.producer()), root.port(), root.type(), steps, cost);
+  }
+
+  private static String treeIdOf(ProgramNode n) {
+    return n.treeNode() == null ? null : n.treeNode().id();
   }
 }

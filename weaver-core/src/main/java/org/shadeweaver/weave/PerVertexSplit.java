@@ -37,13 +37,26 @@ public record PerVertexSplit(
     List<StageSpec.StageNode> vertexNodes,
     List<Arrow> vertexArrows,
     Set<String> varyings) {
+  /**
+   * Copies the collections.
+   *
+   * @param fragment the fragment spec with readers in place of the moved nodes
+   * @param vertexNodes the moved nodes
+   * @param vertexArrows the arrows between those
+   * @param varyings the varyings the moved nodes write
+   */
   public PerVertexSplit {
     vertexNodes = List.copyOf(vertexNodes);
     vertexArrows = List.copyOf(vertexArrows);
     varyings = Set.copyOf(varyings);
   }
 
-  /** Nothing moved. */
+  /**
+   * Nothing moved.
+   *
+   * @param fragment the fragment spec
+   * @return a split that moves nothing
+   */
   public static PerVertexSplit none(StageSpec fragment) {
     return new PerVertexSplit(fragment, List.of(), List.of(), Set.of());
   }
@@ -52,6 +65,13 @@ public record PerVertexSplit(
    * Moves the nodes of {@code moved} (tree ids) of a fragment spec whose variables are bound.
    * {@code conversions} names, per moved node, the spaces its results are also taken to in the
    * vertex stage before interpolation (for consumers there), each in a varying of its own.
+   *
+   * @param fragment the fragment spec, variables bound
+   * @param moved the tree ids to move
+   * @param conversions tree id to the spaces its results are also taken to per vertex
+   * @param library the atoms
+   * @param variants the variant names the weave asks for
+   * @return the split
    */
   public static PerVertexSplit of(
       StageSpec fragment,
@@ -156,10 +176,30 @@ public record PerVertexSplit(
     for (Arrow a : fragment.arrows()) {
       if (!a.from().node().equals(n.treeNode().id())) continue;
       StageSpec.StageNode m = byId.get(a.to().node());
-      if (m == null || m.bindings().isEmpty()) return true;
-      if (!converted.containsAll(m.bindings().values())) return true;
+      if (m == null) return true;
+      if (m.bindings().isEmpty()) {
+        if (!converted.containsAll(fixedSpaces(m, a.to().port()))) return true;
+      } else if (!converted.containsAll(m.bindings().values())) return true;
     }
     return false;
+  }
+
+  /**
+   * The spaces a fixed-space consumer's inputs name (the pinned one's, else every input's): when
+   * each is a space the moved node's results are converted to, the consumer takes a converted copy
+   * (ParallaxOcclusion's tangent-space view vector), and the unconverted varying would be dead. A
+   * consumer that names no space gets {@code ""}, which no conversion matches.
+   */
+  private static Set<String> fixedSpaces(StageSpec.StageNode m, String port) {
+    Set<String> out = new LinkedHashSet<>();
+    for (Port p : m.atom().params()) {
+      if (port != null && !port.equals(p.name())) continue;
+      boolean hasBasis = p.type().axes().stream().anyMatch(x -> x.name().equals("basis"));
+      String code = hasBasis ? p.type().code("basis") : null;
+      if (code != null) out.add(code);
+    }
+    if (out.isEmpty()) out.add("");
+    return out;
   }
 
   /** A moved node's return, also taken to another space in the vertex stage. */

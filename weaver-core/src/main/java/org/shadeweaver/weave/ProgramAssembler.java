@@ -16,6 +16,7 @@ import org.shadeweaver.atoms.GlobalKind;
 import org.shadeweaver.atoms.Identifiers;
 import org.shadeweaver.atoms.Port;
 import org.shadeweaver.atoms.Routine;
+import org.shadeweaver.program.LinkDecision;
 import org.shadeweaver.program.WovenGlobal;
 import org.shadeweaver.program.WovenNode;
 import org.shadeweaver.program.WovenProgram;
@@ -30,10 +31,16 @@ final class ProgramAssembler {
   private ProgramAssembler() {}
 
   static WovenProgram assemble(
-      StageSpec spec, List<ProgramNode> sorted, InputMatcher.Matched matched, AtomLibrary library) {
+      StageSpec spec,
+      List<ProgramNode> sorted,
+      InputMatcher.Matched matched,
+      List<LinkDecision> decisions,
+      AtomLibrary library) {
     List<ProgramNode> order = new ArrayList<>();
     for (Value g : matched.globals().values()) addProducts(g, order);
     for (ProgramNode n : sorted) {
+      // A node whose outputs nothing reads is left out, with the uniforms only it reads.
+      if (matched.dead().contains(n)) continue;
       order.add(n);
       for (Value v : n.outputs()) addProducts(v, order);
     }
@@ -47,10 +54,21 @@ final class ProgramAssembler {
       }
       for (String id : n.atom().identifiers()) {
         // Ports are locals (or, for samplers, already linked above); the rest may be globals.
-        if (used.containsKey(id) || n.localNames().containsKey(id)) continue;
+        if (n.localNames().containsKey(id)) continue;
         Global g = n.atom().global(id);
         if (g == null) g = library.global(id);
         if (g == null) continue;
+        org.shadeweaver.tree.TreeNode.Binding b = n.bindingOf(id);
+        if (b != null && b.name() == null) continue; // a constant, written into the body
+        if (b != null) {
+          Global other = library.global(b.name());
+          g =
+              other != null
+                  ? other
+                  : new Global(b.name(), g.kind(), g.type(), g.doc(), b.position());
+          id = b.name();
+        }
+        if (used.containsKey(id)) continue;
         Value known = matched.globals().get(id);
         used.put(id, known != null ? known : Value.ofGlobal(g, false, spec.readType()));
       }
@@ -91,7 +109,8 @@ final class ProgramAssembler {
         written(order),
         new ArrayList<>(routines),
         color,
-        identifiers(order, routines));
+        identifiers(order, routines),
+        decisions);
   }
 
   /** A vertex stage writes its varyings: they are outputs, declared apart from what it reads. */
@@ -150,7 +169,7 @@ final class ProgramAssembler {
         n.atom().docs(),
         inputs,
         outputs,
-        body.rename(n.localNames()),
+        body.rename(n.bodyRenames()),
         !n.atom().unscoped(),
         coercion);
   }
@@ -164,7 +183,10 @@ final class ProgramAssembler {
         if (l.value().root().global() != null) read.add(l.value().root().name());
       }
       for (String id : n.atom().identifiers()) {
-        if (names.contains(id) && !n.localNames().containsKey(id)) read.add(id);
+        if (n.localNames().containsKey(id)) continue;
+        org.shadeweaver.tree.TreeNode.Binding b = n.bindingOf(id);
+        String name = b == null ? id : b.name();
+        if (name != null && names.contains(name)) read.add(name);
       }
       String label = n.label();
       for (String id : read) found.computeIfAbsent(id, k -> new LinkedHashSet<>()).add(label);

@@ -104,6 +104,8 @@ class HostileProperties {
             true,
             null,
             null,
+            null,
+            seed % 3 == 0,
             null);
     WeaveResult r = WEAVER.weave(request);
     Invariants.diagnostics(r.diagnostics(), java.util.Set.of("../examples/hostile.tree"));
