@@ -67,7 +67,9 @@ public final class Kind {
    * @return the GLSL type name, or null
    */
   public String storage(List<String> codes) {
-    for (String code : codes) {
+    // Indexed: this runs for every local of a woven stage, and an iterator is an allocation.
+    for (int i = 0; i < codes.size(); i++) {
+      String code = codes.get(i);
       if (code != null && storageByCode.containsKey(code)) return storageByCode.get(code);
     }
     return storage;

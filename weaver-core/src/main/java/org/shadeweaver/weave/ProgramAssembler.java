@@ -93,7 +93,12 @@ final class ProgramAssembler {
                   g.global(), g.type(), g.isIntroduced(), by, g.name(), Map.of(), derivation));
     }
     List<WovenNode> nodes = new ArrayList<>(order.size());
-    for (ProgramNode n : order) nodes.add(freeze(n, spec));
+    Map<Atom, Identifiers.Tokens> bodies = new IdentityHashMap<>();
+    for (ProgramNode n : order) {
+      Identifiers.Tokens body =
+          bodies.computeIfAbsent(n.atom(), a -> Identifiers.Tokens.of(a.body()));
+      nodes.add(freeze(n, spec, body));
+    }
     String color = sorted.get(sorted.size() - 1).links().get(0).value().name();
     return new WovenProgram(
         spec.shaderName(),
@@ -123,7 +128,7 @@ final class ProgramAssembler {
     return out;
   }
 
-  private static WovenNode freeze(ProgramNode n, StageSpec spec) {
+  private static WovenNode freeze(ProgramNode n, StageSpec spec, Identifiers.Tokens body) {
     List<WovenNode.Input> inputs = new ArrayList<>();
     for (Link l : n.links()) {
       Port p = l.param();
@@ -164,7 +169,7 @@ final class ProgramAssembler {
         n.atom().docs(),
         inputs,
         outputs,
-        Identifiers.rename(n.atom().body(), n.bodyRenames()),
+        body.rename(n.bodyRenames()),
         n.atom().bodySource(),
         !n.atom().unscoped(),
         coercion);
