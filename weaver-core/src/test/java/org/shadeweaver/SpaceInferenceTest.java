@@ -79,7 +79,7 @@ class SpaceInferenceTest {
     assertTrue(r.glsl().contains("//   node 'light': object space (O), per vertex\n"), r.glsl());
     assertTrue(r.glsl().contains("//   node 'diffuse': object space (O), per pixel\n"), r.glsl());
     assertTrue(r.glsl().contains("// Unitary transforms assumed: O2W, W2E\n"), r.glsl());
-    assertTrue(r.glsl().contains("in VEC3_O_VEC toLight_light;"), r.glsl());
+    assertTrue(r.glsl().contains("in VEC3_BND_O_VEC toLight_light;"), r.glsl());
     String json = r.shaderInterface().toJson();
     assertTrue(json.contains("\"spaces\": {\"diffuse\": \"O\", \"light\": \"O\"}"), json);
     assertTrue(json.contains("\"cost\": {\"pixel\": "), json);
@@ -101,9 +101,9 @@ class SpaceInferenceTest {
     assertEquals("T", r.spaces().spaces().get("specular"));
     assertEquals("O", r.spaces().spaces().get("light"));
     String vertex = r.vertex().glsl();
-    assertTrue(vertex.contains("out VEC3_T_VEC toLight_light_t;"), vertex);
+    assertTrue(vertex.contains("out VEC3_BND_T_VEC toLight_light_t;"), vertex);
     assertTrue(vertex.contains("coercion DirectionObjectToTangent@vertex-stage"), vertex);
-    assertTrue(r.glsl().contains("in VEC3_T_VEC toEye_view_t;"), r.glsl());
+    assertTrue(r.glsl().contains("in VEC3_NZ_BND_T_VEC toEye_view_t;"), r.glsl());
     // Without an orthonormal frame declared, tangent space has the wrong metric: object space.
     SpaceChoice rigidOnly = weave("b.tree", tree, Set.of("O2W", "W2E")).spaces();
     assertEquals("O", rigidOnly.spaces().get("diffuse"));
