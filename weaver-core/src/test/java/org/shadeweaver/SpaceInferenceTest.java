@@ -150,7 +150,7 @@ class SpaceInferenceTest {
     // fragment stage reads no frame, no object-space copy of the view vector, and transforms
     // nothing (every coercion it has is a normalization or a colour conversion).
     String frag = all.glsl();
-    assertTrue(frag.contains("in VEC3_T_VEC toEye_view_t;"), frag);
+    assertTrue(frag.contains("in VEC3_NZ_BND_T_VEC toEye_view_t;"), frag);
     assertTrue(!frag.contains("in VEC3_O_VEC"), frag);
     assertTrue(!frag.contains("ToTangent") && !frag.contains("ToObject"), frag);
     String march = frag.substring(frag.indexOf("for (int i = 0;"), frag.indexOf("NormalMap, node"));

@@ -79,7 +79,7 @@ class SpaceFreeTable2RenderTest {
     assertEquals(Set.of("W2E"), declared.spaces().assumptions(), "only the view's rigidity used");
     // As the expert's: a world-space normal and incoming direction, the lookup untransformed.
     assertEquals(
-        Set.of("VEC3_W_NOR", "VEC3_W_VEC"),
+        Set.of("VEC3_BND_W_NOR", "VEC3_NZ_BND_W_VEC"),
         Set.copyOf(
             declared.shaderInterface().withRole(ShaderVariable.Role.VARYING).stream()
                 .map(ShaderVariable::semanticType)
@@ -104,7 +104,7 @@ class SpaceFreeTable2RenderTest {
         declared.spaces().spaces());
     // The expert's three varyings: the texture coordinate, L and V in tangent space.
     assertEquals(
-        List.of("VEC2_TEX", "VEC3_T_VEC", "VEC3_T_VEC"),
+        List.of("VEC2_TEX", "VEC3_BND_T_VEC", "VEC3_NZ_BND_T_VEC"),
         declared.shaderInterface().withRole(ShaderVariable.Role.VARYING).stream()
             .map(ShaderVariable::semanticType)
             .sorted()
