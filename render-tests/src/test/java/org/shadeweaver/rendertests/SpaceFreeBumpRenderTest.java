@@ -79,7 +79,7 @@ class SpaceFreeBumpRenderTest {
   void spacesAreTheExperts() {
     Diagnostics d = new Diagnostics();
     Scene scene = new SceneParser(d).read(SCENE);
-    assertNotNull(scene, () -> messages(d));
+    assertNotNull(scene, () -> SpaceFreeRenderTest.messages(d));
     assertEquals(ALL, scene.unitaryCodes(), "the example declares its frames and model rigid");
     WeaveResult declared = weave(SceneSpaces.declared(scene, null, d));
     assertEquals(
@@ -133,20 +133,22 @@ class SpaceFreeBumpRenderTest {
     Diagnostics d = new Diagnostics();
     assertNull(new SceneParser(d).read(scaled("1.5", true)), "a scaled model declared unitary");
     List<Diagnostic> errors = d.list().stream().filter(Diagnostic::isError).toList();
-    assertEquals(1, errors.size(), () -> messages(d));
+    assertEquals(1, errors.size(), () -> SpaceFreeRenderTest.messages(d));
     assertEquals(DiagnosticCode.SCENE_BAD_VALUE, errors.get(0).code());
     assertTrue(
         errors.get(0).message().startsWith("'O2W' is declared unitary"), errors.get(0).message());
     Diagnostics ok = new Diagnostics();
     Scene undeclared = new SceneParser(ok).read(scaled("1.5", false));
-    assertNotNull(undeclared, () -> messages(ok));
+    assertNotNull(undeclared, () -> SpaceFreeRenderTest.messages(ok));
     WeaveResult r = weave(SceneSpaces.declared(undeclared, null, ok));
     assertEquals(
         Map.of("light", "E", "view", "E", "diffuse", "E", "specular", "E"),
         r.spaces().spaces(),
         header(r));
     // The scaled scene's frames are still orthonormal: T2O may be declared, and is no help.
-    assertNotNull(SceneSpaces.declared(undeclared, Set.of("T2O", "W2E"), ok), () -> messages(ok));
+    assertNotNull(
+        SceneSpaces.declared(undeclared, Set.of("T2O", "W2E"), ok),
+        () -> SpaceFreeRenderTest.messages(ok));
     assertEquals(List.of(), ok.list().stream().filter(Diagnostic::isError).toList());
   }
 
@@ -169,11 +171,11 @@ class SpaceFreeBumpRenderTest {
               SpaceFreeRenderTest.OPTIONS.withUnitary(unitary),
               WORK.resolve(dir),
               d);
-      assertNotNull(o, () -> messages(d));
+      assertNotNull(o, () -> SpaceFreeRenderTest.messages(d));
       assertEquals(
           List.of(),
           d.list().stream().filter(x -> x.code() != DiagnosticCode.SCENE_UNUSED).toList(),
-          () -> "the scene gives both pairs everything: " + messages(d));
+          () -> "the scene gives both pairs everything: " + SpaceFreeRenderTest.messages(d));
       WeaveResult direct = weave(new SpaceModel(unitary));
       assertEquals(direct.spaces().spaces(), o.weave().spaces().spaces(), what);
       assertEquals(direct.spaces().assumptions(), o.weave().spaces().assumptions(), what);
@@ -202,7 +204,7 @@ class SpaceFreeBumpRenderTest {
             new RenderJob.Options(RenderJob.defaultHarness(), 96, 96, 1, true),
             WORK.resolve("scaled"),
             d);
-    assertNotNull(o, () -> messages(d));
+    assertNotNull(o, () -> SpaceFreeRenderTest.messages(d));
     assertEquals(Set.of("E"), Set.copyOf(o.weave().spaces().spaces().values()));
     double max = SpaceFreeRenderTest.maxDifference(o.woven().image(), o.reference().image());
     assertTrue(
@@ -230,7 +232,7 @@ class SpaceFreeBumpRenderTest {
             SpaceFreeRenderTest.OPTIONS,
             WORK.resolve("naive"),
             d);
-    assertNotNull(naive, () -> messages(d));
+    assertNotNull(naive, () -> SpaceFreeRenderTest.messages(d));
     RenderJob.Outcome expert =
         RenderJob.render(
             SpaceFreeRenderTest.WEAVER,
@@ -240,11 +242,11 @@ class SpaceFreeBumpRenderTest {
             SpaceFreeRenderTest.OPTIONS,
             WORK.resolve("expert"),
             d);
-    assertNotNull(expert, () -> messages(d));
+    assertNotNull(expert, () -> SpaceFreeRenderTest.messages(d));
     assertEquals(
         List.of(),
         d.list().stream().filter(x -> x.code() != DiagnosticCode.SCENE_UNUSED).toList(),
-        () -> messages(d));
+        () -> SpaceFreeRenderTest.messages(d));
     assertPictureAlike(
         naive.reference().image(),
         expert.reference().image(),
@@ -260,7 +262,7 @@ class SpaceFreeBumpRenderTest {
             SpaceFreeRenderTest.OPTIONS.withUnitary(RIGID),
             WORK.resolve("naive-object"),
             d);
-    assertNotNull(object, () -> messages(d));
+    assertNotNull(object, () -> SpaceFreeRenderTest.messages(d));
     double max =
         SpaceFreeRenderTest.maxDifference(object.woven().image(), object.reference().image());
     assertTrue(max < 1e-4, "woven in object space and naive: " + max);
@@ -271,7 +273,9 @@ class SpaceFreeBumpRenderTest {
     assertEquals(0, b.nonFiniteCount(), what);
     double max = SpaceFreeRenderTest.maxDifference(a, b);
     assertTrue(max <= 1.0 / 255, what + " differ by " + max + " (" + max * 255 + "/255)");
-    assertTrue(litPixels(a) > a.width() * a.height() / 10, "the torus fills the picture");
+    assertTrue(
+        SpaceFreeRenderTest.litPixels(a) > a.width() * a.height() / 10,
+        "the torus fills the picture");
   }
 
   /** The example's scene with the model scaled, declaring its codes or nothing. */
@@ -317,19 +321,5 @@ class SpaceFreeBumpRenderTest {
     StringBuilder out = new StringBuilder();
     for (String l : r.glsl().split("\n", 14)) if (l.startsWith("//")) out.append('\n').append(l);
     return out.toString();
-  }
-
-  /** Pixels brighter than the background (0.1, 0.1, 0.12) in some channel. */
-  private static int litPixels(RenderedImage img) {
-    int lit = 0;
-    float[] p = img.rgba();
-    for (int i = 0; i < p.length; i += 4) {
-      if (p[i] > 0.13 || p[i + 1] > 0.13 || p[i + 2] > 0.15) lit++;
-    }
-    return lit;
-  }
-
-  private static String messages(Diagnostics d) {
-    return String.join("\n", d.list().stream().map(Diagnostic::format).toList());
   }
 }

@@ -277,7 +277,7 @@ class SpaceFreeRenderTest {
   }
 
   /** Pixels brighter than the background (0.1, 0.1, 0.12) in some channel. */
-  private static int litPixels(RenderedImage img) {
+  static int litPixels(RenderedImage img) {
     int lit = 0;
     float[] p = img.rgba();
     for (int i = 0; i < p.length; i += 4) {
@@ -286,7 +286,7 @@ class SpaceFreeRenderTest {
     return lit;
   }
 
-  private static String messages(Diagnostics d) {
+  static String messages(Diagnostics d) {
     return String.join("\n", d.list().stream().map(Diagnostic::format).toList());
   }
 }

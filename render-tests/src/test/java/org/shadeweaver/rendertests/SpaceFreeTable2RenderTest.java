@@ -72,7 +72,7 @@ class SpaceFreeTable2RenderTest {
   void refractionRefractsWhereTheEnvironmentIs() {
     Diagnostics d = new Diagnostics();
     Scene scene = new SceneParser(d).read(scene("refraction"));
-    assertNotNull(scene, () -> messages(d));
+    assertNotNull(scene, () -> SpaceFreeRenderTest.messages(d));
     assertEquals(Set.of("O2W", "W2E"), scene.unitaryCodes());
     WeaveResult declared = weave("refraction", SceneSpaces.declared(scene, null, d));
     assertEquals(Map.of("incoming", "W", "refr", "W"), declared.spaces().spaces());
@@ -96,7 +96,7 @@ class SpaceFreeTable2RenderTest {
   void parallaxMappingLightsInTangentSpace() {
     Diagnostics d = new Diagnostics();
     Scene scene = new SceneParser(d).read(scene("parallax-mapping"));
-    assertNotNull(scene, () -> messages(d));
+    assertNotNull(scene, () -> SpaceFreeRenderTest.messages(d));
     assertEquals(Set.of("T2O", "O2W", "W2E"), scene.unitaryCodes());
     WeaveResult declared = weave("parallax-mapping", SceneSpaces.declared(scene, null, d));
     assertEquals(
@@ -158,7 +158,7 @@ class SpaceFreeTable2RenderTest {
                 .withUnitary(Set.of("W2E")),
             WORK.resolve("refraction").resolve("scaled"),
             d);
-    assertNotNull(o, () -> messages(d));
+    assertNotNull(o, () -> SpaceFreeRenderTest.messages(d));
     assertEquals(Map.of("incoming", "W", "refr", "W"), o.weave().spaces().spaces());
     assertTrue(
         o.weave().vertex().glsl().contains("matNorO2W"), "the normal by the inverse transpose");
@@ -180,11 +180,11 @@ class SpaceFreeTable2RenderTest {
             work,
             d);
     String what = name + " with " + (unitary.isEmpty() ? "nothing" : unitary) + " declared";
-    assertNotNull(o, () -> what + ": " + messages(d));
+    assertNotNull(o, () -> what + ": " + SpaceFreeRenderTest.messages(d));
     assertEquals(
         List.of(),
         d.list().stream().filter(x -> x.code() != DiagnosticCode.SCENE_UNUSED).toList(),
-        () -> what + ": the scene gives both pairs everything: " + messages(d));
+        () -> what + ": the scene gives both pairs everything: " + SpaceFreeRenderTest.messages(d));
     WeaveResult direct = weave(name, new SpaceModel(unitary));
     assertEquals(direct.spaces().spaces(), o.weave().spaces().spaces(), what);
     RenderedImage a = o.woven().image();
@@ -195,7 +195,9 @@ class SpaceFreeTable2RenderTest {
     assertTrue(
         max <= 1.0 / 255,
         what + ": woven and expert differ by " + max * 255 + "/255; shaders in " + work);
-    assertTrue(litPixels(a) > a.width() * a.height() / 10, what + ": the object fills the picture");
+    assertTrue(
+        SpaceFreeRenderTest.litPixels(a) > a.width() * a.height() / 10,
+        what + ": the object fills the picture");
   }
 
   /** The scene with the model scaled, its unitary statement kept or dropped. */
@@ -220,19 +222,5 @@ class SpaceFreeTable2RenderTest {
     assertTrue(r.succeeded(), () -> r.errors().toString());
     assertNotNull(r.spaces());
     return r;
-  }
-
-  /** Pixels brighter than the background (0.1, 0.1, 0.12) in some channel. */
-  private static int litPixels(RenderedImage img) {
-    int lit = 0;
-    float[] p = img.rgba();
-    for (int i = 0; i < p.length; i += 4) {
-      if (p[i] > 0.13 || p[i + 1] > 0.13 || p[i + 2] > 0.15) lit++;
-    }
-    return lit;
-  }
-
-  private static String messages(Diagnostics d) {
-    return String.join("\n", d.list().stream().map(Diagnostic::format).toList());
   }
 }
