@@ -9,6 +9,7 @@ module org.shadeweaver.core {
   exports org.shadeweaver;
   exports org.shadeweaver.atoms;
   exports org.shadeweaver.emit;
+  exports org.shadeweaver.host;
   exports org.shadeweaver.program;
   exports org.shadeweaver.search;
   exports org.shadeweaver.source;

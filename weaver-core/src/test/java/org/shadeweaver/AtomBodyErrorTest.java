@@ -222,13 +222,17 @@ class AtomBodyErrorTest {
           new Weaver(Fixtures.standard())
               .weave(WeaveRequest.of(tree).withProfile(Profile.GLSL330).withVertexStage(true));
       if (!r.succeeded()) continue;
-      mapped += checkMap(r.glsl(), r.sourceMap());
-      mapped += checkMap(r.vertex().glsl(), r.vertex().sourceMap());
+      mapped += checkMap(r.glsl(), r.sourceMap(), r.shaderInterface().derived().keySet());
+      mapped +=
+          checkMap(
+              r.vertex().glsl(),
+              r.vertex().sourceMap(),
+              r.vertex().shaderInterface().derived().keySet());
     }
     assertTrue(mapped > 500, "mapped lines: " + mapped);
   }
 
-  private static int checkMap(String glsl, SourceMap map) {
+  private static int checkMap(String glsl, SourceMap map, java.util.Set<String> derived) {
     List<String> lines = glsl.lines().toList();
     int mapped = 0;
     for (int n = 1; n <= lines.size(); n++) {
@@ -237,6 +241,8 @@ class AtomBodyErrorTest {
       mapped++;
       assertTrue(origin.position().path().contains("classpath:") || origin.position().line() > 0);
       String woven = lines.get(n - 1);
+      // A part computed on the host is one name now: the line is the atom's, shorter.
+      if (derived.stream().anyMatch(woven::contains)) continue;
       // Renaming changes identifiers only: the same line, token for token, where no name changed.
       assertEquals(
           origin.text().replaceAll("[A-Za-z_][A-Za-z0-9_]*", "x"),

@@ -8,6 +8,7 @@ import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import org.shadeweaver.emit.ShaderInterface;
 import org.shadeweaver.emit.ShaderVariable;
+import org.shadeweaver.host.HostExpression;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
@@ -227,10 +228,67 @@ final class SceneBinder {
                 + v.glslType()
                 + ", which a std140 block here cannot hold");
       }
-      double[] value = value(v, shape);
+      double[] value = stage.derived().containsKey(v.name()) ? hostValue(stage, v) : null;
+      if (value == null) value = value(v, shape);
       if (value != null) Std140.put(block, v.offset(), shape, value);
     }
     return block.array();
+  }
+
+  /**
+   * A uniform the host computes from others (an atom body's work on uniforms alone, moved out of
+   * the shader): its expression evaluated in double precision on the values of its inputs, bound as
+   * any uniform is (the inputs need not be declared by the shader). Null when the derivation is not
+   * an expression the host evaluates (a coercion path, bound by its type instead) or an input had
+   * no value.
+   */
+  private double[] hostValue(ShaderInterface stage, ShaderVariable v) {
+    HostExpression e = HostExpression.parse(stage.derived().get(v.name()));
+    if (e == null || !HostExpression.hostComputable(e.root(), stage.hostInputs().keySet())) {
+      return null;
+    }
+    boolean[] missing = {false};
+    double[] out =
+        HostExpression.evaluate(
+            e.root(),
+            name -> {
+              double[] x = hostInput(stage, name);
+              if (x == null) missing[0] = true;
+              return x == null ? new double[] {0} : x;
+            });
+    return missing[0] || out.length != Std140.shape(v.glslType()).components() ? null : out;
+  }
+
+  private double[] hostInput(ShaderInterface stage, String name) {
+    ShaderVariable declared = stage.variable(name);
+    if (declared == null) {
+      String type = stage.hostInputs().get(name);
+      declared =
+          new ShaderVariable(
+              name,
+              ShaderVariable.Role.UNIFORM,
+              type,
+              storageOf(type),
+              List.of(),
+              -1,
+              -1,
+              -1,
+              false);
+    }
+    org.shadeweaver.emit.Std140.Shape shape = Std140.shape(declared.glslType());
+    return shape == null ? null : value(declared, shape);
+  }
+
+  /** The GLSL type of a float scalar or vector semantic type, from its kind. */
+  private static String storageOf(String semanticType) {
+    String kind = semanticType.split("_", 2)[0];
+    return switch (kind) {
+      case "FLOAT" -> "float";
+      case "VEC2" -> "vec2";
+      case "VEC3" -> "vec3";
+      case "VEC4" -> "vec4";
+      default -> kind.toLowerCase(java.util.Locale.ROOT);
+    };
   }
 
   /** The value of one uniform, in storage order; null after reporting an error. */

@@ -40,6 +40,7 @@ final class InterfaceJson {
     variables.append(i.variables().isEmpty() ? "]" : "\n  ]");
     top.add(variables.toString());
     if (!i.derived().isEmpty()) top.add(field("derived", strings(i.derived())));
+    if (!i.hostInputs().isEmpty()) top.add(field("hostInputs", strings(i.hostInputs())));
     SpaceChoice choice = i.spaceChoice();
     if (choice != null) {
       top.add(field("spaces", strings(new TreeMap<>(choice.spaces()))));

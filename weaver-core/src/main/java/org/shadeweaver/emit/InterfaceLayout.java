@@ -61,8 +61,11 @@ public final class InterfaceLayout {
     }
     vars.add(stageOutput(vertex, profile));
     Map<String, String> derived = new java.util.LinkedHashMap<>();
+    Map<String, String> hostInputs = new java.util.LinkedHashMap<>();
     for (WovenGlobal g : program.reads()) {
-      if (g.derivation() != null) derived.put(g.name(), g.derivation().expression());
+      if (g.derivation() == null) continue;
+      derived.put(g.name(), g.derivation().expression());
+      g.derivation().inputs().forEach((k, t) -> hostInputs.put(k, t.toString()));
     }
     return new ShaderInterface(
         profile.name(),
@@ -70,7 +73,8 @@ public final class InterfaceLayout {
         vars,
         end > 0 ? Std140.blockSize(end) : 0,
         derived,
-        null);
+        null,
+        hostInputs);
   }
 
   /** Adds the plain uniforms; returns the end of the std140 block (0 without a block). */

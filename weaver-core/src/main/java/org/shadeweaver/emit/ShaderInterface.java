@@ -16,6 +16,8 @@ import org.shadeweaver.space.SpaceChoice;
  * @param derived the uniforms the host computes from declared ones (space-free paper, 2.3): name to
  *     expression, such as {@code PointWorldToObject(ExtendPoint(lightPos_w))}
  * @param spaceChoice the spaces chosen for space-free nodes and the program's cost, or null
+ * @param hostInputs the uniforms the host reads to compute the derived ones, name to semantic type:
+ *     the application sets them as it sets any uniform, though the shader may not declare them
  * @param profile the profile's name, such as {@code vulkan}
  * @param stage {@code fragment} or {@code vertex}
  * @param variables every global, in layout order: uniforms, samplers, inputs, outputs, the stage
@@ -27,7 +29,8 @@ public record ShaderInterface(
     List<ShaderVariable> variables,
     int uniformBlockSize,
     Map<String, String> derived,
-    SpaceChoice spaceChoice) {
+    SpaceChoice spaceChoice,
+    Map<String, String> hostInputs) {
   /**
    * Copies the variables and the derived uniforms, in their order.
    *
@@ -37,10 +40,12 @@ public record ShaderInterface(
    * @param uniformBlockSize the std140 size of the uniform block, else 0
    * @param derived derived uniform name to its expression
    * @param spaceChoice what space inference chose, or null
+   * @param hostInputs the uniforms the derived ones are computed from, name to semantic type
    */
   public ShaderInterface {
     variables = List.copyOf(variables);
     derived = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(derived));
+    hostInputs = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(hostInputs));
   }
 
   /**
@@ -53,7 +58,7 @@ public record ShaderInterface(
    */
   public ShaderInterface(
       String profile, String stage, List<ShaderVariable> variables, int uniformBlockSize) {
-    this(profile, stage, variables, uniformBlockSize, Map.of(), null);
+    this(profile, stage, variables, uniformBlockSize, Map.of(), null, Map.of());
   }
 
   /**
@@ -63,7 +68,8 @@ public record ShaderInterface(
    * @return a copy with the choice
    */
   public ShaderInterface withSpaceChoice(SpaceChoice choice) {
-    return new ShaderInterface(profile, stage, variables, uniformBlockSize, derived, choice);
+    return new ShaderInterface(
+        profile, stage, variables, uniformBlockSize, derived, choice, hostInputs);
   }
 
   /**

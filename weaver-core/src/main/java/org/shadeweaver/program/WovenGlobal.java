@@ -45,22 +45,28 @@ public record WovenGlobal(
 
   /**
    * A uniform computed once per model on the host (space-free paper, section 2.3): the declared
-   * uniform it comes from, the coercions applied to it in order, and what they cost.
+   * uniform it comes from and the coercions applied to it in order, or a GLSL expression over
+   * declared uniforms that an atom body computed (then {@code coercions} is empty), and what it
+   * costs.
    *
-   * @param source the declared uniform it is computed from
+   * @param source the declared uniform it is computed from, or the expression
    * @param coercions the coercion atoms applied, in order
    * @param cost their total declared cost, paid once per model
+   * @param inputs the declared uniforms it reads, with their types
    */
-  public record Derivation(String source, List<String> coercions, int cost) {
+  public record Derivation(
+      String source, List<String> coercions, int cost, Map<String, SemanticType> inputs) {
     /**
-     * Copies the coercions.
+     * Copies the coercions and the inputs.
      *
-     * @param source the declared uniform it is computed from
+     * @param source the declared uniform it is computed from, or the expression
      * @param coercions the coercion atoms applied, in order
      * @param cost their total declared cost, paid once per model
+     * @param inputs the declared uniforms it reads, with their types
      */
     public Derivation {
       coercions = List.copyOf(coercions);
+      inputs = java.util.Collections.unmodifiableMap(new java.util.LinkedHashMap<>(inputs));
     }
 
     /**

@@ -455,7 +455,7 @@ public final class InputMatcher {
               type,
               source.name() + " through " + String.join(", ", steps) + ", computed on the host",
               source.position());
-      derivations.put(name, new Derivation(source.name(), steps, path.cost()));
+      derivations.put(name, new Derivation(source.name(), source.type(), steps, path.cost()));
       names.claim(name);
       existing = globalValue(derived, false);
     }
@@ -495,7 +495,7 @@ public final class InputMatcher {
   }
 
   /** A derived uniform: the uniform it comes from, the coercions applied, their total cost. */
-  record Derivation(String source, List<String> coercions, int cost) {}
+  record Derivation(String source, SemanticType sourceType, List<String> coercions, int cost) {}
 
   /**
    * A global whose type has variables (a space-free varying), taken in the space the node's

@@ -84,7 +84,10 @@ final class ProgramAssembler {
       List<String> by = requesters.getOrDefault(g.name(), List.of());
       InputMatcher.Derivation d = matched.derivations().get(g.name());
       WovenGlobal.Derivation derivation =
-          d == null ? null : new WovenGlobal.Derivation(d.source(), d.coercions(), d.cost());
+          d == null
+              ? null
+              : new WovenGlobal.Derivation(
+                  d.source(), d.coercions(), d.cost(), Map.of(d.source(), d.sourceType()));
       reads.add(
           instance != null
               ? new WovenGlobal(
@@ -98,6 +101,13 @@ final class ProgramAssembler {
       Identifiers.Tokens body =
           bodies.computeIfAbsent(n.atom(), a -> Identifiers.Tokens.of(a.body()));
       nodes.add(freeze(n, spec, body));
+    }
+    if (spec.hoistUniforms()) {
+      Set<String> taken = new java.util.HashSet<>(identifiers(order, routines));
+      for (ProgramNode n : order) taken.addAll(n.localNames().values());
+      HostWork.Moved moved = HostWork.move(nodes, reads, library.types(), taken);
+      nodes = moved.nodes();
+      reads = moved.reads();
     }
     String color = sorted.get(sorted.size() - 1).links().get(0).value().name();
     return new WovenProgram(
