@@ -1,7 +1,10 @@
 package org.shadeweaver.render;
 
 import java.util.LinkedHashSet;
+import java.util.List;
 import java.util.Locale;
+import java.util.Map;
+import java.util.Optional;
 import java.util.Set;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
@@ -150,8 +153,49 @@ public final class SceneSpaces {
   }
 
   private static Problem tangentFrames(Scene scene, String code) {
-    Mesh mesh = MeshBuilder.of(scene.mesh());
-    for (int i = 0; i < mesh.vertexCount(); i++) {
+    BadFrame bad = firstBadFrame(scene.mesh());
+    if (bad == null) return null;
+    return new Problem(
+        "'"
+            + code
+            + "' is declared unitary, but the mesh's tangent frame"
+            + " (line "
+            + scene.mesh().position().line()
+            + ") is not orthonormal at vertex "
+            + bad.vertex()
+            + ": |N| = "
+            + fmt(bad.normalLength())
+            + ", |T| = "
+            + fmt(bad.tangentLength())
+            + ", N.T = "
+            + fmt(bad.dot()),
+        scene.mesh().position());
+  }
+
+  /** The first vertex whose tangent frame is not orthonormal, or null when every one is. */
+  private record BadFrame(int vertex, double normalLength, double tangentLength, double dot) {}
+
+  /**
+   * Meshes are procedural, so one kind and parameters always give the same frames: the check is
+   * made once per mesh, not on every parse (the preview re-reads its scene as it changes, and the
+   * fuzzer mutates every other statement of a scene around one mesh).
+   */
+  private static final Map<List<Object>, Optional<BadFrame>> CHECKED =
+      java.util.Collections.synchronizedMap(
+          new java.util.LinkedHashMap<>(16, 0.75f, true) {
+            @Override
+            protected boolean removeEldestEntry(Map.Entry<List<Object>, Optional<BadFrame>> e) {
+              return size() > 32;
+            }
+          });
+
+  private static BadFrame firstBadFrame(Scene.MeshSpec spec) {
+    List<Object> key = List.of(spec.kind(), new java.util.TreeMap<>(spec.parameters()));
+    Optional<BadFrame> known = CHECKED.get(key);
+    if (known != null) return known.orElse(null);
+    BadFrame bad = null;
+    Mesh mesh = MeshBuilder.of(spec);
+    for (int i = 0; i < mesh.vertexCount() && bad == null; i++) {
       double[] n = mesh.normal(i);
       double[] t4 = mesh.tangent(i);
       double[] t = {t4[0], t4[1], t4[2]};
@@ -161,24 +205,11 @@ public final class SceneSpaces {
       if (Math.abs(ln - 1) > TOLERANCE
           || Math.abs(lt - 1) > TOLERANCE
           || Math.abs(nt) > TOLERANCE) {
-        return new Problem(
-            "'"
-                + code
-                + "' is declared unitary, but the mesh's tangent frame"
-                + " (line "
-                + scene.mesh().position().line()
-                + ") is not orthonormal at vertex "
-                + i
-                + ": |N| = "
-                + fmt(ln)
-                + ", |T| = "
-                + fmt(lt)
-                + ", N.T = "
-                + fmt(nt),
-            scene.mesh().position());
+        bad = new BadFrame(i, ln, lt, nt);
       }
     }
-    return null;
+    CHECKED.put(key, Optional.ofNullable(bad));
+    return bad;
   }
 
   private static String fmt(double d) {
