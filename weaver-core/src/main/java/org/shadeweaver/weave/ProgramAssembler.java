@@ -102,9 +102,13 @@ final class ProgramAssembler {
           bodies.computeIfAbsent(n.atom(), a -> Identifiers.Tokens.of(a.body()));
       nodes.add(freeze(n, spec, body));
     }
-    if (spec.hoistUniforms()) {
+    // Fragment work only: the fragment stage runs per pixel, and a GL program shares one namespace
+    // of uniforms between its stages, so the new names are kept clear of every global the
+    // library declares, in either stage.
+    if (spec.hoistUniforms() && spec.stage() == org.shadeweaver.atoms.Stage.FRAGMENT) {
       Set<String> taken = new java.util.HashSet<>(identifiers(order, routines));
       for (ProgramNode n : order) taken.addAll(n.localNames().values());
+      for (Atom a : library.atoms()) for (Global g : a.globals()) taken.add(g.name());
       HostWork.Moved moved = HostWork.move(nodes, reads, library.types(), taken);
       nodes = moved.nodes();
       reads = moved.reads();
