@@ -123,7 +123,11 @@ public final class Weaver {
     if (diagnostics.hasErrors()) return failed(diagnostics);
 
     StageWeaver stages =
-        new StageWeaver(library, search(request, Stage.FRAGMENT), search(request, Stage.VERTEX));
+        new StageWeaver(
+            library,
+            search(request, Stage.FRAGMENT),
+            search(request, Stage.VERTEX),
+            new org.shadeweaver.space.LocalFrame(library, request.spaces(), request.variants()));
     StageSpec unplanned =
         FragmentStage.spec(
             tree,

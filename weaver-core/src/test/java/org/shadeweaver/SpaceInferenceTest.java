@@ -44,6 +44,14 @@ class SpaceInferenceTest {
       light -> d
       """;
 
+  /** Lambert on the mesh normal: in tangent space, the frame's own normal (0, 0, 1). */
+  private static final String MESH_NORMAL_LAMBERT =
+      """
+      node light = FreeLightVector
+      node d = FreeLambert
+      light -> d
+      """;
+
   private static WeaveResult weave(String path, String tree, Set<String> unitary) {
     WeaveResult r =
         new Weaver(STANDARD)
@@ -174,6 +182,29 @@ class SpaceInferenceTest {
   }
 
   @Test
+  void theFrameNormalIsAConstantInTangentSpaceWhenTheFrameIsDeclaredOrthonormal() {
+    // Space-free paper, 2.4: the frame's basis vectors are constants in it, not interpolated, and
+    // a dot product with one is a component (glslang and the driver fold dot((0, 0, 1), l)).
+    WeaveResult r = weave("frame.tree", MESH_NORMAL_LAMBERT, Set.of("T2O", "O2W", "W2E"));
+    assertEquals("T", r.spaces().spaces().get("d"), r.glsl());
+    assertTrue(r.glsl().contains("normal = vec3(0.0, 0.0, 1.0);"), r.glsl());
+    assertTrue(
+        r.shaderInterface().variables().stream().noneMatch(v -> v.name().startsWith("meshNormal")),
+        r.glsl());
+    // The cheapest per pixel: only the light vector is renormalized.
+    assertEquals(1, r.glsl().split("coercion Normalize", -1).length - 1, r.glsl());
+    // Without T2O the frame may be skewed: no constant, the normal is interpolated.
+    for (Set<String> unitary : List.of(Set.of("O2W", "W2E"), Set.<String>of())) {
+      WeaveResult skewed = weave("frame.tree", MESH_NORMAL_LAMBERT, unitary);
+      assertTrue(!skewed.glsl().contains("vec3(0.0, 0.0, 1.0)"), skewed.glsl());
+      assertTrue(
+          skewed.shaderInterface().variables().stream()
+              .anyMatch(v -> v.name().startsWith("meshNormal")),
+          skewed.glsl());
+    }
+  }
+
+  @Test
   void theChoiceIsTheCheapestOfEveryAssignmentWovenOneByOne() throws IOException {
     Map<String, String> trees = new LinkedHashMap<>();
     try (Stream<Path> files = Files.walk(Path.of("../examples/space-free"))) {
@@ -189,6 +220,7 @@ class SpaceInferenceTest {
     }
     trees.put("mixed.tree", MIXED);
     trees.put("fixed-and-free.tree", FIXED_AND_FREE);
+    trees.put("mesh-normal-lambert.tree", MESH_NORMAL_LAMBERT);
     int compared = 0;
     for (var tree : trees.entrySet()) {
       for (Set<String> unitary : DECLARATIONS) {

@@ -52,6 +52,8 @@ public final class SpaceInference {
   private final CostOrder order;
   private final Function<Global, SemanticType> readType;
   private final List<String> variants;
+  private final LocalFrame frame;
+  private final Map<Global, SemanticType> constantTypes = new HashMap<>();
 
   /**
    * Space inference over one library, with the searches and cost order of one weave.
@@ -79,6 +81,7 @@ public final class SpaceInference {
     this.order = order;
     this.readType = readType;
     this.variants = variants;
+    this.frame = new LocalFrame(library, spaces, variants);
   }
 
   /**
@@ -485,6 +488,11 @@ public final class SpaceInference {
    * vertex; the fragment stage reads it after interpolation and coerces (renormalizes) per pixel.
    */
   private Cost freeVaryingCost(Global g, SemanticType target, String space, boolean vertexNode) {
+    if (frame.isConstant(g, space)) {
+      // A basis vector of the frame: a constant, never interpolated or renormalized (2.4).
+      Frequency at = vertexNode ? Frequency.VERTEX : Frequency.PIXEL;
+      return pathCost(constantTypes.computeIfAbsent(g, LocalFrame::constantType), target, at);
+    }
     SemanticType written = writtenTypes.get(g, space, this::written);
     if (written == null || providerCost(g, space) == null) return null;
     if (vertexNode) return pathCost(written, target, Frequency.VERTEX);
@@ -497,6 +505,7 @@ public final class SpaceInference {
    * makes from the same attribute (coercion products are shared).
    */
   private Cost providerCost(Global g, String space) {
+    if (frame.isConstant(g, space)) return Cost.ZERO;
     return providerCosts.get(g, space, this::vertexCost);
   }
 

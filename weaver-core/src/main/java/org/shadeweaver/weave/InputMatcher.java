@@ -48,6 +48,7 @@ public final class InputMatcher {
   private final Map<String, Derivation> derivations = new LinkedHashMap<>();
   private final List<LinkDecision> linkDecisions = new ArrayList<>();
   private final boolean hoistUniforms;
+  private final org.shadeweaver.space.LocalFrame frame;
   private final boolean reportAmbiguity;
   private final Ambiguity ambiguity;
   private int nextId;
@@ -59,7 +60,9 @@ public final class InputMatcher {
       java.util.function.Function<Global, SemanticType> readType,
       boolean hoistUniforms,
       boolean reportAmbiguity,
+      org.shadeweaver.space.LocalFrame frame,
       Diagnostics diagnostics) {
+    this.frame = frame;
     this.reportAmbiguity = reportAmbiguity;
     this.ambiguity = new Ambiguity(library, diagnostics);
     this.hoistUniforms = hoistUniforms;
@@ -253,6 +256,7 @@ public final class InputMatcher {
         return none;
       }
     }
+    if (linkedFrameConstant(node, param, target, options, unreachable)) return none;
     if (param.defaultGlobal() != null) {
       Global g = instance(defaultGlobal(node, param), node.bindings());
       Value gv = globalValue(g, false);
@@ -287,6 +291,44 @@ public final class InputMatcher {
     }
     introduceUniform(node, param, target, unreachable);
     return none;
+  }
+
+  /**
+   * Links a param whose default is a basis vector of the tangent frame, in tangent space with the
+   * frame declared orthonormal, to that vector's constant coordinates ({@link
+   * org.shadeweaver.space.LocalFrame}): nothing is interpolated, transformed or renormalized, and a
+   * dot product with it folds to a component. True when it did.
+   */
+  private boolean linkedFrameConstant(
+      ProgramNode node,
+      Port param,
+      SemanticType target,
+      List<Choice> options,
+      List<LinkDecision.Candidate> unreachable) {
+    Global declared = defaultGlobal(node, param);
+    if (frame == null || declared == null || declared.kind() != GlobalKind.VARYING) return false;
+    String space = declared.type().bind(node.bindings()).code("basis");
+    if (!frame.isConstant(declared, space)) return false;
+    SemanticType type = org.shadeweaver.space.LocalFrame.constantType(declared);
+    String text = org.shadeweaver.space.LocalFrame.FRAME_NORMAL_IN_TANGENT_SPACE;
+    Value literal = globals.computeIfAbsent(text + " " + type, k -> Value.ofLiteral(text, type));
+    Choice c = candidates(literal, target, null, false, 0, 0);
+    if (c == null) return false;
+    decide(
+        node,
+        param,
+        target,
+        LinkSource.CONSTANT,
+        c,
+        options,
+        unreachable,
+        "'"
+            + declared.name()
+            + "' in tangent space is the frame's own normal, the constant "
+            + text
+            + " (T2O declared unitary; space-free paper, section 2.4)");
+    link(node, param, c, LinkSource.CONSTANT);
+    return true;
   }
 
   /**

@@ -16,6 +16,7 @@ import org.shadeweaver.source.Diagnostics;
  */
 public final class StageWeaver {
   private final AtomLibrary library;
+  private final org.shadeweaver.space.LocalFrame frame;
   private final CoercionSearch fragmentSearch;
   private final CoercionSearch vertexSearch;
 
@@ -25,9 +26,14 @@ public final class StageWeaver {
    * @param library the atoms
    * @param fragmentSearch the fragment stage's coercion search
    * @param vertexSearch the vertex stage's coercion search
+   * @param frame which space-free varyings are constants of the tangent frame
    */
   public StageWeaver(
-      AtomLibrary library, CoercionSearch fragmentSearch, CoercionSearch vertexSearch) {
+      AtomLibrary library,
+      CoercionSearch fragmentSearch,
+      CoercionSearch vertexSearch,
+      org.shadeweaver.space.LocalFrame frame) {
+    this.frame = frame;
     this.library = library;
     this.fragmentSearch = fragmentSearch;
     this.vertexSearch = vertexSearch;
@@ -56,6 +62,7 @@ public final class StageWeaver {
             spec.readType(),
             spec.hoistUniforms(),
             spec.stage() == Stage.FRAGMENT,
+            frame,
             diagnostics);
     InputMatcher.Matched matched = matcher.match(spec.arrows(), nodes, nodes.size() + 1);
     if (diagnostics.hasErrors()) return null;
