@@ -91,6 +91,52 @@ class RenderInputsTest {
   }
 
   @Test
+  void derivedUniformsAreComputedFromTheirInputsOnTheHost() throws Exception {
+    // An atom body's work on uniforms alone, moved out of the shader: the inputs need not be
+    // declared by it (lightColor is the scene's light, bound by its name and type).
+    ShaderInterface fs =
+        new ShaderInterface(
+            "vulkan",
+            "fragment",
+            List.of(
+                u("diffuseColor_lightColor", "VEC3_RGB", "vec3", 0),
+                u("shininess_host", "FLOAT", "float", 12),
+                u("lightPos_o", "VEC3_O_PNT", "vec3", 16)),
+            32,
+            java.util.Map.of(
+                "diffuseColor_lightColor", "diffuseColor * lightColor",
+                "shininess_host", "max(shininess, 1.0e-4)",
+                "lightPos_o", "PointWorldToObject(ExtendPoint(lightPos_w))"),
+            null,
+            java.util.Map.of(
+                "diffuseColor", "VEC3_RGB",
+                "lightColor", "VEC3_RGB",
+                "shininess", "FLOAT",
+                "lightPos_w", "VEC3_W_PNT"));
+    Scene s =
+        scene(
+            """
+        mesh sphere segments=8 rings=4
+        model translate=1,0,0
+        light position=2,3,4 color=0.5,0.25,1
+        uniform diffuseColor = 0.8,0.4,0.2
+        uniform shininess = 0
+        """);
+    RenderInputs in = RenderInputs.prepare(s, null, fs, work, d);
+    assertNotNull(in);
+    assertEquals(List.of(), d.list());
+    ByteBuffer block =
+        ByteBuffer.wrap(Files.readAllBytes(in.fragmentUniforms())).order(ByteOrder.LITTLE_ENDIAN);
+    assertEquals(0.4f, block.getFloat(0));
+    assertEquals(0.1f, block.getFloat(4));
+    assertEquals(0.2f, block.getFloat(8));
+    assertEquals(1.0e-4f, block.getFloat(12));
+    // A coercion path is bound by its type as before: the light in object space.
+    assertEquals(1f, block.getFloat(16));
+    assertEquals(3f, block.getFloat(20));
+  }
+
+  @Test
   void missingValuesGetDefaultsAndWarnings() throws Exception {
     ShaderInterface fs =
         new ShaderInterface(
