@@ -17,7 +17,10 @@ import org.shadeweaver.source.Position;
 /**
  * Writes a command's output files: all are checked first (a folder that exists and can be written,
  * no folder in the way), then each is written to a temporary file beside it and moved into place,
- * so a failure leaves neither a half-written file nor an old one destroyed.
+ * so a failure leaves neither a half-written file nor an old one destroyed. A symbolic link is
+ * written through (the file it names is replaced, the link kept), and what is not a file at all
+ * ({@code -o /dev/null}, {@code /dev/stdout}, a named pipe) is written to directly: moving a file
+ * onto it would replace the device with a file.
  */
 final class FileOutputs {
   private FileOutputs() {}
@@ -38,7 +41,12 @@ final class FileOutputs {
   private static void check(Path target, Diagnostics d) {
     Position at = new Position(target.toString(), 0, 0);
     Path parent = target.toAbsolutePath().getParent();
-    if (Files.isDirectory(target)) {
+    if (isDevice(target)) {
+      // A device or pipe, written to directly: only it must be writable.
+      if (!Files.isWritable(target)) {
+        d.error(DiagnosticCode.USAGE_CANNOT_WRITE, at, "cannot write: permission denied");
+      }
+    } else if (Files.isDirectory(target)) {
       d.error(DiagnosticCode.USAGE_CANNOT_WRITE, at, "cannot write: it is a folder");
     } else if (parent == null || !Files.isDirectory(parent)) {
       d.error(
@@ -53,14 +61,18 @@ final class FileOutputs {
   private static boolean writeOne(Path target, String text, Diagnostics d) {
     Path temp = null;
     try {
-      Path parent = target.toAbsolutePath().getParent();
-      temp = Files.createTempFile(parent, "." + target.getFileName(), ".tmp");
+      if (isDevice(target)) {
+        Files.writeString(target, text, StandardCharsets.UTF_8);
+        return true;
+      }
+      Path file = Files.isSymbolicLink(target) ? target.toRealPath() : target;
+      Path parent = file.toAbsolutePath().getParent();
+      temp = Files.createTempFile(parent, "." + file.getFileName(), ".tmp");
       Files.writeString(temp, text, StandardCharsets.UTF_8);
       try {
-        Files.move(
-            temp, target, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+        Files.move(temp, file, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
       } catch (AtomicMoveNotSupportedException e) {
-        Files.move(temp, target, StandardCopyOption.REPLACE_EXISTING);
+        Files.move(temp, file, StandardCopyOption.REPLACE_EXISTING);
       }
       return true;
     } catch (IOException e) {
@@ -83,6 +95,11 @@ final class FileOutputs {
         }
       }
     }
+  }
+
+  /** True when the path names something that exists and is neither a file nor a folder. */
+  static boolean isDevice(Path p) {
+    return Files.exists(p) && !Files.isRegularFile(p) && !Files.isDirectory(p);
   }
 
   /**

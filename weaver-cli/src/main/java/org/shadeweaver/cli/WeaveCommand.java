@@ -173,7 +173,8 @@ final class WeaveCommand implements Callable<Integer> {
             o.option() + " would overwrite the tree being woven");
       }
       for (Output before : outputs.subList(0, i)) {
-        if (FileOutputs.same(o.path(), before.path())) {
+        // Two outputs into one device (-o /dev/null --interface /dev/null) overwrite nothing.
+        if (FileOutputs.same(o.path(), before.path()) && !FileOutputs.isDevice(o.path())) {
           d.error(
               DiagnosticCode.USAGE_SAME_OUTPUT,
               new Position(o.path().toString(), 0, 0),

@@ -107,6 +107,21 @@ class CliSafetyTest {
   }
 
   @Test
+  void devicesAreWrittenToAndLinksWrittenThrough() throws IOException {
+    Path tree = write("in.tree", LAMBERT);
+    // Moving a temporary file onto /dev/null (as root) used to replace the device with a file.
+    Transcript t = run("weave", tree.toString(), "-o", "/dev/null", "--interface", "/dev/null");
+    assertEquals(0, t.exit(), t.stderr());
+    assertFalse(Files.isRegularFile(Path.of("/dev/null")), "/dev/null is still a device");
+    Path real = write("out/real.frag", "old");
+    Path link = Files.createSymbolicLink(dir.resolve("link.frag"), real);
+    t = run("weave", tree.toString(), "-o", link.toString());
+    assertEquals(0, t.exit(), t.stderr());
+    assertTrue(Files.isSymbolicLink(link), "the link is kept");
+    assertTrue(Files.readString(real).startsWith("#version"), "the file it names is written");
+  }
+
+  @Test
   void anUnknownVariantIsBadUsage() throws IOException {
     Transcript t = run("weave", write("in.tree", LAMBERT).toString(), "--variant", "unguarde");
     assertEquals(Main.USAGE, t.exit(), t.stderr());
