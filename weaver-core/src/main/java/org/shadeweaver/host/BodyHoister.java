@@ -148,16 +148,11 @@ public final class BodyHoister {
     Matcher m = CALL.matcher(code);
     while (m.find()) {
       String f = m.group(1);
-      if (NOT_CALLS.contains(f) || isBuiltIn(f)) continue;
+      if (NOT_CALLS.contains(f) || HostExpression.isKnownFunction(f)) continue;
       int close = closing(code, m.end() - 1);
       words(code.substring(m.end(), close), out);
     }
     return out;
-  }
-
-  private static boolean isBuiltIn(String f) {
-    HostExpression e = HostExpression.parse(f + "(x)");
-    return e != null && HostExpression.hostComputable(e.root(), Set.of("x"));
   }
 
   private static int closing(String code, int open) {

@@ -464,30 +464,16 @@ public record HostExpression(Node root, String text) {
       case "mod" -> zip(a.get(0), a.get(1), (x, y) -> x - y * Math.floor(x / y));
       case "step" -> zip(a.get(1), a.get(0), (x, e) -> x < e ? 0 : 1);
       case "clamp" -> zip(zip(a.get(0), a.get(1), Math::max), a.get(2), Math::min);
-      case "mix" -> {
-        double[] x = a.get(0);
-        double[] y = a.get(1);
-        double[] t = a.get(2);
-        double[] out = new double[x.length];
-        for (int i = 0; i < out.length; i++) {
-          double ti = t[t.length == 1 ? 0 : i];
-          out[i] = x[i] * (1 - ti) + y[i] * ti;
-        }
-        yield out;
-      }
-      case "smoothstep" -> {
-        double[] e0 = a.get(0);
-        double[] e1 = a.get(1);
-        double[] x = a.get(2);
-        double[] out = new double[x.length];
-        for (int i = 0; i < out.length; i++) {
-          double lo = e0[e0.length == 1 ? 0 : i];
-          double hi = e1[e1.length == 1 ? 0 : i];
-          double t = Math.min(Math.max((x[i] - lo) / (hi - lo), 0), 1);
-          out[i] = t * t * (3 - 2 * t);
-        }
-        yield out;
-      }
+      case "mix" -> zip(a.get(0), a.get(1), a.get(2), (x, y, t) -> x * (1 - t) + y * t);
+      case "smoothstep" ->
+          zip(
+              a.get(0),
+              a.get(1),
+              a.get(2),
+              (lo, hi, x) -> {
+                double t = Math.min(Math.max((x - lo) / (hi - lo), 0), 1);
+                return t * t * (3 - 2 * t);
+              });
       case "dot" -> new double[] {dot(a.get(0), a.get(1))};
       case "length" -> new double[] {Math.sqrt(dot(a.get(0), a.get(0)))};
       case "distance" -> {
@@ -537,6 +523,25 @@ public record HostExpression(Node root, String text) {
     return out;
   }
 
+  /**
+   * A function of three numbers, applied componentwise by {@link #zip(double[], double[], double[],
+   * Ternary)}.
+   */
+  private interface Ternary {
+    double apply(double x, double y, double z);
+  }
+
+  /** Componentwise over three operands, each scalar broadcast to the largest size. */
+  private static double[] zip(double[] x, double[] y, double[] z, Ternary f) {
+    int n = Math.max(x.length, Math.max(y.length, z.length));
+    double[] out = new double[n];
+    for (int i = 0; i < n; i++) {
+      out[i] =
+          f.apply(x[x.length == 1 ? 0 : i], y[y.length == 1 ? 0 : i], z[z.length == 1 ? 0 : i]);
+    }
+    return out;
+  }
+
   private static double[] swizzle(double[] v, String field) {
     double[] out = new double[field.length()];
     for (int i = 0; i < out.length; i++) out[i] = v[component(field.charAt(i))];
@@ -572,7 +577,14 @@ public record HostExpression(Node root, String text) {
     return f.equals("float") || f.equals("vec2") || f.equals("vec3") || f.equals("vec4");
   }
 
-  private static boolean isKnownFunction(String f) {
+  /**
+   * True for a function or constructor the host evaluates (every one is pure: it writes none of its
+   * arguments).
+   *
+   * @param f a function name
+   * @return whether {@link #evaluate} knows it
+   */
+  public static boolean isKnownFunction(String f) {
     return isConstructor(f)
         || UNARY_FUNCTIONS.contains(f)
         || GENERIC_FUNCTIONS.containsKey(f)

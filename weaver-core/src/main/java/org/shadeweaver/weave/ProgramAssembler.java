@@ -105,8 +105,9 @@ final class ProgramAssembler {
     // Fragment work only: the fragment stage runs per pixel, and a GL program shares one namespace
     // of uniforms between its stages, so the new names are kept clear of every global the
     // library declares, in either stage.
+    List<String> identifiers = identifiers(order, routines);
     if (spec.hoistUniforms() && spec.stage() == org.shadeweaver.atoms.Stage.FRAGMENT) {
-      Set<String> taken = new java.util.HashSet<>(identifiers(order, routines));
+      Set<String> taken = new java.util.HashSet<>(identifiers);
       for (ProgramNode n : order) taken.addAll(n.localNames().values());
       for (Atom a : library.atoms()) for (Global g : a.globals()) taken.add(g.name());
       HostWork.Moved moved = HostWork.move(nodes, reads, library.types(), taken);
@@ -123,7 +124,7 @@ final class ProgramAssembler {
         written(order),
         new ArrayList<>(routines),
         color,
-        identifiers(order, routines),
+        identifiers,
         decisions);
   }
 
