@@ -41,6 +41,21 @@ class NodeBindingTest {
       """;
 
   @Test
+  void aBoundNameThatIsNoGlslIdentifierIsRefused() {
+    // Found by HostileProperties: tree names may be any letters, a bound global is GLSL.
+    WeaveResult r =
+        WEAVER.weave(
+            WeaveRequest.of(
+                "t.tree",
+                "node l = LightVector\nnode d = Lambert(diffuseColor = dif\u00e9)\nl -> d\n"));
+    assertFalse(r.succeeded());
+    assertTrue(
+        r.diagnostics().stream()
+            .anyMatch(x -> x.code().code().equals("T021") && x.position().line() == 2),
+        r.diagnostics().toString());
+  }
+
+  @Test
   void theParserReadsNamesAndConstants() {
     Diagnostics d = new Diagnostics();
     ShadeTree tree =

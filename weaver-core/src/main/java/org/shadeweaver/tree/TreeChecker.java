@@ -429,7 +429,17 @@ public final class TreeChecker {
     if (b.name() != null) {
       String clash = library.nameClash(b.name());
       Global other = library.global(b.name());
-      if (clash != null) {
+      if (!b.name().matches("[A-Za-z_][A-Za-z0-9_]*")) {
+        // The tree's names may be any letters; this one becomes a GLSL identifier.
+        diagnostics.error(
+            DiagnosticCode.TREE_BAD_BINDING,
+            b.position(),
+            "'"
+                + b.name()
+                + "' cannot name a global of "
+                + where
+                + ": GLSL names are ASCII letters, digits and '_'");
+      } else if (clash != null) {
         diagnostics.error(
             DiagnosticCode.TREE_BAD_BINDING,
             b.position(),
