@@ -3,6 +3,8 @@ package org.shadeweaver;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
 import java.util.concurrent.ConcurrentHashMap;
 import org.shadeweaver.atoms.Atom;
 import org.shadeweaver.atoms.AtomLibrary;
@@ -253,8 +255,24 @@ public final class Weaver {
         cost,
         plan.runnerUp(),
         runnerUpCost,
-        inference.assumptions(plan, unplanned.spaceNodes()),
+        assumptions(inference, plan, unplanned, chosen, request.spaces()),
         plan.exact());
+  }
+
+  /**
+   * The unitary transforms the weave relies on: those joining the chosen metric spaces to eye
+   * space, and those the woven coercions of either stage use as unitary.
+   */
+  private static Set<String> assumptions(
+      SpaceInference inference,
+      SpaceInference.Plan plan,
+      StageSpec unplanned,
+      Woven chosen,
+      SpaceModel spaces) {
+    Set<String> out = new TreeSet<>(inference.assumptions(plan, unplanned.spaceNodes()));
+    out.addAll(spaces.assumptionsOf(chosen.fragment));
+    out.addAll(spaces.assumptionsOf(chosen.vertex));
+    return out;
   }
 
   /** Lays out a woven stage's interface, then writes its text as the layout says. */
@@ -290,7 +308,7 @@ public final class Weaver {
         List.of(request.order(), request.variants(), spaces, stage),
         k ->
             new CoercionSearch(
-                VertexStage.coercions(library, request.variants(), stage),
+                VertexStage.coercions(library, request.variants(), stage, spaces),
                 request.order(),
                 CostModel.declared(),
                 CoercionSearch.MAX_DEPTH,

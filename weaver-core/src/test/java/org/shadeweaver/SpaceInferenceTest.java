@@ -126,7 +126,8 @@ class SpaceInferenceTest {
     for (Set<String> unitary : List.of(Set.of("O2W", "W2E"), Set.of("W2E"))) {
       WeaveResult r = weave("r.tree", tree, unitary);
       assertEquals(Map.of("incoming", "W", "refr", "W"), r.spaces().spaces(), r.glsl());
-      assertEquals(Set.of("W2E"), r.spaces().assumptions());
+      // A rigid model also takes the mesh normal to world space by the model matrix itself.
+      assertEquals(unitary, r.spaces().assumptions());
       assertTrue(r.spaces().perVertex().contains("incoming"));
       assertTrue(!r.glsl().contains("coercion DirectionObjectToWorld"), r.glsl());
     }
@@ -179,6 +180,40 @@ class SpaceInferenceTest {
     String rigid = weave("t.tree", tree, Set.of("T2O", "O2W", "W2E")).glsl();
     assertTrue(general.contains("coercion NormalizeNormal"), general);
     assertTrue(rigid.contains("node 'd': tangent space (T)"), rigid);
+  }
+
+  @Test
+  void aUnitaryTransformTakesANormalByItsOwnMatrix() throws IOException {
+    // Space-free paper, 2.2: a normal goes by the inverse transpose, which for a unitary matrix is
+    // the matrix itself; so a rigid model needs no normal matrix (one uniform fewer to read).
+    String tree = Files.readString(Path.of("../examples/space-free/refraction/refraction.tree"));
+    for (Set<String> unitary : List.of(Set.of("O2W", "W2E"), Set.of("W2E"))) {
+      WeaveResult r =
+          new Weaver(STANDARD)
+              .weave(
+                  WeaveRequest.of("r.tree", tree)
+                      .withProfile(Profile.VULKAN)
+                      .withVertexStage(true)
+                      .withSpaces(new SpaceModel(unitary)));
+      assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
+      String vert = r.vertex().glsl();
+      boolean rigid = unitary.contains("O2W");
+      assertEquals(rigid, vert.contains("coercion NormalObjectToWorld@unitary"), vert);
+      assertEquals(!rigid, vert.contains("matNorO2W"), vert);
+      assertEquals(rigid, vert.contains("nor4_w = matO2W * nor4_o;"), vert);
+    }
+    // Only the weaver asks for the unitary form: a weave's own variant list cannot.
+    String asked =
+        new Weaver(STANDARD)
+            .weave(
+                WeaveRequest.of("r.tree", tree)
+                    .withProfile(Profile.VULKAN)
+                    .withVertexStage(true)
+                    .withVariants(List.of("unitary"))
+                    .withSpaces(new SpaceModel(Set.of("W2E"))))
+            .vertex()
+            .glsl();
+    assertTrue(asked.contains("matNorO2W") && !asked.contains("@unitary"), asked);
   }
 
   @Test

@@ -76,7 +76,9 @@ class SpaceFreeTable2RenderTest {
     assertEquals(Set.of("O2W", "W2E"), scene.unitaryCodes());
     WeaveResult declared = weave("refraction", SceneSpaces.declared(scene, null, d));
     assertEquals(Map.of("incoming", "W", "refr", "W"), declared.spaces().spaces());
-    assertEquals(Set.of("W2E"), declared.spaces().assumptions(), "only the view's rigidity used");
+    // The view's rigidity for the metric work in world space; the model's, as the expert's
+    // mat3(matO2W), for taking the normal to world space by the model matrix itself.
+    assertEquals(Set.of("O2W", "W2E"), declared.spaces().assumptions());
     // As the expert's: a world-space normal and incoming direction, the lookup untransformed.
     assertEquals(
         Set.of("VEC3_BND_W_NOR", "VEC3_NZ_BND_W_VEC"),

@@ -134,7 +134,7 @@ final class WeaveOptions {
       int at = a.name().lastIndexOf(AtomLibrary.VARIANT);
       if (at >= 0) known.add(a.name().substring(at + AtomLibrary.VARIANT.length()));
     }
-    known.remove(AtomLibrary.VERTEX_STAGE_VARIANT);
+    known.removeAll(AtomLibrary.WEAVER_VARIANTS);
     return known;
   }
 

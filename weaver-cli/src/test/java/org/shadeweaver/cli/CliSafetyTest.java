@@ -130,6 +130,19 @@ class CliSafetyTest {
   }
 
   @Test
+  void theWeaversOwnVariantsAreNoUserChoice() throws IOException {
+    // The unitary form of a normal's basis change is right only for a declared unitary transform
+    // (--unitary), and the vertex-stage forms only in the vertex stage: the weaver picks them.
+    for (String own : new String[] {"unitary", "vertex-stage"}) {
+      Transcript t = run("weave", write("in.tree", LAMBERT).toString(), "--variant", own);
+      assertEquals(Main.USAGE, t.exit(), t.stderr());
+      assertTrue(t.stderr().contains("error[U"), t.stderr());
+      assertTrue(
+          !t.stderr().contains(", " + own) && !t.stderr().contains("have " + own), t.stderr());
+    }
+  }
+
+  @Test
   void oneMalformedLineCannotFloodStderr() throws IOException {
     StringBuilder members = new StringBuilder();
     for (int i = 0; members.length() < 9_000; i++) members.append("ghost").append(i).append(' ');

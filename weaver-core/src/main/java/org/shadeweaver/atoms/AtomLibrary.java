@@ -46,6 +46,18 @@ public final class AtomLibrary {
    */
   public static final String VERTEX_STAGE_VARIANT = "vertex-stage";
 
+  /**
+   * The variant the weaver itself asks for of a basis change by a transform the application
+   * declared unitary (a normal by the matrix itself instead of its inverse transpose); not one a
+   * user chooses, since it is right only for a unitary transform.
+   */
+  public static final String UNITARY_VARIANT = "unitary";
+
+  /**
+   * The variants only the weaver asks for: {@link #VERTEX_STAGE_VARIANT}, {@link #UNITARY_VARIANT}.
+   */
+  public static final Set<String> WEAVER_VARIANTS = Set.of(VERTEX_STAGE_VARIANT, UNITARY_VARIANT);
+
   /** File extensions read as atom files in a folder. */
   public static final List<String> EXTENSIONS = List.of(".atom", ".glsl");
 

@@ -7,6 +7,9 @@ import java.util.List;
 import java.util.Set;
 import java.util.TreeSet;
 import org.shadeweaver.atoms.Atom;
+import org.shadeweaver.atoms.AtomLibrary;
+import org.shadeweaver.program.WovenNode;
+import org.shadeweaver.program.WovenProgram;
 import org.shadeweaver.types.SemanticType;
 
 /**
@@ -144,6 +147,30 @@ public record SpaceModel(Set<String> unitary) {
     String from = basis(coercion.params().get(0).type());
     String to = basis(coercion.returns().get(0).type());
     return from != null && to != null && !from.equals(to) && isUnitary(from, to);
+  }
+
+  /**
+   * The unitary transforms a woven stage's coercions rely on (for the header): each basis change by
+   * a declared unitary transform that keeps a unit vector unit (no renormalization after it) or
+   * takes a normal by the matrix itself (an {@link AtomLibrary#UNITARY_VARIANT} coercion).
+   *
+   * @param program a woven stage, or null
+   * @return transform codes such as {@code O2W}, sorted
+   */
+  public Set<String> assumptionsOf(WovenProgram program) {
+    Set<String> used = new TreeSet<>();
+    if (program == null) return used;
+    String unitaryForm = AtomLibrary.VARIANT + AtomLibrary.UNITARY_VARIANT;
+    for (WovenNode n : program.nodes()) {
+      WovenNode.Coercion c = n.coercion();
+      if (c == null) continue;
+      String from = basis(c.from());
+      String to = basis(c.to());
+      if (from == null || to == null || from.equals(to) || !isUnitary(from, to)) continue;
+      if (n.atomName().endsWith(unitaryForm) || "U".equals(c.to().code("length")))
+        used.add(canonical(from, to));
+    }
+    return used;
   }
 
   private static String basis(SemanticType t) {

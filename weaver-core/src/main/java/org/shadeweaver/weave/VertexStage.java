@@ -16,6 +16,7 @@ import org.shadeweaver.program.WovenProgram;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
+import org.shadeweaver.space.SpaceModel;
 import org.shadeweaver.tree.TreeNode;
 import org.shadeweaver.types.SemanticType;
 
@@ -132,20 +133,30 @@ public final class VertexStage {
   /**
    * The coercions a stage may use, with the given variants: none that reads a global its stage
    * lacks (attributes in the fragment stage, varyings in the vertex stage); in the vertex stage,
-   * each coercion's {@link #VARIANT} variant where it has one.
+   * each coercion's {@link #VARIANT} variant where it has one; and each basis change by a transform
+   * {@code spaces} declares unitary in its {@link AtomLibrary#UNITARY_VARIANT} variant where it has
+   * one (a normal by the matrix itself: the inverse transpose of a unitary matrix, so no normal
+   * matrix is read). The weaver asks for both; a weave's own variant list cannot.
    *
    * @param library the atoms
    * @param variants the variant names the weave asks for
    * @param stage the stage the coercions run in
+   * @param spaces which transforms the application declared unitary
    * @return the coercions, cost then name order
    */
-  public static List<Atom> coercions(AtomLibrary library, List<String> variants, Stage stage) {
+  public static List<Atom> coercions(
+      AtomLibrary library, List<String> variants, Stage stage, SpaceModel spaces) {
     List<String> asked = new ArrayList<>();
     if (stage == Stage.VERTEX) asked.add(VARIANT);
-    asked.addAll(variants);
+    for (String v : variants) {
+      if (!AtomLibrary.WEAVER_VARIANTS.contains(v)) asked.add(v);
+    }
     GlobalKind lacking = stage == Stage.VERTEX ? GlobalKind.VARYING : GlobalKind.ATTRIBUTE;
     List<Atom> out = new ArrayList<>();
     for (Atom c : library.coercions(asked)) {
+      if (spaces.keepsLength(c)) {
+        c = library.resolve(c.name(), List.of(AtomLibrary.UNITARY_VARIANT));
+      }
       if (c.globals().stream().noneMatch(g -> g.kind() == lacking)) out.add(c);
     }
     return out;

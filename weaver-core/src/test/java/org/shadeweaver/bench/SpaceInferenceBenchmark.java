@@ -88,7 +88,7 @@ public class SpaceInferenceBenchmark {
 
   private static CoercionSearch search(AtomLibrary library, SpaceModel spaces, Stage stage) {
     return new CoercionSearch(
-        VertexStage.coercions(library, List.of(), stage),
+        VertexStage.coercions(library, List.of(), stage, spaces),
         SearchOrder.PAPER,
         CostModel.declared(),
         CoercionSearch.MAX_DEPTH,
