@@ -124,6 +124,9 @@ public final class Identifiers {
   static void scan(String text, Visitor visitor) {
     int n = text.length();
     int i = 0;
+    // The last character of code before i, comments and whitespace aside: a '.' there makes the
+    // next identifier a member or swizzle (v.xy, v . xy), never one that ends a comment.
+    char lastCode = 0;
     while (i < n) {
       char c = text.charAt(i);
       if (c == '/' && i + 1 < n && text.charAt(i + 1) == '/') {
@@ -147,19 +150,16 @@ public final class Identifiers {
             break;
           }
         }
+        lastCode = text.charAt(i - 1);
       } else if (Character.isLetter(c) || c == '_') {
         int start = i;
         while (i < n && (Character.isLetterOrDigit(text.charAt(i)) || text.charAt(i) == '_')) i++;
-        if (!afterDot(text, start)) visitor.identifier(start, i);
+        if (lastCode != '.') visitor.identifier(start, i);
+        lastCode = text.charAt(i - 1);
       } else {
+        if (!Character.isWhitespace(c)) lastCode = c;
         i++;
       }
     }
-  }
-
-  private static boolean afterDot(String text, int start) {
-    int j = start - 1;
-    while (j >= 0 && Character.isWhitespace(text.charAt(j))) j--;
-    return j >= 0 && text.charAt(j) == '.';
   }
 }

@@ -26,4 +26,15 @@ class IdentifiersTest {
   void hexAndSuffixedNumbersAreNotIdentifiers() {
     assertEquals(List.of("a"), List.copyOf(Identifiers.in("a = 0x1Fu + 2.5f + .5e+2;")));
   }
+
+  @Test
+  void aCommentEndingInAFullStopMakesNoMemberOfTheNextLinesName() {
+    // Found by the random-tree property: a body line after "// ... (see 2b)." kept its output
+    // name un-renamed, which glslang rejected (and which would have read another variable had
+    // one of the old name existed). A '.' in a comment is no member access.
+    String body = "// set first (docs, 2b).\nx = 1.0;\n/* end. */ x = v.x;\ny = v.\n  x;";
+    assertEquals(
+        "// set first (docs, 2b).\nx_7 = 1.0;\n/* end. */ x_7 = v.x;\ny = v.\n  x;",
+        Identifiers.rename(body, Map.of("x", "x_7")));
+  }
 }
