@@ -119,10 +119,12 @@ vUnit_19 = dot(v_19, v_19) > 0.0 ? normalize(v_19) : v_19;
 const int layers = 32;
 // Texture shift per layer: the ray goes away from the eye as it goes down.
 vec2 layerShift = toEye_t.xy / max(toEye_t.z, 0.1) * bumpScale / float(layers);
+// The result is set before the loop state: lavapipe's compiler keeps the loop's values in this
+// order, and the other order executes 7 instructions a pixel more (docs/BENCHMARKS.md, 2b).
+occludedCoo = marchCoo;
 vec2 previousCoo = marchCoo;
 float previousGap = 0.0;
 bool hit = false;
-occludedCoo = marchCoo;
 for (int i = 0; i <= layers; i++) {
     vec2 sampleCoo = marchCoo - layerShift * float(i);
     // gap > 0: the ray is still above the height field at layer depth i / layers.
