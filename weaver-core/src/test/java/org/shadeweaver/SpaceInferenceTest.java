@@ -53,11 +53,22 @@ class SpaceInferenceTest {
       """;
 
   private static WeaveResult weave(String path, String tree, Set<String> unitary) {
+    return weave(path, tree, unitary, false);
+  }
+
+  /** Both stages woven, for the tests that read the vertex stage too. */
+  private static WeaveResult weaveBoth(String path, String tree, Set<String> unitary) {
+    return weave(path, tree, unitary, true);
+  }
+
+  private static WeaveResult weave(
+      String path, String tree, Set<String> unitary, boolean vertexStage) {
     WeaveResult r =
         new Weaver(STANDARD)
             .weave(
                 WeaveRequest.of(path, tree)
                     .withProfile(Profile.VULKAN)
+                    .withVertexStage(vertexStage)
                     .withSpaces(new SpaceModel(unitary)));
     assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
     return r;
@@ -98,14 +109,7 @@ class SpaceInferenceTest {
   void bumpMappingLightsInTangentSpaceWithLAndVTakenThereBeforeInterpolation() throws IOException {
     String tree =
         Files.readString(Path.of("../examples/space-free/bump-mapping/bump-mapping.tree"));
-    WeaveResult r =
-        new Weaver(STANDARD)
-            .weave(
-                WeaveRequest.of("b.tree", tree)
-                    .withProfile(Profile.VULKAN)
-                    .withVertexStage(true)
-                    .withSpaces(new SpaceModel(Set.of("T2O", "O2W", "W2E"))));
-    assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
+    WeaveResult r = weaveBoth("b.tree", tree, Set.of("T2O", "O2W", "W2E"));
     assertEquals("T", r.spaces().spaces().get("diffuse"));
     assertEquals("T", r.spaces().spaces().get("specular"));
     assertEquals("O", r.spaces().spaces().get("light"));
@@ -143,14 +147,7 @@ class SpaceInferenceTest {
   void parallaxMappingLightsInTangentSpaceAndNoTransformEntersTheMarch() throws IOException {
     String tree =
         Files.readString(Path.of("../examples/space-free/parallax-mapping/parallax-mapping.tree"));
-    WeaveResult all =
-        new Weaver(STANDARD)
-            .weave(
-                WeaveRequest.of("p.tree", tree)
-                    .withProfile(Profile.VULKAN)
-                    .withVertexStage(true)
-                    .withSpaces(new SpaceModel(Set.of("T2O", "O2W", "W2E"))));
-    assertTrue(all.succeeded(), () -> Fixtures.messages(all.diagnostics()));
+    WeaveResult all = weaveBoth("p.tree", tree, Set.of("T2O", "O2W", "W2E"));
     assertEquals(
         Map.of("view", "O", "light", "O", "diffuse", "T", "specular", "T"),
         all.spaces().spaces(),
@@ -188,14 +185,7 @@ class SpaceInferenceTest {
     // the matrix itself; so a rigid model needs no normal matrix (one uniform fewer to read).
     String tree = Files.readString(Path.of("../examples/space-free/refraction/refraction.tree"));
     for (Set<String> unitary : List.of(Set.of("O2W", "W2E"), Set.of("W2E"))) {
-      WeaveResult r =
-          new Weaver(STANDARD)
-              .weave(
-                  WeaveRequest.of("r.tree", tree)
-                      .withProfile(Profile.VULKAN)
-                      .withVertexStage(true)
-                      .withSpaces(new SpaceModel(unitary)));
-      assertTrue(r.succeeded(), () -> Fixtures.messages(r.diagnostics()));
+      WeaveResult r = weaveBoth("r.tree", tree, unitary);
       String vert = r.vertex().glsl();
       boolean rigid = unitary.contains("O2W");
       assertEquals(rigid, vert.contains("coercion NormalObjectToWorld@unitary"), vert);
