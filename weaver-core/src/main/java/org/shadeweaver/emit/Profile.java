@@ -58,6 +58,9 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
 
   private static final Set<String> RESERVED = loadReserved();
 
+  // Built once: every weave's name allocator asks for it.
+  private static final Set<String> RESERVED_WORDS = reservedWithOwnNames();
+
   private final String name;
   private final String versionLine;
   private final Map<String, String> builtinMacros;
@@ -183,14 +186,10 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
   /**
    * Names generated code must never take: keywords, built-ins, and this profile's own names.
    *
-   * @return the reserved names
+   * @return the reserved names, unmodifiable
    */
   public Set<String> reservedWords() {
-    Set<String> out = new HashSet<>(RESERVED);
-    out.add(OUTPUT_NAME);
-    out.add(FRAGMENT_BLOCK);
-    out.add(VERTEX_BLOCK);
-    return out;
+    return RESERVED_WORDS;
   }
 
   /** The built-ins the GLSL 3.30 and 4.50 targets spell differently from GLSL 1.10. */
@@ -208,6 +207,14 @@ public abstract sealed class Profile permits Glsl110Profile, Glsl330Profile {
         "textureLod",
         "texture2DProjLod",
         "textureProjLod");
+  }
+
+  private static Set<String> reservedWithOwnNames() {
+    Set<String> out = new HashSet<>(RESERVED);
+    out.add(OUTPUT_NAME);
+    out.add(FRAGMENT_BLOCK);
+    out.add(VERTEX_BLOCK);
+    return Set.copyOf(out);
   }
 
   private static Set<String> loadReserved() {

@@ -9,6 +9,7 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 
 /**
@@ -46,8 +47,8 @@ public final class SourceFile {
   public static SourceFile read(Path file, Diagnostics diagnostics) {
     String shown = file.toString();
     byte[] bytes;
-    try (InputStream in = Files.newInputStream(file)) {
-      bytes = in.readNBytes(Limits.MAX_FILE_BYTES + 1);
+    try {
+      bytes = readAtMost(file, Limits.MAX_FILE_BYTES + 1);
     } catch (IOException e) {
       diagnostics.error(
           DiagnosticCode.FILE_UNREADABLE,
@@ -56,6 +57,26 @@ public final class SourceFile {
       return null;
     }
     return fromBytes(shown, bytes, diagnostics);
+  }
+
+  // At most `limit` bytes, read into one array of the file's size when it is a regular file (the
+  // common case, and several times faster than the stream's growing buffers); a pipe, a file too
+  // large or one that grew since its size was taken goes on through the bounded stream.
+  private static byte[] readAtMost(Path file, int limit) throws IOException {
+    try (InputStream in = Files.newInputStream(file)) {
+      long size = Files.isRegularFile(file) ? Files.size(file) : -1;
+      if (size < 0 || size >= limit) return in.readNBytes(limit);
+      byte[] bytes = new byte[(int) size];
+      int read = in.readNBytes(bytes, 0, bytes.length);
+      if (read < bytes.length) return Arrays.copyOf(bytes, read);
+      int next = in.read();
+      if (next < 0) return bytes;
+      byte[] rest = in.readNBytes(limit - read - 1);
+      byte[] all = Arrays.copyOf(bytes, read + 1 + rest.length);
+      all[read] = (byte) next;
+      System.arraycopy(rest, 0, all, read + 1, rest.length);
+      return all;
+    }
   }
 
   /**

@@ -45,7 +45,8 @@ public class ExampleWeaveBenchmark {
     "parallax-mapping",
     "parallax-phong",
     "projective-shadow",
-    "refraction"
+    "refraction",
+    "two-lights"
   })
   public String example;
 
