@@ -1,6 +1,7 @@
 package org.shadeweaver.weave;
 
 import java.util.ArrayList;
+import java.util.IdentityHashMap;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
@@ -90,19 +91,25 @@ final class Ambiguity {
     Set<ProgramNode> read = new LinkedHashSet<>();
     for (Link l : n.links())
       if (l.value().root().producer() != null) read.add(l.value().root().producer());
+    // Per unpinned param, each parent's first fitting output: a node fed by many arrows (a sum of
+    // thousands of terms) looks each parent up instead of scanning every option for each.
+    List<Map<ProgramNode, Option>> firstOptions = new ArrayList<>();
+    List<Decision> unpinned = new ArrayList<>();
+    for (Decision d : decisions) {
+      if (d.pinned()) continue;
+      Map<ProgramNode, Option> first = new IdentityHashMap<>();
+      for (Option o : d.options()) first.putIfAbsent(o.parent(), o);
+      firstOptions.add(first);
+      unpinned.add(d);
+    }
     Set<ProgramNode> reported = new LinkedHashSet<>();
     for (Arrow a : arrows) {
       ProgramNode parent = byTreeId.get(a.from().node());
       if (parent == null || read.contains(parent) || !reported.add(parent)) continue;
       List<String> pins = new ArrayList<>();
-      for (Decision d : decisions) {
-        if (d.pinned()) continue;
-        for (Option o : d.options()) {
-          if (o.parent() == parent) {
-            pins.add(pin(o, n, d.param()));
-            break;
-          }
-        }
+      for (int i = 0; i < unpinned.size(); i++) {
+        Option o = firstOptions.get(i).get(parent);
+        if (o != null) pins.add(pin(o, n, unpinned.get(i).param()));
       }
       String suggestion =
           pins.isEmpty()

@@ -84,6 +84,12 @@ public record PerVertexSplit(
     List<StageSpec.StageNode> vertexNodes = new ArrayList<>();
     List<Arrow> vertexArrows = new ArrayList<>();
     Set<String> varyings = new LinkedHashSet<>();
+    // Indexed once: every moved node asks who reads it.
+    Map<String, StageSpec.StageNode> byId = new HashMap<>();
+    for (StageSpec.StageNode m : fragment.nodes()) byId.put(m.treeNode().id(), m);
+    Map<String, List<Arrow>> arrowsFrom = new HashMap<>();
+    for (Arrow a : fragment.arrows())
+      arrowsFrom.computeIfAbsent(a.from().node(), k -> new ArrayList<>()).add(a);
     for (StageSpec.StageNode n : fragment.nodes()) {
       if (!moved.contains(n.treeNode().id())) {
         fragmentNodes.add(n);
@@ -91,7 +97,7 @@ public record PerVertexSplit(
       }
       Set<String> spaces = conversions.getOrDefault(n.treeNode().id(), Set.of());
       Map<String, String> writes = new HashMap<>();
-      if (readInItsOwnSpace(n, spaces, fragment)) {
+      if (readInItsOwnSpace(spaces, arrowsFrom.getOrDefault(n.treeNode().id(), List.of()), byId)) {
         for (Port r : n.atom().returns()) writes.put(r.name(), varyingName(r, n, null));
       } else {
         // Every consumer takes a converted copy: the results stay locals of the vertex stage.
@@ -169,12 +175,9 @@ public record PerVertexSplit(
    * fixed-space node, or a space-free one in a space it is not converted to.
    */
   private static boolean readInItsOwnSpace(
-      StageSpec.StageNode n, Set<String> converted, StageSpec fragment) {
+      Set<String> converted, List<Arrow> out, Map<String, StageSpec.StageNode> byId) {
     if (converted.isEmpty()) return true;
-    Map<String, StageSpec.StageNode> byId = new HashMap<>();
-    for (StageSpec.StageNode m : fragment.nodes()) byId.put(m.treeNode().id(), m);
-    for (Arrow a : fragment.arrows()) {
-      if (!a.from().node().equals(n.treeNode().id())) continue;
+    for (Arrow a : out) {
       StageSpec.StageNode m = byId.get(a.to().node());
       if (m == null) return true;
       if (m.bindings().isEmpty()) {
