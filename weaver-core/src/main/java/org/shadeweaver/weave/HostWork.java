@@ -71,9 +71,11 @@ final class HostWork {
       WovenGlobal g = reads.get(in.value());
       if (in.producer() == 0 && !in.opaque() && isPlainUniform(g)) model.put(in.local(), g);
     }
-    Set<String> ids = Identifiers.in(n.body());
-    for (WovenGlobal g : reads.values()) {
-      if (isPlainUniform(g) && ids.contains(g.name())) model.putIfAbsent(g.name(), g);
+    // Looked up by the body's names, not by scanning every global the stage reads: a large tree
+    // reads thousands.
+    for (String id : Identifiers.in(n.body())) {
+      WovenGlobal g = reads.get(id);
+      if (isPlainUniform(g)) model.putIfAbsent(id, g);
     }
     if (model.isEmpty()) return n;
     Map<String, String> glsl = new HashMap<>();
