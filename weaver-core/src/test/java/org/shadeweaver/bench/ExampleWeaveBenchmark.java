@@ -28,7 +28,9 @@ import org.shadeweaver.emit.Profile;
  */
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
-@Warmup(iterations = 3, time = 1)
+// Ten warm-up seconds: on two cores the JIT is still compiling (and recompiling) the weave after
+// three, and later iterations run up to twice as fast as the first measured ones.
+@Warmup(iterations = 10, time = 1)
 @Measurement(iterations = 5, time = 1)
 // A fixed, pre-touched heap: otherwise heap growth makes later iterations fault in fresh pages.
 @Fork(

@@ -45,7 +45,9 @@ import org.shadeweaver.weave.VertexStage;
  */
 @BenchmarkMode(Mode.AverageTime)
 @OutputTimeUnit(TimeUnit.MILLISECONDS)
-@Warmup(iterations = 3, time = 1)
+// Ten warm-up seconds: on two cores the JIT is still compiling (and recompiling) the weave after
+// three, and later iterations run up to twice as fast as the first measured ones.
+@Warmup(iterations = 10, time = 1)
 @Measurement(iterations = 5, time = 1)
 @Fork(
     value = 1,
