@@ -9,7 +9,6 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
 
 /**
@@ -59,23 +58,21 @@ public final class SourceFile {
     return fromBytes(shown, bytes, diagnostics);
   }
 
-  // At most `limit` bytes, read into one array of the file's size when it is a regular file (the
-  // common case, and several times faster than the stream's growing buffers); a pipe, a file too
-  // large or one that grew since its size was taken goes on through the bounded stream.
+  // At most `limit` bytes. A regular file under the limit is read into one array of its size (the
+  // common case, several times faster than the stream's growing buffers); anything else (a pipe, a
+  // file too large, one whose size changed under us) is read again by the bounded stream.
   private static byte[] readAtMost(Path file, int limit) throws IOException {
+    if (Files.isRegularFile(file)) {
+      long size = Files.size(file);
+      if (size < limit) {
+        try (InputStream in = Files.newInputStream(file)) {
+          byte[] bytes = new byte[(int) size];
+          if (in.readNBytes(bytes, 0, bytes.length) == bytes.length && in.read() < 0) return bytes;
+        }
+      }
+    }
     try (InputStream in = Files.newInputStream(file)) {
-      long size = Files.isRegularFile(file) ? Files.size(file) : -1;
-      if (size < 0 || size >= limit) return in.readNBytes(limit);
-      byte[] bytes = new byte[(int) size];
-      int read = in.readNBytes(bytes, 0, bytes.length);
-      if (read < bytes.length) return Arrays.copyOf(bytes, read);
-      int next = in.read();
-      if (next < 0) return bytes;
-      byte[] rest = in.readNBytes(limit - read - 1);
-      byte[] all = Arrays.copyOf(bytes, read + 1 + rest.length);
-      all[read] = (byte) next;
-      System.arraycopy(rest, 0, all, read + 1, rest.length);
-      return all;
+      return in.readNBytes(limit);
     }
   }
 

@@ -93,24 +93,23 @@ final class Ambiguity {
       if (l.value().root().producer() != null) read.add(l.value().root().producer());
     // Per unpinned param, each parent's first fitting output: a node fed by many arrows (a sum of
     // thousands of terms) looks each parent up instead of scanning every option for each.
-    List<Map<ProgramNode, Option>> firstOptions = new ArrayList<>();
-    List<Decision> unpinned = new ArrayList<>();
+    Map<Port, Map<ProgramNode, Option>> firstOptions = new LinkedHashMap<>();
     for (Decision d : decisions) {
       if (d.pinned()) continue;
       Map<ProgramNode, Option> first = new IdentityHashMap<>();
       for (Option o : d.options()) first.putIfAbsent(o.parent(), o);
-      firstOptions.add(first);
-      unpinned.add(d);
+      firstOptions.put(d.param(), first);
     }
     Set<ProgramNode> reported = new LinkedHashSet<>();
     for (Arrow a : arrows) {
       ProgramNode parent = byTreeId.get(a.from().node());
       if (parent == null || read.contains(parent) || !reported.add(parent)) continue;
       List<String> pins = new ArrayList<>();
-      for (int i = 0; i < unpinned.size(); i++) {
-        Option o = firstOptions.get(i).get(parent);
-        if (o != null) pins.add(pin(o, n, unpinned.get(i).param()));
-      }
+      firstOptions.forEach(
+          (param, first) -> {
+            Option o = first.get(parent);
+            if (o != null) pins.add(pin(o, n, param));
+          });
       String suggestion =
           pins.isEmpty()
               ? "no param of " + n.label() + " takes its outputs; remove the arrow"
