@@ -106,7 +106,7 @@ nor3Tmp_10 = nor4Tmp_10.xyz;
     // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
     n = nor3Tmp_10;
     {
-nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
+nUnit = n / sqrt(max(dot(n, n), 1.17549435e-38));
     }
 
     // coercion ExtendDirection: VEC3_BND_O_VEC -> VEC4_BND_O_VEC (cost 1)
@@ -130,7 +130,7 @@ vec3Tmp_14 = vec4Tmp_14.xyz;
     // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = vec3Tmp_14;
     {
-vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
+vUnit = v / sqrt(max(dot(v, v), 1.17549435e-38));
     }
 
     // coercion ExtendDirection: VEC3_BND_O_VEC -> VEC4_BND_O_VEC (cost 1)
@@ -154,7 +154,7 @@ vec3Tmp_18 = vec4Tmp_18.xyz;
     // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v_19 = vec3Tmp_18;
     {
-vUnit_19 = dot(v_19, v_19) > 0.0 ? normalize(v_19) : v_19;
+vUnit_19 = v_19 / sqrt(max(dot(v_19, v_19), 1.17549435e-38));
     }
 
     // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
@@ -179,7 +179,7 @@ toLight_1 = lightPos - surfacePos;
     // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v_20 = toLight_1;
     {
-vUnit_20 = dot(v_20, v_20) > 0.0 ? normalize(v_20) : v_20;
+vUnit_20 = v_20 / sqrt(max(dot(v_20, v_20), 1.17549435e-38));
     }
 
     // Lambert, node 'diffuse.diffuse' [Lambertian diffuse]

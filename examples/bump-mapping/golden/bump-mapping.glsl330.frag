@@ -119,7 +119,8 @@ nor3Tmp_12 = nor4Tmp_12.xyz;
     n = nor3Tmp_12;
     {
 float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
-nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
+vec3 nScaled = n / max(nMax, 1.17549435e-38);
+nUnit = nScaled / sqrt(max(dot(nScaled, nScaled), 1.0));
     }
 
     // LightVector, node 'light' [Blinn-Phong]
@@ -138,7 +139,7 @@ toLight_2 = lightPos - surfacePos;
     // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_2;
     {
-vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
+vUnit = v / sqrt(max(dot(v, v), 1.17549435e-38));
     }
 
     // Lambert, node 'diffuse' [Blinn-Phong]

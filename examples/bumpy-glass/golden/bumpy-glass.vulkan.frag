@@ -114,7 +114,7 @@ vUnit = normalize(v);
     // coercion NormalizeBoundedDirection: VEC3_BND_T_VEC -> VEC3_U_T_VEC (cost 4)
     v_19 = vVew_t;
     {
-vUnit_19 = dot(v_19, v_19) > 0.0 ? normalize(v_19) : v_19;
+vUnit_19 = v_19 / sqrt(max(dot(v_19, v_19), 1.17549435e-38));
     }
 
     // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
@@ -164,7 +164,8 @@ nor3Tmp_17 = nor4Tmp_17.xyz;
     n = nor3Tmp_17;
     {
 float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
-nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
+vec3 nScaled = n / max(nMax, 1.17549435e-38);
+nUnit = nScaled / sqrt(max(dot(nScaled, nScaled), 1.0));
     }
 
     // Reflect, node 'reflection.refl' [Reflection]

@@ -70,7 +70,7 @@ nor3Tmp_8 = nor4Tmp_8.xyz;
     // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
     n = nor3Tmp_8;
     {
-nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
+nUnit = n / sqrt(max(dot(n, n), 1.17549435e-38));
     }
 
     // LightVector, node 'light' [Lambertian diffuse]
@@ -89,7 +89,7 @@ toLight_1 = lightPos - surfacePos;
     // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_1;
     {
-vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
+vUnit = v / sqrt(max(dot(v, v), 1.17549435e-38));
     }
 
     // Lambert, node 'diffuse' [Lambertian diffuse]

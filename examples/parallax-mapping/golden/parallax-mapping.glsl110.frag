@@ -96,7 +96,7 @@ vUnit_17 = normalize(v_17);
     // coercion NormalizeBoundedDirection: VEC3_BND_T_VEC -> VEC3_U_T_VEC (cost 4)
     v_19 = vVew_t;
     {
-vUnit_19 = dot(v_19, v_19) > 0.0 ? normalize(v_19) : v_19;
+vUnit_19 = v_19 / sqrt(max(dot(v_19, v_19), 1.17549435e-38));
     }
 
     // ParallaxOcclusion, node 'parallax' [Parallax occlusion mapping]
@@ -170,7 +170,8 @@ nor3Tmp_14 = nor4Tmp_14.xyz;
     n = nor3Tmp_14;
     {
 float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
-nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
+vec3 nScaled = n / max(nMax, 1.17549435e-38);
+nUnit = nScaled / sqrt(max(dot(nScaled, nScaled), 1.0));
     }
 
     // TextureMap, node 'texture' [Parallax occlusion mapping]
@@ -204,7 +205,7 @@ toLight_4 = lightPos - surfacePos;
     // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_4;
     {
-vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
+vUnit = v / sqrt(max(dot(v, v), 1.17549435e-38));
     }
 
     // Lambert, node 'diffuse' [Blinn-Phong]

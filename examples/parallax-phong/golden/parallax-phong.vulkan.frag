@@ -109,7 +109,7 @@ vUnit_19 = normalize(v_19);
     // coercion NormalizeBoundedDirection: VEC3_BND_T_VEC -> VEC3_U_T_VEC (cost 4)
     v_21 = vVew_t;
     {
-vUnit_21 = dot(v_21, v_21) > 0.0 ? normalize(v_21) : v_21;
+vUnit_21 = v_21 / sqrt(max(dot(v_21, v_21), 1.17549435e-38));
     }
 
     // ParallaxHeight, node 'parallax.parallax' [Parallax mapping]
@@ -159,7 +159,8 @@ nor3Tmp_16 = nor4Tmp_16.xyz;
     n = nor3Tmp_16;
     {
 float nMax = max(max(abs(n.x), abs(n.y)), abs(n.z));
-nUnit = nMax > 0.0 ? normalize(n / nMax) : n;
+vec3 nScaled = n / max(nMax, 1.17549435e-38);
+nUnit = nScaled / sqrt(max(dot(nScaled, nScaled), 1.0));
     }
 
     // TextureMap, node 'texture.texture' [Texture mapping]
@@ -203,7 +204,7 @@ toLight_5 = lightPos - surfacePos;
     // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_5;
     {
-vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
+vUnit = v / sqrt(max(dot(v, v), 1.17549435e-38));
     }
 
     // Lambert, node 'phong.diffuse' [Phong illumination]

@@ -110,7 +110,7 @@ nor3Tmp_17 = nor4Tmp_17.xyz;
     // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
     n = nor3Tmp_17;
     {
-nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
+nUnit = n / sqrt(max(dot(n, n), 1.17549435e-38));
     }
 
     // coercion NormalizeNonzeroDirection: VEC3_NZ_BND_W_VEC -> VEC3_U_W_VEC (cost 3)
@@ -135,7 +135,7 @@ toLight_1 = lightPos - surfacePos;
     // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_1;
     {
-vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
+vUnit = v / sqrt(max(dot(v, v), 1.17549435e-38));
     }
 
     // Lambert, node 'phong.diffuse' [Phong illumination]

@@ -81,7 +81,7 @@ nor3Tmp_8 = nor4Tmp_8.xyz;
     // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
     n = nor3Tmp_8;
     {
-nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
+nUnit = n / sqrt(max(dot(n, n), 1.17549435e-38));
     }
 
     // SurfaceNormal, node 'normal' [Refraction]

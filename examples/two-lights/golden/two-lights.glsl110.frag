@@ -82,7 +82,7 @@ nor3Tmp_12 = nor4Tmp_12.xyz;
     // coercion NormalizeBoundedNormal: VEC3_BND_W_NOR -> VEC3_U_W_NOR (cost 4)
     n = nor3Tmp_12;
     {
-nUnit = dot(n, n) > 0.0 ? normalize(n) : n;
+nUnit = n / sqrt(max(dot(n, n), 1.17549435e-38));
     }
 
     // LightVector, node 'key' [Key light]
@@ -101,7 +101,7 @@ toLight_1 = lightPos_1 - surfacePos_1;
     // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v_15 = toLight_1;
     {
-vUnit_15 = dot(v_15, v_15) > 0.0 ? normalize(v_15) : v_15;
+vUnit_15 = v_15 / sqrt(max(dot(v_15, v_15), 1.17549435e-38));
     }
 
     // Lambert, node 'keyDiff' [Key light]
@@ -143,7 +143,7 @@ toLight_4 = lightPos_4 - surfacePos_4;
     // coercion NormalizeBoundedDirection: VEC3_BND_W_VEC -> VEC3_U_W_VEC (cost 4)
     v = toLight_4;
     {
-vUnit = dot(v, v) > 0.0 ? normalize(v) : v;
+vUnit = v / sqrt(max(dot(v, v), 1.17549435e-38));
     }
 
     // Lambert, node 'fillDiff' [Fill light]

@@ -32,8 +32,8 @@ final class Cases {
             .normalization(
                 PRESCALED_BUMP
                     + ": the zero frames and the 1e-20 tangent of "
-                    + "this case are why (the zero-safe guard would leave the normal 1e-20 long, not unit: its "
-                    + "squared length underflows to 0)"));
+                    + "this case are why (the zero-safe guard would make the normal 0.11 long, not unit: its "
+                    + "squared length underflows to 0 and is clamped to FLT_MIN)"));
     c.add(parallaxHeight().normalization(ZERO_SAFE_VIEW_T));
     c.add(parallaxOcclusion().normalization(ZERO_SAFE_VIEW_T));
     c.add(blinnPeak().normalization(ZERO_SAFE_NORMAL + "; " + ZERO_SAFE_LIGHT + "; " + PLAIN_VIEW));

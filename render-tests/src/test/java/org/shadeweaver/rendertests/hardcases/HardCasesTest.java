@@ -445,11 +445,12 @@ class HardCasesTest {
         normalization the weaver chooses by the input's type (`types.registry`: the magnitude facts
         NZ, nonzero, and BND, bounded), the cheapest whose precondition the type proves: plain
         `normalize` (NormalizeNonzeroDirection, NormalizeNonzeroNormal) for a vector known nonzero
-        and bounded, the zero-safe guard `dot(v, v) > 0 ? normalize(v) : v`
+        and bounded, the zero-safe guard `v / sqrt(max(dot(v, v), FLT_MIN))`
         (NormalizeBoundedDirection, NormalizeBoundedNormal) for one that may be zero but is not
         extreme, and the prescaled guard (NormalizeDirection, NormalizeNormal: divided by its
-        largest component first) where the type proves nothing, so that the squared length may
-        underflow or overflow. Each case's note names the normalizations of its chain and why.
+        largest component, at least FLT_MIN, first) where the type proves nothing, so that the
+        squared length may underflow or overflow. Both guards are branch-free: a zero vector
+        stays zero (zero over a positive length), never NaN. Each case's note names the normalizations of its chain and why.
         *Unguarded* is the naive or the paper's formula at the same inputs. Both are compared with
         the library's formula evaluated in double in Java at the same inputs.
         **abs** is the largest absolute error over the pixels whose channels are all finite,
@@ -557,6 +558,11 @@ class HardCasesTest {
       names the chain's normalizations. The guarded errors stayed as they were or fell (group 1,
       the light at the surface: 8.6e-8 to 7.9e-8; group 9, Ward: 0.021 to 0.013), with no
       non-finite pixel, and the chains' guard costs fell (the light at the surface: +19 SPIR-V
-      instructions to +9; Blinn-Phong's half vector: +71 to +34).
+      instructions to +9; Blinn-Phong's half vector: +71 to +34). Both guards then became
+      branch-free: the zero-safe guard `dot(v, v) > 0 ? normalize(v) : v` became
+      `v / sqrt(max(dot(v, v), FLT_MIN))`, and the prescaled guard's select on the largest
+      component became a division by max(largest component, FLT_MIN) with the scaled squared
+      length clamped at 1. Every error above stayed the same, and the guard costs fell again (the
+      light at the surface: +9 to +6; Blinn-Phong's half vector: +34 to +28).
       """;
 }
