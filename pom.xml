@@ -67,11 +67,6 @@
         <version>${project.version}</version>
       </dependency>
       <dependency>
-        <groupId>info.picocli</groupId>
-        <artifactId>picocli</artifactId>
-        <version>${picocli.version}</version>
-      </dependency>
-      <dependency>
         <groupId>org.eclipse.elk</groupId>
         <artifactId>org.eclipse.elk.core</artifactId>
         <version>${elk.version}</version>

@@ -10,7 +10,7 @@
   </parent>
   <artifactId>weaver-cli</artifactId>
   <name>Weaver command line</name>
-  <description>The weaver command (picocli), packaged as one runnable jar.</description>
+  <description>The weaver command (picocli, compiled from its sources jar), packaged as one runnable jar.</description>
 
   <dependencies>
     <dependency>
@@ -20,10 +20,6 @@
     <dependency>
       <groupId>org.shadeweaver</groupId>
       <artifactId>weaver-render</artifactId>
-    </dependency>
-    <dependency>
-      <groupId>info.picocli</groupId>
-      <artifactId>picocli</artifactId>
     </dependency>
     <dependency>
       <groupId>org.eclipse.elk</groupId>
@@ -60,6 +56,52 @@
 
   <build>
     <plugins>
+      <!-- picocli's jar is compiled for Java 5: the JVM verifies such classes with the old
+           type-inferring verifier and cannot keep them in the launcher's class-data archive
+           (weaver-cli/weaver). Its sources jar, the same release, is compiled here for Java 17
+           into this module's classes instead, and the runnable jar carries those: a cold
+           `weaver weave` of bumpy glass took 0.40 s against 0.47 s, the version alone 0.22 s
+           against 0.29 s (medians of ten interleaved runs each). -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-dependency-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>unpack-picocli-sources</id>
+            <phase>generate-sources</phase>
+            <goals><goal>unpack</goal></goals>
+            <configuration>
+              <artifactItems>
+                <artifactItem>
+                  <groupId>info.picocli</groupId>
+                  <artifactId>picocli</artifactId>
+                  <version>${picocli.version}</version>
+                  <classifier>sources</classifier>
+                  <outputDirectory>${project.build.directory}/picocli-sources</outputDirectory>
+                  <includes>picocli/**/*.java</includes>
+                </artifactItem>
+              </artifactItems>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-compiler-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>compile-picocli</id>
+            <phase>process-sources</phase>
+            <goals><goal>compile</goal></goals>
+            <configuration>
+              <compileSourceRoots>
+                <compileSourceRoot>${project.build.directory}/picocli-sources</compileSourceRoot>
+              </compileSourceRoots>
+              <compilerArgs combine.self="override"><arg>-nowarn</arg></compilerArgs>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-source-plugin</artifactId>
@@ -67,6 +109,16 @@
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-javadoc-plugin</artifactId>
+        <configuration>
+          <!-- javadoc resolves the command classes' picocli annotations from the jar. -->
+          <additionalDependencies>
+            <additionalDependency>
+              <groupId>info.picocli</groupId>
+              <artifactId>picocli</artifactId>
+              <version>${picocli.version}</version>
+            </additionalDependency>
+          </additionalDependencies>
+        </configuration>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
