@@ -52,6 +52,13 @@ public final class Main {
    */
   public static int run(String[] args, PrintStream out, PrintStream err) {
     CommandLine cli = new CommandLine(new WeaverCommand(out, err));
+    // picocli builds each command's model from its annotations by reflection, a noticeable part of
+    // a cold start, so a line that names a subcommand gets only that one; any other line (help,
+    // --version, a misspelt name) gets all of them, so help and errors still list every one.
+    Class<?> named = args.length > 0 ? WeaverCommand.SUBCOMMANDS.get(args[0]) : null;
+    for (Class<?> c : WeaverCommand.SUBCOMMANDS.values()) {
+      if (named == null || c == named) cli.addSubcommand(c);
+    }
     cli.setOut(new PrintWriter(out, true));
     cli.setErr(new PrintWriter(err, true));
     cli.setParameterExceptionHandler(
