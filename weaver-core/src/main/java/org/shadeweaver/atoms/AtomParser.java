@@ -26,6 +26,11 @@ final class AtomParser {
       Pattern.compile(
           "([A-Za-z_][A-Za-z0-9_]*)\\s*:\\s*([A-Za-z0-9_$]+)\\s*(?:=\\s*([A-Za-z_][A-Za-z0-9_]*))?\\s*(.*)");
   private static final Pattern NAME = Pattern.compile("[A-Za-z_][A-Za-z0-9_]*");
+  // Compiled once: String.split and Pattern.compile per directive were a visible part of loading
+  // the standard library in a cold JVM.
+  private static final Pattern SPACE = Pattern.compile("\\s+");
+  private static final Pattern NAME_LIST_SEPARATOR = Pattern.compile("[\\s,]+");
+  private static final Pattern COST = Pattern.compile("cost\\s*=\\s*(\\d{1,6})");
 
   private final TypeRegistry types;
   private final Diagnostics diagnostics;
@@ -68,7 +73,7 @@ final class AtomParser {
               + 1
               + (line.substring(start).length() - line.substring(start).stripLeading().length());
       Position at = file.at(n, column);
-      String word = directive.split("\\s+", 2)[0];
+      String word = SPACE.split(directive, 2)[0];
       String rest = directive.substring(word.length()).trim();
       switch (word) {
         case "START", "STARTROUTINE", "STARTSTRUCT" -> {
@@ -273,7 +278,7 @@ final class AtomParser {
           globals.add(new Global(port.name(), kind, port.type(), port.doc(), port.position()));
         }
         case "@routine", "@struct" -> {
-          for (String n : rest.split("[\\s,]+")) {
+          for (String n : NAME_LIST_SEPARATOR.split(rest)) {
             if (!NAME.matcher(n).matches()) {
               error(
                   DiagnosticCode.ATOM_BAD_DECLARATION, at, word + " needs a name, not '" + n + "'");
@@ -295,7 +300,7 @@ final class AtomParser {
           }
         }
         case "@coercion" -> {
-          Matcher m = Pattern.compile("cost\\s*=\\s*(\\d{1,6})").matcher(rest);
+          Matcher m = COST.matcher(rest);
           if (!m.matches()) {
             error(
                 DiagnosticCode.ATOM_BAD_COERCION,
@@ -307,7 +312,7 @@ final class AtomParser {
           costPosition = at;
         }
         case "@resets" -> {
-          for (String axis : rest.split("[\\s,]+")) if (!axis.isEmpty()) resets.add(axis);
+          for (String axis : NAME_LIST_SEPARATOR.split(rest)) if (!axis.isEmpty()) resets.add(axis);
           if (resetsPosition == null) resetsPosition = at;
         }
         case "@operation" -> {

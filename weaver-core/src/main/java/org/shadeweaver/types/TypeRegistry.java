@@ -5,6 +5,7 @@ import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.regex.Pattern;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
 import org.shadeweaver.source.Position;
@@ -23,6 +24,12 @@ import org.shadeweaver.source.SourceFile;
  * </pre>
  */
 public final class TypeRegistry {
+  // Compiled once, not per line or per type code (String.split and String.matches compile each
+  // time): loading the registry is part of every cold start.
+  private static final Pattern SPACE = Pattern.compile("\\s+");
+  private static final Pattern CODE = Pattern.compile("[A-Z][A-Z0-9]*");
+  private static final Pattern VARIABLE = Pattern.compile("\\$[A-Za-z][A-Za-z0-9]*");
+
   private final Map<String, List<Axis>> axesByFamily = new LinkedHashMap<>();
   private final Map<String, Kind> kinds = new LinkedHashMap<>();
   private final Map<String, String> aliases = new HashMap<>();
@@ -55,12 +62,12 @@ public final class TypeRegistry {
       } else if (line.startsWith("kind ")) {
         readKind(line.substring(5).trim(), at, diagnostics);
       } else if (line.startsWith("interpolation-drops ")) {
-        droppedByInterpolation.addAll(List.of(line.substring(20).trim().split("\\s+")));
+        droppedByInterpolation.addAll(List.of(SPACE.split(line.substring(20).trim())));
       } else {
         diagnostics.error(
             DiagnosticCode.TYPE_REGISTRY_SYNTAX,
             at,
-            "expected 'axis' or 'kind', found '" + line.split("\\s+")[0] + "'");
+            "expected 'axis' or 'kind', found '" + SPACE.split(line)[0] + "'");
       }
     }
     parsed.clear();
@@ -85,8 +92,8 @@ public final class TypeRegistry {
           DiagnosticCode.TYPE_REGISTRY_SYNTAX, at, "an axis line needs ': FAMILY' after its codes");
       return;
     }
-    String[] head = spec.substring(0, colon).trim().split("\\s+");
-    String[] families = spec.substring(colon + 1).trim().split("\\s+");
+    String[] head = SPACE.split(spec.substring(0, colon).trim());
+    String[] families = SPACE.split(spec.substring(colon + 1).trim());
     if (head.length < 2 || families[0].isEmpty()) {
       diagnostics.error(
           DiagnosticCode.TYPE_REGISTRY_SYNTAX,
@@ -106,7 +113,7 @@ public final class TypeRegistry {
           return;
         }
         for (String a : base) for (String b : base) if (!a.equals(b)) codes.add(a + "2" + b);
-      } else if (code.matches("[A-Z][A-Z0-9]*")) {
+      } else if (CODE.matcher(code).matches()) {
         codes.add(code);
       } else {
         diagnostics.error(
@@ -148,7 +155,7 @@ public final class TypeRegistry {
   }
 
   private void readKind(String spec, Position at, Diagnostics diagnostics) {
-    String[] words = spec.split("\\s+");
+    String[] words = SPACE.split(spec);
     if (words.length < 2) {
       diagnostics.error(
           DiagnosticCode.TYPE_REGISTRY_SYNTAX,
@@ -317,7 +324,7 @@ public final class TypeRegistry {
       int axis;
       if (code.startsWith("$")) {
         axis = variableAxis(axes);
-        if (axis < 0 || !code.matches("\\$[A-Za-z][A-Za-z0-9]*")) {
+        if (axis < 0 || !VARIABLE.matcher(code).matches()) {
           d.error(
               DiagnosticCode.TYPE_BAD_VARIABLE,
               here,
