@@ -450,9 +450,10 @@ class HardCasesTest {
         extreme, and the prescaled guard (NormalizeDirection, NormalizeNormal: divided by its
         largest component, at least FLT_MIN, first) where the type proves nothing, so that the
         squared length may underflow or overflow. Both guards are branch-free: a zero vector
-        stays zero (zero over a positive length), never NaN. Each case's note names the normalizations of its chain and why.
-        *Unguarded* is the naive or the paper's formula at the same inputs. Both are compared with
-        the library's formula evaluated in double in Java at the same inputs.
+        stays zero (zero over a positive length), never NaN. Each case's note names the
+        normalizations of its chain and why. *Unguarded* is the naive or the paper's formula at
+        the same inputs. Both are compared with the library's formula evaluated in double in Java
+        at the same inputs.
         **abs** is the largest absolute error over the pixels whose channels are all finite,
         **ULP** the largest error in units in the last place of the expected value rounded to float,
         with 1 as the floor (float ULPs above 1, multiples of 2^-23 below: for unit vectors and
