@@ -24,6 +24,7 @@ import org.shadeweaver.space.ProgramCost;
 import org.shadeweaver.space.SpaceChoice;
 import org.shadeweaver.space.SpaceInference;
 import org.shadeweaver.space.SpaceModel;
+import org.shadeweaver.space.SpaceNode;
 import org.shadeweaver.tree.ShadeTree;
 import org.shadeweaver.tree.TreeChecker;
 import org.shadeweaver.tree.TreeNode;
@@ -148,12 +149,15 @@ public final class Weaver {
             request.costOrder(),
             unplanned.readType(),
             request.variants());
-    SpaceInference.Plan plan = inference.plan(unplanned.spaceNodes(), unplanned.arrows());
+    // One list for every call below: space inference indexes the stage once per list it is given.
+    List<SpaceNode> spaceNodes = unplanned.spaceNodes();
+    SpaceInference.Plan plan = inference.plan(spaceNodes, unplanned.arrows());
     if (forcedSpaces != null) plan = plan.withSpaces(forcedSpaces);
     Woven chosen =
-        weaveStages(stages, inference, unplanned, plan.spaces(), plan, request, diagnostics);
+        weaveStages(
+            stages, inference, unplanned, spaceNodes, plan.spaces(), plan, request, diagnostics);
     if (chosen == null) return failed(diagnostics);
-    SpaceChoice choice = choice(stages, unplanned, plan, chosen, inference, request);
+    SpaceChoice choice = choice(stages, unplanned, spaceNodes, plan, chosen, inference, request);
 
     WeaveResult.Stage fragmentStage = write(chosen.fragment, request.profile(), Map.of(), choice);
     if (!request.vertexStage())
@@ -192,20 +196,20 @@ public final class Weaver {
       StageWeaver stages,
       SpaceInference inference,
       StageSpec unplanned,
+      List<SpaceNode> spaceNodes,
       Map<String, String> spaces,
       SpaceInference.Plan plan,
       WeaveRequest request,
       Diagnostics diagnostics) {
     StageSpec bound =
         unplanned
-            .withBindings(plan.bindings(unplanned.spaceNodes(), spaces))
+            .withBindings(plan.bindings(spaceNodes, spaces))
             .withHoistedUniforms(!spaces.isEmpty());
     PerVertexSplit split =
         PerVertexSplit.of(
             bound,
             plan.perVertex(),
-            inference.conversions(
-                unplanned.spaceNodes(), unplanned.arrows(), spaces, plan.perVertex()),
+            inference.conversions(spaceNodes, unplanned.arrows(), spaces, plan.perVertex()),
             library,
             request.variants());
     int size = unplanned.nodes().size();
@@ -229,6 +233,7 @@ public final class Weaver {
   private SpaceChoice choice(
       StageWeaver stages,
       StageSpec unplanned,
+      List<SpaceNode> spaceNodes,
       SpaceInference.Plan plan,
       Woven chosen,
       SpaceInference inference,
@@ -242,6 +247,7 @@ public final class Weaver {
               stages,
               inference,
               unplanned,
+              spaceNodes,
               plan.runnerUp(),
               plan,
               request.withVertexStage(false),
@@ -255,7 +261,7 @@ public final class Weaver {
         cost,
         plan.runnerUp(),
         runnerUpCost,
-        assumptions(inference, plan, unplanned, chosen, request.spaces()),
+        assumptions(inference, plan, spaceNodes, chosen, request.spaces()),
         plan.exact());
   }
 
@@ -266,10 +272,10 @@ public final class Weaver {
   private static Set<String> assumptions(
       SpaceInference inference,
       SpaceInference.Plan plan,
-      StageSpec unplanned,
+      List<SpaceNode> spaceNodes,
       Woven chosen,
       SpaceModel spaces) {
-    Set<String> out = new TreeSet<>(inference.assumptions(plan, unplanned.spaceNodes()));
+    Set<String> out = new TreeSet<>(inference.assumptions(plan, spaceNodes));
     out.addAll(spaces.assumptionsOf(chosen.fragment));
     out.addAll(spaces.assumptionsOf(chosen.vertex));
     return out;

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;
+import java.util.function.Supplier;
 
 /**
  * Collects diagnostics across phases instead of throwing, so a user sees every problem in one run.
@@ -84,14 +85,30 @@ public final class Diagnostics {
    * @param message what is wrong, in words
    */
   public void add(Severity severity, DiagnosticCode code, Position position, String message) {
-    if (strict && severity == Severity.WARNING && code.isAmbiguity()) {
-      severity = Severity.ERROR;
-      message += " (an error under --strict)";
-    }
+    add(severity, code, position, () -> message);
+  }
+
+  /**
+   * Reports a warning whose message is built only when it is kept: a phase that may warn once per
+   * arrow of a large tree (tens of thousands) does not build the messages past the limit.
+   *
+   * @param code the stable code
+   * @param position where the problem is
+   * @param message makes what is wrong, in words
+   */
+  public void warning(DiagnosticCode code, Position position, Supplier<String> message) {
+    add(Severity.WARNING, code, position, message);
+  }
+
+  private void add(
+      Severity severity, DiagnosticCode code, Position position, Supplier<String> message) {
+    boolean madeError = strict && severity == Severity.WARNING && code.isAmbiguity();
+    if (madeError) severity = Severity.ERROR;
     if (full(severity, position)) return;
     SourceFile file = sources.get(position.path());
     String line = file == null ? "" : file.line(position.line());
-    list.add(new Diagnostic(severity, code, position, message, line));
+    String text = madeError ? message.get() + " (an error under --strict)" : message.get();
+    list.add(new Diagnostic(severity, code, position, text, line));
   }
 
   /**

@@ -166,14 +166,14 @@ public final class SpaceInference {
    * @return the spaces chosen, their cost and the runner-up's
    */
   public Plan plan(List<SpaceNode> spaceNodes, List<Arrow> allArrows) {
-    List<StageSpec.StageNode> nodes = stageNodes(spaceNodes);
-    Arrows arrows = new Arrows(allArrows);
+    Graph graph = graph(spaceNodes, allArrows);
+    List<StageSpec.StageNode> nodes = graph.nodes();
+    Arrows arrows = graph.arrows();
+    Map<String, StageSpec.StageNode> byId = graph.byId();
     Map<String, Integer> variable = new LinkedHashMap<>();
     List<List<String>> domains = new ArrayList<>();
-    Map<String, StageSpec.StageNode> byId = new HashMap<>();
     for (StageSpec.StageNode n : nodes) {
-      byId.put(n.treeNode().id(), n);
-      if (variables(n.atom()).isEmpty()) continue;
+      if (variablesOf(n.atom()).isEmpty()) continue;
       variable.put(n.treeNode().id(), domains.size());
       domains.add(domain(n.atom()));
     }
@@ -235,6 +235,37 @@ public final class SpaceInference {
     Map<String, String> out = new LinkedHashMap<>();
     variable.forEach((id, x) -> out.put(id, domains.get(x).get(values[x])));
     return out;
+  }
+
+  /** Each atom's type variables, as {@link #variables} finds them. */
+  private final Map<Atom, Set<String>> variablesOf = new java.util.IdentityHashMap<>();
+
+  private Set<String> variablesOf(Atom atom) {
+    return variablesOf.computeIfAbsent(atom, SpaceInference::variables);
+  }
+
+  /**
+   * The stage's nodes and arrows indexed, for the lists given: plan and conversions get the same
+   * lists from one weave, and a large tree's index is worth building once.
+   */
+  private record Graph(
+      List<SpaceNode> spaceNodes,
+      List<Arrow> allArrows,
+      List<StageSpec.StageNode> nodes,
+      Map<String, StageSpec.StageNode> byId,
+      Arrows arrows) {}
+
+  private Graph graph;
+
+  private Graph graph(List<SpaceNode> spaceNodes, List<Arrow> allArrows) {
+    if (graph != null && graph.spaceNodes() == spaceNodes && graph.allArrows() == allArrows) {
+      return graph;
+    }
+    List<StageSpec.StageNode> nodes = stageNodes(spaceNodes);
+    Map<String, StageSpec.StageNode> byId = new HashMap<>(2 * nodes.size()); // presized: no rehash
+    for (StageSpec.StageNode n : nodes) byId.put(n.treeNode().id(), n);
+    graph = new Graph(spaceNodes, allArrows, nodes, byId, new Arrows(allArrows));
+    return graph;
   }
 
   /** The type variables of an atom's ports, in declaration order. */
@@ -355,10 +386,12 @@ public final class SpaceInference {
 
   /** The arrows into and out of each node, indexed once. */
   private static final class Arrows {
-    private final Map<String, List<Arrow>> into = new HashMap<>();
-    private final Map<String, List<Arrow>> outOf = new HashMap<>();
+    private final Map<String, List<Arrow>> into;
+    private final Map<String, List<Arrow>> outOf;
 
     Arrows(List<Arrow> arrows) {
+      into = new HashMap<>(2 * arrows.size());
+      outOf = new HashMap<>(2 * arrows.size());
       for (Arrow a : arrows) {
         into.computeIfAbsent(a.to().node(), k -> new ArrayList<>()).add(a);
         outOf.computeIfAbsent(a.from().node(), k -> new ArrayList<>()).add(a);
@@ -445,10 +478,10 @@ public final class SpaceInference {
       List<Arrow> allArrows,
       Map<String, String> chosen,
       Set<String> perVertex) {
-    List<StageSpec.StageNode> nodes = stageNodes(spaceNodes);
-    Arrows arrows = new Arrows(allArrows);
-    Map<String, StageSpec.StageNode> byId = new HashMap<>();
-    for (StageSpec.StageNode n : nodes) byId.put(n.treeNode().id(), n);
+    Graph graph = graph(spaceNodes, allArrows);
+    List<StageSpec.StageNode> nodes = graph.nodes();
+    Arrows arrows = graph.arrows();
+    Map<String, StageSpec.StageNode> byId = graph.byId();
     Map<String, Set<String>> out = new LinkedHashMap<>();
     for (StageSpec.StageNode n : nodes) {
       String space = chosen.get(n.treeNode().id());

@@ -45,7 +45,7 @@ public final class TreeChecker {
     Position top = new Position(tree.path() == null ? "<tree>" : tree.path(), 1, 1);
     checkText(tree, top, diagnostics);
     if (!withinLimits(tree, top, diagnostics)) return null;
-    Map<String, TreeNode> byId = new HashMap<>();
+    Map<String, TreeNode> byId = new HashMap<>(2 * tree.nodes().size()); // presized: no rehash
     for (TreeNode n : tree.nodes()) {
       TreeNode before = byId.putIfAbsent(n.id(), n);
       if (before != null && before != n) {
@@ -225,35 +225,25 @@ public final class TreeChecker {
    * walked back from the first node declared in it; true when there is one.
    */
   private static boolean reportCycle(ShadeTree tree, Diagnostics diagnostics) {
-    List<TreeNode> nodes = tree.nodes();
-    Map<String, Integer> index = new HashMap<>();
-    for (int i = 0; i < nodes.size(); i++) index.putIfAbsent(nodes.get(i).id(), i);
-    List<List<Integer>> children = new ArrayList<>();
-    List<List<Integer>> parents = new ArrayList<>();
-    for (int i = 0; i < nodes.size(); i++) {
-      children.add(new ArrayList<>());
-      parents.add(new ArrayList<>());
-    }
-    int[] indegree = new int[nodes.size()];
-    for (Arrow a : tree.arrows()) {
-      Integer from = index.get(a.from().node());
-      Integer to = index.get(a.to().node());
-      if (from == null || to == null || from.equals(to)) continue;
-      children.get(from).add(to);
-      parents.get(to).add(from);
-      indegree[to]++;
-    }
-    List<Integer> ready = new ArrayList<>();
-    for (int i = 0; i < nodes.size(); i++) if (indegree[i] == 0) ready.add(i);
+    TreeGraph graph = TreeGraph.of(tree);
+    int size = graph.size();
+    int[] indegree = new int[size];
+    for (int i = 0; i < size; i++) indegree[i] = graph.parentCount(i);
+    int[] ready = new int[size];
+    int readyCount = 0;
+    for (int i = 0; i < size; i++) if (indegree[i] == 0) ready[readyCount++] = i;
     int sorted = 0;
-    while (!ready.isEmpty()) {
-      int n = ready.remove(ready.size() - 1);
+    while (readyCount > 0) {
+      int n = ready[--readyCount];
       sorted++;
-      for (int c : children.get(n)) if (--indegree[c] == 0) ready.add(c);
+      for (int k = 0; k < graph.childCount(n); k++) {
+        int c = graph.child(n, k);
+        if (--indegree[c] == 0) ready[readyCount++] = c;
+      }
     }
-    if (sorted == nodes.size()) return false;
+    if (sorted == size) return false;
     int start = -1;
-    for (int i = 0; i < nodes.size() && start < 0; i++) if (indegree[i] > 0) start = i;
+    for (int i = 0; i < size && start < 0; i++) if (indegree[i] > 0) start = i;
     List<Integer> path = new ArrayList<>();
     Map<Integer, Integer> seen = new HashMap<>();
     int n = start;
@@ -261,7 +251,8 @@ public final class TreeChecker {
       seen.put(n, path.size());
       path.add(n);
       int next = -1;
-      for (int p : parents.get(n)) {
+      for (int k = 0; k < graph.parentCount(n); k++) {
+        int p = graph.parent(n, k);
         if (indegree[p] > 0) {
           next = p;
           break;
@@ -280,15 +271,15 @@ public final class TreeChecker {
         text.append("... (").append(cycle.size() - 50).append(" more) -> ");
         break;
       }
-      text.append("'").append(nodes.get(c).id()).append("' -> ");
+      text.append("'").append(graph.node(c).id()).append("' -> ");
     }
-    text.append("'").append(nodes.get(cycle.get(0)).id()).append("'");
+    text.append("'").append(graph.node(cycle.get(0)).id()).append("'");
     Set<Integer> members = new HashSet<>(cycle);
-    Position at = nodes.get(start).position();
+    Position at = graph.node(start).position();
     for (Arrow a : tree.arrows()) {
-      Integer from = index.get(a.from().node());
-      Integer to = index.get(a.to().node());
-      if (from != null && to != null && members.contains(from) && members.contains(to)) {
+      int from = graph.index(a.from().node());
+      int to = graph.index(a.to().node());
+      if (members.contains(from) && members.contains(to)) {
         at = a.from().position();
         break;
       }

@@ -136,6 +136,15 @@ final class TreeLexer {
    * report again.
    */
   private int string(String line, int i, int n, Position at) {
+    // Most strings (atom names) hold no escape and no control character: take them as they are.
+    for (int j = i + 1; j < line.length(); j++) {
+      char d = line.charAt(j);
+      if (d == '"') {
+        pending.add(new Token(Kind.STRING, line.substring(i + 1, j), at));
+        return j + 1;
+      }
+      if (d == '\\' || CommentText.breaksComment(d)) break;
+    }
     StringBuilder text = new StringBuilder();
     int j = i + 1;
     int control = -1;

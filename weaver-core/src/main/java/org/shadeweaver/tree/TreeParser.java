@@ -513,9 +513,11 @@ public final class TreeParser {
     List<String> n = w.names();
     // The node is all the names, or all but the last, which is then its port.
     for (int k = n.size(); k >= Math.max(1, n.size() - 1); k--) {
-      String id = String.join(".", n.subList(0, k));
-      if (d.byId.containsKey(id)) {
-        return new Endpoint(id, k < n.size() ? n.get(k) : null, w.position());
+      String id = k == 1 ? n.get(0) : String.join(".", n.subList(0, k));
+      TreeNode node = d.byId.get(id);
+      if (node != null) {
+        // The declared id's own string: a large tree's endpoints then share one per node.
+        return new Endpoint(node.id(), k < n.size() ? n.get(k) : null, w.position());
       }
     }
     // Unknown: the checker reports the node; a last name stays the port.
@@ -638,6 +640,7 @@ public final class TreeParser {
    */
   private Written written(String what) {
     Token id = expect(Kind.IDENT, what);
+    if (peek().kind() != Kind.DOT) return new Written(List.of(id.text()), id.position());
     List<String> names = new ArrayList<>();
     names.add(id.text());
     while (peek().kind() == Kind.DOT) {

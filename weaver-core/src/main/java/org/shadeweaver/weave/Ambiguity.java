@@ -7,6 +7,7 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.function.Supplier;
 import org.shadeweaver.atoms.AtomLibrary;
 import org.shadeweaver.atoms.Global;
 import org.shadeweaver.atoms.GlobalKind;
@@ -42,7 +43,7 @@ final class Ambiguity {
       String defaultGlobal) {}
 
   /** An arrow into a node that reads none of its parent's outputs. */
-  record Unused(ProgramNode node, ProgramNode parent, Arrow arrow, String suggestion) {}
+  record Unused(ProgramNode node, ProgramNode parent, Arrow arrow, Supplier<String> suggestion) {}
 
   private final AtomLibrary library;
   private final Diagnostics diagnostics;
@@ -104,16 +105,19 @@ final class Ambiguity {
     for (Arrow a : arrows) {
       ProgramNode parent = byTreeId.get(a.from().node());
       if (parent == null || read.contains(parent) || !reported.add(parent)) continue;
-      List<String> pins = new ArrayList<>();
-      firstOptions.forEach(
-          (param, first) -> {
-            Option o = first.get(parent);
-            if (o != null) pins.add(pin(o, n, param));
-          });
-      String suggestion =
-          pins.isEmpty()
-              ? "no param of " + n.label() + " takes its outputs; remove the arrow"
-              : "if it should feed another param, pin the arrow: " + String.join(" or ", pins);
+      // Made only for a warning that is kept (a large tree can have tens of thousands).
+      Supplier<String> suggestion =
+          () -> {
+            List<String> pins = new ArrayList<>();
+            firstOptions.forEach(
+                (param, first) -> {
+                  Option o = first.get(parent);
+                  if (o != null) pins.add(pin(o, n, param));
+                });
+            return pins.isEmpty()
+                ? "no param of " + n.label() + " takes its outputs; remove the arrow"
+                : "if it should feed another param, pin the arrow: " + String.join(" or ", pins);
+          };
       unused.add(new Unused(n, parent, a, suggestion));
     }
   }
@@ -125,20 +129,21 @@ final class Ambiguity {
       diagnostics.warning(
           DiagnosticCode.WEAVE_UNUSED_PARENT,
           u.arrow().from().position(),
-          "the arrow '"
-              + u.arrow().from()
-              + " -> "
-              + u.arrow().to()
-              + "' feeds nothing: "
-              + u.node().label()
-              + " reads no output of '"
-              + id
-              + "'"
-              + (dead.contains(u.parent())
-                  ? ", so '" + id + "' is left out (not emitted, nor its uniforms)"
-                  : "")
-              + "; "
-              + u.suggestion());
+          () ->
+              "the arrow '"
+                  + u.arrow().from()
+                  + " -> "
+                  + u.arrow().to()
+                  + "' feeds nothing: "
+                  + u.node().label()
+                  + " reads no output of '"
+                  + id
+                  + "'"
+                  + (dead.contains(u.parent())
+                      ? ", so '" + id + "' is left out (not emitted, nor its uniforms)"
+                      : "")
+                  + "; "
+                  + u.suggestion().get());
     }
   }
 

@@ -1,16 +1,11 @@
 package org.shadeweaver.weave;
 
-import java.util.ArrayDeque;
 import java.util.ArrayList;
-import java.util.Deque;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
-import java.util.PriorityQueue;
 import org.shadeweaver.source.DiagnosticCode;
 import org.shadeweaver.source.Diagnostics;
-import org.shadeweaver.tree.Arrow;
 import org.shadeweaver.tree.ShadeTree;
+import org.shadeweaver.tree.TreeGraph;
 import org.shadeweaver.tree.TreeNode;
 
 /**
@@ -30,67 +25,98 @@ public final class TopologicalSorter {
    * @return the nodes in topological order
    */
   public static List<TreeNode> sort(ShadeTree tree, String outputId, Diagnostics diagnostics) {
-    List<TreeNode> nodes = tree.nodes();
-    Map<String, Integer> index = new HashMap<>();
-    for (int i = 0; i < nodes.size(); i++) index.put(nodes.get(i).id(), i);
-    List<List<Integer>> children = new ArrayList<>();
-    List<List<Integer>> parents = new ArrayList<>();
-    for (int i = 0; i < nodes.size(); i++) {
-      children.add(new ArrayList<>());
-      parents.add(new ArrayList<>());
+    TreeGraph graph = TreeGraph.of(tree);
+    int size = graph.size();
+    int[] indegree = new int[size];
+    IntHeap ready = new IntHeap(size);
+    for (int i = 0; i < size; i++) {
+      indegree[i] = graph.parentCount(i);
+      if (indegree[i] == 0) ready.add(i);
     }
-    int[] indegree = new int[nodes.size()];
-    for (Arrow a : tree.arrows()) {
-      Integer from = index.get(a.from().node());
-      Integer to = index.get(a.to().node());
-      if (from == null || to == null) continue;
-      children.get(from).add(to);
-      parents.get(to).add(from);
-      indegree[to]++;
-    }
-    PriorityQueue<Integer> ready = new PriorityQueue<>();
-    for (int i = 0; i < nodes.size(); i++) if (indegree[i] == 0) ready.add(i);
-    List<Integer> order = new ArrayList<>(nodes.size());
+    int[] order = new int[size];
+    int sortedCount = 0;
     while (!ready.isEmpty()) {
       int n = ready.poll();
-      order.add(n);
-      for (int c : children.get(n)) if (--indegree[c] == 0) ready.add(c);
+      order[sortedCount++] = n;
+      for (int k = 0; k < graph.childCount(n); k++) {
+        int c = graph.child(n, k);
+        if (--indegree[c] == 0) ready.add(c);
+      }
     }
-    if (order.size() < nodes.size()) {
+    if (sortedCount < size) {
       // TreeChecker.checkStructure reports every cycle, and weaving stops there.
       throw new IllegalStateException("a cycle reached the sort; the tree checker reports them");
     }
-    boolean[] needed = new boolean[nodes.size()];
-    Deque<Integer> work = new ArrayDeque<>();
-    int out = index.get(outputId);
+    boolean[] needed = new boolean[size];
+    int[] work = new int[size];
+    int out = graph.index(outputId);
     needed[out] = true;
-    work.add(out);
-    while (!work.isEmpty()) {
-      for (int p : parents.get(work.poll())) {
+    work[0] = out;
+    for (int head = 0, tail = 1; head < tail; head++) {
+      int n = work[head];
+      for (int k = 0; k < graph.parentCount(n); k++) {
+        int p = graph.parent(n, k);
         if (!needed[p]) {
           needed[p] = true;
-          work.add(p);
+          work[tail++] = p;
         }
       }
     }
-    List<TreeNode> sorted = new ArrayList<>();
+    List<TreeNode> sorted = new ArrayList<>(size);
     for (int n : order) {
+      if (n == out) continue; // the output comes last, even when a needed node follows it
       if (needed[n]) {
-        sorted.add(nodes.get(n));
+        sorted.add(graph.node(n));
       } else {
         diagnostics.warning(
             DiagnosticCode.TREE_UNREACHABLE,
-            nodes.get(n).position(),
+            graph.node(n).position(),
             "node '"
-                + nodes.get(n).id()
+                + graph.node(n).id()
                 + "' does not lead to the output '"
                 + outputId
                 + "' and is left out");
       }
     }
-    // The output must come last even when another needed node is declared after it.
-    sorted.remove(nodes.get(out));
-    sorted.add(nodes.get(out));
+    sorted.add(graph.node(out));
     return sorted;
+  }
+
+  /** A binary min-heap of node numbers: the ready node declared first comes out first. */
+  private static final class IntHeap {
+    private final int[] heap;
+    private int size;
+
+    IntHeap(int capacity) {
+      heap = new int[capacity];
+    }
+
+    boolean isEmpty() {
+      return size == 0;
+    }
+
+    void add(int value) {
+      int i = size++;
+      while (i > 0 && heap[(i - 1) / 2] > value) {
+        heap[i] = heap[(i - 1) / 2];
+        i = (i - 1) / 2;
+      }
+      heap[i] = value;
+    }
+
+    int poll() {
+      int top = heap[0];
+      int last = heap[--size];
+      int i = 0;
+      while (2 * i + 1 < size) {
+        int c = 2 * i + 1;
+        if (c + 1 < size && heap[c + 1] < heap[c]) c++;
+        if (heap[c] >= last) break;
+        heap[i] = heap[c];
+        i = c;
+      }
+      heap[i] = last;
+      return top;
+    }
   }
 }
